@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(blursim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(BLURSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(BLURSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Every dependency comes from the system (Debian packages); nothing is downloaded.
+find_package(glm CONFIG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(zstd CONFIG REQUIRED)
+
+include(cmake/BlursimTargets.cmake)
+include(cmake/GitRevision.cmake)
+
+add_subdirectory(traces)
+add_subdirectory(models)
+add_subdirectory(sim)
+
+if(BLURSIM_BUILD_TESTS)
+  find_package(GTest CONFIG REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(BLURSIM_BUILD_BENCHMARKS)
+  find_package(benchmark CONFIG REQUIRED)
+  add_subdirectory(tests/bench)
+endif()
