@@ -1,0 +1,1 @@
+# The hardware and algorithm models: no I/O, no clocks, no YAML. Filled by the pipeline issues.

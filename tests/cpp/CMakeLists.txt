@@ -1,0 +1,20 @@
+# One folder per area (config/, stats/, traces/, ...), each with its own CMakeLists.txt that calls
+# blursim_test(); a new suite is a new folder, with no shared list to edit.
+function(blursim_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  blursim_target_options(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    BLURSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BLURSIM_BINARY="$<TARGET_FILE:blursim>")
+  add_dependencies(${name} blursim)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB suite_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+list(SORT suite_lists)
+foreach(list_file IN LISTS suite_lists)
+  get_filename_component(dir ${list_file} DIRECTORY)
+  add_subdirectory(${dir})
+endforeach()

@@ -1,0 +1,1 @@
+# blursim_import: glTF (tinygltf) and procedural geometry -> traces.
