@@ -19,7 +19,7 @@ done
 apt_packages=(
   build-essential cmake ninja-build pkg-config git
   libglm-dev libopenexr-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libyaml-cpp-dev
-  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libzstd-dev
+  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libzstd-dev zlib1g-dev
   python3 python3-venv python3-pip
 )
 missing=()
