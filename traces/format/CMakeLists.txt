@@ -1,4 +1,5 @@
 # blursim_traces: the trace data model, reader, writer and validation. Includes nothing of ours.
-add_library(blursim_traces INTERFACE)
-target_include_directories(blursim_traces INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(blursim_traces INTERFACE glm::glm)
+blursim_library(blursim_traces
+  SOURCES chunk_codec.cpp format_spec.cpp location.cpp payload_reader.cpp reader.cpp
+          trace_summary.cpp validate.cpp writer.cpp
+  DEPS glm::glm zstd::libzstd_shared ZLIB::ZLIB)
