@@ -1,9 +1,10 @@
 add_subdirectory(kernel)
 add_subdirectory(config)
 add_subdirectory(io)
+add_subdirectory(pipeline)
 
 # Everything the command, the tests and the benchmarks link.
 add_library(blursim_core INTERFACE)
-target_link_libraries(blursim_core INTERFACE blursim_kernel blursim_traces)
+target_link_libraries(blursim_core INTERFACE blursim_kernel blursim_config blursim_io blursim_pipeline blursim_traces blursim_import blursim_cache)
 
 add_subdirectory(cli)

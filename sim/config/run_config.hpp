@@ -1,0 +1,85 @@
+// The typed configuration of one simulation run (`blursim run CONFIG.yaml`). Every field is
+// declared with its default, range, unit and meaning in run_schema.cpp; nothing here has a
+// default of its own, so there is one place to read them.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+
+#include "sim/config/schema.hpp"
+
+namespace blursim::config {
+
+enum class EffectMode { automatic, on, off };
+enum class SamplePatternKind { sobol, random, jittered };
+enum class ShutterShapeKind { box, tapered_box };
+enum class ApertureShapeKind { disk, tapered_disk };
+enum class Traversal { row_major, morton };
+enum class ShadingMode { supersample, ds };
+enum class ShadingLookup { nearest, bilinear };
+enum class CachePolicy { lru, fifo, random, plru };
+enum class PixelFilter { box, tent, gaussian, blackman_harris };
+enum class TimingMode { functional, cycle };
+
+struct RunConfig {
+  std::filesystem::path scene;
+  std::uint64_t seed;
+  struct {
+    std::int64_t width, height, spp;
+  } frame;
+  struct {
+    EffectMode motion, defocus;
+  } effects;
+  struct {
+    SamplePatternKind pattern;
+    ShutterShapeKind shutter_shape;
+    double shutter_taper;
+    ApertureShapeKind aperture_shape;
+    double aperture_taper;
+  } sampling;
+  struct {
+    std::int64_t tile_size;
+    Traversal traversal;
+    bool tile_bounds;
+    bool backface_cull;
+  } raster;
+  struct {
+    ShadingMode mode;
+    double t_ref;
+    double ds_spacing;
+    ShadingLookup lookup;
+  } shading;
+  struct {
+    std::int64_t capacity_quads, ways;
+    CachePolicy policy;
+    std::int64_t raster_units, unit_tile_px;
+  } cache;
+  struct {
+    PixelFilter filter;
+    double radius;
+  } resolve;
+  struct {
+    TimingMode mode;
+  } timing;
+  struct {
+    bool image, heatmap, sample_count_map, cache_trace;
+    std::filesystem::path reference_image;
+  } output;
+};
+
+// The schema of run configs (a function-local static: built once, on first use).
+const Schema<RunConfig>& run_schema();
+
+// Loads a run config: `include:` bases, then the file, then --set overrides. Exit code 2 on error.
+RunConfig load_run_config(const std::filesystem::path& file,
+                          const std::vector<std::string>& overrides = {});
+
+// The resolved config as YAML: every key, defaults filled in, in declaration order. Loading this
+// text again gives the same text, byte for byte.
+std::string resolved_yaml(const RunConfig& config);
+
+// 64-bit FNV-1a of the resolved YAML, as 16 hex digits: names a configuration in provenance and
+// in sweep folders.
+std::string config_hash(const RunConfig& config);
+
+}  // namespace blursim::config

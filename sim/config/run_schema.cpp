@@ -1,0 +1,222 @@
+// Every key of a run config, declared once. Defaults marked [choice] in MODEL.md are ours where
+// the papers are silent; the doc strings say why.
+#include <cstdio>
+
+#include "sim/config/config_loader.hpp"
+#include "sim/config/run_config.hpp"
+
+namespace blursim::config {
+namespace {
+
+using S = Schema<RunConfig>;
+
+Schema<RunConfig> build() {
+  S s;
+  s.path("scene", BLURSIM_FIELD(scene),
+         {.required = true, .must_exist = true,
+          .doc = "the scene to render: a scene YAML (built into a trace on the fly) or a trace "
+                 "file (.btrace); relative to this config file"});
+  s.integer("seed", BLURSIM_FIELD(seed),
+            {.def = 1, .min = 0, .max = std::numeric_limits<std::int64_t>::max(), .unit = "",
+             .doc = "seed of every random choice (sample scrambling, random replacement): the same "
+                    "config and seed give bit-identical results"});
+
+  s.integer("frame.width", BLURSIM_FIELD(frame.width),
+            {.def = 0, .min = 0, .max = 16384, .unit = "px",
+             .doc = "viewport width; 0 keeps the scene's (1280 for the bundled scenes)"});
+  s.integer("frame.height", BLURSIM_FIELD(frame.height),
+            {.def = 0, .min = 0, .max = 16384, .unit = "px",
+             .doc = "viewport height; 0 keeps the scene's (720 for the bundled scenes)"});
+  s.integer("frame.spp", BLURSIM_FIELD(frame.spp),
+            {.def = 0, .min = 0, .max = 64, .unit = "samples",
+             .doc = "visibility samples per pixel, 1 to 64; 0 keeps the scene's"});
+
+  const S::ChoiceOptions<EffectMode> effect{
+      .names = {{"auto", EffectMode::automatic}, {"on", EffectMode::on}, {"off", EffectMode::off}},
+      .def = "auto", .doc = ""};
+  auto motion = effect;
+  motion.doc = "motion blur: auto simulates it only where vertices move (MODEL.md §10), on forces "
+               "the general time-dependent path everywhere (for equivalence tests), off renders "
+               "every sample at shading.t_ref";
+  s.choice("effects.motion", BLURSIM_FIELD(effects.motion), motion);
+  auto defocus = effect;
+  defocus.doc = "defocus blur: auto simulates it only where the lens radius is > 0, on forces the "
+                "general lens path, off renders through the lens centre";
+  s.choice("effects.defocus", BLURSIM_FIELD(effects.defocus), defocus);
+
+  s.choice("sampling.pattern", BLURSIM_FIELD(sampling.pattern),
+           S::ChoiceOptions<SamplePatternKind>{
+               .names = {{"sobol", SamplePatternKind::sobol},
+                         {"random", SamplePatternKind::random},
+                         {"jittered", SamplePatternKind::jittered}},
+               .def = "sobol",
+               .doc = "[choice] visibility sample pattern: Owen-scrambled Sobol (low discrepancy "
+                      "in 5D), uniform random, or jittered strata; decorrelated per pixel"});
+  s.choice("sampling.shutter_shape", BLURSIM_FIELD(sampling.shutter_shape),
+           S::ChoiceOptions<ShutterShapeKind>{
+               .names = {{"box", ShutterShapeKind::box},
+                         {"tapered_box", ShutterShapeKind::tapered_box}},
+               .def = "box",
+               .doc = "[choice] shutter weight S(t): a box (instant open and close) or a box with "
+                      "linear ramps of sampling.shutter_taper at each end"});
+  s.real("sampling.shutter_taper", BLURSIM_FIELD(sampling.shutter_taper),
+         {.def = 0.25, .min = 0.0, .max = 0.5, .unit = "shutter",
+          .doc = "[choice] length of each ramp of the tapered shutter, as a fraction of the "
+                 "shutter interval"});
+  s.choice("sampling.aperture_shape", BLURSIM_FIELD(sampling.aperture_shape),
+           S::ChoiceOptions<ApertureShapeKind>{
+               .names = {{"disk", ApertureShapeKind::disk},
+                         {"tapered_disk", ApertureShapeKind::tapered_disk}},
+               .def = "disk",
+               .doc = "[choice] aperture weight A(u,v): a uniform disk or a disk whose weight "
+                      "falls linearly to 0 over the outer sampling.aperture_taper of the radius"});
+  s.real("sampling.aperture_taper", BLURSIM_FIELD(sampling.aperture_taper),
+         {.def = 0.25, .min = 0.0, .max = 1.0, .unit = "radius",
+          .doc = "[choice] width of the fall-off of the tapered disk, as a fraction of the radius"});
+
+  s.integer("raster.tile_size", BLURSIM_FIELD(raster.tile_size),
+            {.def = 8, .min = 1, .max = 256, .unit = "px",
+             .doc = "[choice] side of the square screen tiles the rasterizer walks (a power of "
+                    "two); cache reuse depends on it"});
+  s.choice("raster.traversal", BLURSIM_FIELD(raster.traversal),
+           S::ChoiceOptions<Traversal>{
+               .names = {{"row_major", Traversal::row_major}, {"morton", Traversal::morton}},
+               .def = "row_major",
+               .doc = "order of tiles within a triangle's bounds: row by row, or along a Morton "
+                      "(Z-order) curve"});
+  s.boolean("raster.tile_bounds", BLURSIM_FIELD(raster.tile_bounds),
+            {.def = true,
+             .doc = "use per-tile time and lens intervals to skip samples that cannot be covered "
+                    "(raises raster.ste; never changes coverage)"});
+  s.boolean("raster.backface_cull", BLURSIM_FIELD(raster.backface_cull),
+            {.def = false,
+             .doc = "cull back-facing samples; decided per sample since orientation changes "
+                    "during the shutter (MODEL.md §3)"});
+
+  s.choice("shading.mode", BLURSIM_FIELD(shading.mode),
+           S::ChoiceOptions<ShadingMode>{
+               .names = {{"supersample", ShadingMode::supersample}, {"ds", ShadingMode::ds}},
+               .def = "ds",
+               .doc = "shading grid: supersample (every covered sample shaded, the reference) or "
+                      "ds (decoupled sampling, Ragan-Kelley et al. 2011)"});
+  s.real("shading.t_ref", BLURSIM_FIELD(shading.t_ref),
+         {.def = 0.5, .min = 0.0, .max = 1.0, .unit = "shutter",
+          .doc = "[choice] reference time of the shading space, as a fraction of the shutter"});
+  s.real("shading.ds_spacing", BLURSIM_FIELD(shading.ds_spacing),
+         {.def = 1.0, .min = 0.25, .max = 16.0, .unit = "px",
+          .doc = "[choice] cell size of the DS shading grid (a quad is 2×2 cells)"});
+  s.choice("shading.lookup", BLURSIM_FIELD(shading.lookup),
+           S::ChoiceOptions<ShadingLookup>{
+               .names = {{"nearest", ShadingLookup::nearest}, {"bilinear", ShadingLookup::bilinear}},
+               .def = "nearest",
+               .doc = "[choice] how a visibility sample takes its colour from the shading grid: "
+                      "its own cell, or bilinear between the four nearest cell centres"});
+
+  s.integer("cache.capacity_quads", BLURSIM_FIELD(cache.capacity_quads),
+            {.def = 1024, .min = 1, .max = 1048576, .unit = "quads",
+             .doc = "memoization cache capacity per raster unit, in 2×2 shading quads"});
+  s.integer("cache.ways", BLURSIM_FIELD(cache.ways),
+            {.def = 0, .min = 0, .max = 1048576, .unit = "ways",
+             .doc = "associativity; 0 = fully associative; otherwise capacity_quads must be a "
+                    "multiple of it"});
+  s.choice("cache.policy", BLURSIM_FIELD(cache.policy),
+           S::ChoiceOptions<CachePolicy>{
+               .names = {{"lru", CachePolicy::lru}, {"fifo", CachePolicy::fifo},
+                         {"random", CachePolicy::random}, {"plru", CachePolicy::plru}},
+               .def = "lru",
+               .doc = "replacement policy per set: LRU, FIFO, seeded random, or tree pseudo-LRU "
+                      "(power-of-two ways)"});
+  s.integer("cache.raster_units", BLURSIM_FIELD(cache.raster_units),
+            {.def = 1, .min = 1, .max = 64, .unit = "units",
+             .doc = "raster units, each with its own cache (sort-last); screen tiles of "
+                    "cache.unit_tile_px are interleaved across them"});
+  s.integer("cache.unit_tile_px", BLURSIM_FIELD(cache.unit_tile_px),
+            {.def = 64, .min = 8, .max = 1024, .unit = "px",
+             .doc = "side of the screen tiles distributed over the raster units"});
+
+  s.choice("resolve.filter", BLURSIM_FIELD(resolve.filter),
+           S::ChoiceOptions<PixelFilter>{
+               .names = {{"box", PixelFilter::box}, {"tent", PixelFilter::tent},
+                         {"gaussian", PixelFilter::gaussian},
+                         {"blackman_harris", PixelFilter::blackman_harris}},
+               .def = "box",
+               .doc = "[choice] pixel reconstruction filter R of the resolve (MODEL.md §7)"});
+  s.real("resolve.radius", BLURSIM_FIELD(resolve.radius),
+         {.def = 0.5, .min = 0.5, .max = 4.0, .unit = "px",
+          .doc = "filter radius; 0.5 with box is the 1-px box of MODEL.md §7"});
+
+  s.choice("timing.mode", BLURSIM_FIELD(timing.mode),
+           S::ChoiceOptions<TimingMode>{
+               .names = {{"functional", TimingMode::functional}, {"cycle", TimingMode::cycle}},
+               .def = "functional",
+               .doc = "functional: no timed model is built (cycles.estimate only); cycle: the "
+                      "discrete-event timing model runs"});
+
+  s.boolean("output.image", BLURSIM_FIELD(output.image),
+            {.def = true, .doc = "write image.exr (resolved linear RGB, 32-bit float)"});
+  s.boolean("output.heatmap", BLURSIM_FIELD(output.heatmap),
+            {.def = false, .doc = "write shading_heatmap.exr: shader invocations per pixel"});
+  s.boolean("output.sample_count_map", BLURSIM_FIELD(output.sample_count_map),
+            {.def = false, .doc = "write sample_counts.exr: covered samples per pixel"});
+  s.boolean("output.cache_trace", BLURSIM_FIELD(output.cache_trace),
+            {.def = false, .doc = "write cache_trace.csv: one line per cache access (key, set, "
+                                  "outcome), in order"});
+  s.path("output.reference_image", BLURSIM_FIELD(output.reference_image),
+         {.required = false, .must_exist = true,
+          .doc = "an image.exr to compare with (image.rmse, image.psnr); empty for none"});
+
+  s.check([](const RunConfig& c, const FlatValues& flat, ExitCode code) {
+    auto where = [&](const char* key) {
+      auto it = flat.find(key);
+      return it != flat.end() ? it->second.where : SourceLocation{"(defaults)"};
+    };
+    if (c.cache.ways > 0 && c.cache.capacity_quads % c.cache.ways != 0)
+      throw ConfigError(code, where("cache.ways"), "cache.ways",
+                        "cache.capacity_quads (" + std::to_string(c.cache.capacity_quads) +
+                            ") must be a multiple of cache.ways (" + std::to_string(c.cache.ways) +
+                            "); use 0 for fully associative");
+    if (c.cache.policy == CachePolicy::plru) {
+      const std::int64_t ways = c.cache.ways == 0 ? c.cache.capacity_quads : c.cache.ways;
+      if ((ways & (ways - 1)) != 0)
+        throw ConfigError(code, where("cache.policy"), "cache.policy",
+                          "tree pseudo-LRU needs a power-of-two number of ways, found " +
+                              std::to_string(ways));
+    }
+    const std::int64_t t = c.raster.tile_size;
+    if ((t & (t - 1)) != 0)
+      throw ConfigError(code, where("raster.tile_size"), "raster.tile_size",
+                        "expected a power of two, found " + std::to_string(t));
+  });
+  return s;
+}
+
+}  // namespace
+
+const Schema<RunConfig>& run_schema() {
+  static const Schema<RunConfig> schema = build();
+  return schema;
+}
+
+RunConfig load_run_config(const std::filesystem::path& file,
+                          const std::vector<std::string>& overrides) {
+  return load_config(run_schema(), file, overrides, "config", ExitCode::usage);
+}
+
+std::string resolved_yaml(const RunConfig& config) {
+  YAML::Emitter out;
+  run_schema().emit(config, out);
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string config_hash(const RunConfig& config) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char ch : resolved_yaml(config)) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace blursim::config

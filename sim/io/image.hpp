@@ -1,0 +1,44 @@
+// A float image with named planar channels ("R", "G", "B", optional "A", and extra channels such
+// as a per-pixel shading count), and its OpenEXR reader and writer (32-bit float, ZIP).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace blursim::io {
+
+class Image {
+ public:
+  Image() = default;
+  Image(std::uint32_t width, std::uint32_t height) : width_(width), height_(height) {}
+
+  std::uint32_t width() const { return width_; }
+  std::uint32_t height() const { return height_; }
+  std::size_t pixel_count() const { return std::size_t{width_} * height_; }
+
+  // Adds a channel filled with `fill`; returns its plane (row-major, top row first), which stays
+  // valid as more channels are added.
+  std::vector<float>& add_channel(const std::string& name, float fill = 0.0f);
+  bool has_channel(const std::string& name) const;
+  const std::vector<float>& channel(const std::string& name) const;  // throws if absent
+  std::vector<float>& channel(const std::string& name);
+  const std::vector<std::string>& channel_names() const { return names_; }
+
+ private:
+  std::uint32_t width_ = 0;
+  std::uint32_t height_ = 0;
+  std::vector<std::string> names_;
+  std::deque<std::vector<float>> planes_;  // a deque: add_channel never moves earlier planes
+};
+
+// Writes every channel as 32-bit float. Throws InputError when the file cannot be written.
+void write_exr(const std::filesystem::path& file, const Image& image);
+
+// Reads every channel as 32-bit float. A missing, truncated or corrupt file is an InputError
+// (exit code 3) naming the file.
+Image read_exr(const std::filesystem::path& file);
+
+}  // namespace blursim::io

@@ -1,0 +1,16 @@
+#include "sim/pipeline/run_statistics.hpp"
+
+namespace blursim::pipeline {
+
+SimStats declare_sim_stats(stats::Registry& r) {
+  return SimStats{
+      r.value("sim.wall_seconds", "s", "wall-clock time of the simulation, load to last output"),
+      r.counter("sim.peak_rss_bytes", "bytes", "peak resident memory of the simulator process"),
+      r.value("sim.samples_per_second", "samples/s",
+              "visibility samples simulated per wall-clock second (frame.samples / wall time)"),
+  };
+}
+
+void declare_all_statistics(stats::Registry& registry) { declare_sim_stats(registry); }
+
+}  // namespace blursim::pipeline

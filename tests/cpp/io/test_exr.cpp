@@ -1,0 +1,100 @@
+#include <gmock/gmock.h>
+
+#include <cmath>
+#include <limits>
+
+#include "sim/io/image.hpp"
+#include "sim/kernel/errors.hpp"
+#include "tests/cpp/support/command.hpp"
+
+namespace blursim::io {
+namespace {
+
+using ::testing::HasSubstr;
+
+Image gradient(std::uint32_t w, std::uint32_t h, bool alpha) {
+  Image img(w, h);
+  auto& r = img.add_channel("R");
+  auto& g = img.add_channel("G");
+  auto& b = img.add_channel("B");
+  for (std::size_t i = 0; i < img.pixel_count(); ++i) {
+    r[i] = static_cast<float>(i) * 0.001f;
+    g[i] = -static_cast<float>(i) * 1e-20f;  // negative and tiny values must survive
+    b[i] = i % 7 == 0 ? 1e30f : 0.5f;
+  }
+  if (alpha) img.add_channel("A", 1.0f);
+  return img;
+}
+
+TEST(Exr, RoundTripIsExactForRgbAndRgbaAndExtraChannels) {
+  test::TempDir dir;
+  for (bool alpha : {false, true}) {
+    Image img = gradient(37, 11, alpha);
+    auto& count = img.add_channel("shading_count");
+    for (std::size_t i = 0; i < count.size(); ++i) count[i] = static_cast<float>(i % 64);
+    write_exr(dir / "a.exr", img);
+    const Image back = read_exr(dir / "a.exr");
+    ASSERT_EQ(back.width(), 37u);
+    ASSERT_EQ(back.height(), 11u);
+    for (const auto& name : img.channel_names()) {
+      ASSERT_TRUE(back.has_channel(name)) << name;
+      EXPECT_EQ(back.channel(name), img.channel(name)) << name;  // bitwise-equal floats
+    }
+    EXPECT_EQ(back.channel_names().size(), img.channel_names().size());
+  }
+}
+
+TEST(Exr, SameImageGivesTheSameBytes) {
+  test::TempDir dir;
+  write_exr(dir / "a.exr", gradient(16, 16, false));
+  write_exr(dir / "b.exr", gradient(16, 16, false));
+  EXPECT_EQ(test::read_text(dir / "a.exr"), test::read_text(dir / "b.exr"));
+}
+
+TEST(Exr, MissingFileIsBadInput) {
+  try {
+    read_exr("/nonexistent/x.exr");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/x.exr"));
+    EXPECT_EQ(e.code(), ExitCode::bad_input);
+  }
+}
+
+TEST(Exr, TruncatedAndGarbageFilesAreBadInputNotCrashes) {
+  test::TempDir dir;
+  write_exr(dir / "good.exr", gradient(64, 64, true));
+  const std::string bytes = test::read_text(dir / "good.exr");
+  for (std::size_t keep : {std::size_t{0}, std::size_t{3}, std::size_t{40}, bytes.size() / 2,
+                           bytes.size() - 1}) {
+    test::write_text(dir / "cut.exr", bytes.substr(0, keep));
+    EXPECT_THROW(read_exr(dir / "cut.exr"), InputError) << "kept " << keep << " bytes";
+  }
+  test::write_text(dir / "text.exr", "this is not an image at all, just some text\n");
+  try {
+    read_exr(dir / "text.exr");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("text.exr"));
+    EXPECT_THAT(e.what(), HasSubstr("not a readable OpenEXR image"));
+  }
+}
+
+TEST(Exr, FlippedBytesInTheHeaderNeverCrash) {
+  test::TempDir dir;
+  write_exr(dir / "good.exr", gradient(8, 8, false));
+  const std::string bytes = test::read_text(dir / "good.exr");
+  for (std::size_t i = 0; i < std::min<std::size_t>(bytes.size(), 400); i += 3) {
+    std::string damaged = bytes;
+    damaged[i] = static_cast<char>(damaged[i] ^ 0x5a);
+    test::write_text(dir / "d.exr", damaged);
+    try {
+      const Image img = read_exr(dir / "d.exr");  // a harmless flip may still read
+      EXPECT_LE(img.pixel_count(), std::size_t{65536} * 65536);
+    } catch (const InputError&) {
+    }
+  }
+}
+
+}  // namespace
+}  // namespace blursim::io
