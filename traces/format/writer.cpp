@@ -39,7 +39,7 @@ class FileBuilder {
     const auto* begin = static_cast<const std::uint8_t*>(data);
     bytes_.insert(bytes_.end(), begin, begin + n);
   }
-  void reserve_more(std::size_t n) { bytes_.reserve(bytes_.size() + n); }
+  void reserve(std::size_t n) { bytes_.reserve(n); }
 
   void begin_chunk(std::uint32_t type) {
     chunk_type_ = type;
@@ -127,7 +127,6 @@ void write_frame(FileBuilder& out, const Frame& frame) {
 
 void write_texture(FileBuilder& out, const Texture& texture) {
   out.begin_chunk(spec::kChunkTexture);
-  out.reserve_more(texture.texels.size() + 64 + texture.name.size());
   out.put(static_cast<std::uint64_t>(texture.texels.size()));
   out.put(texture.width);
   out.put(texture.height);
@@ -159,7 +158,6 @@ void write_draw(FileBuilder& out, const Draw& draw) {
   out.begin_chunk(spec::kChunkDraw);
   const std::size_t vertex_bytes = draw.vertices.size() * spec::kVertexSize;
   const std::size_t index_bytes = draw.indices.size() * spec::kIndexSize;
-  out.reserve_more(vertex_bytes + index_bytes + 64 + draw.name.size());
   out.put(draw.material);
   out.put(count32(draw.vertices.size()));
   out.put(count32(draw.indices.size()));
@@ -170,11 +168,33 @@ void write_draw(FileBuilder& out, const Draw& draw) {
   out.end_chunk();
 }
 
+// An upper bound of the uncompressed file size, so the buffer is allocated once: growing it chunk
+// by chunk would copy everything written so far each time.
+std::size_t raw_size_bound(const Trace& trace) {
+  constexpr std::size_t kFraming = spec::kChunkHeaderSize + spec::kChunkAlignment;
+  std::size_t size = spec::kFileHeaderSize + kFraming + 8 + trace.source.size();
+  for (const Frame& frame : trace.frames) {
+    size += 2 * kFraming + spec::kFrameRecordSize + 4;
+    for (const Texture& texture : frame.textures) {
+      size += kFraming + spec::kTextureFixedSize + 8 + texture.name.size() + texture.texels.size();
+    }
+    for (const Material& material : frame.materials) {
+      size += spec::kMaterialFixedSize + 8 + material.name.size();
+    }
+    for (const Draw& draw : frame.draws) {
+      size += kFraming + spec::kDrawFixedSize + 8 + draw.name.size() +
+              draw.vertices.size() * spec::kVertexSize + draw.indices.size() * spec::kIndexSize;
+    }
+  }
+  return size;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encode_trace(const Trace& trace, const WriteOptions& options) {
   validate(trace, "<trace being written>");
   FileBuilder out(options);
+  out.reserve(raw_size_bound(trace));
   out.begin_chunk(spec::kChunkTrace);
   out.put(count32(trace.frames.size()));
   out.put_string(trace.source);
