@@ -1,1 +1,2 @@
 # The hardware and algorithm models: no I/O, no clocks, no YAML. Filled by the pipeline issues.
+add_subdirectory(cache)

@@ -1,0 +1,91 @@
+// Impossible geometries fail at construction with a message that says what and how to fix it.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "models/cache/memo_cache.hpp"
+
+namespace blursim {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string construction_error(std::uint32_t capacity, std::uint32_t ways,
+                               ReplacementPolicyKind policy = ReplacementPolicyKind::lru) {
+  MemoCacheConfig c;
+  c.capacity = capacity;
+  c.ways = ways;
+  c.policy = policy;
+  try {
+    MemoCache cache(c);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MemoCacheConfig, RejectsCapacityOutOfRange) {
+  EXPECT_THAT(construction_error(0, 0), HasSubstr("capacity must be between 1 and 1048576"));
+  EXPECT_THAT(construction_error((1u << 20) + 1, 0), HasSubstr("capacity must be between"));
+}
+
+TEST(MemoCacheConfig, RejectsWaysNotDividingCapacity) {
+  EXPECT_THAT(construction_error(1000, 16), HasSubstr("capacity must be a multiple of ways"));
+  EXPECT_THAT(construction_error(7, 2), HasSubstr("multiple of ways"));
+  EXPECT_THAT(construction_error(4, 8), HasSubstr("ways must not exceed the capacity"));
+}
+
+TEST(MemoCacheConfig, TreePlruNeedsPowerOfTwoWays) {
+  EXPECT_THAT(construction_error(48, 12, ReplacementPolicyKind::tree_plru),
+              HasSubstr("tree_plru needs a power-of-two number of ways"));
+  EXPECT_EQ(construction_error(48, 12, ReplacementPolicyKind::lru), "");
+  // Fully associative with a capacity that is not a power of two: a padded tree (documented).
+  EXPECT_EQ(construction_error(7, 0, ReplacementPolicyKind::tree_plru), "");
+  EXPECT_THAT(construction_error(7, 7, ReplacementPolicyKind::tree_plru), HasSubstr("power-of-two"));
+}
+
+TEST(MemoCacheConfig, AcceptsExtremeGeometries) {
+  for (const auto policy : {ReplacementPolicyKind::lru, ReplacementPolicyKind::fifo,
+                            ReplacementPolicyKind::random, ReplacementPolicyKind::tree_plru}) {
+    EXPECT_EQ(construction_error(1, 0, policy), "");
+    EXPECT_EQ(construction_error(1, 1, policy), "");
+    EXPECT_EQ(construction_error(1u << 20, 0, policy), "");
+    EXPECT_EQ(construction_error(1u << 20, 1, policy), "");
+    EXPECT_EQ(construction_error(1u << 20, 1u << 20, policy), "");
+  }
+}
+
+TEST(MemoCacheConfig, DerivedSetsAndWays) {
+  MemoCacheConfig c;
+  c.capacity = 1024;
+  c.ways = 16;
+  EXPECT_EQ(MemoCache(c).sets(), 64u);
+  EXPECT_EQ(MemoCache(c).ways(), 16u);
+  c.ways = 0;
+  EXPECT_EQ(MemoCache(c).sets(), 1u);
+  EXPECT_EQ(MemoCache(c).ways(), 1024u);
+  c.capacity = 96;  // a set count that is not a power of two: modulo, still in range
+  c.ways = 32;
+  const MemoCache odd(c);
+  EXPECT_EQ(odd.sets(), 3u);
+  for (std::int32_t q = 0; q < 100; ++q) EXPECT_LT(odd.set_of(QuadKey{0, 0, q, 0}), 3u);
+}
+
+TEST(ReplacementPolicyNames, RoundTripAndStrictParsing) {
+  for (const auto policy : {ReplacementPolicyKind::lru, ReplacementPolicyKind::fifo,
+                            ReplacementPolicyKind::random, ReplacementPolicyKind::tree_plru}) {
+    EXPECT_EQ(parse_replacement_policy(to_string(policy)), policy);
+  }
+  try {
+    parse_replacement_policy("LRU");
+    FAIL() << "parsing is case-sensitive";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("'LRU'"));
+    EXPECT_THAT(e.what(), HasSubstr("lru, fifo, random, tree_plru"));
+  }
+}
+
+}  // namespace
+}  // namespace blursim

@@ -1,0 +1,105 @@
+// Sort-last banks: tile interleaving over raster units and per-unit caches.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "models/cache/sort_last_caches.hpp"
+#include "tests/cpp/cache/access_streams.hpp"
+
+namespace blursim {
+namespace {
+
+SortLastConfig bank(std::uint32_t units, std::uint32_t tile_px, std::uint32_t row_shift = 1) {
+  SortLastConfig c;
+  c.units = units;
+  c.tile_px = tile_px;
+  c.row_shift = row_shift;
+  c.cache.capacity = 64;
+  c.cache.ways = 4;
+  return c;
+}
+
+TEST(SortLastCaches, TilesInterleaveByTheDocumentedFormula) {
+  const SortLastCaches four(bank(4, 8));
+  EXPECT_EQ(four.unit_of(0, 0), 0u);
+  EXPECT_EQ(four.unit_of(7, 7), 0u);   // same tile
+  EXPECT_EQ(four.unit_of(8, 0), 1u);   // next tile right
+  EXPECT_EQ(four.unit_of(0, 8), 1u);   // next tile row, shifted by one
+  EXPECT_EQ(four.unit_of(31, 0), 3u);
+  EXPECT_EQ(four.unit_of(32, 0), 0u);  // wraps
+  EXPECT_EQ(four.unit_of(16, 24), 1u); // (2 + 3) mod 4
+  const SortLastCaches blocks(bank(4, 16, 2));  // 2×2 blocks of tiles cover the four units
+  EXPECT_EQ(blocks.unit_of(0, 0), 0u);
+  EXPECT_EQ(blocks.unit_of(16, 0), 1u);
+  EXPECT_EQ(blocks.unit_of(0, 16), 2u);
+  EXPECT_EQ(blocks.unit_of(16, 16), 3u);
+}
+
+TEST(SortLastCaches, AdjacentTilesBelongToDifferentUnits) {
+  for (std::uint32_t units = 2; units <= 8; ++units) {
+    const SortLastCaches b(bank(units, 4));
+    std::vector<std::uint32_t> tiles_per_unit(units, 0);
+    for (std::uint32_t ty = 0; ty < 16; ++ty) {
+      for (std::uint32_t tx = 0; tx < 16; ++tx) {
+        const std::uint32_t u = b.unit_of(tx * 4, ty * 4);
+        ++tiles_per_unit[u];
+        EXPECT_NE(u, b.unit_of(tx * 4 + 4, ty * 4));
+        EXPECT_NE(u, b.unit_of(tx * 4, ty * 4 + 4));
+      }
+    }
+    for (const std::uint32_t n : tiles_per_unit) EXPECT_GE(n, 256 / units - 1);  // balanced
+  }
+}
+
+TEST(SortLastCaches, EachUnitHasItsOwnCache) {
+  SortLastCaches b(bank(2, 8));
+  const QuadKey key{0, 0, 4, 0};  // a quad straddling two tiles: shaded by both units
+  ASSERT_NE(b.unit_of(7, 0), b.unit_of(8, 0));
+  EXPECT_EQ(b.lookup(7, 0, key), Outcome::miss);
+  EXPECT_EQ(b.lookup(8, 0, key), Outcome::miss);
+  EXPECT_EQ(b.lookup(6, 1, key), Outcome::hit_pending);
+  b.fill(b.unit_of(7, 0), key);
+  EXPECT_EQ(b.lookup(6, 1, key), Outcome::hit);
+  EXPECT_EQ(b.lookup(9, 1, key), Outcome::hit_pending);
+  const MemoCacheCounters total = b.total_counters();
+  EXPECT_EQ(total.misses, 2u);
+  EXPECT_EQ(total.hits, 1u);
+  EXPECT_EQ(total.hits_pending, 2u);
+  EXPECT_EQ(total.lookups, 5u);
+  EXPECT_EQ(b.unit_cache(0).counters().misses + b.unit_cache(1).counters().misses, 2u);
+}
+
+TEST(SortLastCaches, OneUnitIsOneCache) {
+  SortLastConfig cfg = bank(1, 8);
+  cfg.cache.functional = true;
+  SortLastCaches b(cfg);
+  MemoCacheConfig plain = cfg.cache;
+  plain.seed = b.unit_cache(0).config().seed;
+  MemoCache single(plain);
+  const auto stream = test::uniform_stream(5000, 200, 3);
+  for (std::size_t i = 0; i < stream.size(); ++i) {
+    const auto px = static_cast<std::uint32_t>(i % 97), py = static_cast<std::uint32_t>(i % 89);
+    ASSERT_EQ(b.lookup(px, py, stream[i]), single.lookup(stream[i]));
+  }
+  EXPECT_EQ(b.total_counters(), single.counters());
+}
+
+TEST(SortLastCaches, UnitsDrawDifferentRandomSequences) {
+  SortLastConfig cfg = bank(2, 8);
+  cfg.cache.policy = ReplacementPolicyKind::random;
+  const SortLastCaches b(cfg);
+  EXPECT_NE(b.unit_cache(0).config().seed, b.unit_cache(1).config().seed);
+}
+
+TEST(SortLastCaches, RejectsBadBanks) {
+  EXPECT_THROW(SortLastCaches(bank(0, 8)), std::invalid_argument);
+  EXPECT_THROW(SortLastCaches(bank(SortLastConfig::max_units + 1, 8)), std::invalid_argument);
+  EXPECT_THROW(SortLastCaches(bank(2, 0)), std::invalid_argument);
+  SortLastConfig bad = bank(2, 8);
+  bad.cache.ways = 5;
+  EXPECT_THROW(SortLastCaches{bad}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace blursim
