@@ -90,13 +90,14 @@ std::string parse_text(const LocatedNode& v, const std::string& key_path, ExitCo
   return v.node.Scalar();
 }
 
-std::array<double, 3> parse_vec3(const LocatedNode& v, const std::string& key_path,
-                                 const std::string& unit, ExitCode code) {
-  const std::string expected = "a list of 3 numbers [x, y, z]" + unit_suffix(unit);
-  if (!v.node.IsSequence() || v.node.size() != 3) fail(v, key_path, code, expected);
-  std::array<double, 3> out{};
+std::vector<double> parse_vector(const LocatedNode& v, const std::string& key_path,
+                                 std::size_t size, const std::string& unit, ExitCode code) {
+  const std::string expected =
+      "a list of " + std::to_string(size) + " numbers" + unit_suffix(unit);
+  if (!v.node.IsSequence() || v.node.size() != size) fail(v, key_path, code, expected);
+  std::vector<double> out(size);
   const double inf = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < size; ++i) {
     LocatedNode item{v.node[i], location_of(v.node[i], v.where.file), v.base_dir};
     if (item.where.line == 0) item.where = v.where;
     out[i] = parse_real(item, key_path + "[" + std::to_string(i) + "]", -inf, inf, unit, code);

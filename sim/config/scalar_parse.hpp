@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -33,8 +34,9 @@ std::int64_t parse_integer(const LocatedNode& v, const std::string& key_path, st
 double parse_real(const LocatedNode& v, const std::string& key_path, double min, double max,
                   const std::string& unit, ExitCode code);
 std::string parse_text(const LocatedNode& v, const std::string& key_path, ExitCode code);
-std::array<double, 3> parse_vec3(const LocatedNode& v, const std::string& key_path,
-                                 const std::string& unit, ExitCode code);
+// A list of exactly `size` finite numbers, e.g. [x, y, z].
+std::vector<double> parse_vector(const LocatedNode& v, const std::string& key_path,
+                                 std::size_t size, const std::string& unit, ExitCode code);
 // Relative paths resolve against v.base_dir; the result is absolute and lexically normal.
 std::filesystem::path parse_path(const LocatedNode& v, const std::string& key_path,
                                  bool must_exist, ExitCode code);

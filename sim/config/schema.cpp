@@ -10,7 +10,7 @@ const char* type_name(ValueType type) {
     case ValueType::text: return "string";
     case ValueType::choice: return "choice";
     case ValueType::path: return "path";
-    case ValueType::vec3: return "vec3";
+    case ValueType::vector: return "vector";
     case ValueType::record_list: return "list";
   }
   return "unknown";

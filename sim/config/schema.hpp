@@ -13,6 +13,8 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
+#include <type_traits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,7 +30,7 @@
 
 namespace blursim::config {
 
-enum class ValueType { boolean, integer, real, text, choice, path, vec3, record_list };
+enum class ValueType { boolean, integer, real, text, choice, path, vector, record_list };
 const char* type_name(ValueType type);
 
 // The documentation of one key, for `blursim info`.
@@ -76,8 +78,10 @@ class Schema {
     bool must_exist = true;
     std::string doc;
   };
-  struct Vec3Options {
-    std::array<double, 3> def{};
+  // A fixed-size list of numbers into a glm::vecN (or std::array) field; into a std::optional of
+  // one, the key may be left out or given as null (meaning "not given").
+  struct VectorOptions {
+    std::vector<double> def;  // its size is the vector's size
     std::string unit;
     std::string doc;
   };
@@ -177,24 +181,48 @@ class Schema {
   }
 
   template <class Acc>
-  void vec3(std::string path, Acc acc, Vec3Options o) {
-    Key k = base(std::move(path), ValueType::vec3, o.unit, o.doc);
-    k.info.default_text =
-        "[" + format_real(o.def[0]) + ", " + format_real(o.def[1]) + ", " + format_real(o.def[2]) + "]";
-    k.set_default = [acc, o](Root& r) { assign3(acc(r), o.def); };
+  void vector(std::string path, Acc acc, VectorOptions o) {
+    using Field = std::remove_cvref_t<decltype(acc(std::declval<Root&>()))>;
+    constexpr bool optional = is_optional<Field>::value;
+    Key k = base(std::move(path), ValueType::vector, o.unit, o.doc);
+    k.info.default_text = optional ? "null" : vector_text(o.def);
+    if (optional) k.info.doc += " (null: not given)";
+    k.accepts_null = optional;
+    k.set_default = [acc, o](Root& r) {
+      if constexpr (optional) acc(r).reset();
+      else assign_vector(acc(r), o.def);
+    };
     k.parse = [acc, o, p = k.info.path](Root& r, const LocatedNode& v, ExitCode code) {
-      assign3(acc(r), parse_vec3(v, p, o.unit, code));
+      if constexpr (optional) {
+        if (v.node.IsNull()) {
+          acc(r).reset();
+          return;
+        }
+        acc(r).emplace();
+        assign_vector(*acc(r), parse_vector(v, p, o.def.size(), o.unit, code));
+      } else {
+        assign_vector(acc(r), parse_vector(v, p, o.def.size(), o.unit, code));
+      }
     };
-    k.emit = [acc](const Root& r, YAML::Emitter& out) {
-      const auto& a = acc(r);
-      out << YAML::Flow << YAML::BeginSeq;
-      for (int i = 0; i < 3; ++i) out << format_real(static_cast<double>(a[i]));
-      out << YAML::EndSeq;
+    k.emit = [acc, n = o.def.size()](const Root& r, YAML::Emitter& out) {
+      const auto& f = acc(r);
+      if constexpr (optional) {
+        if (!f) {
+          out << YAML::Null;
+          return;
+        }
+        emit_vector(*f, n, out);
+      } else {
+        emit_vector(f, n, out);
+      }
     };
-    k.json = [acc](const Root& r) {
-      const auto& a = acc(r);
-      return nlohmann::ordered_json::array(
-          {static_cast<double>(a[0]), static_cast<double>(a[1]), static_cast<double>(a[2])});
+    k.json = [acc, n = o.def.size()](const Root& r) {
+      const auto& f = acc(r);
+      if constexpr (optional) {
+        return f ? vector_json(*f, n) : nlohmann::ordered_json(nullptr);
+      } else {
+        return vector_json(f, n);
+      }
     };
     add(std::move(k));
   }
@@ -307,7 +335,7 @@ class Schema {
     for (const auto& k : keys_) {
       auto it = flat.find(k.info.path);
       if (it != flat.end()) {
-        if (it->second.node.IsNull())
+        if (it->second.node.IsNull() && !k.accepts_null)
           throw ConfigError(code, it->second.where, shown + k.info.path,
                             "no value given; expected " + expected_text(k.info));
         k.parse(r, it->second, code);
@@ -371,6 +399,7 @@ class Schema {
     std::function<void(const Root&, YAML::Emitter&)> emit;
     std::function<nlohmann::ordered_json(const Root&)> json;
     std::function<std::vector<KeyInfo>()> sub_keys;
+    bool accepts_null = false;  // an optional value: null means "not given"
   };
 
   static Key base(std::string path, ValueType type, std::string unit, std::string doc) {
@@ -387,10 +416,33 @@ class Schema {
     keys_.push_back(std::move(k));
   }
 
-  template <class T, class U>
-  static void assign3(T& dst, const U& src) {
+  template <class T>
+  struct is_optional : std::false_type {};
+  template <class T>
+  struct is_optional<std::optional<T>> : std::true_type {};
+
+  template <class T>
+  static void assign_vector(T& dst, const std::vector<double>& src) {
     using V = std::remove_reference_t<decltype(dst[0])>;
-    for (int i = 0; i < 3; ++i) dst[i] = static_cast<V>(src[static_cast<std::size_t>(i)]);
+    for (std::size_t i = 0; i < src.size(); ++i)
+      dst[static_cast<int>(i)] = static_cast<V>(src[i]);
+  }
+  template <class T>
+  static void emit_vector(const T& v, std::size_t n, YAML::Emitter& out) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (std::size_t i = 0; i < n; ++i) out << format_real(static_cast<double>(v[static_cast<int>(i)]));
+    out << YAML::EndSeq;
+  }
+  template <class T>
+  static nlohmann::ordered_json vector_json(const T& v, std::size_t n) {
+    auto arr = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < n; ++i) arr.push_back(static_cast<double>(v[static_cast<int>(i)]));
+    return arr;
+  }
+  static std::string vector_text(const std::vector<double>& v) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_real(v[i]);
+    return s + "]";
   }
   template <class E>
   static E lookup_choice(const std::vector<std::pair<std::string, E>>& names, const std::string& n) {
