@@ -1,2 +1,4 @@
 # The hardware and algorithm models: no I/O, no clocks, no YAML. Filled by the pipeline issues.
 add_subdirectory(cache)
+add_subdirectory(shaders)
+add_subdirectory(resolve)

@@ -1,0 +1,85 @@
+#include "models/shaders/shader.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "models/shaders/pattern.hpp"
+
+namespace blursim {
+namespace {
+
+constexpr glm::vec3 default_normal{0.0f, 0.0f, 1.0f};
+
+const traces::Material& material_of(const ShadeContext& ctx) {
+  static const traces::Material default_material{};
+  return ctx.material != nullptr ? *ctx.material : default_material;
+}
+
+const traces::DirectionalLight& light_of(const ShadeContext& ctx) {
+  static const traces::DirectionalLight default_light{};
+  return ctx.light != nullptr ? *ctx.light : default_light;
+}
+
+}  // namespace
+
+glm::vec3 normalize_or(glm::vec3 v, glm::vec3 fallback) {
+  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return fallback;
+  // Scale by the largest component first, so huge vectors do not overflow the dot product.
+  const float m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+  if (!(m >= 1.0e-30f)) return fallback;
+  const glm::vec3 s = v / m;
+  return s / std::sqrt(glm::dot(s, s));
+}
+
+glm::vec3 lambert_irradiance(glm::vec3 normal, const traces::DirectionalLight& light) {
+  const glm::vec3 n = normalize_or(normal, default_normal);
+  const glm::vec3 l = normalize_or(light.direction_to_light, default_normal);
+  return light.ambient + light.color * std::max(0.0f, glm::dot(n, l));
+}
+
+glm::vec4 shade_unlit(const ShadeInput& in, const ShadeContext& ctx) {
+  const traces::Material& m = material_of(ctx);
+  glm::vec4 c = m.base_color * in.vertex_color;
+  if (ctx.base_texture != nullptr) {
+    c *= ctx.base_texture->sample(in.uv, in.duv_dx, in.duv_dy, m.sampler, ctx.quality);
+  }
+  return c;
+}
+
+glm::vec4 shade(const ShadeInput& in, const ShadeContext& ctx) {
+  const traces::Material& m = material_of(ctx);
+  const glm::vec4 unlit = shade_unlit(in, ctx);
+  switch (m.shader) {
+    case traces::ShaderKind::unlit:
+      return unlit;
+    case traces::ShaderKind::lambert:
+      return {glm::vec3(unlit) * lambert_irradiance(in.normal, light_of(ctx)), unlit.a};
+    case traces::ShaderKind::pattern: {
+      const float p = pattern_box_filtered(in.uv, pattern_footprint(in.duv_dx, in.duv_dy),
+                                           m.pattern_frequency);
+      return {glm::vec3(unlit) * p * lambert_irradiance(in.normal, light_of(ctx)), unlit.a};
+    }
+  }
+  return unlit;
+}
+
+QuadDerivatives quad_derivatives(const std::array<QuadLane, 4>& lanes) {
+  QuadDerivatives d;
+  d.duv_dx = 0.5f * ((lanes[1].uv - lanes[0].uv) + (lanes[3].uv - lanes[2].uv));
+  d.duv_dy = 0.5f * ((lanes[2].uv - lanes[0].uv) + (lanes[3].uv - lanes[1].uv));
+  return d;
+}
+
+std::array<glm::vec4, 4> shade_quad(const std::array<QuadLane, 4>& lanes,
+                                    const ShadeContext& ctx) {
+  const QuadDerivatives d = quad_derivatives(lanes);
+  std::array<glm::vec4, 4> out{};
+  for (std::size_t i = 0; i < lanes.size(); ++i) {
+    out[i] = shade({lanes[i].normal, lanes[i].uv, lanes[i].vertex_color, d.duv_dx, d.duv_dy}, ctx);
+  }
+  return out;
+}
+
+}  // namespace blursim
