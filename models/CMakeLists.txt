@@ -1,4 +1,5 @@
 # The hardware and algorithm models: no I/O, no clocks, no YAML. Filled by the pipeline issues.
 add_subdirectory(cache)
+add_subdirectory(raster)
 add_subdirectory(shaders)
 add_subdirectory(resolve)

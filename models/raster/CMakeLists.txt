@@ -1,0 +1,6 @@
+# Rasterization models (MODEL.md §2, §3): sample patterns and shape warps; coverage and traversal.
+blursim_library(blursim_raster
+  SOURCES
+    sample_pattern.cpp
+    shape_warp.cpp
+  DEPS glm::glm)

@@ -1,0 +1,179 @@
+#include "models/raster/shape_warp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "traces/format/trace.hpp"
+
+namespace blursim::models {
+
+static_assert(static_cast<std::uint32_t>(ShutterShape::box) ==
+              static_cast<std::uint32_t>(traces::ShutterShape::box));
+static_assert(static_cast<std::uint32_t>(ShutterShape::tapered_box) ==
+              static_cast<std::uint32_t>(traces::ShutterShape::tapered_box));
+static_assert(static_cast<std::uint32_t>(ApertureShape::disk) ==
+              static_cast<std::uint32_t>(traces::ApertureShape::disk));
+static_assert(static_cast<std::uint32_t>(ApertureShape::tapered_disk) ==
+              static_cast<std::uint32_t>(traces::ApertureShape::tapered_disk));
+
+namespace {
+
+// The largest float below 1: where a warped value that rounds up to 1 is put back.
+constexpr float below_one = 0x1.fffffep-1f;
+
+double clamp_taper(double taper, double max_taper) {
+  if (!(taper > 0.0)) return 0.0;  // also NaN
+  return std::min(taper, max_taper);
+}
+
+// ---- Trapezoid shutter with ramps of length τ (MODEL.md §1). Normaliser Z = 1 − τ.
+
+double trapezoid_cdf(double t, double tau) {
+  const double z = 1.0 - tau;
+  t = std::clamp(t, 0.0, 1.0);
+  if (t < tau) return t * t / (2.0 * tau * z);
+  if (t <= 1.0 - tau) return (t - 0.5 * tau) / z;
+  const double s = 1.0 - t;
+  return 1.0 - s * s / (2.0 * tau * z);
+}
+
+// The inverse of trapezoid_cdf in closed form: c = xi·Z is the unnormalised mass below t; the
+// ramps hold τ/2 each, so c < τ/2 solves t²/(2τ) = c, the flat part t − τ/2 = c, and the falling
+// ramp (1−t)²/(2τ) = Z − c.
+double trapezoid_inverse_cdf(double xi, double tau) {
+  const double z = 1.0 - tau;
+  const double c = std::clamp(xi, 0.0, 1.0) * z;
+  if (c < 0.5 * tau) return std::sqrt(2.0 * tau * c);
+  if (c <= z - 0.5 * tau) return c + 0.5 * tau;
+  return 1.0 - std::sqrt(std::max(0.0, 2.0 * tau * (z - c)));
+}
+
+// ---- Tapered disk: radial profile f(r) = 1 for r ≤ r₀ = 1 − τ, (1 − r)/τ on (r₀, 1].
+// Mass within radius r, divided by π: g(r) = r² for r ≤ r₀. Outside, with s = 1 − r the distance
+// to the rim, the mass between r and the rim is (1/τ)·φ(s) with φ(s) = s² − (2/3)s³
+// (∫ 2ρ(1−ρ)/τ dρ from 1−s to 1), so g(1) = r₀² + φ(τ)/τ = r₀² + τ − (2/3)τ².
+
+double ramp_mass(double s) { return s * s - (2.0 / 3.0) * s * s * s; }
+
+double tapered_disk_total(double tau) {
+  const double r0 = 1.0 - tau;
+  return r0 * r0 + tau - (2.0 / 3.0) * tau * tau;
+}
+
+double tapered_disk_mass(double r, double tau) {
+  const double r0 = 1.0 - tau;
+  r = std::clamp(r, 0.0, 1.0);
+  if (r <= r0) return r * r;
+  return tapered_disk_total(tau) - ramp_mass(1.0 - r) / tau;
+}
+
+// Solves φ(s) = k for s ∈ [0, τ] (φ is increasing there: φ'(s) = 2s(1−s) > 0 for 0 < s < 1):
+// Newton from s = √k (φ ≈ s² near the rim), kept inside a shrinking bracket and falling back to
+// bisection when a step leaves it (near s = 1, where φ' vanishes, when τ = 1). Converges to
+// double rounding, far inside the 1e-6 the sampler needs.
+double solve_ramp(double k, double tau) {
+  double lo = 0.0;
+  double hi = tau;
+  double s = std::clamp(std::sqrt(k), lo, hi);
+  for (int iter = 0; iter < 200; ++iter) {
+    const double f = ramp_mass(s) - k;
+    if (f == 0.0) return s;
+    if (f < 0.0) {
+      lo = s;
+    } else {
+      hi = s;
+    }
+    const double slope = 2.0 * s * (1.0 - s);
+    double next = slope > 0.0 ? s - f / slope : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - s) <= 1e-15 || hi - lo <= 1e-15) return next;
+    s = next;
+  }
+  return s;
+}
+
+// Radius with tapered radial CDF y (y ∈ [0,1]).
+double tapered_disk_inverse_radial_cdf(double y, double tau) {
+  const double r0 = 1.0 - tau;
+  const double total = tapered_disk_total(tau);
+  const double target = std::clamp(y, 0.0, 1.0) * total;
+  if (target <= r0 * r0) return std::sqrt(target);
+  const double outside = std::max(0.0, total - target);  // mass between the radius and the rim
+  return 1.0 - solve_ramp(outside * tau, tau);
+}
+
+}  // namespace
+
+// ---- Shutter
+
+double shutter_density(double t, ShutterShape shape, double taper) {
+  if (!(t >= 0.0 && t < 1.0)) return 0.0;
+  const double tau = clamp_taper(taper, max_shutter_taper);
+  if (shape == ShutterShape::box || tau == 0.0) return 1.0;
+  const double ramp = std::min({1.0, t / tau, (1.0 - t) / tau});
+  return ramp / (1.0 - tau);
+}
+
+double shutter_cdf(double t, ShutterShape shape, double taper) {
+  const double tau = clamp_taper(taper, max_shutter_taper);
+  if (shape == ShutterShape::box || tau == 0.0) return std::clamp(t, 0.0, 1.0);
+  return trapezoid_cdf(t, tau);
+}
+
+float warp_shutter(float xi, ShutterShape shape, float taper) {
+  const double tau = clamp_taper(taper, max_shutter_taper);
+  if (shape == ShutterShape::box || tau == 0.0) return xi;
+  const float t = static_cast<float>(trapezoid_inverse_cdf(xi, tau));
+  return std::clamp(t, 0.0f, below_one);
+}
+
+// ---- Aperture
+
+glm::dvec2 concentric_disk(glm::dvec2 xi) {
+  // Shirley & Chiu 1997, "A low distortion map between disk and square": the square's concentric
+  // rings go to the disk's circles, the position along a ring to the angle.
+  const double a = 2.0 * xi.x - 1.0;
+  const double b = 2.0 * xi.y - 1.0;
+  if (a == 0.0 && b == 0.0) return {0.0, 0.0};
+  constexpr double quarter_pi = 0.25 * std::numbers::pi;
+  double r = 0.0;
+  double phi = 0.0;
+  if (std::abs(a) > std::abs(b)) {
+    r = a;
+    phi = quarter_pi * (b / a);
+  } else {
+    r = b;
+    phi = 2.0 * quarter_pi - quarter_pi * (a / b);
+  }
+  return {r * std::cos(phi), r * std::sin(phi)};
+}
+
+double aperture_density(glm::dvec2 uv, ApertureShape shape, double taper) {
+  const double r = std::hypot(uv.x, uv.y);
+  if (!(r <= 1.0)) return 0.0;
+  const double tau = clamp_taper(taper, max_aperture_taper);
+  if (shape == ApertureShape::disk || tau == 0.0) return 1.0 / std::numbers::pi;
+  const double profile = std::min(1.0, (1.0 - r) / tau);
+  return profile / (std::numbers::pi * tapered_disk_total(tau));
+}
+
+double aperture_radial_cdf(double r, ApertureShape shape, double taper) {
+  const double tau = clamp_taper(taper, max_aperture_taper);
+  r = std::clamp(r, 0.0, 1.0);
+  if (shape == ApertureShape::disk || tau == 0.0) return r * r;
+  return tapered_disk_mass(r, tau) / tapered_disk_total(tau);
+}
+
+glm::vec2 warp_aperture(glm::vec2 xi, ApertureShape shape, float taper) {
+  const glm::dvec2 p = concentric_disk(glm::dvec2(xi));
+  const double tau = clamp_taper(taper, max_aperture_taper);
+  if (shape == ApertureShape::disk || tau == 0.0) return glm::vec2(p);
+  const double r = std::hypot(p.x, p.y);
+  if (r == 0.0) return {0.0f, 0.0f};
+  // The concentric radius has CDF r²: feed that uniform value to the tapered radial inverse CDF.
+  const double warped = tapered_disk_inverse_radial_cdf(r * r, tau);
+  return glm::vec2(p * (warped / r));
+}
+
+}  // namespace blursim::models
