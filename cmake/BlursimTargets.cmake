@@ -6,6 +6,9 @@ function(blursim_target_options target)
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual
     -Wimplicit-fallthrough -Werror
+    # No fused multiply-add contraction: results must not depend on the compiler's choice, and
+    # shared triangle edges must evaluate to exact negatives of each other (watertightness).
+    -ffp-contract=off
     # GCC 12 reports false -Wrestrict positives inside std::string at -O3 (GCC bug 105329).
     $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,6 @@ add_subdirectory(pipeline)
 
 # Everything the command, the tests and the benchmarks link.
 add_library(blursim_core INTERFACE)
-target_link_libraries(blursim_core INTERFACE blursim_kernel blursim_config blursim_io blursim_pipeline blursim_traces blursim_import blursim_cache blursim_raster blursim_shaders blursim_resolve)
+target_link_libraries(blursim_core INTERFACE blursim_kernel blursim_config blursim_io blursim_pipeline blursim_traces blursim_import blursim_cache blursim_raster blursim_shaders blursim_resolve blursim_geometry blursim_shading)
 
 add_subdirectory(cli)

@@ -16,10 +16,8 @@ enum class ShutterShapeKind { box, tapered_box };
 enum class ApertureShapeKind { disk, tapered_disk };
 enum class Traversal { row_major, morton };
 enum class ShadingMode { supersample, ds };
-enum class ShadingLookup { nearest, bilinear };
 enum class CachePolicy { lru, fifo, random, plru };
 enum class PixelFilter { box, tent, gaussian, blackman_harris };
-enum class TimingMode { functional, cycle };
 
 struct RunConfig {
   std::filesystem::path scene;
@@ -47,7 +45,6 @@ struct RunConfig {
     ShadingMode mode;
     double t_ref;
     double ds_spacing;
-    ShadingLookup lookup;
   } shading;
   struct {
     std::int64_t capacity_quads, ways;
@@ -58,9 +55,6 @@ struct RunConfig {
     PixelFilter filter;
     double radius;
   } resolve;
-  struct {
-    TimingMode mode;
-  } timing;
   struct {
     bool image, heatmap, sample_count_map, cache_trace;
     std::filesystem::path reference_image;

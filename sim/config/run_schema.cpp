@@ -105,13 +105,6 @@ Schema<RunConfig> build() {
   s.real("shading.ds_spacing", BLURSIM_FIELD(shading.ds_spacing),
          {.def = 1.0, .min = 0.25, .max = 16.0, .unit = "px",
           .doc = "[choice] cell size of the DS shading grid (a quad is 2×2 cells)"});
-  s.choice("shading.lookup", BLURSIM_FIELD(shading.lookup),
-           S::ChoiceOptions<ShadingLookup>{
-               .names = {{"nearest", ShadingLookup::nearest}, {"bilinear", ShadingLookup::bilinear}},
-               .def = "nearest",
-               .doc = "[choice] how a visibility sample takes its colour from the shading grid: "
-                      "its own cell, or bilinear between the four nearest cell centres"});
-
   s.integer("cache.capacity_quads", BLURSIM_FIELD(cache.capacity_quads),
             {.def = 1024, .min = 1, .max = 1048576, .unit = "quads",
              .doc = "memoization cache capacity per raster unit, in 2×2 shading quads"});
@@ -144,13 +137,6 @@ Schema<RunConfig> build() {
   s.real("resolve.radius", BLURSIM_FIELD(resolve.radius),
          {.def = 0.5, .min = 0.5, .max = 4.0, .unit = "px",
           .doc = "filter radius; 0.5 with box is the 1-px box of MODEL.md §7"});
-
-  s.choice("timing.mode", BLURSIM_FIELD(timing.mode),
-           S::ChoiceOptions<TimingMode>{
-               .names = {{"functional", TimingMode::functional}, {"cycle", TimingMode::cycle}},
-               .def = "functional",
-               .doc = "functional: no timed model is built (cycles.estimate only); cycle: the "
-                      "discrete-event timing model runs"});
 
   s.boolean("output.image", BLURSIM_FIELD(output.image),
             {.def = true, .doc = "write image.exr (resolved linear RGB, 32-bit float)"});

@@ -1,5 +1,7 @@
 #include "sim/pipeline/run_statistics.hpp"
 
+#include "sim/pipeline/pipeline_stats.hpp"
+
 namespace blursim::pipeline {
 
 SimStats declare_sim_stats(stats::Registry& r) {
@@ -11,6 +13,9 @@ SimStats declare_sim_stats(stats::Registry& r) {
   };
 }
 
-void declare_all_statistics(stats::Registry& registry) { declare_sim_stats(registry); }
+void declare_all_statistics(stats::Registry& registry) {
+  PipelineStats pipeline(registry);
+  declare_sim_stats(registry);
+}
 
 }  // namespace blursim::pipeline

@@ -1,0 +1,71 @@
+// Conservative screen bounds of a triangle over the shutter and the lens (MODEL.md §3), and the
+// per-tile time and lens intervals that let the rasterizer skip samples that cannot be covered.
+//
+// Why endpoints suffice: with w > 0 over the shutter, x(t)/w(t) of a vertex moving linearly in
+// clip space is a Möbius function of t, hence monotonic, and x'/w is linear in the lens u; so a
+// vertex's screen position over [t_a, t_b] × [u_a, u_b] lies in the box of its corners, and the
+// triangle in the box of its vertices'. A vertex at or behind the near plane at either end breaks
+// this: such triangles get the whole viewport.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "models/geometry/triangle5d.hpp"
+
+namespace blursim::models {
+
+// Pixels [x0, x1) × [y0, y1); empty when x0 >= x1 or y0 >= y1.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+// A box in pixel coordinates (floats), before snapping to pixels.
+struct ScreenBox {
+  float x0, y0, x1, y1;
+  bool overlaps(float px0, float py0, float px1, float py1) const {
+    return x0 <= px1 && px0 <= x1 && y0 <= py1 && py0 <= y1;
+  }
+};
+
+inline constexpr int kTimeBins = 8;   // per-tile time intervals: the shutter in 8 equal bins
+inline constexpr int kLensBins = 4;   // per-tile lens intervals: u and v each in 4 bins on [-1, 1]
+
+class TriangleBounds {
+ public:
+  TriangleBounds(const Triangle5D& tri, float near, Viewport viewport);
+
+  // Pixels any sample of the triangle may cover, clipped to the viewport.
+  const PixelRect& pixels() const { return pixels_; }
+  // False when some vertex is at or behind the near plane at a shutter end (no finer bounds).
+  bool finite() const { return finite_; }
+
+  // Bit k set: samples with time bin k (or lens bin k) may be covered somewhere in the tile.
+  // All bits are set when the triangle has no such dimension or no finite bounds.
+  std::uint32_t time_mask(float px0, float py0, float px1, float py1) const;
+  std::uint32_t lens_u_mask(float px0, float px1) const;
+  std::uint32_t lens_v_mask(float py0, float py1) const;
+
+  static int time_bin(float t) {
+    const int k = static_cast<int>(t * kTimeBins);
+    return k < 0 ? 0 : (k >= kTimeBins ? kTimeBins - 1 : k);
+  }
+  static int lens_bin(float u) {
+    const int k = static_cast<int>((u + 1.0f) * (0.5f * kLensBins));
+    return k < 0 ? 0 : (k >= kLensBins ? kLensBins - 1 : k);
+  }
+
+ private:
+  ScreenBox box(float t0, float t1, float u0, float u1, float v0, float v1) const;
+
+  const Triangle5D& tri_;
+  Viewport viewport_;
+  bool finite_ = false;
+  PixelRect pixels_;
+  std::array<ScreenBox, kTimeBins> time_boxes_{};
+  std::array<ScreenBox, kLensBins> u_boxes_{};  // x extents per u bin (all t, all v)
+  std::array<ScreenBox, kLensBins> v_boxes_{};  // y extents per v bin (all t, all u)
+};
+
+}  // namespace blursim::models

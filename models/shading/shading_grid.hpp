@@ -1,0 +1,67 @@
+// Maps a point of a primitive's shading space to a cell of its shading grid, and a cell to its
+// centre (MODEL.md §4). Quads are 2×2 cells; QuadKey names a quad of one primitive. One
+// interface, one implementation per grid (DS here, AAS and others beside it).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+
+#include <glm/vec2.hpp>
+
+#include "models/cache/quad_key.hpp"
+
+namespace blursim::models {
+
+struct Cell {
+  std::int32_t x = 0;
+  std::int32_t y = 0;
+};
+
+// floor(v / 2) for negative v too.
+inline std::int32_t floor_half(std::int32_t v) { return v >= 0 ? v / 2 : -((1 - v) / 2); }
+
+// Lane 0..3 of a cell inside its quad: (x & 1) + 2·(y & 1).
+inline int lane_of(Cell c) { return (c.x & 1) + 2 * (c.y & 1); }
+
+inline QuadKey quad_key(std::uint32_t draw, std::uint32_t triangle, Cell c) {
+  return QuadKey{draw, triangle, floor_half(c.x), floor_half(c.y)};
+}
+
+// The cell of lane `lane` of the quad (qx, qy).
+inline Cell lane_cell(std::int32_t qx, std::int32_t qy, int lane) {
+  return Cell{2 * qx + (lane & 1), 2 * qy + (lane >> 1)};
+}
+
+class ShadingGrid {
+ public:
+  virtual ~ShadingGrid() = default;
+  virtual Cell cell_of(glm::vec2 x0) const = 0;
+  virtual glm::vec2 cell_center(Cell c) const = 0;
+};
+
+// Decoupled sampling (Ragan-Kelley et al. 2011): axis-aligned square cells of `spacing` px,
+// aligned to the pixel grid.
+class DsGrid final : public ShadingGrid {
+ public:
+  explicit DsGrid(float spacing) : spacing_(spacing), inv_(1.0f / spacing) {}
+  Cell cell_of(glm::vec2 x0) const override {
+    return Cell{to_cell(x0.x * inv_), to_cell(x0.y * inv_)};
+  }
+  glm::vec2 cell_center(Cell c) const override {
+    return {(static_cast<float>(c.x) + 0.5f) * spacing_, (static_cast<float>(c.y) + 0.5f) * spacing_};
+  }
+
+ private:
+  // Clamped so that far-off shading positions (huge motion, extrapolation) stay representable.
+  static std::int32_t to_cell(float v) {
+    const float f = std::floor(v);
+    if (!(f > -1.0e9f)) return -1000000000;
+    if (!(f < 1.0e9f)) return 1000000000;
+    return static_cast<std::int32_t>(f);
+  }
+  float spacing_;
+  float inv_;
+};
+
+}  // namespace blursim::models

@@ -1,0 +1,149 @@
+// `blursim run CONFIG.yaml [--set key=value ...] [--out DIR]`: one simulation. Loads the trace
+// (or builds it from a scene YAML), renders every frame, and writes config.resolved.yaml,
+// image.exr, the optional per-pixel maps and cache trace, then stats.json and stats.csv last,
+// so a folder with stats.json is a finished run.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "sim/cli/command_registry.hpp"
+#include "sim/config/run_config.hpp"
+#include "sim/config/scene_file.hpp"
+#include "sim/io/image.hpp"
+#include "sim/io/image_compare.hpp"
+#include "sim/io/stats_writer.hpp"
+#include "sim/pipeline/functional_pipeline.hpp"
+#include "sim/pipeline/run_statistics.hpp"
+#include "traces/format/reader.hpp"
+#include "traces/import/build_trace.hpp"
+
+namespace blursim::cli {
+namespace {
+
+struct RunArgs {
+  std::string config;
+  std::vector<std::string> sets;
+  std::string out;
+  bool quiet = false;
+};
+
+bool is_scene_yaml(const std::filesystem::path& p) {
+  return p.extension() == ".yaml" || p.extension() == ".yml";
+}
+
+// A scene YAML is built here, at the resolution and spp the run asks for, so the projection keeps
+// the right aspect ratio. A trace file is read as it is (frame.* then override its viewport).
+traces::Trace load_input(const config::RunConfig& c) {
+  if (!is_scene_yaml(c.scene)) return traces::read_trace(c.scene);
+  std::vector<std::string> scene_sets;
+  if (c.frame.width > 0) scene_sets.push_back("camera.width=" + std::to_string(c.frame.width));
+  if (c.frame.height > 0) scene_sets.push_back("camera.height=" + std::to_string(c.frame.height));
+  if (c.frame.spp > 0) scene_sets.push_back("camera.spp=" + std::to_string(c.frame.spp));
+  const auto description = config::load_scene(c.scene, scene_sets);
+  return traces::build_trace(description, c.scene.parent_path());
+}
+
+class Progress {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet), start_(clock::now()), last_(start_) {}
+  void report(std::size_t frame, std::size_t frames, double fraction) {
+    const auto now = clock::now();
+    if (quiet_ || now - last_ < std::chrono::seconds(1) || now - start_ < std::chrono::seconds(2))
+      return;
+    last_ = now;
+    std::fprintf(stderr, "blursim: frame %zu/%zu, %3.0f%% of triangles, %.1f s\n", frame + 1,
+                 frames, 100.0 * fraction, seconds());
+  }
+  double seconds() const { return std::chrono::duration<double>(clock::now() - start_).count(); }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  bool quiet_;
+  clock::time_point start_, last_;
+};
+
+std::filesystem::path frame_file(const std::filesystem::path& dir, const std::string& stem,
+                                 std::size_t frame) {
+  return dir / (frame == 0 ? stem + ".exr" : stem + "_" + std::to_string(frame) + ".exr");
+}
+
+void run(const RunArgs& args) {
+  Progress progress(args.quiet);
+  const config::RunConfig c = config::load_run_config(args.config, args.sets);
+  const std::filesystem::path out =
+      args.out.empty() ? std::filesystem::path("out") / std::filesystem::path(args.config).stem()
+                       : std::filesystem::path(args.out);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw UsageError("cannot create the output folder " + out.string() + ": " + ec.message());
+  // A stale stats.json would mark a half-rewritten folder as finished.
+  std::filesystem::remove(out / "stats.json", ec);
+  io::write_file_atomically(out / "config.resolved.yaml", config::resolved_yaml(c));
+
+  const traces::Trace trace = load_input(c);
+  stats::Registry registry;
+  pipeline::PipelineStats st(registry);
+  const pipeline::SimStats sim = pipeline::declare_sim_stats(registry);
+
+  std::unique_ptr<std::ofstream> cache_trace;
+  if (c.output.cache_trace) {
+    cache_trace = std::make_unique<std::ofstream>(out / "cache_trace.csv.tmp");
+    *cache_trace << "draw,triangle,qx,qy,unit,set,outcome\n";
+  }
+  io::Image first_image;
+  for (std::size_t f = 0; f < trace.frames.size(); ++f) {
+    auto images = pipeline::render_frame(
+        c, trace.frames[f], st, cache_trace.get(),
+        [&](double fraction) { progress.report(f, trace.frames.size(), fraction); });
+    if (c.output.image) io::write_exr(frame_file(out, "image", f), images.image);
+    if (c.output.heatmap) io::write_exr(frame_file(out, "shading_heatmap", f), images.heatmap);
+    if (c.output.sample_count_map)
+      io::write_exr(frame_file(out, "sample_counts", f), images.sample_counts);
+    if (f == 0) first_image = std::move(images.image);
+  }
+  if (cache_trace) {
+    cache_trace->close();
+    std::filesystem::rename(out / "cache_trace.csv.tmp", out / "cache_trace.csv");
+  }
+  pipeline::finish_statistics(c, st);
+  if (!c.output.reference_image.empty()) {
+    const auto error = io::compare_rgb(first_image, io::read_exr(c.output.reference_image),
+                                       c.output.reference_image.string());
+    st.image_rmse.set(error.rmse);
+    st.image_psnr.set(error.psnr);
+  }
+  const double seconds = progress.seconds();
+  sim.wall_seconds.set(seconds);
+  sim.peak_rss_bytes.add(io::peak_rss_bytes());
+  sim.samples_per_second.set(static_cast<double>(st.samples.value()) / seconds);
+
+  io::Provenance prov = io::current_provenance(config::config_hash(c), c.seed);
+  prov.wall_seconds = seconds;
+  prov.peak_rss_bytes = io::peak_rss_bytes();
+  io::write_stats_csv(out / "stats.csv", registry, prov);
+  io::write_stats_json(out / "stats.json", registry, prov);
+  if (!args.quiet)
+    std::fprintf(stderr, "blursim: %s done in %.2f s: shading rate %.3f, cache hit rate %.3f\n",
+                 out.string().c_str(), seconds, st.rate.value(), st.cache_hit_rate.value());
+}
+
+void install(CLI::App& app) {
+  auto* cmd = app.add_subcommand("run", "Simulate a config: render every frame, write statistics "
+                                        "and images");
+  auto args = std::make_shared<RunArgs>();
+  cmd->add_option("CONFIG", args->config, "The run config YAML (see configs/)")->required();
+  cmd->add_option("--set", args->sets, "Override a key: --set key.path=value (repeatable)");
+  cmd->add_option("--out,-o", args->out, "Output folder (default: out/<config name>)");
+  cmd->add_flag("--quiet,-q", args->quiet, "No progress or summary on stderr");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace
+}  // namespace blursim::cli
+
+BLURSIM_REGISTER_COMMAND("run", 25, blursim::cli::install);

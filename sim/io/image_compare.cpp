@@ -1,0 +1,36 @@
+#include "sim/io/image_compare.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "sim/kernel/errors.hpp"
+
+namespace blursim::io {
+
+ImageError compare_rgb(const Image& image, const Image& reference, const std::string& name) {
+  if (image.width() != reference.width() || image.height() != reference.height())
+    throw InputError(name + ": reference image is " + std::to_string(reference.width()) + "x" +
+                     std::to_string(reference.height()) + ", the run renders " +
+                     std::to_string(image.width()) + "x" + std::to_string(image.height()) +
+                     "; render the reference at the same frame.width and frame.height");
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const char* ch : {"R", "G", "B"}) {
+    if (!reference.has_channel(ch))
+      throw InputError(name + ": reference image has no channel " + std::string(ch));
+    const auto& a = image.channel(ch);
+    const auto& b = reference.channel(ch);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const double d = static_cast<double>(a[i]) - static_cast<double>(b[i]);
+      sum += d * d;
+    }
+    n += a.size();
+  }
+  ImageError e;
+  const double mse = n ? sum / static_cast<double>(n) : 0.0;
+  e.rmse = std::sqrt(mse);
+  e.psnr = mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity();
+  return e;
+}
+
+}  // namespace blursim::io

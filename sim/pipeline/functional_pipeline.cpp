@@ -1,0 +1,506 @@
+#include "sim/pipeline/functional_pipeline.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <span>
+#include <unordered_set>
+
+#include "models/cache/sort_last_caches.hpp"
+#include "models/geometry/triangle5d.hpp"
+#include "models/raster/bounds.hpp"
+#include "models/raster/coverage.hpp"
+#include "models/raster/sample_pattern.hpp"
+#include "models/raster/traversal.hpp"
+#include "models/resolve/framebuffer.hpp"
+#include "models/shaders/shader.hpp"
+#include "models/shading/reference_triangle.hpp"
+#include "models/shading/shading_grid.hpp"
+#include "sim/kernel/errors.hpp"
+
+namespace blursim::pipeline {
+namespace {
+
+using config::RunConfig;
+using models::Cell;
+
+constexpr float kNoDepth = std::numeric_limits<float>::infinity();
+
+models::EffectSwitches effect_switches(const RunConfig& c, const traces::Frame& f) {
+  auto pick = [](config::EffectMode m, bool scene_has) {
+    return m == config::EffectMode::on || (m == config::EffectMode::automatic && scene_has);
+  };
+  models::EffectSwitches e;
+  e.motion = pick(c.effects.motion, f.effects.motion);
+  e.defocus = pick(c.effects.defocus, f.effects.defocus);
+  e.force_general =
+      c.effects.motion == config::EffectMode::on || c.effects.defocus == config::EffectMode::on;
+  return e;
+}
+
+models::PatternSettings pattern_settings(const RunConfig& c, std::uint32_t spp) {
+  models::PatternSettings p;
+  p.kind = c.sampling.pattern == config::SamplePatternKind::sobol    ? models::PatternKind::sobol
+           : c.sampling.pattern == config::SamplePatternKind::random ? models::PatternKind::random
+                                                                     : models::PatternKind::jittered;
+  p.seed = c.seed;
+  p.spp = spp;
+  p.shutter = c.sampling.shutter_shape == config::ShutterShapeKind::box
+                  ? models::ShutterShape::box
+                  : models::ShutterShape::tapered_box;
+  p.shutter_taper = static_cast<float>(c.sampling.shutter_taper);
+  p.aperture = c.sampling.aperture_shape == config::ApertureShapeKind::disk
+                   ? models::ApertureShape::disk
+                   : models::ApertureShape::tapered_disk;
+  p.aperture_taper = static_cast<float>(c.sampling.aperture_taper);
+  p.t_ref = static_cast<float>(c.shading.t_ref);
+  return p;
+}
+
+SortLastConfig cache_config(const RunConfig& c) {
+  SortLastConfig s;
+  s.units = static_cast<std::uint32_t>(c.cache.raster_units);
+  s.tile_px = static_cast<std::uint32_t>(c.cache.unit_tile_px);
+  s.cache.capacity = static_cast<std::uint32_t>(c.cache.capacity_quads);
+  s.cache.ways = static_cast<std::uint32_t>(c.cache.ways);
+  s.cache.policy = c.cache.policy == config::CachePolicy::lru    ? ReplacementPolicyKind::lru
+                   : c.cache.policy == config::CachePolicy::fifo ? ReplacementPolicyKind::fifo
+                   : c.cache.policy == config::CachePolicy::random
+                       ? ReplacementPolicyKind::random
+                       : ReplacementPolicyKind::tree_plru;
+  s.cache.seed = c.seed;
+  s.cache.functional = true;  // each quad is shaded at once: no pending entries without timing
+  return s;
+}
+
+const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::hit: return "hit";
+    case Outcome::hit_pending: return "hit_pending";
+    case Outcome::miss: return "miss";
+    case Outcome::stall: return "stall";
+  }
+  return "?";
+}
+
+// The shaded colours of recently shaded quads, so that a cache hit can return the colour the
+// miss computed. It is only a speed-up of the simulator: shading is a pure function of the key,
+// so a quad not found here is shaded again without being counted.
+class ColourMemo {
+ public:
+  ColourMemo() : slots_(1u << 16) {}
+  const std::array<glm::vec4, 4>* find(const QuadKey& k) const {
+    const Slot& s = slots_[index(k)];
+    return s.used && s.key == k ? &s.lanes : nullptr;
+  }
+  void put(const QuadKey& k, const std::array<glm::vec4, 4>& lanes) {
+    Slot& s = slots_[index(k)];
+    s = {k, lanes, true};
+  }
+
+ private:
+  struct Slot {
+    QuadKey key;
+    std::array<glm::vec4, 4> lanes;
+    bool used = false;
+  };
+  std::size_t index(const QuadKey& k) const { return quad_key_hash(k) & (slots_.size() - 1); }
+  std::vector<Slot> slots_;
+};
+
+// Everything about one frame's sample buffers and shared state.
+class FrameRenderer {
+ public:
+  FrameRenderer(const RunConfig& config, const traces::Frame& frame, PipelineStats& stats,
+                std::ostream* cache_trace)
+      : c_(config),
+        f_(frame),
+        st_(stats),
+        cache_trace_(cache_trace),
+        W_(frame_dim(config.frame.width, frame.width)),
+        H_(frame_dim(config.frame.height, frame.height)),
+        spp_(config.frame.spp > 0 ? static_cast<std::uint32_t>(config.frame.spp) : frame.spp),
+        viewport_{static_cast<float>(W_), static_cast<float>(H_)},
+        effects_(effect_switches(config, frame)),
+        lens_(models::make_lens_shear(frame.camera.proj_x, frame.camera.proj_y,
+                                      frame.camera.lens_radius, frame.camera.focus_distance)),
+        t_ref_(static_cast<float>(config.shading.t_ref)),
+        grid_(static_cast<float>(config.shading.ds_spacing)),
+        caches_(cache_config(config)) {
+    if (spp_ < 1 || spp_ > 64)
+      throw InputError("the trace asks for " + std::to_string(spp_) +
+                       " samples per pixel; set frame.spp to 1..64");
+    const std::size_t n = std::size_t{W_} * H_ * spp_;
+    samples_.resize(n);
+    const models::SamplePattern pattern(pattern_settings(config, spp_));
+    const models::SampleDims dims{effects_.motion, effects_.defocus};
+    for (std::uint32_t y = 0; y < H_; ++y)
+      for (std::uint32_t x = 0; x < W_; ++x)
+        pattern.pixel_samples(x, y, dims,
+                              std::span<models::Sample5D>(&samples_[(std::size_t{y} * W_ + x) * spp_], spp_));
+    depth_.assign(n, kNoDepth);
+    colour_.assign(n, glm::vec4(frame.background, 1.0f));
+    heat_.assign(std::size_t{W_} * H_, 0.0f);
+    counts_.assign(std::size_t{W_} * H_, 0.0f);
+    for (const auto& t : frame.textures) textures_.emplace_back(t);
+    st_.frames.add(1);
+    if (st_.frames.value() == 1) st_.spp.add(spp_);
+    st_.pixels.add(std::uint64_t{W_} * H_);
+    st_.samples.add(n);
+    st_.effects_motion.add(effects_.motion ? 1 : 0);
+    st_.effects_defocus.add(effects_.defocus ? 1 : 0);
+  }
+
+  void render(const ProgressFn& progress) {
+    std::uint64_t total = 0, done = 0;
+    for (const auto& d : f_.draws) total += d.indices.size() / 3;
+    for (std::uint32_t di = 0; di < f_.draws.size(); ++di) {
+      const auto& draw = f_.draws[di];
+      for (std::uint32_t ti = 0; ti * 3 + 2 < draw.indices.size(); ++ti) {
+        triangle(di, ti);
+        if (progress && (++done & 4095) == 0) progress(static_cast<double>(done) / static_cast<double>(total));
+      }
+    }
+    // The cache counters are the caches' own; copy them once per frame.
+    const MemoCacheCounters cc = caches_.total_counters();
+    st_.cache_hits.add(cc.hits);
+    st_.cache_hits_pending.add(cc.hits_pending);
+    st_.cache_misses.add(cc.misses);
+    st_.cache_evictions.add(cc.evictions);
+  }
+
+  FrameImages images() const {
+    FrameImages out;
+    out.image = io::Image(W_, H_);
+    auto& r = out.image.add_channel("R");
+    auto& g = out.image.add_channel("G");
+    auto& b = out.image.add_channel("B");
+    Framebuffer resolver(W_, H_, filter_spec(), glm::vec4(f_.background, 1.0f));
+    for (std::uint32_t y = 0; y < H_; ++y)
+      for (std::uint32_t x = 0; x < W_; ++x)
+        for (std::uint32_t s = 0; s < spp_; ++s) {
+          const std::size_t i = (std::size_t{y} * W_ + x) * spp_ + s;
+          resolver.add_sample(static_cast<float>(x) + samples_[i].sx,
+                              static_cast<float>(y) + samples_[i].sy, colour_[i]);
+        }
+    const auto pixels = resolver.resolve();
+    for (std::size_t p = 0; p < pixels.size(); ++p) {
+      r[p] = pixels[p].r;
+      g[p] = pixels[p].g;
+      b[p] = pixels[p].b;
+    }
+    out.heatmap = io::Image(W_, H_);
+    out.heatmap.add_channel("invocations") = heat_;
+    out.sample_counts = io::Image(W_, H_);
+    out.sample_counts.add_channel("samples") = counts_;
+    return out;
+  }
+
+ private:
+  static std::uint32_t frame_dim(std::int64_t configured, std::uint32_t scene) {
+    return configured > 0 ? static_cast<std::uint32_t>(configured) : scene;
+  }
+
+  PixelFilterSpec filter_spec() const {
+    PixelFilterSpec spec;
+    spec.kind = c_.resolve.filter == config::PixelFilter::box    ? PixelFilterKind::box
+                : c_.resolve.filter == config::PixelFilter::tent ? PixelFilterKind::tent
+                : c_.resolve.filter == config::PixelFilter::gaussian
+                    ? PixelFilterKind::gaussian
+                    : PixelFilterKind::blackman_harris;
+    spec.radius = static_cast<float>(c_.resolve.radius);
+    return spec;
+  }
+
+  // The lanes' attributes at barycentrics b of the draw's triangle.
+  QuadLane lane_at(const traces::Draw& draw, std::uint32_t ti, const std::array<float, 3>& b) const {
+    QuadLane lane;
+    lane.normal = glm::vec3(0.0f);
+    lane.uv = glm::vec2(0.0f);
+    lane.vertex_color = glm::vec4(0.0f);
+    for (int k = 0; k < 3; ++k) {
+      const auto& v = draw.vertices[draw.indices[ti * 3 + static_cast<std::uint32_t>(k)]];
+      const float w = b[static_cast<std::size_t>(k)];
+      lane.normal += w * v.normal;
+      lane.uv += w * v.uv;
+      lane.vertex_color += w * v.color;
+    }
+    return lane;
+  }
+
+  ShadeContext context_of(const traces::Draw& draw) const {
+    ShadeContext ctx;
+    ctx.material = &f_.materials[draw.material];
+    const std::int32_t tex = ctx.material->base_color_texture;
+    ctx.base_texture = tex >= 0 ? &textures_[static_cast<std::size_t>(tex)] : nullptr;
+    ctx.light = &f_.light;
+    return ctx;
+  }
+
+  void triangle(std::uint32_t di, std::uint32_t ti) {
+    const auto& draw = f_.draws[di];
+    const auto& vs = draw.vertices;
+    const auto& ix = draw.indices;
+    const auto& a = vs[ix[ti * 3]];
+    const auto& b = vs[ix[ti * 3 + 1]];
+    const auto& c = vs[ix[ti * 3 + 2]];
+    st_.triangles.add(1);
+    const models::Triangle5D tri =
+        models::make_triangle(a.clip_open, b.clip_open, c.clip_open, a.clip_close, b.clip_close,
+                              c.clip_close, lens_, effects_, t_ref_);
+    const float near = f_.camera.near;
+    bool all_behind = true;
+    for (int i = 0; i < 3; ++i)
+      all_behind = all_behind && !(tri.open[static_cast<std::size_t>(i)].w > near) &&
+                   !(tri.close[static_cast<std::size_t>(i)].w > near);
+    if (all_behind) {
+      st_.culled_near.add(1);
+      return;
+    }
+    if (tri.open[0] == tri.open[1] && tri.open[1] == tri.open[2] && tri.close[0] == tri.close[1] &&
+        tri.close[1] == tri.close[2]) {
+      st_.culled_degenerate.add(1);
+      return;
+    }
+    const models::TriangleBounds bounds(tri, near, viewport_);
+    if (bounds.pixels().empty()) {
+      st_.culled_offscreen.add(1);
+      return;
+    }
+    const models::CoverageTester tester(tri, near, c_.raster.backface_cull);
+    Reference ref = reference_for(tri, near);
+    const ShadeContext ctx = context_of(draw);
+    models::tiles_in_order(bounds.pixels(), static_cast<int>(c_.raster.tile_size),
+                           c_.raster.traversal == config::Traversal::morton
+                               ? models::TileOrder::morton
+                               : models::TileOrder::row_major,
+                           tiles_);
+    stats::Counter& path_tests = tri.path() == models::TestPath::static2d ? st_.tests_2d
+                                 : tri.path() == models::TestPath::time_only ? st_.tests_time
+                                 : tri.path() == models::TestPath::lens_only ? st_.tests_lens
+                                                                             : st_.tests_5d;
+    triangle_keys_.clear();
+    bool counted_fallback = false;
+    for (const auto& tile : tiles_) {
+      st_.tiles.add(1);
+      std::uint32_t tmask = ~0u, umask = ~0u, vmask = ~0u;
+      if (c_.raster.tile_bounds) {
+        const float x0 = static_cast<float>(tile.x0), y0 = static_cast<float>(tile.y0);
+        const float x1 = static_cast<float>(tile.x1), y1 = static_cast<float>(tile.y1);
+        tmask = bounds.time_mask(x0, y0, x1, y1);
+        umask = bounds.lens_u_mask(x0, x1);
+        vmask = bounds.lens_v_mask(y0, y1);
+      }
+      for (int py = tile.y0; py < tile.y1; ++py)
+        for (int px = tile.x0; px < tile.x1; ++px) {
+          const std::size_t pixel = static_cast<std::size_t>(py) * W_ + static_cast<std::size_t>(px);
+          for (std::uint32_t s = 0; s < spp_; ++s) {
+            const std::size_t si = pixel * spp_ + s;
+            const models::Sample5D& smp = samples_[si];
+            if (!((tmask >> models::TriangleBounds::time_bin(smp.t)) & 1u) ||
+                !((umask >> models::TriangleBounds::lens_bin(smp.u)) & 1u) ||
+                !((vmask >> models::TriangleBounds::lens_bin(smp.v)) & 1u)) {
+              st_.samples_skipped.add(1);
+              continue;
+            }
+            st_.sample_tests.add(1);
+            path_tests.add(1);
+            const float sx = static_cast<float>(px) + smp.sx, sy = static_cast<float>(py) + smp.sy;
+            models::SampleHit hit;
+            const auto result = tester.test(models::px_to_ndc_x(sx, viewport_.width),
+                                            models::px_to_ndc_y(sy, viewport_.height), smp.u,
+                                            smp.v, smp.t, hit);
+            if (result == models::TestResult::back_facing) st_.samples_backfacing.add(1);
+            if (result != models::TestResult::covered) continue;
+            st_.samples_covered.add(1);
+            counts_[pixel] += 1.0f;
+            if (!(hit.depth < depth_[si])) {
+              st_.depth_failed.add(1);
+              continue;
+            }
+            st_.depth_passed.add(1);
+            depth_[si] = hit.depth;
+            st_.lookups.add(1);
+            if (!ref.valid && !counted_fallback) {
+              st_.ref_fallbacks.add(1);
+              counted_fallback = true;
+            }
+            colour_[si] = c_.shading.mode == config::ShadingMode::supersample
+                              ? shade_sample(draw, ti, ref, hit, ctx)
+                              : shade_through_cache(draw, di, ti, ref, hit, ctx,
+                                                    static_cast<std::uint32_t>(px),
+                                                    static_cast<std::uint32_t>(py), {sx, sy},
+                                                    pixel);
+          }
+        }
+    }
+    st_.unique_quads.add(triangle_keys_.size());
+  }
+
+  // The reference projection of MODEL.md §4: at t_ref, else at a shutter end where every vertex
+  // is beyond the near plane (moving triangles only), else none (fallback).
+  struct Reference {
+    models::ReferenceTriangle tri;
+    bool valid;
+  };
+  Reference reference_for(const models::Triangle5D& tri, float near) {
+    models::ReferenceTriangle r(tri, t_ref_, near, viewport_);
+    if (r.valid() || !tri.moves) return {r, r.valid()};
+    for (float t : {0.0f, 1.0f}) {
+      models::ReferenceTriangle alt(tri, t, near, viewport_);
+      if (alt.valid()) {
+        st_.ref_time_moved.add(1);
+        return {alt, true};
+      }
+    }
+    return {r, false};
+  }
+
+  // Supersampled shading (the reference): the sample's own surface point, 1-px derivatives.
+  glm::vec4 shade_sample(const traces::Draw& draw, std::uint32_t ti, const Reference& ref,
+                         const models::SampleHit& hit, const ShadeContext& ctx) {
+    st_.invocations.add(1);
+    ++supersample_invocations_;
+    std::array<QuadLane, 4> lanes;
+    lanes[0] = lane_at(draw, ti, hit.b);
+    lanes[1] = lanes[2] = lanes[3] = lanes[0];
+    if (ref.valid) {
+      const glm::vec2 x0 = ref.tri.shading_position(hit.b);
+      bool inside = false;
+      lanes[1] = lane_at(draw, ti, ref.tri.barycentrics_at(x0 + glm::vec2(1, 0), inside));
+      lanes[2] = lane_at(draw, ti, ref.tri.barycentrics_at(x0 + glm::vec2(0, 1), inside));
+    }
+    ShadeInput in;
+    in.normal = lanes[0].normal;
+    in.uv = lanes[0].uv;
+    in.vertex_color = lanes[0].vertex_color;
+    const QuadDerivatives d = quad_derivatives(lanes);
+    in.duv_dx = d.duv_dx;
+    in.duv_dy = d.duv_dy;
+    return shade(in, ctx);
+  }
+
+  // Decoupled sampling: the sample's shading-space point picks a cell of the DS grid; its quad is
+  // looked up in the memoization cache and shaded on a miss.
+  glm::vec4 shade_through_cache(const traces::Draw& draw, std::uint32_t di, std::uint32_t ti,
+                                const Reference& ref, const models::SampleHit& hit,
+                                const ShadeContext& ctx, std::uint32_t px, std::uint32_t py,
+                                glm::vec2 own_position, std::size_t pixel) {
+    const glm::vec2 x0 = ref.valid ? ref.tri.shading_position(hit.b) : own_position;
+    const Cell cell = grid_.cell_of(x0);
+    const QuadKey key = models::quad_key(di, ti, cell);
+    triangle_keys_.insert(key);
+    const Outcome outcome = caches_.lookup(px, py, key);
+    if (cache_trace_) {
+      const std::uint32_t unit = caches_.unit_of(px, py);
+      *cache_trace_ << key.draw << ',' << key.triangle << ',' << key.qx << ',' << key.qy << ','
+                    << unit << ',' << caches_.unit_cache(unit).set_of(key) << ','
+                    << outcome_name(outcome) << '\n';
+    }
+    const std::array<glm::vec4, 4>* lanes = memo_.find(key);
+    if (outcome == Outcome::miss) {
+      st_.quads_shaded.add(1);
+      st_.invocations.add(4);
+      heat_[pixel] += 4.0f;
+    }
+    if (outcome == Outcome::miss || !lanes) {
+      const auto shaded = shade_quad_of(draw, ti, ref, hit, key, ctx, outcome == Outcome::miss);
+      memo_.put(key, shaded);
+      lanes = memo_.find(key);
+    }
+    return (*lanes)[static_cast<std::size_t>(models::lane_of(cell))];
+  }
+
+  std::array<glm::vec4, 4> shade_quad_of(const traces::Draw& draw, std::uint32_t ti,
+                                         const Reference& ref, const models::SampleHit& hit,
+                                         const QuadKey& key, const ShadeContext& ctx, bool count) {
+    std::array<QuadLane, 4> lanes;
+    for (int l = 0; l < 4; ++l) {
+      if (ref.valid) {
+        bool inside = false;
+        const auto b = ref.tri.barycentrics_at(
+            grid_.cell_center(models::lane_cell(key.qx, key.qy, l)), inside);
+        lanes[static_cast<std::size_t>(l)] = lane_at(draw, ti, b);
+        if (count && !inside) st_.helper_lanes.add(1);
+      } else {
+        // No usable shading space: every lane takes the attributes of the sample that missed.
+        lanes[static_cast<std::size_t>(l)] = lane_at(draw, ti, hit.b);
+      }
+    }
+    return shade_quad(lanes, ctx);
+  }
+
+ public:
+  std::uint64_t supersample_invocations_ = 0;
+
+ private:
+  const RunConfig& c_;
+  const traces::Frame& f_;
+  PipelineStats& st_;
+  std::ostream* cache_trace_;
+  std::uint32_t W_, H_, spp_;
+  models::Viewport viewport_;
+  models::EffectSwitches effects_;
+  models::LensShear lens_;
+  float t_ref_;
+  models::DsGrid grid_;
+  SortLastCaches caches_;
+  ColourMemo memo_;
+  std::vector<MipTexture> textures_;
+  std::vector<models::Sample5D> samples_;
+  std::vector<float> depth_;
+  std::vector<glm::vec4> colour_;
+  std::vector<float> heat_;
+  std::vector<float> counts_;
+  std::vector<models::Tile> tiles_;
+  std::unordered_set<QuadKey> triangle_keys_;
+};
+
+}  // namespace
+
+FrameImages render_frame(const RunConfig& config, const traces::Frame& frame, PipelineStats& stats,
+                         std::ostream* cache_trace, const ProgressFn& progress) {
+  FrameRenderer renderer(config, frame, stats, cache_trace);
+  renderer.render(progress);
+  if (config.shading.mode == config::ShadingMode::supersample)
+    stats.quads_shaded.add((renderer.supersample_invocations_ + 3) / 4);
+  return renderer.images();
+}
+
+void finish_statistics(const RunConfig& config, PipelineStats& s) {
+  auto ratio = [](std::uint64_t a, std::uint64_t b) {
+    return b ? static_cast<double>(a) / static_cast<double>(b)
+             : std::numeric_limits<double>::quiet_NaN();
+  };
+  s.ste.set(ratio(s.samples_covered.value(), s.sample_tests.value()));
+  s.rate.set(ratio(s.invocations.value(), s.pixels.value()));
+  s.reshade_factor.set(ratio(s.quads_shaded.value(), s.unique_quads.value()));
+  s.cache_hit_rate.set(
+      ratio(s.cache_hits.value() + s.cache_hits_pending.value(), s.lookups.value()));
+  s.image_rmse.set(std::numeric_limits<double>::quiet_NaN());
+  s.image_psnr.set(std::numeric_limits<double>::quiet_NaN());
+
+  // The invariants of MODEL.md §8: a violation is a bug in blursim (exit code 1).
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw InternalError("statistics invariant violated: " + what);
+  };
+  require(s.samples_covered.value() == s.depth_passed.value() + s.depth_failed.value(),
+          "samples_covered = depth.passed + depth.failed");
+  require(s.lookups.value() == s.depth_passed.value(), "shading.lookups = depth.passed");
+  require(s.sample_tests.value() + s.samples_skipped.value() >= s.samples_covered.value(),
+          "covered samples were tested");
+  if (config.shading.mode != config::ShadingMode::supersample) {
+    require(s.cache_hits.value() + s.cache_hits_pending.value() + s.cache_misses.value() ==
+                s.lookups.value(),
+            "cache.hits + cache.hits_pending + cache.misses = shading.lookups");
+    require(s.quads_shaded.value() == s.cache_misses.value(), "quads_shaded = cache.misses");
+    require(s.unique_quads.value() <= s.quads_shaded.value(), "unique_quads <= quads_shaded");
+    require(s.invocations.value() == 4 * s.quads_shaded.value(), "invocations = 4·quads_shaded");
+  } else {
+    require(s.invocations.value() == s.lookups.value(), "supersample: invocations = lookups");
+  }
+}
+
+}  // namespace blursim::pipeline

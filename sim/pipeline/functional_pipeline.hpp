@@ -1,0 +1,37 @@
+// The functional driver: renders one frame of a trace through the models in pipeline order
+// (setup -> 5D rasterizer -> early depth -> shading mapper with the memoization cache -> shaders
+// -> per-sample colour -> resolve), with no clock. It counts every statistic of MODEL.md §8; the
+// timed pipeline (a later issue) calls the same models in the same order.
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <vector>
+
+#include "sim/config/run_config.hpp"
+#include "sim/io/image.hpp"
+#include "sim/pipeline/pipeline_stats.hpp"
+#include "traces/format/trace.hpp"
+
+namespace blursim::pipeline {
+
+struct FrameImages {
+  io::Image image;        // R, G, B (linear)
+  io::Image heatmap;      // "invocations": shader invocations attributed to the pixel that missed
+  io::Image sample_counts;  // "samples": covered samples per pixel
+};
+
+// Called now and then with the fraction of triangles done.
+using ProgressFn = std::function<void(double fraction)>;
+
+// Renders `frame` as `config` asks. `cache_trace`, when given, receives one CSV line per cache
+// access. Throws InternalError when an invariant of MODEL.md §8 fails.
+FrameImages render_frame(const config::RunConfig& config, const traces::Frame& frame,
+                         PipelineStats& stats, std::ostream* cache_trace,
+                         const ProgressFn& progress);
+
+// Final derived statistics (rates) and the invariants, once all frames are rendered.
+void finish_statistics(const config::RunConfig& config, PipelineStats& stats);
+
+}  // namespace blursim::pipeline
