@@ -44,11 +44,12 @@ void shuffled_identity(std::span<std::uint8_t> perm, std::uint64_t key, std::uin
   }
 }
 
-// A jitter in [δ, 1−δ) with δ = 2^-16: the value (q + j)/N then stays at least 2^-22 away from its
-// stratum's edges, more than a float's rounding, so the float lands in the stratum it was meant for.
+// A jitter in [δ, 1−δ) with δ = 2^-16: the value (q + j)/N then stays at least 2^-22 away from
+// its stratum's edges, more than a float's rounding, so the float lands in its own stratum.
 double jitter(std::uint64_t key, unsigned dim, std::uint32_t sample) {
   constexpr double delta = 0x1p-16;
-  const double unit = sample_unit_float(hash32(sample_hash(key, purpose_jitter_offset << 8 | dim, sample)));
+  const double unit =
+      sample_unit_float(hash32(sample_hash(key, purpose_jitter_offset << 8 | dim, sample)));
   return delta + (1.0 - 2.0 * delta) * unit;
 }
 
@@ -95,9 +96,9 @@ SamplePattern::SamplePattern(const PatternSettings& settings) : settings_(settin
 
 void SamplePattern::pixel_samples(std::uint32_t px, std::uint32_t py, SampleDims dims,
                                   std::span<Sample5D> out) const {
-  check(out.size() == settings_.spp, "pixel_samples needs room for exactly spp = " +
-                                         std::to_string(settings_.spp) + " samples, got " +
-                                         std::to_string(out.size()));
+  check(out.size() == settings_.spp,
+        "pixel_samples needs room for exactly spp = " + std::to_string(settings_.spp) +
+            " samples, got " + std::to_string(out.size()));
   const std::uint64_t key = sample_pixel_key(px, py, settings_.seed);
   switch (settings_.kind) {
     case PatternKind::sobol:
@@ -121,7 +122,9 @@ void SamplePattern::pixel_samples(std::uint32_t px, std::uint32_t py, SampleDims
 void SamplePattern::sobol_samples(std::uint64_t key, SampleDims dims,
                                   std::span<Sample5D> out) const {
   std::uint32_t seed[sobol_dimensions];
-  for (unsigned d = 0; d < sobol_dimensions; ++d) seed[d] = hash32(sample_hash(key, purpose_sobol_seed, d));
+  for (unsigned d = 0; d < sobol_dimensions; ++d) {
+    seed[d] = hash32(sample_hash(key, purpose_sobol_seed, d));
+  }
   const auto value = [&](unsigned d, std::uint32_t i) {
     return sample_unit_float(owen_scramble(sobol_points_[d][i], seed[d]));
   };
@@ -131,8 +134,8 @@ void SamplePattern::sobol_samples(std::uint64_t key, SampleDims dims,
     o.sx = value(dim_sx, i);
     o.sy = value(dim_sy, i);
     if (dims.lens) {
-      const glm::vec2 uv = warp_aperture({value(dim_lu, i), value(dim_lv, i)}, s.aperture,
-                                         s.aperture_taper);
+      const glm::vec2 uv =
+          warp_aperture({value(dim_lu, i), value(dim_lv, i)}, s.aperture, s.aperture_taper);
       o.u = uv.x;
       o.v = uv.y;
     }
@@ -151,8 +154,8 @@ void SamplePattern::random_samples(std::uint64_t key, SampleDims dims,
     o.sx = value(dim_sx, i);
     o.sy = value(dim_sy, i);
     if (dims.lens) {
-      const glm::vec2 uv = warp_aperture({value(dim_lu, i), value(dim_lv, i)}, s.aperture,
-                                         s.aperture_taper);
+      const glm::vec2 uv =
+          warp_aperture({value(dim_lu, i), value(dim_lv, i)}, s.aperture, s.aperture_taper);
       o.u = uv.x;
       o.v = uv.y;
     }

@@ -28,9 +28,9 @@ inline constexpr unsigned sobol_bits = 32;
 namespace detail {
 
 struct SobolPolynomial {
-  unsigned degree;         // s
-  std::uint32_t a;         // the inner coefficients a₁..a_{s−1}, a₁ the most significant bit
-  std::uint32_t m[3];      // the initial direction numbers m₁..m_s
+  unsigned degree;     // s
+  std::uint32_t a;     // the inner coefficients a₁..a_{s−1}, a₁ the most significant bit
+  std::uint32_t m[3];  // the initial direction numbers m₁..m_s
 };
 
 // new-joe-kuo-6.21201, dimensions 2..5 (d, s, a, m_i):

@@ -68,29 +68,20 @@ double tapered_disk_mass(double r, double tau) {
   return tapered_disk_total(tau) - ramp_mass(1.0 - r) / tau;
 }
 
-// Solves φ(s) = k for s ∈ [0, τ] (φ is increasing there: φ'(s) = 2s(1−s) > 0 for 0 < s < 1):
-// Newton from s = √k (φ ≈ s² near the rim), kept inside a shrinking bracket and falling back to
-// bisection when a step leaves it (near s = 1, where φ' vanishes, when τ = 1). Converges to
-// double rounding, far inside the 1e-6 the sampler needs.
-double solve_ramp(double k, double tau) {
-  double lo = 0.0;
-  double hi = tau;
-  double s = std::clamp(std::sqrt(k), lo, hi);
-  for (int iter = 0; iter < 200; ++iter) {
-    const double f = ramp_mass(s) - k;
-    if (f == 0.0) return s;
-    if (f < 0.0) {
-      lo = s;
-    } else {
-      hi = s;
-    }
-    const double slope = 2.0 * s * (1.0 - s);
-    double next = slope > 0.0 ? s - f / slope : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - s) <= 1e-15 || hi - lo <= 1e-15) return next;
-    s = next;
-  }
-  return s;
+// Solves φ(s) = k for s ∈ [0, 1], k ∈ [0, 1/3] (φ increases there: φ'(s) = 2s(1−s) ≥ 0).
+// φ(s) = k is the cubic s³ − (3/2)s² + (3/2)k = 0; with s = w + 1/2 it is depressed,
+//   w³ − (3/4)w + (3/2)k − 1/4 = 0,
+// with three real roots w = cos((θ − 2πj)/3), cos θ = 1 − 6k (Viète's trigonometric solution).
+// The root in [0, 1] is j = 1:  s = 1/2 + cos(2π/3 − θ/3) = 1/2 − cos(π/3 + θ/3).
+// θ = 2·asin(√(3k)) (as 1 − cos θ = 2 sin²(θ/2)) keeps full precision as k → 0, where s ≈ √k.
+// One Newton step removes the rounding of the trigonometric functions.
+double solve_ramp(double k) {
+  k = std::clamp(k, 0.0, 1.0 / 3.0);
+  const double theta = 2.0 * std::asin(std::min(1.0, std::sqrt(3.0 * k)));
+  double s = 0.5 - std::cos(std::numbers::pi / 3.0 + theta / 3.0);
+  const double slope = 2.0 * s * (1.0 - s);
+  if (slope > 1e-6) s -= (ramp_mass(s) - k) / slope;
+  return std::clamp(s, 0.0, 1.0);
 }
 
 // Radius with tapered radial CDF y (y ∈ [0,1]).
@@ -100,7 +91,7 @@ double tapered_disk_inverse_radial_cdf(double y, double tau) {
   const double target = std::clamp(y, 0.0, 1.0) * total;
   if (target <= r0 * r0) return std::sqrt(target);
   const double outside = std::max(0.0, total - target);  // mass between the radius and the rim
-  return 1.0 - solve_ramp(outside * tau, tau);
+  return 1.0 - std::min(tau, solve_ramp(outside * tau));
 }
 
 }  // namespace
@@ -169,7 +160,7 @@ glm::vec2 warp_aperture(glm::vec2 xi, ApertureShape shape, float taper) {
   const glm::dvec2 p = concentric_disk(glm::dvec2(xi));
   const double tau = clamp_taper(taper, max_aperture_taper);
   if (shape == ApertureShape::disk || tau == 0.0) return glm::vec2(p);
-  const double r = std::hypot(p.x, p.y);
+  const double r = std::sqrt(p.x * p.x + p.y * p.y);
   if (r == 0.0) return {0.0f, 0.0f};
   // The concentric radius has CDF r²: feed that uniform value to the tapered radial inverse CDF.
   const double warped = tapered_disk_inverse_radial_cdf(r * r, tau);

@@ -12,13 +12,12 @@
 //                 1 = cone). Normalised over the disk.
 // Tapers outside those ranges are clamped into them (the sampler's settings reject them first).
 //
-// The warps are exact inverse CDFs (closed form for the shutter and the inner part of the disk,
-// a bracketed Newton iteration on the cubic of the ramp), so the pushed-forward density of a
-// uniform input is the shape's density up to float rounding.
+// The warps are exact inverse CDFs (closed forms: square roots for the shutter and the inner part
+// of the disk, the trigonometric root of a cubic for the disk's ramp), so the pushed-forward
+// density of a uniform input is the shape's density up to float rounding.
 #pragma once
 
 #include <cstdint>
-
 #include <glm/vec2.hpp>
 
 namespace blursim::models {

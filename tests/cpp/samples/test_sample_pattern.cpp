@@ -16,7 +16,8 @@
 namespace blursim::models {
 namespace {
 
-constexpr PatternKind all_kinds[] = {PatternKind::sobol, PatternKind::random, PatternKind::jittered};
+constexpr PatternKind all_kinds[] = {PatternKind::sobol, PatternKind::random,
+                                     PatternKind::jittered};
 constexpr SampleDims all_dims[] = {{false, false}, {true, false}, {false, true}, {true, true}};
 constexpr SampleDims full{true, true};
 
@@ -73,8 +74,8 @@ TEST(SamplePattern, DeterministicForASeedAndIndependentOfCallOrder) {
 int equal_values(const std::vector<Sample5D>& a, const std::vector<Sample5D>& b) {
   int equal = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    equal += (a[i].sx == b[i].sx) + (a[i].sy == b[i].sy) + (a[i].u == b[i].u) +
-             (a[i].v == b[i].v) + (a[i].t == b[i].t);
+    equal += (a[i].sx == b[i].sx) + (a[i].sy == b[i].sy) + (a[i].u == b[i].u) + (a[i].v == b[i].v) +
+             (a[i].t == b[i].t);
   }
   return equal;
 }
@@ -115,8 +116,8 @@ TEST(SamplePattern, SampleIOverPixelsIsUniformAndUncorrelated) {
       for (int py = 0; py < w; ++py) {
         float left = 0.0f;
         for (int px = 0; px < w; ++px) {
-          const Sample5D s = samples(pattern, static_cast<std::uint32_t>(px),
-                                     static_cast<std::uint32_t>(py))[i];
+          const Sample5D s =
+              samples(pattern, static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py))[i];
           ++count_x[static_cast<int>(s.sx * bins)];
           ++count_t[static_cast<int>(s.t * bins)];
           if (px > 0) {
@@ -248,7 +249,8 @@ TEST(SamplePattern, SobolPixelPrefixesAre02Nets) {
       for (unsigned a = 0; a <= k; ++a) {
         std::vector<int> count(n, 0);
         for (std::uint32_t i = 0; i < n; ++i) {
-          const auto cx = static_cast<std::uint32_t>(std::floor(s[i].sx * static_cast<float>(1u << a)));
+          const auto cx =
+              static_cast<std::uint32_t>(std::floor(s[i].sx * static_cast<float>(1u << a)));
           const auto cy =
               static_cast<std::uint32_t>(std::floor(s[i].sy * static_cast<float>(1u << (k - a))));
           ++count[(cx << (k - a)) | cy];
@@ -260,7 +262,8 @@ TEST(SamplePattern, SobolPixelPrefixesAre02Nets) {
     for (unsigned k = 0; k <= 6; ++k) {
       const std::uint32_t n = 1u << k;
       std::vector<int> count(n, 0);
-      for (std::uint32_t i = 0; i < n; ++i) ++count[static_cast<std::uint32_t>(s[i].t * static_cast<float>(n))];
+      for (std::uint32_t i = 0; i < n; ++i)
+        ++count[static_cast<std::uint32_t>(s[i].t * static_cast<float>(n))];
       for (const int c : count) ASSERT_EQ(c, 1) << "t, pixel " << p << " k " << k;
     }
   }
@@ -331,8 +334,9 @@ TEST(SamplePattern, LensAndShutterFollowTheShapes) {
     };
     // 1.95/√n is the 0.1% critical value for independent samples; stratified ones do better.
     const double bound = 1.95 / std::sqrt(static_cast<double>(radius.size()));
-    EXPECT_LT(ks(radius, [&](double r) { return aperture_radial_cdf(r, s.aperture, s.aperture_taper); }),
-              bound)
+    EXPECT_LT(
+        ks(radius, [&](double r) { return aperture_radial_cdf(r, s.aperture, s.aperture_taper); }),
+        bound)
         << name(kind);
     EXPECT_LT(ks(time, [&](double t) { return shutter_cdf(t, s.shutter, s.shutter_taper); }), bound)
         << name(kind);

@@ -4,10 +4,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <glm/geometric.hpp>
 #include <numbers>
 #include <vector>
-
-#include <glm/geometric.hpp>
 
 #include "models/raster/sample_hash.hpp"
 #include "models/raster/shape_warp.hpp"
@@ -35,17 +34,19 @@ struct ShutterCase {
   ShutterShape shape;
   double taper;
 };
-const ShutterCase shutter_cases[] = {{ShutterShape::box, 0.0},          {ShutterShape::tapered_box, 0.0},
-                                     {ShutterShape::tapered_box, 1e-4}, {ShutterShape::tapered_box, 0.1},
-                                     {ShutterShape::tapered_box, 0.25}, {ShutterShape::tapered_box, 0.5}};
+const ShutterCase shutter_cases[] = {
+    {ShutterShape::box, 0.0},          {ShutterShape::tapered_box, 0.0},
+    {ShutterShape::tapered_box, 1e-4}, {ShutterShape::tapered_box, 0.1},
+    {ShutterShape::tapered_box, 0.25}, {ShutterShape::tapered_box, 0.5}};
 
 struct ApertureCase {
   ApertureShape shape;
   double taper;
 };
-const ApertureCase aperture_cases[] = {{ApertureShape::disk, 0.0},          {ApertureShape::tapered_disk, 0.0},
-                                       {ApertureShape::tapered_disk, 1e-4}, {ApertureShape::tapered_disk, 0.3},
-                                       {ApertureShape::tapered_disk, 0.7},  {ApertureShape::tapered_disk, 1.0}};
+const ApertureCase aperture_cases[] = {
+    {ApertureShape::disk, 0.0},          {ApertureShape::tapered_disk, 0.0},
+    {ApertureShape::tapered_disk, 1e-4}, {ApertureShape::tapered_disk, 0.3},
+    {ApertureShape::tapered_disk, 0.7},  {ApertureShape::tapered_disk, 1.0}};
 
 // ---- Densities integrate to 1
 
@@ -102,8 +103,9 @@ TEST(ShapeWarp, ApertureDensityIntegratesToOne) {
     double cartesian = 0.0;
     for (int y = 0; y < n; ++y) {
       for (int x = 0; x < n; ++x) {
-        cartesian += aperture_density({-1.0 + (x + 0.5) * h, -1.0 + (y + 0.5) * h}, c.shape,
-                                      c.taper) * h * h;
+        cartesian +=
+            aperture_density({-1.0 + (x + 0.5) * h, -1.0 + (y + 0.5) * h}, c.shape, c.taper) * h *
+            h;
       }
     }
     EXPECT_NEAR(cartesian, 1.0, 2e-3) << "taper " << c.taper;
@@ -163,8 +165,8 @@ TEST(ShapeWarp, ConcentricMapIsAreaPreserving) {
   const int n = 1 << 18;
   std::vector<int> count(rings * sectors, 0);
   for (int i = 0; i < n; ++i) {
-    const glm::dvec2 p = concentric_disk({uniform(static_cast<std::uint64_t>(i), 4),
-                                          uniform(static_cast<std::uint64_t>(i), 5)});
+    const glm::dvec2 p = concentric_disk(
+        {uniform(static_cast<std::uint64_t>(i), 4), uniform(static_cast<std::uint64_t>(i), 5)});
     const double r2 = glm::dot(p, p);
     ASSERT_LE(r2, 1.0 + 1e-12);
     const int ring = std::min(rings - 1, static_cast<int>(r2 * rings));

@@ -33,9 +33,14 @@ TEST(Sobol, FirstPointsMatchTheSequence) {
 // The same points in Gray-code order (point n = direct point n ⊕ n>>1), as other Sobol
 // generators list them: the first three dimensions of the first eight points.
 TEST(Sobol, GrayCodeOrderMatchesPublishedListing) {
-  const double expected[8][3] = {{0, 0, 0},           {0.5, 0.5, 0.5},     {0.75, 0.25, 0.25},
-                                 {0.25, 0.75, 0.75},  {0.375, 0.375, 0.625}, {0.875, 0.875, 0.125},
-                                 {0.625, 0.125, 0.875}, {0.125, 0.625, 0.375}};
+  const double expected[8][3] = {{0, 0, 0},
+                                 {0.5, 0.5, 0.5},
+                                 {0.75, 0.25, 0.25},
+                                 {0.25, 0.75, 0.75},
+                                 {0.375, 0.375, 0.625},
+                                 {0.875, 0.875, 0.125},
+                                 {0.625, 0.125, 0.875},
+                                 {0.125, 0.625, 0.375}};
   for (std::uint32_t n = 0; n < 8; ++n) {
     for (unsigned d = 0; d < 3; ++d) {
       EXPECT_EQ(unit(sobol_uint(n ^ (n >> 1), d)), expected[n][d]) << "point " << n;
@@ -74,8 +79,8 @@ void expect_02_net(const std::vector<std::uint32_t>& x, const std::vector<std::u
       ++count[(cx << (k - a)) | cy];
     }
     for (std::size_t c = 0; c < count.size(); ++c) {
-      ASSERT_EQ(count[c], 1) << what << ": k " << k << ", intervals 2^" << a << " x 2^"
-                             << (k - a) << ", cell " << c;
+      ASSERT_EQ(count[c], 1) << what << ": k " << k << ", intervals 2^" << a << " x 2^" << (k - a)
+                             << ", cell " << c;
     }
   }
 }
