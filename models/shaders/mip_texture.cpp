@@ -204,13 +204,16 @@ glm::vec4 MipTexture::sample_level(glm::vec2 uv, std::size_t level_index,
   const std::int64_t h = lv.height;
   const float u = reduce_coordinate(uv.x, sampler.wrap_s) * static_cast<float>(w);
   const float v = reduce_coordinate(uv.y, sampler.wrap_t) * static_cast<float>(h);
-  const auto fetch = [&](std::int64_t x, std::int64_t y) {
-    const std::int64_t wx = wrap_texel_index(x, w, sampler.wrap_s);
-    const std::int64_t wy = wrap_texel_index(y, h, sampler.wrap_t);
-    return lv.texels[static_cast<std::size_t>(wy * w + wx)];
+  // The reduced coordinates keep indices within a couple of periods: wrap only when outside.
+  const auto wrap = [](std::int64_t i, std::int64_t n, WrapMode mode) {
+    return (i >= 0 && i < n) ? i : wrap_texel_index(i, n, mode);
+  };
+  const auto at = [&](std::int64_t x, std::int64_t y) {
+    return lv.texels[static_cast<std::size_t>(y * w + x)];
   };
   if (filter == FilterMode::nearest) {
-    return fetch(static_cast<std::int64_t>(std::floor(u)), static_cast<std::int64_t>(std::floor(v)));
+    return at(wrap(static_cast<std::int64_t>(std::floor(u)), w, sampler.wrap_s),
+              wrap(static_cast<std::int64_t>(std::floor(v)), h, sampler.wrap_t));
   }
   const float x = u - 0.5f;
   const float y = v - 0.5f;
@@ -220,8 +223,12 @@ glm::vec4 MipTexture::sample_level(glm::vec2 uv, std::size_t level_index,
   const float fy = y - y0;
   const auto ix = static_cast<std::int64_t>(x0);
   const auto iy = static_cast<std::int64_t>(y0);
-  const glm::vec4 top = fetch(ix, iy) * (1.0f - fx) + fetch(ix + 1, iy) * fx;
-  const glm::vec4 bottom = fetch(ix, iy + 1) * (1.0f - fx) + fetch(ix + 1, iy + 1) * fx;
+  const std::int64_t xa = wrap(ix, w, sampler.wrap_s);
+  const std::int64_t xb = wrap(ix + 1, w, sampler.wrap_s);
+  const std::int64_t ya = wrap(iy, h, sampler.wrap_t);
+  const std::int64_t yb = wrap(iy + 1, h, sampler.wrap_t);
+  const glm::vec4 top = at(xa, ya) * (1.0f - fx) + at(xb, ya) * fx;
+  const glm::vec4 bottom = at(xa, yb) * (1.0f - fx) + at(xb, yb) * fx;
   return top * (1.0f - fy) + bottom * fy;
 }
 
