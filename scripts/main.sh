@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: set up everything, then run what blursim does end to end on the bundled scenes.
-# Outputs go to out/ (git-ignored).
+# Outputs go to out/ (git-ignored): traces in out/traces, runs in out/runs/<config>/<scene>.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
@@ -25,3 +25,21 @@ for scene in traces/scenes/courtyard.yaml traces/scenes/subd.yaml traces/scenes/
   "$bin" trace build "$scene" --out "$out/traces/$name.btrace"
   "$bin" trace info "$out/traces/$name.btrace"
 done
+
+echo "== rendering the benchmark scenes with DS and a 1,024-quad cache (configs/ds_1k.yaml)"
+for name in courtyard subd arena; do
+  "$bin" run configs/ds_1k.yaml --set "scene=$out/traces/$name.btrace" --set output.heatmap=true \
+    --out "$out/runs/ds_1k/$name"
+done
+"$root/.venv/bin/python" - "$out/runs/ds_1k" <<'PY'
+import sys
+from pathlib import Path
+from blursim import stats
+
+print(f"{'scene':<10} {'shaded quads':>13} {'shading rate':>13} {'cache hit rate':>15} {'STE':>7} {'wall s':>7}")
+for run in sorted(Path(sys.argv[1]).iterdir()):
+    s = stats.load(run)
+    print(f"{run.name:<10} {s['shading.quads_shaded']:>13,} {s['shading.rate']:>13.3f} "
+          f"{s['cache.hit_rate']:>15.3f} {s['raster.ste']:>7.3f} {s['sim.wall_seconds']:>7.1f}")
+PY
+echo "== images and per-pixel shading heat maps: $out/runs/ds_1k/<scene>/"

@@ -19,23 +19,12 @@ TriangleBounds::TriangleBounds(const Triangle5D& tri, float near, Viewport viewp
     const float wa = tri.vertex_at(i, 0.0f).w, wb = tri.vertex_at(i, 1.0f).w;
     if (!(wa > near) || !(wb > near)) finite_ = false;
   }
-  if (!finite_) {
-    pixels_ = {0, 0, vw, vh};
-    return;
-  }
-  const ScreenBox all = box(0.0f, 1.0f, -1.0f, 1.0f, -1.0f, 1.0f);
+  const ScreenBox all = finite_ ? box(0.0f, 1.0f, -1.0f, 1.0f, -1.0f, 1.0f) : near_clipped_box(near);
+  pixels_ = snap(all, vw, vh);
   if (!std::isfinite(all.x0) || !std::isfinite(all.x1) || !std::isfinite(all.y0) ||
-      !std::isfinite(all.y1)) {
-    finite_ = false;
-    pixels_ = {0, 0, vw, vh};
-    return;
-  }
-  // Sample positions are pixel + [0, 1): pixel i can hold samples in [i, i + 1).
-  const auto clampi = [](float v, int lo, int hi) {
-    return static_cast<int>(std::clamp(v, static_cast<float>(lo), static_cast<float>(hi)));
-  };
-  pixels_ = {clampi(std::floor(all.x0), 0, vw), clampi(std::floor(all.y0), 0, vh),
-             clampi(std::floor(all.x1) + 1.0f, 0, vw), clampi(std::floor(all.y1) + 1.0f, 0, vh)};
+      !std::isfinite(all.y1))
+    finite_ = false;  // overflow: the whole viewport, no intervals
+  if (!finite_) return;
   for (int k = 0; k < kTimeBins; ++k)
     time_boxes_[static_cast<std::size_t>(k)] =
         box(static_cast<float>(k) / kTimeBins, static_cast<float>(k + 1) / kTimeBins, -1, 1, -1, 1);
@@ -45,6 +34,66 @@ TriangleBounds::TriangleBounds(const Triangle5D& tri, float near, Viewport viewp
     u_boxes_[static_cast<std::size_t>(k)] = box(0, 1, a, b, -1, 1);
     v_boxes_[static_cast<std::size_t>(k)] = box(0, 1, -1, 1, a, b);
   }
+}
+
+PixelRect TriangleBounds::snap(const ScreenBox& b, int vw, int vh) {
+  // Sample positions are pixel + [0, 1): pixel i can hold samples in [i, i + 1).
+  const auto clampi = [](float v, int lo, int hi) {
+    return static_cast<int>(std::clamp(v, static_cast<float>(lo), static_cast<float>(hi)));
+  };
+  if (!std::isfinite(b.x0) || !std::isfinite(b.x1) || !std::isfinite(b.y0) || !std::isfinite(b.y1))
+    return {0, 0, vw, vh};
+  return {clampi(std::floor(b.x0), 0, vw), clampi(std::floor(b.y0), 0, vh),
+          clampi(std::floor(b.x1) + 1.0f, 0, vw), clampi(std::floor(b.y1) + 1.0f, 0, vh)};
+}
+
+// A triangle with a vertex at or behind the near plane: every point it covers over the shutter
+// and the lens is a convex combination of the 6 clip positions (3 vertices × 2 shutter ends)
+// sheared to the 4 lens corners, so the visible part lies in the hull of those 24 points cut by
+// w ≥ near. That cut hull is spanned by the points with w ≥ near and the crossings of w = near
+// on the segments between any two points: their projections bound the triangle.
+ScreenBox TriangleBounds::near_clipped_box(float near) const {
+  std::array<glm::vec4, 24> pts;
+  int n = 0;
+  const float t_ends[2] = {tri_.moves ? 0.0f : tri_.t_fixed, tri_.moves ? 1.0f : tri_.t_fixed};
+  for (int i = 0; i < 3; ++i)
+    for (float t : t_ends) {
+      const glm::vec4 p = tri_.vertex_at(i, t);
+      const float d = p.w - tri_.lens.focus;
+      for (float u : {-1.0f, 1.0f})
+        for (float v : {-1.0f, 1.0f}) {
+          const float su = tri_.defocused ? u : 0.0f, sv = tri_.defocused ? v : 0.0f;
+          pts[static_cast<std::size_t>(n++)] =
+              glm::vec4(p.x + su * tri_.lens.kx * d, p.y + sv * tri_.lens.ky * d, p.z, p.w);
+        }
+    }
+  ScreenBox b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+  auto add = [&](const glm::vec4& p) {
+    const float x = ndc_to_px_x(p.x / p.w, viewport_.width);
+    const float y = ndc_to_px_y(p.y / p.w, viewport_.height);
+    b.x0 = std::min(b.x0, x);
+    b.x1 = std::max(b.x1, x);
+    b.y0 = std::min(b.y0, y);
+    b.y1 = std::max(b.y1, y);
+  };
+  for (int i = 0; i < n; ++i) {
+    const glm::vec4& a = pts[static_cast<std::size_t>(i)];
+    if (a.w >= near) add(a);
+    for (int j = i + 1; j < n; ++j) {
+      const glm::vec4& c = pts[static_cast<std::size_t>(j)];
+      if ((a.w < near) == (c.w < near)) continue;
+      const float s = (near - a.w) / (c.w - a.w);
+      glm::vec4 q = a + s * (c - a);
+      q.w = near;  // exactly on the plane, whatever the rounding of s
+      add(q);
+    }
+  }
+  if (!(b.x0 <= b.x1)) return b;  // nothing in front: an empty (infinite) box, snapped to all
+  b.x0 -= margin(b.x0) + 1e-3f * std::fabs(b.x1 - b.x0);
+  b.y0 -= margin(b.y0) + 1e-3f * std::fabs(b.y1 - b.y0);
+  b.x1 += margin(b.x1) + 1e-3f * std::fabs(b.x1 - b.x0);
+  b.y1 += margin(b.y1) + 1e-3f * std::fabs(b.y1 - b.y0);
+  return b;
 }
 
 ScreenBox TriangleBounds::box(float t0, float t1, float u0, float u1, float v0, float v1) const {

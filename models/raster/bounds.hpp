@@ -5,7 +5,7 @@
 // clip space is a Möbius function of t, hence monotonic, and x'/w is linear in the lens u; so a
 // vertex's screen position over [t_a, t_b] × [u_a, u_b] lies in the box of its corners, and the
 // triangle in the box of its vertices'. A vertex at or behind the near plane at either end breaks
-// this: such triangles get the whole viewport.
+// this: such triangles are bounded by the projection of their hull cut at the near plane.
 #pragma once
 
 #include <array>
@@ -29,8 +29,8 @@ struct ScreenBox {
   }
 };
 
-inline constexpr int kTimeBins = 8;   // per-tile time intervals: the shutter in 8 equal bins
-inline constexpr int kLensBins = 4;   // per-tile lens intervals: u and v each in 4 bins on [-1, 1]
+inline constexpr int kTimeBins = 16;  // per-tile time intervals: the shutter in 16 equal bins
+inline constexpr int kLensBins = 8;   // per-tile lens intervals: u and v each in 8 bins on [-1, 1]
 
 class TriangleBounds {
  public:
@@ -38,7 +38,8 @@ class TriangleBounds {
 
   // Pixels any sample of the triangle may cover, clipped to the viewport.
   const PixelRect& pixels() const { return pixels_; }
-  // False when some vertex is at or behind the near plane at a shutter end (no finer bounds).
+  // False when some vertex is at or behind the near plane at a shutter end: the bounds then come
+  // from the near-clipped hull and there are no per-tile intervals.
   bool finite() const { return finite_; }
 
   // Bit k set: samples with time bin k (or lens bin k) may be covered somewhere in the tile.
@@ -58,6 +59,8 @@ class TriangleBounds {
 
  private:
   ScreenBox box(float t0, float t1, float u0, float u1, float v0, float v1) const;
+  ScreenBox near_clipped_box(float near) const;
+  static PixelRect snap(const ScreenBox& b, int vw, int vh);
 
   const Triangle5D& tri_;
   Viewport viewport_;

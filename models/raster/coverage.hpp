@@ -18,6 +18,7 @@
 #include <array>
 #include <cstdint>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "models/geometry/triangle5d.hpp"
@@ -46,18 +47,34 @@ class CoverageTester {
 
   struct Edges {
     std::array<glm::vec3, 3> n;  // sign-normalised edge normals
-    std::array<bool, 3> owns;    // tie rule per edge
     std::array<float, 3> z;      // vertex z (unchanged by the shear)
     std::array<float, 3> w;      // vertex w
     float orientation = 0.0f;    // D, before normalisation
   };
-  // The edges at (u, v, t); public for the brute-force tests and benchmarks.
-  Edges edges_at(float u, float v, float t) const;
+  // The edges at (u, v, t); public for the brute-force tests and benchmarks. Inline: this is the
+  // inner loop of the rasterizer.
+  Edges edges_at(float u, float v, float t) const {
+    Edges e;
+    std::array<glm::vec3, 3> q;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const glm::vec4 p = tri_.moves ? tri_.open[k] + t * delta_[k] : fixed_clip_[k];
+      q[k] = tri_.defocused ? sheared_xyw(p, u, v, tri_.lens) : glm::vec3(p.x, p.y, p.w);
+      e.z[k] = p.z;
+      e.w[k] = p.w;
+    }
+    e.n = {glm::cross(q[1], q[2]), glm::cross(q[2], q[0]), glm::cross(q[0], q[1])};
+    e.orientation = glm::dot(q[0], e.n[0]);
+    if (e.orientation < 0.0f)
+      for (auto& n : e.n) n = -n;
+    return e;
+  }
 
  private:
   TestResult test_edges(const Edges& e, float x, float y, SampleHit& hit) const;
 
   Triangle5D tri_;
+  std::array<glm::vec4, 3> delta_;       // close − open: p(t) = open + t·delta (MODEL.md §1)
+  std::array<glm::vec4, 3> fixed_clip_;  // positions at t_fixed, when the triangle does not move
   float near_;
   bool cull_;
   Edges fixed_;  // the static 2D path's edges, computed once

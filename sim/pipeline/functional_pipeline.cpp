@@ -6,7 +6,6 @@
 #include <limits>
 #include <ostream>
 #include <span>
-#include <unordered_set>
 
 #include "models/cache/sort_last_caches.hpp"
 #include "models/geometry/triangle5d.hpp"
@@ -336,7 +335,12 @@ class FrameRenderer {
           }
         }
     }
-    st_.unique_quads.add(triangle_keys_.size());
+    // Keys name their primitive, so the frame's distinct keys are the sum over triangles.
+    std::sort(triangle_keys_.begin(), triangle_keys_.end(), [](const QuadKey& x, const QuadKey& y) {
+      return x.qx != y.qx ? x.qx < y.qx : x.qy < y.qy;
+    });
+    const auto distinct = std::unique(triangle_keys_.begin(), triangle_keys_.end());
+    st_.unique_quads.add(static_cast<std::uint64_t>(distinct - triangle_keys_.begin()));
   }
 
   // The reference projection of MODEL.md §4: at t_ref, else at a shutter end where every vertex
@@ -391,7 +395,7 @@ class FrameRenderer {
     const glm::vec2 x0 = ref.valid ? ref.tri.shading_position(hit.b) : own_position;
     const Cell cell = grid_.cell_of(x0);
     const QuadKey key = models::quad_key(di, ti, cell);
-    triangle_keys_.insert(key);
+    triangle_keys_.push_back(key);
     const Outcome outcome = caches_.lookup(px, py, key);
     if (cache_trace_) {
       const std::uint32_t unit = caches_.unit_of(px, py);
@@ -455,7 +459,7 @@ class FrameRenderer {
   std::vector<float> heat_;
   std::vector<float> counts_;
   std::vector<models::Tile> tiles_;
-  std::unordered_set<QuadKey> triangle_keys_;
+  std::vector<QuadKey> triangle_keys_;  // this triangle's requests, for shading.unique_quads
 };
 
 }  // namespace

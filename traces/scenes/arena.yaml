@@ -25,7 +25,7 @@ camera:
   width: 1280
   height: 720
   spp: 16
-lens: {aperture_radius: 0.04, focus_distance: 12}
+lens: {aperture_radius: 0.015, focus_distance: 12}
 shutter: {open: 0, close: 0.0208333}
 light: {direction: [0.2, 1, 0.4], ambient: [0.15, 0.15, 0.15]}
 background: [0.1, 0.1, 0.15]

@@ -28,7 +28,7 @@ camera:
   width: 1280
   height: 720
   spp: 16
-lens: {aperture_radius: 0.02, focus_distance: 6.5}
+lens: {aperture_radius: 0.004, focus_distance: 6.5}
 shutter: {open: 0.3, close: 0.3208333}
 light: {direction: [-0.3, 1, 0.6], ambient: [0.12, 0.12, 0.12]}
 background: [0.2, 0.22, 0.25]
