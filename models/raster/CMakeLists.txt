@@ -3,4 +3,7 @@ blursim_library(blursim_raster
   SOURCES
     sample_pattern.cpp
     shape_warp.cpp
-  DEPS glm::glm)
+    coverage.cpp
+    bounds.cpp
+    traversal.cpp
+  DEPS blursim_geometry glm::glm)
