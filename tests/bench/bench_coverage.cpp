@@ -1,0 +1,127 @@
+// 5D coverage tests per second (CoverageTester::test), per test path (2d, time, lens, 5d) and for a
+// mix, on random on-screen triangles and samples aimed near them, reported as items_per_second.
+//
+// Counters:
+//   ops_per_test      float operations one test performs on its path, counted from the algorithm
+//                     (the per-sample edge setup of the blurred paths plus the three edge values,
+//                     the barycentrics, w and depth);
+//   arith_limit_per_s the tests per second this host could reach if it did nothing but those
+//                     operations at its measured scalar float throughput (a calibration loop of
+//                     independent multiply-adds in this program): the arithmetic limit;
+//   of_arith_limit    items_per_second / arith_limit_per_s.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "models/raster/coverage.hpp"
+
+namespace {
+
+using blursim::models::CoverageTester;
+using blursim::models::EffectSwitches;
+using blursim::models::SampleHit;
+using blursim::models::TestPath;
+
+struct Work {
+  std::vector<CoverageTester> testers;
+  std::vector<float> samples;  // x, y, u, v, t per sample
+};
+
+Work make_work(int path, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> U(0.0f, 1.0f);
+  Work w;
+  constexpr int kTriangles = 256;
+  for (int n = 0; n < kTriangles; ++n) {
+    const int p = path >= 0 ? path : static_cast<int>(rng() % 4);
+    glm::vec4 a[3], b[3];
+    const float cx = U(rng) * 1.6f - 0.8f, cy = U(rng) * 1.6f - 0.8f;
+    for (int i = 0; i < 3; ++i) {
+      const float depth = 1.0f + 3.0f * U(rng);
+      a[i] = glm::vec4((cx + 0.2f * (U(rng) - 0.5f)) * depth, (cy + 0.2f * (U(rng) - 0.5f)) * depth, 0.5f * depth, depth);
+      b[i] = a[i] + glm::vec4(0.3f * (U(rng) - 0.5f), 0.3f * (U(rng) - 0.5f), 0.0f, 0.2f * (U(rng) - 0.5f));
+    }
+    const auto lens = blursim::models::make_lens_shear(1.5f, 1.5f, 0.1f, 2.0f);
+    const EffectSwitches fx{(p & 1) != 0, (p & 2) != 0, true};
+    w.testers.emplace_back(blursim::models::make_triangle(a[0], a[1], a[2], b[0], b[1], b[2], lens, fx, 0.5f),
+                           0.05f, false);
+  }
+  constexpr int kSamples = 1024;
+  for (int s = 0; s < kSamples; ++s) {
+    float u, v;
+    do {
+      u = 2 * U(rng) - 1;
+      v = 2 * U(rng) - 1;
+    } while (u * u + v * v > 1);
+    w.samples.insert(w.samples.end(), {U(rng) * 2 - 1, U(rng) * 2 - 1, u, v, U(rng) * 0.999f});
+  }
+  return w;
+}
+
+// Float operations of one test on each path, counted from coverage.cpp's algorithm.
+double ops_per_test(int path) {
+  const double edges = 3 * 4;            // three edge values n·(x, y, 1): 2 mul + 2 add
+  const double finish = 2 + 1 + 3 + 5 + 6;  // sum, 1/sum, barycentrics, w, depth (z·b, /w)
+  if (path == 0) return edges + finish;
+  double setup = 3 * 9 + 5;               // three cross products and the orientation dot
+  if (path & 1) setup += 3 * 4 * 2;       // lerp of three vertices (4 components, sub + mul-add)
+  if (path & 2) setup += 3 * 2 * 3;       // lens shear of x and y: (w − F), ·k·u, +
+  return edges + finish + setup;
+}
+
+// Measured scalar float multiply-adds per second (8 independent chains, no FMA contraction).
+double host_flops() {
+  static const double flops = [] {
+    volatile float seed = 1.0000001f;
+    float a[8];
+    for (int i = 0; i < 8; ++i) a[i] = seed + static_cast<float>(i);
+    const float m = seed, c = 1e-7f;
+    constexpr long kIter = 20'000'000;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long k = 0; k < kIter; ++k)
+      for (float& x : a) x = x * m + c;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    float sum = 0;
+    for (float x : a) sum += x;
+    benchmark::DoNotOptimize(sum);
+    return 2.0 * 8 * kIter / s;
+  }();
+  return flops;
+}
+
+void BM_CoverageTests(benchmark::State& state) {
+  const int path = static_cast<int>(state.range(0));  // -1: a mix of all paths
+  const Work w = make_work(path, 42);
+  const std::size_t ns = w.samples.size() / 5;
+  std::size_t covered = 0, s = 0;
+  SampleHit hit;
+  for (auto _ : state) {
+    for (const auto& t : w.testers) {
+      const float* p = &w.samples[5 * s];
+      covered += t.test(p[0], p[1], p[2], p[3], p[4], hit) == blursim::models::TestResult::covered;
+      s = s + 1 == ns ? 0 : s + 1;
+    }
+    benchmark::DoNotOptimize(covered);
+    benchmark::DoNotOptimize(hit);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(w.testers.size()));
+  double ops = 0;
+  for (int p = 0; p < 4; ++p) ops += ops_per_test(p) / 4;
+  if (path >= 0) ops = ops_per_test(path);
+  const double limit = host_flops() / ops;
+  state.counters["ops_per_test"] = ops;
+  state.counters["arith_limit_per_s"] = limit;
+  state.counters["of_arith_limit"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * static_cast<double>(w.testers.size()) / limit,
+      benchmark::Counter::kIsRate);
+  state.SetLabel(path < 0 ? "mix" : blursim::models::test_path_name(static_cast<TestPath>(path)));
+}
+
+BENCHMARK(BM_CoverageTests)->ArgName("path")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(-1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
