@@ -7,11 +7,16 @@
 //                     the barycentrics, w and depth);
 //   arith_limit_per_s the tests per second this host could reach if it did nothing but those
 //                     operations at its measured scalar float throughput (a calibration loop of
-//                     independent multiply-adds in this program): the arithmetic limit;
-//   of_arith_limit    items_per_second / arith_limit_per_s.
+//                     independent multiplies and adds in this program, per CPU second): the
+//                     arithmetic limit of a scalar implementation (SIMD over samples would raise it);
+//   of_arith_limit    items_per_second / arith_limit_per_s;
+//   covered_fraction  share of the tests that cover their sample.
+// ops_per_test counts a test that runs to the end (covered); a sample rejected at its first or
+// second edge does less, so with mostly rejected samples (as in rasterization) of_arith_limit can
+// exceed 1: the limit is that of a covered sample, i.e. a lower bound of the true limit.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <ctime>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -25,6 +30,9 @@ using blursim::models::EffectSwitches;
 using blursim::models::SampleHit;
 using blursim::models::TestPath;
 
+constexpr int kTriangles = 256;
+constexpr int kSamplesPerTriangle = 16;
+
 struct Work {
   std::vector<CoverageTester> testers;
   std::vector<float> samples;  // x, y, u, v, t per sample
@@ -34,7 +42,6 @@ Work make_work(int path, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<float> U(0.0f, 1.0f);
   Work w;
-  constexpr int kTriangles = 256;
   for (int n = 0; n < kTriangles; ++n) {
     const int p = path >= 0 ? path : static_cast<int>(rng() % 4);
     glm::vec4 a[3], b[3];
@@ -49,14 +56,19 @@ Work make_work(int path, std::uint64_t seed) {
     w.testers.emplace_back(blursim::models::make_triangle(a[0], a[1], a[2], b[0], b[1], b[2], lens, fx, 0.5f),
                            0.05f, false);
   }
-  constexpr int kSamples = 1024;
-  for (int s = 0; s < kSamples; ++s) {
-    float u, v;
-    do {
-      u = 2 * U(rng) - 1;
-      v = 2 * U(rng) - 1;
-    } while (u * u + v * v > 1);
-    w.samples.insert(w.samples.end(), {U(rng) * 2 - 1, U(rng) * 2 - 1, u, v, U(rng) * 0.999f});
+  // Each triangle gets its own samples, uniform over the box its vertices are drawn from (so
+  // that a realistic share is covered, as in a tile walk of its bounds).
+  for (int n = 0; n < kTriangles; ++n) {
+    const glm::vec4 c = w.testers[static_cast<std::size_t>(n)].triangle().open[0];
+    const float cx = c.x / c.w, cy = c.y / c.w;
+    for (int s = 0; s < kSamplesPerTriangle; ++s) {
+      float u, v;
+      do {
+        u = 2 * U(rng) - 1;
+        v = 2 * U(rng) - 1;
+      } while (u * u + v * v > 1);
+      w.samples.insert(w.samples.end(), {cx + 0.3f * (U(rng) - 0.5f), cy + 0.3f * (U(rng) - 0.5f), u, v, U(rng) * 0.999f});
+    }
   }
   return w;
 }
@@ -72,22 +84,27 @@ double ops_per_test(int path) {
   return edges + finish + setup;
 }
 
-// Measured scalar float multiply-adds per second (8 independent chains, no FMA contraction).
+// Measured scalar float operations per CPU second: 12 independent chains of a multiply and an
+// add (kept scalar and in registers by an empty asm barrier, so the compiler cannot vectorise or
+// fold them), timed in process CPU time like items_per_second.
 double host_flops() {
   static const double flops = [] {
     volatile float seed = 1.0000001f;
-    float a[8];
-    for (int i = 0; i < 8; ++i) a[i] = seed + static_cast<float>(i);
+    float a[12];
+    for (int i = 0; i < 12; ++i) a[i] = seed + static_cast<float>(i);
     const float m = seed, c = 1e-7f;
     constexpr long kIter = 20'000'000;
-    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t t0 = std::clock();
     for (long k = 0; k < kIter; ++k)
-      for (float& x : a) x = x * m + c;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      for (float& x : a) {
+        x = x * m + c;
+        asm("" : "+x"(x));
+      }
+    const double s = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
     float sum = 0;
     for (float x : a) sum += x;
     benchmark::DoNotOptimize(sum);
-    return 2.0 * 8 * kIter / s;
+    return 2.0 * 12 * kIter / s;
   }();
   return flops;
 }
@@ -95,15 +112,15 @@ double host_flops() {
 void BM_CoverageTests(benchmark::State& state) {
   const int path = static_cast<int>(state.range(0));  // -1: a mix of all paths
   const Work w = make_work(path, 42);
-  const std::size_t ns = w.samples.size() / 5;
-  std::size_t covered = 0, s = 0;
+  std::size_t covered = 0, round = 0;
   SampleHit hit;
   for (auto _ : state) {
+    const float* p = &w.samples[5 * round];
     for (const auto& t : w.testers) {
-      const float* p = &w.samples[5 * s];
       covered += t.test(p[0], p[1], p[2], p[3], p[4], hit) == blursim::models::TestResult::covered;
-      s = s + 1 == ns ? 0 : s + 1;
+      p += 5 * kSamplesPerTriangle;
     }
+    round = round + 1 == kSamplesPerTriangle ? 0 : round + 1;
     benchmark::DoNotOptimize(covered);
     benchmark::DoNotOptimize(hit);
   }
@@ -117,6 +134,8 @@ void BM_CoverageTests(benchmark::State& state) {
   state.counters["of_arith_limit"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * static_cast<double>(w.testers.size()) / limit,
       benchmark::Counter::kIsRate);
+  state.counters["covered_fraction"] =
+      static_cast<double>(covered) / (static_cast<double>(state.iterations()) * static_cast<double>(w.testers.size()));
   state.SetLabel(path < 0 ? "mix" : blursim::models::test_path_name(static_cast<TestPath>(path)));
 }
 
