@@ -23,7 +23,9 @@ Schema<RunConfig> build() {
 
   s.integer("frame.width", BLURSIM_FIELD(frame.width),
             {.def = 0, .min = 0, .max = 16384, .unit = "px",
-             .doc = "viewport width; 0 keeps the scene's (1280 for the bundled scenes)"});
+             .doc = "viewport width; 0 keeps the scene's (1280 for the bundled scenes). A scene YAML is "
+                    "built at this size; a trace file's viewport is resized (stretched if the "
+                    "aspect ratio changes)"});
   s.integer("frame.height", BLURSIM_FIELD(frame.height),
             {.def = 0, .min = 0, .max = 16384, .unit = "px",
              .doc = "viewport height; 0 keeps the scene's (720 for the bundled scenes)"});
