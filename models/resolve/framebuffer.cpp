@@ -110,7 +110,8 @@ double Framebuffer::weight_sum(std::uint32_t i, std::uint32_t j) const {
 std::vector<glm::vec4> Framebuffer::resolve() const {
   std::vector<glm::vec4> out(pixels_.size());
   for (std::uint32_t j = 0; j < height_; ++j) {
-    for (std::uint32_t i = 0; i < width_; ++i) out[std::size_t{j} * width_ + i] = resolved_pixel(i, j);
+    for (std::uint32_t i = 0; i < width_; ++i)
+      out[std::size_t{j} * width_ + i] = resolved_pixel(i, j);
   }
   return out;
 }

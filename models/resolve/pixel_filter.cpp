@@ -41,9 +41,7 @@ PixelFilter::PixelFilter(float radius) : radius_(radius) {
   }
 }
 
-float BoxFilter::weight_1d(float d) const {
-  return (d > -radius() && d <= radius()) ? 1.0f : 0.0f;
-}
+float BoxFilter::weight_1d(float d) const { return (d > -radius() && d <= radius()) ? 1.0f : 0.0f; }
 
 float TentFilter::weight_1d(float d) const {
   const float a = std::fabs(d);
@@ -69,8 +67,8 @@ float BlackmanHarrisFilter::weight_1d(float d) const {
   const double a = std::fabs(static_cast<double>(d));
   if (!(a < radius())) return 0.0f;
   const double x = std::numbers::pi * a / radius();
-  const double w = 0.35875 + 0.48829 * std::cos(x) + 0.14128 * std::cos(2.0 * x) +
-                   0.01168 * std::cos(3.0 * x);
+  const double w =
+      0.35875 + 0.48829 * std::cos(x) + 0.14128 * std::cos(2.0 * x) + 0.01168 * std::cos(3.0 * x);
   return static_cast<float>(w);
 }
 

@@ -34,10 +34,10 @@ MipLevel decode_level0(const traces::Texture& texture) {
   const std::size_t count = std::size_t{texture.width} * texture.height;
   const std::size_t expected = count * bytes_per_texel(texture.format);
   if (texture.texels.size() != expected) {
-    throw std::invalid_argument("texture '" + texture.name + "': " +
-                                std::to_string(texture.texels.size()) + " texel bytes, expected " +
-                                std::to_string(expected) + " for " + std::to_string(texture.width) +
-                                "x" + std::to_string(texture.height));
+    throw std::invalid_argument(
+        "texture '" + texture.name + "': " + std::to_string(texture.texels.size()) +
+        " texel bytes, expected " + std::to_string(expected) + " for " +
+        std::to_string(texture.width) + "x" + std::to_string(texture.height));
   }
   MipLevel level{texture.width, texture.height, std::vector<glm::vec4>(count)};
   const std::uint8_t* bytes = texture.texels.data();
@@ -75,8 +75,8 @@ std::vector<std::vector<Tap>> box_taps(std::uint32_t src, std::uint32_t dst) {
     for (std::uint64_t k = lo / d; k * d < hi; ++k) {
       const std::uint64_t overlap = std::min(hi, (k + 1) * d) - std::max(lo, k * d);
       if (overlap > 0) {
-        taps[i].push_back({static_cast<std::uint32_t>(k),
-                           static_cast<double>(overlap) / static_cast<double>(s)});
+        taps[i].push_back(
+            {static_cast<std::uint32_t>(k), static_cast<double>(overlap) / static_cast<double>(s)});
       }
     }
   }
@@ -190,8 +190,8 @@ AnisotropicFootprint MipTexture::anisotropic_footprint(glm::vec2 duv_dx, glm::ve
   } else if (p_min * static_cast<float>(max_anisotropy) <= p_max) {
     fp.probes = max_anisotropy;
   } else {
-    fp.probes = std::clamp(static_cast<std::uint32_t>(std::ceil(p_max / p_min)), 1u,
-                           max_anisotropy);
+    fp.probes =
+        std::clamp(static_cast<std::uint32_t>(std::ceil(p_max / p_min)), 1u, max_anisotropy);
   }
   fp.lod = log2_footprint(p_max / static_cast<float>(fp.probes));
   return fp;

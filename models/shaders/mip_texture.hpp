@@ -55,24 +55,24 @@ struct MipLevel {
 
 // How an anisotropic read is taken (exposed for tests).
 struct AnisotropicFootprint {
-  std::uint32_t probes = 1;    // N, 1 .. max_anisotropy
-  float lod = 0.0f;            // λ of every probe (not clamped to the chain)
-  glm::vec2 major_uv{0.0f};    // the major derivative vector (uv units); probes span it
+  std::uint32_t probes = 1;  // N, 1 .. max_anisotropy
+  float lod = 0.0f;          // λ of every probe (not clamped to the chain)
+  glm::vec2 major_uv{0.0f};  // the major derivative vector (uv units); probes span it
 };
 
 class MipTexture {
  public:
   static constexpr std::uint32_t max_anisotropy = 16;
   static constexpr float max_derivative_uv = 1.0e6f;  // larger (or infinite) derivatives clamp
-  static constexpr float min_lod = -64.0f;             // the LOD of a zero footprint
+  static constexpr float min_lod = -64.0f;            // the LOD of a zero footprint
 
   // Throws std::invalid_argument for an empty texture or a texel array of the wrong size.
   explicit MipTexture(const traces::Texture& texture);
 
   // The filtered colour at uv for a footprint given by the derivatives of uv across one shading
   // cell in x and y (the lane differences of the shading quad).
-  glm::vec4 sample(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy,
-                   const traces::Sampler& sampler, FilterQuality quality) const;
+  glm::vec4 sample(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy, const traces::Sampler& sampler,
+                   FilterQuality quality) const;
 
   // The pieces of sample(), for tests and for the timing model's texel counts.
   float lod(glm::vec2 duv_dx, glm::vec2 duv_dy) const;  // isotropic λ, >= min_lod, unclamped above

@@ -18,8 +18,8 @@ double sine_cycles(double c, double f) {
 // The box average of sin(2πfs) over [c ± Δ/2], as a factor of sin(2πfc).
 double box_factor(double extent, double f) {
   const double x = std::numbers::pi * f * std::fabs(extent);
-  if (std::isnan(x)) return 1.0;      // NaN extent: treated as zero
-  if (std::isinf(x)) return 0.0;      // infinite footprint: the mean
+  if (std::isnan(x)) return 1.0;  // NaN extent: treated as zero
+  if (std::isinf(x)) return 0.0;  // infinite footprint: the mean
   return sinc(x);
 }
 

@@ -57,8 +57,8 @@ glm::vec4 shade(const ShadeInput& in, const ShadeContext& ctx) {
     case traces::ShaderKind::lambert:
       return {glm::vec3(unlit) * lambert_irradiance(in.normal, light_of(ctx)), unlit.a};
     case traces::ShaderKind::pattern: {
-      const float p = pattern_box_filtered(in.uv, pattern_footprint(in.duv_dx, in.duv_dy),
-                                           m.pattern_frequency);
+      const float p =
+          pattern_box_filtered(in.uv, pattern_footprint(in.duv_dx, in.duv_dy), m.pattern_frequency);
       return {glm::vec3(unlit) * p * lambert_irradiance(in.normal, light_of(ctx)), unlit.a};
     }
   }
@@ -72,8 +72,7 @@ QuadDerivatives quad_derivatives(const std::array<QuadLane, 4>& lanes) {
   return d;
 }
 
-std::array<glm::vec4, 4> shade_quad(const std::array<QuadLane, 4>& lanes,
-                                    const ShadeContext& ctx) {
+std::array<glm::vec4, 4> shade_quad(const std::array<QuadLane, 4>& lanes, const ShadeContext& ctx) {
   const QuadDerivatives d = quad_derivatives(lanes);
   std::array<glm::vec4, 4> out{};
   for (std::size_t i = 0; i < lanes.size(); ++i) {

@@ -131,7 +131,8 @@ const std::vector<Sample>& resolve_samples() {
 void resolve_samples_per_s(benchmark::State& state, PixelFilterSpec spec, bool general_path,
                            bool baseline) {
   glm::vec4 colours[16];
-  for (int k = 0; k < 16; ++k) colours[k] = glm::vec4(0.0625f * static_cast<float>(k), 0.5f, 0.25f, 1.0f);
+  for (int k = 0; k < 16; ++k)
+    colours[k] = glm::vec4(0.0625f * static_cast<float>(k), 0.5f, 0.25f, 1.0f);
   Framebuffer fb(512, 512, spec, glm::vec4(0.0f));
   const std::vector<Sample>& samples = resolve_samples();
   std::size_t i = 0;

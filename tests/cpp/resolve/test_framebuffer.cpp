@@ -27,11 +27,13 @@ std::vector<Sample> random_samples(std::uint32_t w, std::uint32_t h, std::size_t
   return samples;
 }
 
-const std::vector<PixelFilterSpec> specs = {
-    {PixelFilterKind::box, 0.5f},      {PixelFilterKind::box, 1.0f},
-    {PixelFilterKind::tent, 1.0f},     {PixelFilterKind::tent, 2.0f},
-    {PixelFilterKind::gaussian, 1.5f}, {PixelFilterKind::gaussian, 0.8f},
-    {PixelFilterKind::blackman_harris, 2.0f}};
+const std::vector<PixelFilterSpec> specs = {{PixelFilterKind::box, 0.5f},
+                                            {PixelFilterKind::box, 1.0f},
+                                            {PixelFilterKind::tent, 1.0f},
+                                            {PixelFilterKind::tent, 2.0f},
+                                            {PixelFilterKind::gaussian, 1.5f},
+                                            {PixelFilterKind::gaussian, 0.8f},
+                                            {PixelFilterKind::blackman_harris, 2.0f}};
 
 TEST(Framebuffer, ResolveOfAConstantColourIsThatColour) {
   const glm::vec4 c(0.2f, 0.4f, 0.6f, 0.8f);
@@ -58,15 +60,16 @@ TEST(Framebuffer, UnitBoxIsThePerPixelMean) {
   std::vector<int> count(w * h, 0);
   for (const Sample& s : samples) {
     fb.add_sample(s.x, s.y, s.rgba);
-    const auto p = static_cast<std::size_t>(std::floor(s.y)) * w +
-                   static_cast<std::size_t>(std::floor(s.x));
+    const auto p =
+        static_cast<std::size_t>(std::floor(s.y)) * w + static_cast<std::size_t>(std::floor(s.x));
     sum[p] += glm::dvec4(s.rgba);
     ++count[p];
   }
   const std::vector<glm::vec4> image = fb.resolve();
   ASSERT_EQ(image.size(), std::size_t{w} * h);
   for (std::size_t p = 0; p < image.size(); ++p) {
-    const glm::vec4 expected = count[p] == 0 ? glm::vec4(-1.0f) : glm::vec4(sum[p] / double(count[p]));
+    const glm::vec4 expected =
+        count[p] == 0 ? glm::vec4(-1.0f) : glm::vec4(sum[p] / double(count[p]));
     for (int k = 0; k < 4; ++k) EXPECT_NEAR(image[p][k], expected[k], 1e-6f) << p;
   }
 }
@@ -119,8 +122,8 @@ TEST(Framebuffer, FilteredResolveMatchesABruteForceSum) {
         glm::dvec4 sum(0.0);
         double wsum = 0.0;
         for (const Sample& s : samples) {
-          const double wt = filter->weight(static_cast<float>(i + 0.5 - s.x),
-                                           static_cast<float>(j + 0.5 - s.y));
+          const double wt =
+              filter->weight(static_cast<float>(i + 0.5 - s.x), static_cast<float>(j + 0.5 - s.y));
           sum += wt * glm::dvec4(s.rgba);
           wsum += wt;
         }
@@ -172,8 +175,13 @@ TEST(Framebuffer, SamplesOutsideOrNonFiniteAreDropped) {
   const float inf = std::numeric_limits<float>::infinity();
   for (const PixelFilterSpec& spec : specs) {
     Framebuffer fb(4, 4, spec, glm::vec4(0.0f));
-    for (const auto& [x, y] : {std::pair{nan, 1.0f}, {1.0f, nan}, {inf, 1.0f}, {-inf, -inf},
-                              {-10.0f, 1.0f}, {1.0f, 1e30f}, {-1e30f, 2.0f}}) {
+    for (const auto& [x, y] : {std::pair{nan, 1.0f},
+                               {1.0f, nan},
+                               {inf, 1.0f},
+                               {-inf, -inf},
+                               {-10.0f, 1.0f},
+                               {1.0f, 1e30f},
+                               {-1e30f, 2.0f}}) {
       fb.add_sample(x, y, glm::vec4(1.0f));
     }
     EXPECT_EQ(fb.samples_added(), 7u);

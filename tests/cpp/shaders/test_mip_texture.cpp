@@ -34,8 +34,8 @@ traces::Texture random_texture(std::uint32_t w, std::uint32_t h, std::uint32_t s
 
 TEST(MipChain, LevelSizesHalveDownToOneByOne) {
   const MipTexture tex(grey_texture(37, 23, [](auto, auto) { return 0.5f; }));
-  const std::vector<std::pair<std::uint32_t, std::uint32_t>> sizes = {
-      {37, 23}, {18, 11}, {9, 5}, {4, 2}, {2, 1}, {1, 1}};
+  const std::vector<std::pair<std::uint32_t, std::uint32_t>> sizes = {{37, 23}, {18, 11}, {9, 5},
+                                                                      {4, 2},   {2, 1},   {1, 1}};
   ASSERT_EQ(tex.level_count(), sizes.size());
   for (std::size_t k = 0; k < sizes.size(); ++k) {
     EXPECT_EQ(tex.level(k).width, sizes[k].first) << k;
@@ -64,13 +64,14 @@ TEST(MipChain, ConstantTextureStaysConstant) {
 // The area (box) filter conserves the mean exactly, for odd and non-power-of-two sizes too.
 TEST(MipChain, EveryLevelKeepsTheMeanOfLevelZero) {
   std::uint32_t seed = 1;
-  for (const auto& [w, h] : {std::pair{64u, 64u}, {37u, 23u}, {100u, 3u}, {5u, 1u}, {1u, 7u},
-                            {33u, 65u}}) {
+  for (const auto& [w, h] :
+       {std::pair{64u, 64u}, {37u, 23u}, {100u, 3u}, {5u, 1u}, {1u, 7u}, {33u, 65u}}) {
     const MipTexture tex(random_texture(w, h, seed++));
     const glm::dvec4 m0 = level_mean(tex.level(0));
     for (std::size_t k = 1; k < tex.level_count(); ++k) {
       const glm::dvec4 mk = level_mean(tex.level(k));
-      for (int c = 0; c < 4; ++c) EXPECT_NEAR(mk[c], m0[c], 1e-6) << w << "x" << h << " level " << k;
+      for (int c = 0; c < 4; ++c)
+        EXPECT_NEAR(mk[c], m0[c], 1e-6) << w << "x" << h << " level " << k;
     }
   }
 }
@@ -85,9 +86,8 @@ TEST(MipChain, OddSizesUseExactAreaWeights) {
   const MipTexture three(grey_texture(1, 3, [&](auto, std::uint32_t y) { return v[y]; }));
   EXPECT_NEAR(three.level(1).texels[0].r, (1 + 2 + 4) / 3.0f, 1e-6f);
   // Even sizes: the 2×2 box.
-  const MipTexture two(grey_texture(2, 2, [](std::uint32_t x, std::uint32_t y) {
-    return static_cast<float>(x + 2 * y);
-  }));
+  const MipTexture two(grey_texture(
+      2, 2, [](std::uint32_t x, std::uint32_t y) { return static_cast<float>(x + 2 * y); }));
   EXPECT_NEAR(two.level(1).texels[0].r, 1.5f, 1e-6f);
 }
 
@@ -114,7 +114,8 @@ TEST(MipLod, SampleReadsTheSelectedLevels) {
   // 1 texel -> level 0; 4 texels -> level 2.
   const glm::vec4 l0 = tex.sample(uv, {texel, 0}, {0, texel}, s, FilterQuality::bilinear_mip);
   EXPECT_EQ(l0, tex.sample_level(uv, 0, s, FilterMode::linear));
-  const glm::vec4 l2 = tex.sample(uv, {4 * texel, 0}, {0, 4 * texel}, s, FilterQuality::bilinear_mip);
+  const glm::vec4 l2 =
+      tex.sample(uv, {4 * texel, 0}, {0, 4 * texel}, s, FilterQuality::bilinear_mip);
   const glm::vec4 ref2 = tex.sample_level(uv, 2, s, FilterMode::linear);
   for (int c = 0; c < 4; ++c) EXPECT_NEAR(l2[c], ref2[c], 1e-6f);
   // λ = 1.5: halfway between levels 1 and 2.
@@ -162,7 +163,9 @@ TEST(Wrap, TexelIndices) {
 TEST(Wrap, CoordinatesOutsideTheUnitSquare) {
   const MipTexture tex(grey_texture(4, 1, [](std::uint32_t x, auto) { return float(x); }));
   const auto at = [&](float u, WrapMode mode) {
-    return tex.sample_level({u, 0.5f}, 0, sampler_of(mode, FilterMode::nearest), FilterMode::nearest).r;
+    return tex
+        .sample_level({u, 0.5f}, 0, sampler_of(mode, FilterMode::nearest), FilterMode::nearest)
+        .r;
   };
   EXPECT_EQ(at(1.1f, WrapMode::repeat), 0.0f);
   EXPECT_EQ(at(-0.1f, WrapMode::repeat), 3.0f);
@@ -182,10 +185,13 @@ TEST(Wrap, CoordinatesOutsideTheUnitSquare) {
   const MipTexture two(grey_texture(2, 1, [](std::uint32_t x, auto) { return float(x); }));
   EXPECT_NEAR(two.sample_level({0.0f, 0.5f}, 0, sampler_of(WrapMode::repeat), FilterMode::linear).r,
               0.5f, 1e-6f);
-  EXPECT_EQ(two.sample_level({0.0f, 0.5f}, 0, sampler_of(WrapMode::clamp_to_edge),
-                             FilterMode::linear).r, 0.0f);
-  EXPECT_NEAR(two.sample_level({1.0f, 0.5f}, 0, sampler_of(WrapMode::mirrored_repeat),
-                               FilterMode::linear).r, 1.0f, 1e-6f);
+  EXPECT_EQ(
+      two.sample_level({0.0f, 0.5f}, 0, sampler_of(WrapMode::clamp_to_edge), FilterMode::linear).r,
+      0.0f);
+  EXPECT_NEAR(
+      two.sample_level({1.0f, 0.5f}, 0, sampler_of(WrapMode::mirrored_repeat), FilterMode::linear)
+          .r,
+      1.0f, 1e-6f);
 }
 
 // A 2×2 texture t00 = 0, t10 = 1, t01 = 2, t11 = 4, read at uv = (0.375, 0.625): in texel space
@@ -193,7 +199,8 @@ TEST(Wrap, CoordinatesOutsideTheUnitSquare) {
 // (1 − fy)((1 − fx)·0 + fx·1) + fy((1 − fx)·2 + fx·4) = 0.0625 + 1.875 = 1.9375.
 TEST(Bilinear, WeightsMatchAHandComputation) {
   const float t[2][2] = {{0.0f, 1.0f}, {2.0f, 4.0f}};
-  const MipTexture tex(grey_texture(2, 2, [&](std::uint32_t x, std::uint32_t y) { return t[y][x]; }));
+  const MipTexture tex(
+      grey_texture(2, 2, [&](std::uint32_t x, std::uint32_t y) { return t[y][x]; }));
   const traces::Sampler s = sampler_of(WrapMode::clamp_to_edge);
   EXPECT_NEAR(tex.sample_level({0.375f, 0.625f}, 0, s, FilterMode::linear).r, 1.9375f, 1e-6f);
   EXPECT_NEAR(tex.sample_level({0.5f, 0.5f}, 0, s, FilterMode::linear).r, 1.75f, 1e-6f);
@@ -273,8 +280,8 @@ TEST(Anisotropic, AveragesAlongTheMajorAxisLikeABruteForceFootprintMean) {
   const float texel = 1.0f / 64.0f;
   struct Case {
     const MipTexture* tex;
-    glm::vec2 dx, dy;      // texels
-    bool along_stripes;    // the isotropic read must then blur where the anisotropic one keeps
+    glm::vec2 dx, dy;    // texels
+    bool along_stripes;  // the isotropic read must then blur where the anisotropic one keeps
   };
   const Case cases[] = {
       {&row_tex, {16, 0}, {0, 1}, true},         // footprint along the stripes
@@ -288,8 +295,8 @@ TEST(Anisotropic, AveragesAlongTheMajorAxisLikeABruteForceFootprintMean) {
   for (const Case& c : cases) {
     for (const float v_texels : {4.0f, 12.0f, 2.0f, 7.5f}) {
       SCOPED_TRACE("case " + std::to_string(index) + " v " + std::to_string(v_texels));
-      const glm::vec2 uv = c.tex == &col_tex ? glm::vec2(v_texels * texel, 0.5f)
-                                             : glm::vec2(0.5f, v_texels * texel);
+      const glm::vec2 uv =
+          c.tex == &col_tex ? glm::vec2(v_texels * texel, 0.5f) : glm::vec2(0.5f, v_texels * texel);
       const glm::vec2 dx = c.dx * texel;
       const glm::vec2 dy = c.dy * texel;
       const float aniso = c.tex->sample(uv, dx, dy, s, FilterQuality::anisotropic).r;
@@ -314,8 +321,8 @@ TEST(Sampling, NoNanForDegenerateDerivativesOrCoordinates) {
   const MipTexture tex(random_texture(37, 23, 11));
   const float inf = std::numeric_limits<float>::infinity();
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  const glm::vec2 derivs[] = {{0, 0}, {1e-30f, 0}, {1e30f, -1e30f}, {inf, 0}, {-inf, inf},
-                              {nan, 0}, {nan, nan}, {1.0f / 37, 0}};
+  const glm::vec2 derivs[] = {{0, 0},      {1e-30f, 0}, {1e30f, -1e30f}, {inf, 0},
+                              {-inf, inf}, {nan, 0},    {nan, nan},      {1.0f / 37, 0}};
   const glm::vec2 uvs[] = {{0.3f, 0.4f}, {1e30f, -1e30f}, {inf, 0}, {nan, 0.5f}, {-3.7f, 12.1f}};
   for (const WrapMode m : {WrapMode::repeat, WrapMode::clamp_to_edge, WrapMode::mirrored_repeat}) {
     for (const FilterMode f : {FilterMode::nearest, FilterMode::linear}) {
@@ -323,7 +330,8 @@ TEST(Sampling, NoNanForDegenerateDerivativesOrCoordinates) {
       for (const glm::vec2 uv : uvs) {
         for (const glm::vec2 dx : derivs) {
           for (const glm::vec2 dy : derivs) {
-            for (const FilterQuality q : {FilterQuality::bilinear_mip, FilterQuality::anisotropic}) {
+            for (const FilterQuality q :
+                 {FilterQuality::bilinear_mip, FilterQuality::anisotropic}) {
               const glm::vec4 c = tex.sample(uv, dx, dy, s, q);
               for (int k = 0; k < 4; ++k) {
                 ASSERT_TRUE(std::isfinite(c[k])) << uv.x << " " << dx.x << " " << dy.x;

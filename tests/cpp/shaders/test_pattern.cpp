@@ -78,7 +78,8 @@ TEST(Pattern, BoxFilteredMatchesNumericalIntegration) {
 
 TEST(Pattern, TendsToTheUnfilteredValueAsTheFootprintShrinks) {
   const float f = 5.0f;
-  for (const glm::vec2 uv : {glm::vec2(0.13f, 0.77f), glm::vec2(0.05f, 0.05f), glm::vec2(-3.3f, 9.1f)}) {
+  for (const glm::vec2 uv :
+       {glm::vec2(0.13f, 0.77f), glm::vec2(0.05f, 0.05f), glm::vec2(-3.3f, 9.1f)}) {
     EXPECT_EQ(pattern_box_filtered(uv, {0.0f, 0.0f}, f), pattern_value(uv, f));
     float previous_error = 1.0f;
     for (const float fp : {1e-1f, 1e-2f, 1e-3f, 1e-5f}) {
@@ -110,8 +111,10 @@ TEST(Pattern, TendsToTheMeanAsTheFootprintCoversManyPeriods) {
 TEST(Pattern, NoNanForDegenerateInput) {
   const float inf = std::numeric_limits<float>::infinity();
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (const glm::vec2 uv : {glm::vec2(0.1f, 0.2f), glm::vec2(1e30f, -1e30f), glm::vec2(inf, nan)}) {
-    for (const glm::vec2 fp : {glm::vec2(0.0f), glm::vec2(-0.1f, 0.2f), glm::vec2(inf), glm::vec2(nan)}) {
+  for (const glm::vec2 uv :
+       {glm::vec2(0.1f, 0.2f), glm::vec2(1e30f, -1e30f), glm::vec2(inf, nan)}) {
+    for (const glm::vec2 fp :
+         {glm::vec2(0.0f), glm::vec2(-0.1f, 0.2f), glm::vec2(inf), glm::vec2(nan)}) {
       for (const float f : {0.0f, 1.0f, 1e30f, inf, nan}) {
         const float p = pattern_box_filtered(uv, fp, f);
         EXPECT_TRUE(std::isfinite(p));

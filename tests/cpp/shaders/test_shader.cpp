@@ -24,9 +24,8 @@ traces::Material material(traces::ShaderKind kind, glm::vec4 base = glm::vec4(1.
 }
 
 TEST(Shader, UnlitMultipliesBaseTextureAndVertexColour) {
-  const MipTexture tex(test::float_texture(8, 8, [](auto, auto) {
-    return glm::vec4(0.5f, 0.25f, 1.0f, 0.8f);
-  }));
+  const MipTexture tex(
+      test::float_texture(8, 8, [](auto, auto) { return glm::vec4(0.5f, 0.25f, 1.0f, 0.8f); }));
   const traces::Material m = material(traces::ShaderKind::unlit, {0.5f, 1.0f, 0.25f, 1.0f});
   ShadeInput in;
   in.uv = {0.3f, 0.6f};
@@ -42,8 +41,9 @@ TEST(Shader, UnlitMultipliesBaseTextureAndVertexColour) {
   expect_vec4_near(shade(in, ctx), {0.5f, 0.5f, 0.25f, 0.5f}, 1e-6f);
 }
 
-// n = (0, 0, 2) -> n̂ = (0, 0, 1); l̂ = (0, 0.6, 0.8): n̂·l̂ = 0.8. Irradiance = 0.1 + (1, 0.9, 0.8)·0.8
-// = (0.9, 0.82, 0.74); × base (0.5, 0.5, 0.5) = (0.45, 0.41, 0.37), alpha 0.7 from the base.
+// n = (0, 0, 2) -> n̂ = (0, 0, 1); l̂ = (0, 0.6, 0.8): n̂·l̂ = 0.8. Irradiance = 0.1 + (1, 0.9,
+// 0.8)·0.8 = (0.9, 0.82, 0.74); × base (0.5, 0.5, 0.5) = (0.45, 0.41, 0.37), alpha 0.7 from the
+// base.
 TEST(Shader, LambertMatchesAHandComputation) {
   const traces::Material m = material(traces::ShaderKind::lambert, {0.5f, 0.5f, 0.5f, 0.7f});
   traces::DirectionalLight light;
@@ -73,8 +73,8 @@ TEST(Shader, ZeroOrBrokenNormalFallsBackToFacingTheViewer) {
   const glm::vec4 expected = shade(facing, ctx);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
-  for (const glm::vec3 n : {glm::vec3(0.0f), glm::vec3(1e-40f, 0, 0), glm::vec3(nan, 0, 1), glm::vec3(0, 1, nan),
-                            glm::vec3(inf, 0, 0)}) {
+  for (const glm::vec3 n : {glm::vec3(0.0f), glm::vec3(1e-40f, 0, 0), glm::vec3(nan, 0, 1),
+                            glm::vec3(0, 1, nan), glm::vec3(inf, 0, 0)}) {
     ShadeInput in;
     in.normal = n;
     expect_vec4_near(shade(in, ctx), expected, 0.0f);
@@ -127,8 +127,8 @@ TEST(Shader, QuadDerivativesAreTheLaneDifferences) {
   std::array<QuadLane, 4> lanes{};
   const glm::vec2 o(0.1f, 0.2f), ex(0.01f, 0.002f), ey(-0.003f, 0.02f);
   for (int k = 0; k < 4; ++k) {
-    lanes[static_cast<std::size_t>(k)].uv = o + static_cast<float>(k % 2) * ex +
-                                            static_cast<float>(k / 2) * ey;
+    lanes[static_cast<std::size_t>(k)].uv =
+        o + static_cast<float>(k % 2) * ex + static_cast<float>(k / 2) * ey;
   }
   const QuadDerivatives d = quad_derivatives(lanes);
   EXPECT_NEAR(d.duv_dx.x, ex.x, 1e-7f);
@@ -151,9 +151,8 @@ TEST(Shader, QuadDerivativesAreTheLaneDifferences) {
 }
 
 TEST(Shader, NoNanForDegenerateInputs) {
-  const MipTexture tex(test::grey_texture(16, 16, [](std::uint32_t x, std::uint32_t y) {
-    return static_cast<float>((x ^ y) & 1);
-  }));
+  const MipTexture tex(test::grey_texture(
+      16, 16, [](std::uint32_t x, std::uint32_t y) { return static_cast<float>((x ^ y) & 1); }));
   const float inf = std::numeric_limits<float>::infinity();
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const glm::vec2 derivs[] = {{0, 0}, {1e30f, 1e30f}, {inf, -inf}, {nan, 0}};

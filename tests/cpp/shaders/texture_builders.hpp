@@ -14,8 +14,9 @@
 namespace blursim::test {
 
 // An rgba32f texture whose texel (x, y) is f(x, y).
-inline traces::Texture float_texture(std::uint32_t w, std::uint32_t h,
-                                     const std::function<glm::vec4(std::uint32_t, std::uint32_t)>& f) {
+inline traces::Texture float_texture(
+    std::uint32_t w, std::uint32_t h,
+    const std::function<glm::vec4(std::uint32_t, std::uint32_t)>& f) {
   traces::Texture t;
   t.name = "test_" + std::to_string(w) + "x" + std::to_string(h);
   t.width = w;
