@@ -29,7 +29,9 @@ constexpr unsigned dim_lu = 2;
 constexpr unsigned dim_lv = 3;
 constexpr unsigned dim_t = 4;
 
-std::uint32_t hash32(std::uint64_t h) { return static_cast<std::uint32_t>(h >> 32); }
+std::uint32_t hash32(std::uint64_t h) {
+  return static_cast<std::uint32_t>(h >> 32);
+}
 
 // Fisher–Yates shuffle of 0..n−1 driven by a counter-based hash of (key, purpose, a, step).
 void shuffled_identity(std::span<std::uint8_t> perm, std::uint64_t key, std::uint64_t purpose,

@@ -54,7 +54,9 @@ double trapezoid_inverse_cdf(double xi, double tau) {
 // to the rim, the mass between r and the rim is (1/τ)·φ(s) with φ(s) = s² − (2/3)s³
 // (∫ 2ρ(1−ρ)/τ dρ from 1−s to 1), so g(1) = r₀² + φ(τ)/τ = r₀² + τ − (2/3)τ².
 
-double ramp_mass(double s) { return s * s - (2.0 / 3.0) * s * s * s; }
+double ramp_mass(double s) {
+  return s * s - (2.0 / 3.0) * s * s * s;
+}
 
 double tapered_disk_total(double tau) {
   const double r0 = 1.0 - tau;

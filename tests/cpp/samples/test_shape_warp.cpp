@@ -163,7 +163,7 @@ TEST(ShapeWarp, ConcentricMapIsAreaPreserving) {
   const int rings = 8;
   const int sectors = 16;
   const int n = 1 << 18;
-  std::vector<int> count(rings * sectors, 0);
+  std::vector<int> count(static_cast<std::size_t>(rings * sectors), 0);
   for (int i = 0; i < n; ++i) {
     const glm::dvec2 p = concentric_disk(
         {uniform(static_cast<std::uint64_t>(i), 4), uniform(static_cast<std::uint64_t>(i), 5)});
@@ -265,7 +265,7 @@ TEST(ShapeWarp, WarpedApertureSamplesFollowTheDensity) {
     const int rings = 24;
     const int sectors = 12;
     const int n = 1 << 19;
-    std::vector<int> count(rings * sectors, 0);
+    std::vector<int> count(static_cast<std::size_t>(rings * sectors), 0);
     for (int i = 0; i < n; ++i) {
       const glm::vec2 xi(uniform(static_cast<std::uint64_t>(i), 9),
                          uniform(static_cast<std::uint64_t>(i), 10));

@@ -11,7 +11,9 @@
 namespace blursim::models {
 namespace {
 
-double unit(std::uint32_t bits) { return static_cast<double>(bits) * 0x1p-32; }
+double unit(std::uint32_t bits) {
+  return static_cast<double>(bits) * 0x1p-32;
+}
 
 // Points 0..7 in direct (index-bit) order, worked out by hand from the Joe–Kuo initial values:
 // v₁..v₃ = (1/2, 1/4, 1/8), (1/2, 3/4, 5/8), (1/2, 3/4, 3/8), (1/2, 3/4, 1/8), (1/2, 1/4, 1/8).
