@@ -41,7 +41,9 @@ PixelFilter::PixelFilter(float radius) : radius_(radius) {
   }
 }
 
-float BoxFilter::weight_1d(float d) const { return (d > -radius() && d <= radius()) ? 1.0f : 0.0f; }
+float BoxFilter::weight_1d(float d) const {
+  return (d > -radius() && d <= radius()) ? 1.0f : 0.0f;
+}
 
 float TentFilter::weight_1d(float d) const {
   const float a = std::fabs(d);

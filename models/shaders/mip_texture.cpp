@@ -109,9 +109,13 @@ MipLevel downsample(const MipLevel& src) {
   return out;
 }
 
-float finite_or_zero(float v) { return std::isfinite(v) ? v : 0.0f; }
+float finite_or_zero(float v) {
+  return std::isfinite(v) ? v : 0.0f;
+}
 
-glm::vec2 sanitize_uv(glm::vec2 uv) { return {finite_or_zero(uv.x), finite_or_zero(uv.y)}; }
+glm::vec2 sanitize_uv(glm::vec2 uv) {
+  return {finite_or_zero(uv.x), finite_or_zero(uv.y)};
+}
 
 float sanitize_derivative(float d) {
   if (std::isnan(d)) return 0.0f;

@@ -6,7 +6,9 @@
 namespace blursim {
 namespace {
 
-double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
+double finite_or_zero(double v) {
+  return std::isfinite(v) ? v : 0.0;
+}
 
 // sin(2π·f·c) with the phase f·c reduced to [0, 1) in double.
 double sine_cycles(double c, double f) {

@@ -56,8 +56,8 @@ TEST(Framebuffer, UnitBoxIsThePerPixelMean) {
   const auto samples = random_samples(w, h, 500, 9);
   Framebuffer fb(w, h, PixelFilterSpec{}, glm::vec4(-1.0f));
   EXPECT_TRUE(fb.uses_box_fast_path());
-  std::vector<glm::dvec4> sum(w * h, glm::dvec4(0.0));
-  std::vector<int> count(w * h, 0);
+  std::vector<glm::dvec4> sum(std::size_t{w} * h, glm::dvec4(0.0));
+  std::vector<int> count(std::size_t{w} * h, 0);
   for (const Sample& s : samples) {
     fb.add_sample(s.x, s.y, s.rgba);
     const auto p =

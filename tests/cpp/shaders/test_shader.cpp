@@ -126,9 +126,10 @@ TEST(Shader, QuadDerivativesAreTheLaneDifferences) {
   // uv affine over the quad: uv = (0.1, 0.2) + x·(0.01, 0.002) + y·(−0.003, 0.02).
   std::array<QuadLane, 4> lanes{};
   const glm::vec2 o(0.1f, 0.2f), ex(0.01f, 0.002f), ey(-0.003f, 0.02f);
-  for (int k = 0; k < 4; ++k) {
-    lanes[static_cast<std::size_t>(k)].uv =
-        o + static_cast<float>(k % 2) * ex + static_cast<float>(k / 2) * ey;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const float x = (k & 1) != 0 ? 1.0f : 0.0f;  // lane order (0,0), (1,0), (0,1), (1,1)
+    const float y = (k & 2) != 0 ? 1.0f : 0.0f;
+    lanes[k].uv = o + x * ex + y * ey;
   }
   const QuadDerivatives d = quad_derivatives(lanes);
   EXPECT_NEAR(d.duv_dx.x, ex.x, 1e-7f);
