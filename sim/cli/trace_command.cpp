@@ -60,7 +60,8 @@ nlohmann::json frame_json(const blursim::traces::Frame& frame, std::size_t index
 
 void print_info_json(const std::string& file, const Trace& trace, const TraceFileInfo& info) {
   nlohmann::json frames = nlohmann::json::array();
-  for (std::size_t f = 0; f < trace.frames.size(); ++f) frames.push_back(frame_json(trace.frames[f], f));
+  for (std::size_t f = 0; f < trace.frames.size(); ++f)
+    frames.push_back(frame_json(trace.frames[f], f));
   const nlohmann::json out = {{"file", file},
                               {"file_size", info.file_size},
                               {"format_version", version_text(info)},
@@ -87,17 +88,17 @@ void print_info_text(const std::string& file, const Trace& trace, const TraceFil
   for (std::size_t f = 0; f < trace.frames.size(); ++f) {
     const auto& frame = trace.frames[f];
     const FrameSummary s = blursim::traces::summarize(frame);
-    std::cout << "  frame " << f << ": " << frame.width << "x" << frame.height << ", "
-              << frame.spp << " spp, " << plural(s.draws, "draw") << ", "
-              << plural(s.triangles, "triangle") << ", " << plural(s.vertices, "vertex")
-              << ", " << plural(frame.materials.size(), "material") << ", "
+    std::cout << "  frame " << f << ": " << frame.width << "x" << frame.height << ", " << frame.spp
+              << " spp, " << plural(s.draws, "draw") << ", " << plural(s.triangles, "triangle")
+              << ", " << plural(s.vertices, "vertex") << ", "
+              << plural(frame.materials.size(), "material") << ", "
               << plural(frame.textures.size(), "texture") << '\n';
     std::cout << "    effects: motion " << (frame.effects.motion ? "on" : "off") << ", defocus "
               << (frame.effects.defocus ? "on" : "off") << '\n';
     if (s.motion.vertices > 0) {
       std::cout << "    motion: max " << fixed(s.motion.max_px) << " px, mean "
-                << fixed(s.motion.mean_px) << " px over "
-                << plural(s.motion.vertices, "vertex") << " beyond the near plane\n";
+                << fixed(s.motion.mean_px) << " px over " << plural(s.motion.vertices, "vertex")
+                << " beyond the near plane\n";
     } else {
       std::cout << "    motion: no vertex beyond the near plane at both shutter times\n";
     }
@@ -139,7 +140,8 @@ void install(CLI::App& app) {
   trace->require_subcommand(1);
 
   // A missing file is bad input (exit 3, from the reader), not a usage error: no ExistingFile.
-  auto* info = trace->add_subcommand("info", "Summarise a trace: frames, draws, motion and defocus");
+  auto* info =
+      trace->add_subcommand("info", "Summarise a trace: frames, draws, motion and defocus");
   auto info_file = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   info->add_option("FILE", *info_file, "Trace file (.btrace)")->required();
@@ -147,7 +149,8 @@ void install(CLI::App& app) {
   info->callback([info_file, json] { run_info(*info_file, *json); });
 
   auto* validate = trace->add_subcommand(
-      "validate", "Read and check a trace; print \"ok\" and a summary, or exit 3 naming the damage");
+      "validate",
+      "Read and check a trace; print \"ok\" and a summary, or exit 3 naming the damage");
   auto validate_file = std::make_shared<std::string>();
   validate->add_option("FILE", *validate_file, "Trace file (.btrace)")->required();
   validate->callback([validate_file] { run_validate(*validate_file); });

@@ -42,7 +42,8 @@ Draw make_grid(std::uint32_t index) {
   for (std::uint32_t j = 0; j + 1 < kGridSide; ++j) {
     for (std::uint32_t i = 0; i + 1 < kGridSide; ++i) {
       const std::uint32_t a = j * kGridSide + i;
-      draw.indices.insert(draw.indices.end(), {a, a + 1, a + kGridSide, a + 1, a + kGridSide + 1, a + kGridSide});
+      draw.indices.insert(draw.indices.end(),
+                          {a, a + 1, a + kGridSide, a + 1, a + kGridSide + 1, a + kGridSide});
     }
   }
   return draw;
@@ -64,11 +65,12 @@ const Trace& synthetic_trace() {
 }
 
 std::filesystem::path bench_file(bool compress) {
-  return std::filesystem::temp_directory_path() /
-         ("blursim-bench-" + std::to_string(::getpid()) + (compress ? "-zstd" : "-raw") + ".btrace");
+  return std::filesystem::temp_directory_path() / ("blursim-bench-" + std::to_string(::getpid()) +
+                                                   (compress ? "-zstd" : "-raw") + ".btrace");
 }
 
-void set_counters(benchmark::State& state, const std::filesystem::path& file, std::uint64_t payload) {
+void set_counters(benchmark::State& state, const std::filesystem::path& file,
+                  std::uint64_t payload) {
   const auto size = std::filesystem::file_size(file);
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * payload));
   state.counters["file_MB"] = static_cast<double>(size) / 1e6;

@@ -32,7 +32,8 @@ struct DecompressionContext {
   DecompressionContext& operator=(const DecompressionContext&) = delete;
 };
 
-constexpr std::string_view kRebuild = "the chunk is damaged; rebuild the trace with `blursim trace build`";
+constexpr std::string_view kRebuild =
+    "the chunk is damaged; rebuild the trace with `blursim trace build`";
 
 }  // namespace
 
@@ -65,7 +66,9 @@ ZstdCompressor::ZstdCompressor(int level) : context_(ZSTD_createCCtx()), level_(
   }
 }
 
-ZstdCompressor::~ZstdCompressor() { ZSTD_freeCCtx(static_cast<ZSTD_CCtx*>(context_)); }
+ZstdCompressor::~ZstdCompressor() {
+  ZSTD_freeCCtx(static_cast<ZSTD_CCtx*>(context_));
+}
 
 void ZstdCompressor::compress(std::span<const std::uint8_t> payload,
                               std::vector<std::uint8_t>& out) {
@@ -73,8 +76,9 @@ void ZstdCompressor::compress(std::span<const std::uint8_t> payload,
   const std::size_t bound = ZSTD_compressBound(payload.size());
   out.resize(start + bound);
   // One-shot compression records the content size in the frame header, which the reader checks.
-  const std::size_t written = ZSTD_compressCCtx(static_cast<ZSTD_CCtx*>(context_), out.data() + start,
-                                                bound, payload.data(), payload.size(), level_);
+  const std::size_t written =
+      ZSTD_compressCCtx(static_cast<ZSTD_CCtx*>(context_), out.data() + start, bound,
+                        payload.data(), payload.size(), level_);
   if (ZSTD_isError(written)) {
     throw std::runtime_error(std::string("zstd compression failed: ") + ZSTD_getErrorName(written));
   }
@@ -85,8 +89,8 @@ PayloadBuffer decompress_payload(std::span<const std::uint8_t> stored, std::uint
                                  const Location& where) {
   const unsigned long long content = ZSTD_getFrameContentSize(stored.data(), stored.size());
   if (content == ZSTD_CONTENTSIZE_ERROR) {
-    fail(where, std::nullopt, "", "the chunk is flagged zstd but its stored bytes are not a zstd frame",
-         kRebuild);
+    fail(where, std::nullopt, "",
+         "the chunk is flagged zstd but its stored bytes are not a zstd frame", kRebuild);
   }
   if (content == ZSTD_CONTENTSIZE_UNKNOWN) {
     fail(where, std::nullopt, "",

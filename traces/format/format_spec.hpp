@@ -81,14 +81,22 @@ inline constexpr std::uint32_t kKnownEffects = kEffectMotion | kEffectDefocus;
 
 // Vertex arrays are copied in bulk, so the in-memory Vertex must be the 68-byte file record.
 static_assert(sizeof(Vertex) == kVertexSize, "Vertex must have no padding");
-static_assert(offsetof(Vertex, clip_open) == kVertexClipOpen && offsetof(Vertex, clip_close) == kVertexClipClose &&
-              offsetof(Vertex, normal) == kVertexNormal && offsetof(Vertex, uv) == kVertexUv &&
-              offsetof(Vertex, color) == kVertexColor, "Vertex fields must follow the file record");
+static_assert(offsetof(Vertex, clip_open) == kVertexClipOpen &&
+                  offsetof(Vertex, clip_close) == kVertexClipClose &&
+                  offsetof(Vertex, normal) == kVertexNormal && offsetof(Vertex, uv) == kVertexUv &&
+                  offsetof(Vertex, color) == kVertexColor,
+              "Vertex fields must follow the file record");
 static_assert(sizeof(std::uint32_t) == kIndexSize);
 
-constexpr std::size_t padded4(std::size_t n) { return (n + 3) & ~std::size_t{3}; }
-constexpr std::uint64_t padded8(std::uint64_t n) { return (n + 7) & ~std::uint64_t{7}; }
+constexpr std::size_t padded4(std::size_t n) {
+  return (n + 3) & ~std::size_t{3};
+}
+constexpr std::uint64_t padded8(std::uint64_t n) {
+  return (n + 7) & ~std::uint64_t{7};
+}
 // Bytes a string of n bytes takes: the length, the bytes, the padding.
-constexpr std::size_t string_size(std::size_t n) { return 4 + padded4(n); }
+constexpr std::size_t string_size(std::size_t n) {
+  return 4 + padded4(n);
+}
 
 }  // namespace blursim::traces::spec

@@ -13,10 +13,10 @@ namespace blursim::traces {
 
 struct ChunkRef {
   std::uint32_t type = 0;
-  std::uint32_t index = 0;             // position among the file's chunks, from 0
-  std::uint64_t header_offset = 0;     // file offset of the chunk header
-  std::uint64_t payload_offset = 0;    // file offset of the stored bytes
-  bool compressed = false;             // payload offsets then count in the decompressed payload
+  std::uint32_t index = 0;           // position among the file's chunks, from 0
+  std::uint64_t header_offset = 0;   // file offset of the chunk header
+  std::uint64_t payload_offset = 0;  // file offset of the stored bytes
+  bool compressed = false;           // payload offsets then count in the decompressed payload
 };
 
 struct Location {

@@ -39,16 +39,15 @@ void PayloadReader::require_array(std::uint64_t count, std::uint64_t element_siz
   if (element_size != 0 && count > remaining() / element_size) {
     fail(where_, count_offset, count_field,
          "count " + std::to_string(count) + " needs " + std::to_string(element_size) +
-             " bytes each but only " + std::to_string(remaining()) +
-             " bytes remain in the payload",
+             " bytes each but only " + std::to_string(remaining()) + " bytes remain in the payload",
          "the count is damaged or the writer is broken; rebuild the trace");
   }
 }
 
 void PayloadReader::finish(bool tail_allowed) const {
   if (remaining() != 0 && !tail_allowed) {
-    fail(where_, offset_, "", std::to_string(remaining()) +
-                                  " unexpected bytes after the last field of the chunk",
+    fail(where_, offset_, "",
+         std::to_string(remaining()) + " unexpected bytes after the last field of the chunk",
          "the chunk is damaged or was written by a broken writer; rebuild the trace");
   }
 }

@@ -94,16 +94,17 @@ class TraceDecoder {
     const auto crc = crc32_of(bytes_.first(28));
     if (crc != stored_crc) {
       fail_in_file(name_, 28, "file header",
-                   "header CRC32 mismatch (stored " + hex32(stored_crc) + ", computed " + hex32(crc) +
-                       "): the header is damaged",
+                   "header CRC32 mismatch (stored " + hex32(stored_crc) + ", computed " +
+                       hex32(crc) + "): the header is damaged",
                    kCopyAgain);
     }
     const std::string version = std::to_string(major) + "." + std::to_string(minor);
     const std::string ours = std::to_string(spec::kVersionMajor) + ".x";
     if (major > spec::kVersionMajor) {
-      fail_in_file(name_, 8, "version_major",
-                   "format version " + version + " is newer than this blursim reads (" + ours + ")",
-                   "upgrade blursim, or rebuild the trace with this blursim's `blursim trace build`");
+      fail_in_file(
+          name_, 8, "version_major",
+          "format version " + version + " is newer than this blursim reads (" + ours + ")",
+          "upgrade blursim, or rebuild the trace with this blursim's `blursim trace build`");
     }
     if (major < spec::kVersionMajor) {
       fail_in_file(name_, 8, "version_major",
@@ -120,7 +121,8 @@ class TraceDecoder {
     if (declared_size_ < spec::kFileHeaderSize ||
         chunk_count_ > (declared_size_ - spec::kFileHeaderSize) / spec::kChunkHeaderSize) {
       fail_in_file(name_, 24, "chunk_count",
-                   std::to_string(chunk_count_) + " chunks cannot fit in the declared file size of " +
+                   std::to_string(chunk_count_) +
+                       " chunks cannot fit in the declared file size of " +
                        std::to_string(declared_size_) + " bytes",
                    "the header is damaged; rebuild the trace");
     }
@@ -133,15 +135,15 @@ class TraceDecoder {
 
   [[noreturn]] void truncated(std::uint64_t at, const std::string& what) const {
     fail_in_file(name_, at, what,
-                 "the file ends at byte " + std::to_string(bytes_.size()) + " but its header says " +
-                     std::to_string(declared_size_) + " bytes: the file is truncated",
+                 "the file ends at byte " + std::to_string(bytes_.size()) +
+                     " but its header says " + std::to_string(declared_size_) +
+                     " bytes: the file is truncated",
                  kCopyAgain);
   }
 
   static bool known_type(std::uint32_t type) {
-    return type == spec::kChunkTrace || type == spec::kChunkFrame ||
-           type == spec::kChunkTexture || type == spec::kChunkMaterials ||
-           type == spec::kChunkDraw;
+    return type == spec::kChunkTrace || type == spec::kChunkFrame || type == spec::kChunkTexture ||
+           type == spec::kChunkMaterials || type == spec::kChunkDraw;
   }
 
   std::uint32_t chunks_left() const { return chunk_count_ - next_index_; }
@@ -161,7 +163,8 @@ class TraceDecoder {
     const ChunkHeader header = decode_chunk_header(bytes_.data() + offset_);
     const std::uint32_t crc = crc32_of(bytes_.subspan(offset_, 28));
     if (crc != header.header_crc32) {
-      fail_in_file(name_, offset_, label + " header (type as read: " + spec::fourcc_name(header.type) + ")",
+      fail_in_file(name_, offset_,
+                   label + " header (type as read: " + spec::fourcc_name(header.type) + ")",
                    "chunk header CRC32 mismatch (stored " + hex32(header.header_crc32) +
                        ", computed " + hex32(crc) + "): the header is damaged",
                    kCopyAgain);
@@ -283,7 +286,8 @@ class TraceDecoder {
     frame.spp = in.read<std::uint32_t>("spp");
     const auto effects = in.read<std::uint32_t>("effects");
     if ((effects & ~spec::kKnownEffects) != 0) {
-      fail(in.where(), 12, "effects", "unknown effect bits " + hex32(effects & ~spec::kKnownEffects),
+      fail(in.where(), 12, "effects",
+           "unknown effect bits " + hex32(effects & ~spec::kKnownEffects),
            "upgrade blursim, or rebuild a damaged trace");
     }
     frame.effects.motion = (effects & spec::kEffectMotion) != 0;
@@ -324,7 +328,8 @@ class TraceDecoder {
   Texture read_texture(std::uint32_t f, std::uint32_t t) {
     Texture texture;
     Chunk chunk = next_chunk(spec::kChunkTexture, object_name(f, "texture", t, ""));
-    PayloadReader in(chunk.payload, Location{std::string(name_), chunk.ref, object_name(f, "texture", t, "")});
+    PayloadReader in(chunk.payload,
+                     Location{std::string(name_), chunk.ref, object_name(f, "texture", t, "")});
     const auto texel_bytes = in.read<std::uint64_t>("texel_bytes");
     texture.width = in.read<std::uint32_t>("width");
     texture.height = in.read<std::uint32_t>("height");
@@ -340,8 +345,10 @@ class TraceDecoder {
   }
 
   void read_materials(std::uint32_t f, std::uint32_t material_count, Frame& frame) {
-    Chunk chunk = next_chunk(spec::kChunkMaterials, "the materials of " + object_name(f, "", 0, ""));
-    PayloadReader in(chunk.payload, Location{std::string(name_), chunk.ref, object_name(f, "", 0, "") + " materials"});
+    Chunk chunk =
+        next_chunk(spec::kChunkMaterials, "the materials of " + object_name(f, "", 0, ""));
+    PayloadReader in(chunk.payload, Location{std::string(name_), chunk.ref,
+                                             object_name(f, "", 0, "") + " materials"});
     const auto count = in.read<std::uint32_t>("count");
     if (count != material_count) {
       fail(in.where(), 0, "count",
@@ -372,7 +379,8 @@ class TraceDecoder {
   Draw read_draw(std::uint32_t f, std::uint32_t d, const Frame& frame) {
     Draw draw;
     Chunk chunk = next_chunk(spec::kChunkDraw, object_name(f, "draw", d, ""));
-    PayloadReader in(chunk.payload, Location{std::string(name_), chunk.ref, object_name(f, "draw", d, "")});
+    PayloadReader in(chunk.payload,
+                     Location{std::string(name_), chunk.ref, object_name(f, "draw", d, "")});
     draw.material = in.read<std::uint32_t>("material");
     const auto vertex_count = in.read<std::uint32_t>("vertex_count");
     const auto index_count = in.read<std::uint32_t>("index_count");
@@ -381,7 +389,8 @@ class TraceDecoder {
     in.require_array(vertex_count, spec::kVertexSize, "vertex_count", 4);
     // Vertex is the file record (format_spec.hpp), so the array is one copy.
     draw.vertices.resize(vertex_count);
-    in.read_bytes(draw.vertices.data(), std::uint64_t{vertex_count} * spec::kVertexSize, "vertices");
+    in.read_bytes(draw.vertices.data(), std::uint64_t{vertex_count} * spec::kVertexSize,
+                  "vertices");
     in.require_array(index_count, spec::kIndexSize, "index_count", 8);
     draw.indices.resize(index_count);
     in.read_bytes(draw.indices.data(), std::uint64_t{index_count} * spec::kIndexSize, "indices");
@@ -446,7 +455,8 @@ Trace read_trace(const std::filesystem::path& path, TraceFileInfo* info) {
   };
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) throw cannot("it is a directory");
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "rb"), &std::fclose);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "rb"),
+                                                       &std::fclose);
   if (!file) throw cannot(std::strerror(errno));
   const auto size = std::filesystem::file_size(path, error);
   if (error) throw cannot(error.message());

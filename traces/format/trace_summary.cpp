@@ -12,8 +12,7 @@ glm::dvec2 screen_position_px(const glm::vec4& clip, std::uint32_t width, std::u
 }
 
 double coc_radius_px(double w, const Camera& camera, std::uint32_t width) {
-  return 0.5 * width * camera.proj_x * camera.lens_radius *
-         (1.0 / camera.focus_distance - 1.0 / w);
+  return 0.5 * width * camera.proj_x * camera.lens_radius * (1.0 / camera.focus_distance - 1.0 / w);
 }
 
 FrameSummary summarize(const Frame& frame) {
@@ -37,8 +36,8 @@ FrameSummary summarize(const Frame& frame) {
         motion_sum += moved;
         summary.motion.max_px = std::max(summary.motion.max_px, moved);
       }
-      for (const auto& [visible, w] : {std::pair{open_visible, v.clip_open.w},
-                                       std::pair{close_visible, v.clip_close.w}}) {
+      for (const auto& [visible, w] :
+           {std::pair{open_visible, v.clip_open.w}, std::pair{close_visible, v.clip_close.w}}) {
         if (!visible) continue;
         const double radius = std::abs(coc_radius_px(w, frame.camera, frame.width));
         ++summary.coc.positions;

@@ -89,7 +89,8 @@ void validate_frame_count(std::size_t frame_count, const Location& where) {
 }
 
 void validate_frame_parameters(const Frame& frame, const Location& where) {
-  const std::string viewport_limit = "must be in [1, " + std::to_string(spec::kMaxViewportSide) + "]";
+  const std::string viewport_limit =
+      "must be in [1, " + std::to_string(spec::kMaxViewportSide) + "]";
   check(frame.width >= 1 && frame.width <= spec::kMaxViewportSide, where, 0, "width",
         "is " + std::to_string(frame.width) + ", " + viewport_limit);
   check(frame.height >= 1 && frame.height <= spec::kMaxViewportSide, where, 4, "height",
@@ -137,13 +138,15 @@ void validate_texture(const Texture& texture, const Location& where) {
         "is " + std::to_string(texture.height) + ", " + side_limit,
         "resize the image in the scene (or fix the importer) and rebuild the trace");
   check_enum(texture.format, 2, where, 16, "format", "0 rgba8_srgb, 1 rgba32f");
-  const std::uint64_t expected = std::uint64_t{texture.width} * texture.height * texel_size(texture.format);
+  const std::uint64_t expected =
+      std::uint64_t{texture.width} * texture.height * texel_size(texture.format);
   check(texture.texels.size() == expected, where, 0, "texel_bytes",
         "is " + std::to_string(texture.texels.size()) + " bytes, but " +
             std::to_string(texture.width) + "x" + std::to_string(texture.height) + " texels need " +
             std::to_string(expected));
   if (texture.format == TexelFormat::rgba32f) {
-    const std::uint64_t texels_offset = spec::kTextureFixedSize + spec::string_size(texture.name.size());
+    const std::uint64_t texels_offset =
+        spec::kTextureFixedSize + spec::string_size(texture.name.size());
     for (std::uint64_t i = 0; i < texture.texels.size(); i += 4) {
       float value;
       std::memcpy(&value, texture.texels.data() + i, 4);
@@ -203,15 +206,14 @@ void validate_draw(const Draw& draw, std::size_t material_count, const Location&
   for (std::size_t i = 0; i < draw.vertices.size(); ++i) {
     const Vertex& v = draw.vertices[i];
     // The common case is all finite: test it cheaply, and name the component only on failure.
-    const bool finite = std::isfinite(v.clip_open.x) && std::isfinite(v.clip_open.y) &&
-                        std::isfinite(v.clip_open.z) && std::isfinite(v.clip_open.w) &&
-                        std::isfinite(v.clip_close.x) && std::isfinite(v.clip_close.y) &&
-                        std::isfinite(v.clip_close.z) && std::isfinite(v.clip_close.w) &&
-                        std::isfinite(v.normal.x) && std::isfinite(v.normal.y) &&
-                        std::isfinite(v.normal.z) && std::isfinite(v.uv.x) &&
-                        std::isfinite(v.uv.y) && std::isfinite(v.color.r) &&
-                        std::isfinite(v.color.g) && std::isfinite(v.color.b) &&
-                        std::isfinite(v.color.a);
+    const bool finite =
+        std::isfinite(v.clip_open.x) && std::isfinite(v.clip_open.y) &&
+        std::isfinite(v.clip_open.z) && std::isfinite(v.clip_open.w) &&
+        std::isfinite(v.clip_close.x) && std::isfinite(v.clip_close.y) &&
+        std::isfinite(v.clip_close.z) && std::isfinite(v.clip_close.w) &&
+        std::isfinite(v.normal.x) && std::isfinite(v.normal.y) && std::isfinite(v.normal.z) &&
+        std::isfinite(v.uv.x) && std::isfinite(v.uv.y) && std::isfinite(v.color.r) &&
+        std::isfinite(v.color.g) && std::isfinite(v.color.b) && std::isfinite(v.color.a);
     if (finite) continue;
     const std::uint64_t at = vertices_offset + i * spec::kVertexSize;
     const std::string prefix = "vertices[" + std::to_string(i) + "]";

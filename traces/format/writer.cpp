@@ -95,7 +95,9 @@ class FileBuilder {
   bool any_compressed_ = false;
 };
 
-std::uint32_t count32(std::size_t n) { return static_cast<std::uint32_t>(n); }  // validated
+std::uint32_t count32(std::size_t n) {
+  return static_cast<std::uint32_t>(n);
+}  // validated
 
 void write_frame(FileBuilder& out, const Frame& frame) {
   out.begin_chunk(spec::kChunkFrame);

@@ -36,7 +36,8 @@ inline Texture make_texture(std::string name, std::uint32_t width, std::uint32_t
       std::memcpy(t.texels.data() + 4 * i, &value, 4);
     }
   } else {
-    for (std::size_t i = 0; i < t.texels.size(); ++i) t.texels[i] = static_cast<std::uint8_t>(i * 37);
+    for (std::size_t i = 0; i < t.texels.size(); ++i)
+      t.texels[i] = static_cast<std::uint8_t>(i * 37);
   }
   return t;
 }
@@ -54,7 +55,8 @@ inline Draw make_draw(std::string name, std::uint32_t material, std::uint32_t tr
     v.color = {1.0f, 0.5f, 0.25f, 1.0f};
     d.vertices.push_back(v);
   }
-  for (std::uint32_t t = 0; t < triangles; ++t) d.indices.insert(d.indices.end(), {0, t + 1, t + 2});
+  for (std::uint32_t t = 0; t < triangles; ++t)
+    d.indices.insert(d.indices.end(), {0, t + 1, t + 2});
   // Values a text format would lose: negative zero, a denormal, w behind the camera (valid).
   d.vertices[0].clip_open.z = -0.0f;
   d.vertices[0].uv.x = std::numeric_limits<float>::denorm_min();
@@ -69,7 +71,8 @@ inline Frame make_frame(std::uint32_t seed) {
   f.height = 48;
   f.spp = 16;
   f.camera = {1.5f, 2.0f, 0.1f, 0.05f, 3.0f};
-  f.shutter = {0.0f, 1.0f / 48.0f, ShutterShape::tapered_box, 0.2f, ApertureShape::tapered_disk, 0.1f};
+  f.shutter = {0.0f, 1.0f / 48.0f, ShutterShape::tapered_box, 0.2f, ApertureShape::tapered_disk,
+               0.1f};
   f.light = {{0.0f, 0.6f, 0.8f}, {1.0f, 0.9f, 0.8f}, {0.05f, 0.05f, 0.1f}};
   f.effects = {true, seed % 2 == 0};
   f.background = {0.1f, 0.2f, 0.3f};
@@ -158,8 +161,8 @@ inline void expect_same(const Trace& a, const Trace& b) {
       EXPECT_EQ(p.material, q.material);
       EXPECT_EQ(p.indices, q.indices);
       ASSERT_EQ(p.vertices.size(), q.vertices.size());
-      EXPECT_EQ(0, std::memcmp(p.vertices.data(), q.vertices.data(),
-                               p.vertices.size() * sizeof(Vertex)))
+      EXPECT_EQ(
+          0, std::memcmp(p.vertices.data(), q.vertices.data(), p.vertices.size() * sizeof(Vertex)))
           << at << " draw " << d << " vertices differ bitwise";
     }
   }

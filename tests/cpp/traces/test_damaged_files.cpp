@@ -13,7 +13,9 @@
 namespace blursim::traces::test {
 namespace {
 
-Bytes raw_sample() { return encode_trace(make_sample_trace(), {false, 3}); }
+Bytes raw_sample() {
+  return encode_trace(make_sample_trace(), {false, 3});
+}
 // Small enough for the exhaustive tests (every offset, every byte), large enough that zstd pays.
 Bytes zstd_sample() {
   Trace trace = make_sample_trace();
@@ -37,7 +39,8 @@ TEST(DamagedTrace, TruncatedAtAnyOffset) {
     for (std::size_t size = 1; size < whole.size(); size += size < 256 ? 1 : 11) {
       const Bytes cut(whole.begin(), whole.begin() + static_cast<std::ptrdiff_t>(size));
       const std::string message = error_of(cut);
-      ASSERT_NE(message.find("truncated"), std::string::npos) << "cut at " << size << ": " << message;
+      ASSERT_NE(message.find("truncated"), std::string::npos)
+          << "cut at " << size << ": " << message;
       ASSERT_NE(message.find("bad.btrace"), std::string::npos) << message;
     }
   }
@@ -317,9 +320,10 @@ TEST(InvalidTrace, FrameParameters) {
     float value;
     std::string field;
   };
-  for (const Case& c : {Case{24, 0.0f, "camera.near"}, Case{28, -1.0f, "camera.lens_radius"},
-                        Case{32, INFINITY, "camera.focus_distance"},
-                        Case{48, 1.5f, "shutter.taper"}, Case{100, std::nanf(""), "background.y"}}) {
+  for (const Case& c :
+       {Case{24, 0.0f, "camera.near"}, Case{28, -1.0f, "camera.lens_radius"},
+        Case{32, INFINITY, "camera.focus_distance"}, Case{48, 1.5f, "shutter.taper"},
+        Case{100, std::nanf(""), "background.y"}}) {
     Bytes bytes = raw_sample();
     poke(bytes, find_chunk(bytes, "FRAM").payload + c.offset, c.value);
     reseal(bytes);

@@ -45,7 +45,8 @@ TEST(TraceRoundTrip, CompressedIsExactAndSmaller) {
 
 TEST(TraceRoundTrip, EveryZstdLevelReadsBack) {
   const Trace trace = make_sample_trace();
-  for (int level : {1, 9, 19}) expect_same(trace, decode_trace(encode_trace(trace, {true, level}), "x"));
+  for (int level : {1, 9, 19})
+    expect_same(trace, decode_trace(encode_trace(trace, {true, level}), "x"));
 }
 
 TEST(TraceRoundTrip, ThroughFiles) {
@@ -61,7 +62,8 @@ TEST(TraceRoundTrip, ThroughFiles) {
 TEST(TraceRoundTrip, SpecialFloatsAndVerticesBehindTheCamera) {
   Trace trace = make_sample_trace();
   Vertex& v = trace.frames[0].draws[0].vertices[2];
-  v.clip_open = {std::numeric_limits<float>::max(), -std::numeric_limits<float>::min(), -0.0f, 0.0f};
+  v.clip_open = {std::numeric_limits<float>::max(), -std::numeric_limits<float>::min(), -0.0f,
+                 0.0f};
   v.clip_close.w = -1e30f;  // behind the camera: valid geometry
   const Trace back = decode_trace(encode_trace(trace, kRaw), "x");
   expect_same(trace, back);

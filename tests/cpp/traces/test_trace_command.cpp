@@ -46,7 +46,8 @@ TEST(TraceCommand, ValidateDamagedExitsThreeNamingChunkAndField) {
 TEST(TraceCommand, MissingFileExitsThreeNamingIt) {
   ScratchDir dir;
   for (const char* sub : {"validate", "info"}) {
-    const CommandResult r = run_blursim(dir, std::string("trace ") + sub + " /no/such/scene.btrace");
+    const CommandResult r =
+        run_blursim(dir, std::string("trace ") + sub + " /no/such/scene.btrace");
     EXPECT_EQ(r.exit_code, 3) << sub;
     EXPECT_MENTIONS(r.err, "/no/such/scene.btrace");
   }

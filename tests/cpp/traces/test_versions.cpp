@@ -8,7 +8,9 @@
 namespace blursim::traces::test {
 namespace {
 
-std::vector<RawChunk> sample_chunks() { return split(encode_trace(make_sample_trace(), {false, 3})); }
+std::vector<RawChunk> sample_chunks() {
+  return split(encode_trace(make_sample_trace(), {false, 3}));
+}
 
 TEST(TraceVersion, NewerMajorIsAClearError) {
   const std::string message = error_of(assemble(sample_chunks(), 2, 0));
@@ -25,7 +27,8 @@ TEST(TraceVersion, OlderMajorAsksForARebuild) {
 
 TEST(TraceVersion, NewerMinorIsReadIgnoringItsAdditions) {
   auto chunks = sample_chunks();
-  for (RawChunk& chunk : chunks) chunk.payload.insert(chunk.payload.end(), {1, 2, 3, 4, 5, 6, 7, 8});
+  for (RawChunk& chunk : chunks)
+    chunk.payload.insert(chunk.payload.end(), {1, 2, 3, 4, 5, 6, 7, 8});
   chunks.insert(chunks.begin() + 1, RawChunk{"ANIM", 2, Bytes(40, 9)});
   Bytes bytes = assemble(chunks, 1, 3);
   poke(bytes, 12, std::uint32_t{1u << 7});  // a file flag from the future

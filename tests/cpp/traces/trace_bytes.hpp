@@ -50,8 +50,11 @@ inline std::vector<ChunkView> list_chunks(const Bytes& bytes) {
   const auto count = peek<std::uint32_t>(bytes, 24);
   std::size_t at = 32;
   for (std::uint32_t i = 0; i < count; ++i) {
-    ChunkView c{at, at + 32, fourcc_text(peek<std::uint32_t>(bytes, at)),
-                peek<std::uint32_t>(bytes, at + 4), peek<std::uint64_t>(bytes, at + 8),
+    ChunkView c{at,
+                at + 32,
+                fourcc_text(peek<std::uint32_t>(bytes, at)),
+                peek<std::uint32_t>(bytes, at + 4),
+                peek<std::uint64_t>(bytes, at + 8),
                 peek<std::uint64_t>(bytes, at + 16)};
     chunks.push_back(c);
     at = (c.payload + c.stored_size + 7) & ~std::size_t{7};
@@ -111,16 +114,18 @@ inline Bytes assemble(const std::vector<RawChunk>& chunks, std::uint16_t major =
 inline std::vector<RawChunk> split(const Bytes& bytes) {
   std::vector<RawChunk> chunks;
   for (const ChunkView& c : list_chunks(bytes)) {
-    chunks.push_back({c.type, c.flags,
-                      Bytes(bytes.begin() + static_cast<std::ptrdiff_t>(c.payload),
-                            bytes.begin() + static_cast<std::ptrdiff_t>(c.payload + c.stored_size))});
+    chunks.push_back(
+        {c.type, c.flags,
+         Bytes(bytes.begin() + static_cast<std::ptrdiff_t>(c.payload),
+               bytes.begin() + static_cast<std::ptrdiff_t>(c.payload + c.stored_size))});
   }
   return chunks;
 }
 
 inline void write_bytes(const std::filesystem::path& path, const Bytes& bytes) {
   std::ofstream(path, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
 }
 
 }  // namespace blursim::traces::test
