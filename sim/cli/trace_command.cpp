@@ -24,7 +24,8 @@ std::string version_text(const TraceFileInfo& info) {
 }
 
 std::string plural(std::uint64_t n, const std::string& word) {
-  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+  if (n == 1) return "1 " + word;
+  return std::to_string(n) + " " + (word == "vertex" ? std::string("vertices") : word + "s");
 }
 
 std::string fixed(double value) {
