@@ -103,7 +103,7 @@ LoadedModel load_gltf(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw ImportError(loaded.file + ": no such glTF file");
   }
-  // tinygltf::Model is large and the loader keeps a pointer to it: give both stable addresses
+  // the image callback checks buffer views against the model tinygltf is filling in
   ImageLoadContext context{&loaded.model, &loaded.image_problems};
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&load_image, &context);
