@@ -121,16 +121,13 @@ void SamplePattern::pixel_samples(std::uint32_t px, std::uint32_t py, SampleDims
   }
 }
 
-void SamplePattern::sobol_samples(std::uint64_t key, SampleDims dims,
-                                  std::span<Sample5D> out) const {
-  std::uint32_t seed[sobol_dimensions];
-  for (unsigned d = 0; d < sobol_dimensions; ++d) {
-    seed[d] = hash32(sample_hash(key, purpose_sobol_seed, d));
-  }
-  const auto value = [&](unsigned d, std::uint32_t i) {
-    return sample_unit_float(owen_scramble(sobol_points_[d][i], seed[d]));
-  };
-  const PatternSettings& s = settings_;
+namespace {
+
+// Samples i = 0 .. spp−1 from value(dimension, i) in [0, 1): pixel position, then the warped
+// lens and time only where drawn (undrawn ones keep their reference values).
+template <class Value>
+void fill_samples(const PatternSettings& s, SampleDims dims, std::span<Sample5D> out,
+                  const Value& value) {
   for (std::uint32_t i = 0; i < s.spp; ++i) {
     Sample5D& o = out[i];
     o.sx = value(dim_sx, i);
@@ -145,24 +142,26 @@ void SamplePattern::sobol_samples(std::uint64_t key, SampleDims dims,
   }
 }
 
+}  // namespace
+
+void SamplePattern::sobol_samples(std::uint64_t key, SampleDims dims,
+                                  std::span<Sample5D> out) const {
+  std::uint32_t seed[sobol_dimensions];
+  for (unsigned d = 0; d < sobol_dimensions; ++d) {
+    seed[d] = hash32(sample_hash(key, purpose_sobol_seed, d));
+  }
+  const auto value = [&](unsigned d, std::uint32_t i) {
+    return sample_unit_float(owen_scramble(sobol_points_[d][i], seed[d]));
+  };
+  fill_samples(settings_, dims, out, value);
+}
+
 void SamplePattern::random_samples(std::uint64_t key, SampleDims dims,
                                    std::span<Sample5D> out) const {
   const auto value = [&](unsigned d, std::uint32_t i) {
     return sample_unit_float(hash32(sample_hash(key, purpose_random_value << 8 | d, i)));
   };
-  const PatternSettings& s = settings_;
-  for (std::uint32_t i = 0; i < s.spp; ++i) {
-    Sample5D& o = out[i];
-    o.sx = value(dim_sx, i);
-    o.sy = value(dim_sy, i);
-    if (dims.lens) {
-      const glm::vec2 uv =
-          warp_aperture({value(dim_lu, i), value(dim_lv, i)}, s.aperture, s.aperture_taper);
-      o.u = uv.x;
-      o.v = uv.y;
-    }
-    if (dims.time) o.t = warp_shutter(value(dim_t, i), s.shutter, s.shutter_taper);
-  }
+  fill_samples(settings_, dims, out, value);
 }
 
 void SamplePattern::jittered_samples(std::uint64_t key, SampleDims dims,

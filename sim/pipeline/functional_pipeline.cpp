@@ -366,7 +366,6 @@ class FrameRenderer {
   glm::vec4 shade_sample(const traces::Draw& draw, std::uint32_t ti, const Reference& ref,
                          const models::SampleHit& hit, const ShadeContext& ctx) {
     st_.invocations.add(1);
-    ++supersample_invocations_;
     std::array<QuadLane, 4> lanes;
     lanes[0] = lane_at(draw, ti, hit.b);
     lanes[1] = lanes[2] = lanes[3] = lanes[0];
@@ -436,10 +435,6 @@ class FrameRenderer {
     return shade_quad(lanes, ctx);
   }
 
- public:
-  std::uint64_t supersample_invocations_ = 0;
-
- private:
   const RunConfig& c_;
   const traces::Frame& f_;
   PipelineStats& st_;
@@ -466,10 +461,11 @@ class FrameRenderer {
 
 FrameImages render_frame(const RunConfig& config, const traces::Frame& frame, PipelineStats& stats,
                          std::ostream* cache_trace, const ProgressFn& progress) {
+  const std::uint64_t invocations_before = stats.invocations.value();
   FrameRenderer renderer(config, frame, stats, cache_trace);
   renderer.render(progress);
-  if (config.shading.mode == config::ShadingMode::supersample)
-    stats.quads_shaded.add((renderer.supersample_invocations_ + 3) / 4);
+  if (config.shading.mode == config::ShadingMode::supersample)  // one invocation per sample
+    stats.quads_shaded.add((stats.invocations.value() - invocations_before + 3) / 4);
   return renderer.images();
 }
 

@@ -9,6 +9,8 @@
 // evicting misses. Functional mode: the functional driver's path. Rates are per CPU second.
 #include <benchmark/benchmark.h>
 
+#include "tests/bench/bench_main.hpp"
+
 #include <ctime>
 #include <map>
 #include <memory>
@@ -125,11 +127,4 @@ void register_all() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  register_all();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return blursim::bench::run_benchmarks(argc, argv, register_all); }

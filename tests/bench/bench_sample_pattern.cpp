@@ -5,6 +5,8 @@
 // visited in raster order over a 256×256 window; rates are per CPU second.
 #include <benchmark/benchmark.h>
 
+#include "tests/bench/bench_main.hpp"
+
 #include <ctime>
 #include <string>
 #include <vector>
@@ -92,11 +94,4 @@ void register_all() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  register_all();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return blursim::bench::run_benchmarks(argc, argv, register_all); }

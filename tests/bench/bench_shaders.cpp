@@ -9,6 +9,8 @@
 // a fixed order, colours from a small table. Rates are per thread CPU second.
 #include <benchmark/benchmark.h>
 
+#include "tests/bench/bench_main.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <ctime>
@@ -182,11 +184,4 @@ void register_all() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  register_all();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return blursim::bench::run_benchmarks(argc, argv, register_all); }
