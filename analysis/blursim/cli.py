@@ -58,6 +58,49 @@ def cmd_run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _positive(text: str) -> int:
+    """argparse type for counts of jobs and workers."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, found {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, found {value}")
+    return value
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    # Imported here so that the other subcommands start without pandas and Dask.
+    from blursim import sweep_exec
+    from blursim.sweep_spec import SweepSpecError
+
+    if args.jobs is not None and (args.scheduler or args.dask_local):
+        print("blursim: error: --jobs sizes the local pool; with Dask the cluster's workers "
+              "decide", file=sys.stderr)
+        return 2
+    try:
+        if args.dry_run:
+            spec, planned = sweep_exec.plan(args.file, jobs=args.jobs)
+            out = sweep_exec.default_out(spec, args.out)
+            print(sweep_exec.dry_run_listing(spec, planned, out))
+            return sweep_exec.SweepResult(
+                spec, out, planned,
+                {p.point.index: p.rejected() for p in planned if p.error}).exit_code
+        result = sweep_exec.run_sweep(args.file, out=args.out, jobs=args.jobs,
+                                      scheduler=args.scheduler, dask_local=args.dask_local,
+                                      progress=not args.no_progress)
+    except SweepSpecError as exc:
+        print(f"blursim: error: {exc}", file=sys.stderr)
+        return 2
+    except BlursimError:
+        raise  # main() reports it with the simulator's exit code
+    except (sweep_exec.SweepBusyError, RuntimeError, OSError) as exc:
+        print(f"blursim: error: {exc}", file=sys.stderr)
+        return EXIT_INTERNAL
+    print(sweep_exec.summary(result), file=sys.stderr)
+    return result.exit_code
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="python -m blursim",
@@ -83,6 +126,32 @@ def build_parser() -> argparse.ArgumentParser:
     _add_sets(p)
     p.add_argument("--out", metavar="DIR", help="output folder for stats, images and config")
     p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser(
+        "sweep", help="run every point of a sweep file and tabulate the results",
+        description="Expand a sweep file (configs/sweeps/*.yaml) into points and run one "
+                    "`blursim run` per point into OUT/points/<hash of the resolved config>/, "
+                    "skipping points already finished there (so running it again resumes), "
+                    "then write OUT/results.parquet and OUT/results.csv (one row per point) "
+                    "and OUT/sweep.json (every point's status). Exits 0 if every point "
+                    "finished, else the failed points' exit code (1 if they differ).")
+    p.add_argument("file", metavar="FILE", help="sweep YAML file")
+    p.add_argument("--jobs", "-j", type=_positive, metavar="N",
+                   help="points run at once by the local pool (default: the number of cores)")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", metavar="ADDR",
+                       help="run the points on a Dask cluster, e.g. tcp://host:8786 (workers "
+                            "must see the same paths, e.g. through a shared filesystem)")
+    where.add_argument("--dask-local", type=_positive, metavar="N",
+                       help="start a Dask LocalCluster of N workers on this machine and run "
+                            "the points there")
+    p.add_argument("--out", metavar="DIR",
+                   help="output folder (default: out/sweeps/<sweep name>)")
+    p.add_argument("--dry-run", action="store_true",
+                   help="validate and resolve every point and list them, running nothing")
+    p.add_argument("--no-progress", action="store_true",
+                   help="print only failures and the summary")
+    p.set_defaults(func=cmd_sweep)
     return parser
 
 

@@ -1,0 +1,211 @@
+"""Running one point of a sweep, on whatever machine executes it (a local thread or a Dask worker).
+
+A point's outputs live in ``points/<hash>/``, named by the hash of its resolved config. They are
+first written to ``points/.tmp-<hash>-<token>/`` and renamed into place only after ``blursim
+run`` succeeded and ``point.json`` was added, so a folder under its final name always holds a
+finished run: a killed sweep leaves at most a ``.tmp-*`` folder, which the next run removes.
+The token keeps two attempts at one point (an orphan of a killed sweep, a resumed sweep) from
+writing into the same folder; whichever renames first wins and the other discards its copy.
+
+Everything a worker needs is in the PointTask, and run_point never raises for a failing run
+(it returns the exit code and stderr tail), so the pool that calls it needs no error handling
+of its own.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import errno
+import json
+import os
+import secrets
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from blursim.errors import exit_meaning, format_command, stderr_tail
+
+POINTS_DIR = "points"
+TMP_PREFIX = ".tmp-"
+POINT_JSON = "point.json"
+# What a finished point folder holds whatever its config asks for (images are optional).
+COMPLETE_FILES = ("config.resolved.yaml", "stats.csv", "stats.json", POINT_JSON)
+
+OK, DONE, FAILED = "ok", "done", "failed"
+
+
+@dataclass(frozen=True)
+class PointTask:
+    """One ``blursim run`` to make: everything is absolute so any worker can run it."""
+
+    index: int
+    hash: str
+    binary: str
+    config: str
+    sets: tuple[str, ...]
+    cwd: str
+    points_dir: str
+    meta: dict[str, Any] = field(default_factory=dict)
+    timeout: float | None = None
+
+    @property
+    def final_dir(self) -> Path:
+        return Path(self.points_dir) / self.hash
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What became of one point: ``ok`` (run now), ``done`` (finished before) or ``failed``."""
+
+    index: int
+    hash: str | None
+    status: str
+    exit_code: int | None = None
+    stderr_tail: str = ""
+    seconds: float = 0.0
+    command: str = ""
+
+    @property
+    def meaning(self) -> str:
+        return "ok" if self.status != FAILED else exit_meaning(self.exit_code)
+
+
+def is_complete(folder: Path) -> bool:
+    """Whether ``folder`` holds a finished point (every file a run and the sweep write)."""
+    return all((folder / name).is_file() for name in COMPLETE_FILES)
+
+
+def remove_stale_temporaries(points_dir: Path) -> int:
+    """Delete ``.tmp-*`` folders left by a killed sweep; only call with the sweep lock held."""
+    removed = 0
+    if points_dir.is_dir():
+        for entry in points_dir.iterdir():
+            if entry.name.startswith(TMP_PREFIX) and entry.is_dir():
+                shutil.rmtree(entry, ignore_errors=True)
+                removed += 1
+    return removed
+
+
+# Running children, so an interrupted local sweep can stop them rather than wait for them.
+_running: set[subprocess.Popen[str]] = set()
+_running_lock = threading.Lock()
+
+
+def terminate_running() -> None:
+    """Send SIGTERM to every blursim this process started that is still running."""
+    with _running_lock:
+        for proc in list(_running):
+            if proc.poll() is None:
+                proc.terminate()
+
+
+def _die_with_parent() -> Callable[[], None] | None:
+    """On Linux, a pre-exec hook that makes the child get SIGKILL when its parent dies, so a
+    sweep killed with SIGKILL does not leave simulator processes finishing points behind it."""
+    if not sys.platform.startswith("linux"):
+        return None
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        prctl = libc.prctl
+    except (OSError, AttributeError):
+        return None
+    parent = os.getpid()
+    pr_set_pdeathsig = 1
+
+    def hook() -> None:
+        prctl(pr_set_pdeathsig, int(signal.SIGKILL), 0, 0, 0)
+        if os.getppid() != parent:  # the parent died before the hook ran
+            os._exit(1)
+
+    return hook
+
+
+def _run(command: list[str], cwd: str, timeout: float | None) -> tuple[int | None, str]:
+    """Run one blursim process; the exit code (None on timeout) and its stderr."""
+    proc = subprocess.Popen(command, cwd=cwd, stdin=subprocess.DEVNULL,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            errors="replace", preexec_fn=_die_with_parent())
+    with _running_lock:
+        _running.add(proc)
+    try:
+        _, err = proc.communicate(timeout=timeout)
+        return proc.returncode, err
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        _, err = proc.communicate()
+        return None, (err or "") + f"\nsweep: killed after the point's {timeout:g} s timeout"
+    finally:
+        with _running_lock:
+            _running.discard(proc)
+
+
+def _publish(tmp: Path, final: Path) -> None:
+    """Rename ``tmp`` to ``final`` atomically; keep an existing finished ``final``."""
+    try:
+        os.rename(tmp, final)
+        return
+    except OSError as exc:
+        if exc.errno not in (errno.EEXIST, errno.ENOTEMPTY):
+            raise
+    if is_complete(final):  # another attempt finished first: its outputs are the same
+        shutil.rmtree(tmp, ignore_errors=True)
+        return
+    stale = final.with_name(f"{TMP_PREFIX}{final.name}-stale-{secrets.token_hex(3)}")
+    os.rename(final, stale)
+    shutil.rmtree(stale, ignore_errors=True)
+    os.rename(tmp, final)
+
+
+def _check_outputs(tmp: Path, want_hash: str) -> str | None:
+    """Why the run's folder is not a finished run of the config we resolved, or None."""
+    missing = [n for n in COMPLETE_FILES if n != POINT_JSON and not (tmp / n).is_file()]
+    if missing:
+        return f"blursim exited 0 but did not write {', '.join(missing)}"
+    try:
+        got = json.loads((tmp / "stats.json").read_text(encoding="utf-8"))["provenance"][
+            "config_hash"]
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        return f"stats.json has no provenance.config_hash ({exc})"
+    if got != want_hash:
+        return (f"blursim ran a config with hash {got}, but `config check` resolved this point "
+                f"to {want_hash}")
+    return None
+
+
+def run_point(task: PointTask) -> Outcome:
+    """Run one point unless it is finished already; never raises for a failing run."""
+    start = time.monotonic()
+    final = task.final_dir
+    if is_complete(final):
+        return Outcome(task.index, task.hash, DONE)
+    tmp = Path(task.points_dir) / f"{TMP_PREFIX}{task.hash}-{secrets.token_hex(4)}"
+    command = [task.binary, "run", task.config]
+    for assignment in task.sets:
+        command += ["--set", assignment]
+    command += ["--out", str(tmp), "--quiet"]
+    shown = format_command(command)
+    try:
+        Path(task.points_dir).mkdir(parents=True, exist_ok=True)
+        code, err = _run(command, task.cwd, task.timeout)
+        seconds = time.monotonic() - start
+        if code != 0:
+            return Outcome(task.index, task.hash, FAILED, code, stderr_tail(err), seconds, shown)
+        problem = _check_outputs(tmp, task.hash)
+        if problem is not None:
+            return Outcome(task.index, task.hash, FAILED, 1, problem, seconds, shown)
+        (tmp / POINT_JSON).write_text(json.dumps(task.meta, indent=2) + "\n", encoding="utf-8")
+        _publish(tmp, final)
+        return Outcome(task.index, task.hash, OK, 0, "", time.monotonic() - start, shown)
+    except OSError as exc:
+        return Outcome(task.index, task.hash, FAILED, None, f"sweep: {exc}",
+                       time.monotonic() - start, shown)
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp, ignore_errors=True)
