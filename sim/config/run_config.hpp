@@ -15,7 +15,7 @@ enum class SamplePatternKind { sobol, random, jittered };
 enum class ShutterShapeKind { box, tapered_box };
 enum class ApertureShapeKind { disk, tapered_disk };
 enum class Traversal { row_major, morton };
-enum class ShadingMode { supersample, ds };
+enum class ShadingMode { supersample, ds, aas };
 enum class CachePolicy { lru, fifo, random, plru };
 enum class PixelFilter { box, tent, gaussian, blackman_harris };
 
@@ -46,6 +46,10 @@ struct RunConfig {
     double t_ref;
     double ds_spacing;
   } shading;
+  struct {
+    double epsilon;
+    double max_spacing;
+  } aas;
   struct {
     std::int64_t capacity_quads, ways;
     CachePolicy policy;

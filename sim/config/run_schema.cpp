@@ -97,16 +97,29 @@ Schema<RunConfig> build() {
 
   s.choice("shading.mode", BLURSIM_FIELD(shading.mode),
            S::ChoiceOptions<ShadingMode>{
-               .names = {{"supersample", ShadingMode::supersample}, {"ds", ShadingMode::ds}},
+               .names = {{"supersample", ShadingMode::supersample},
+                         {"ds", ShadingMode::ds},
+                         {"aas", ShadingMode::aas}},
                .def = "ds",
-               .doc = "shading grid: supersample (every covered sample shaded, the reference) or "
-                      "ds (decoupled sampling, Ragan-Kelley et al. 2011)"});
+               .doc = "shading grid: supersample (every covered sample shaded, the reference), "
+                      "ds (decoupled sampling, Ragan-Kelley et al. 2011: 1-px cells) or aas "
+                      "(adaptive anisotropic shading, Vaidyanathan et al. 2012: per-primitive "
+                      "motion-aligned cells from the blur's frequency bounds, MODEL.md §5)"});
   s.real("shading.t_ref", BLURSIM_FIELD(shading.t_ref),
          {.def = 0.5, .min = 0.0, .max = 1.0, .unit = "shutter",
           .doc = "[choice] reference time of the shading space, as a fraction of the shutter"});
   s.real("shading.ds_spacing", BLURSIM_FIELD(shading.ds_spacing),
          {.def = 1.0, .min = 0.25, .max = 16.0, .unit = "px",
           .doc = "[choice] cell size of the DS shading grid (a quad is 2×2 cells)"});
+  s.real("aas.epsilon", BLURSIM_FIELD(aas.epsilon),
+         {.def = 0.1, .min = 1.0e-3, .max = 0.5, .unit = "1",
+          .doc = "[choice] spectrum threshold ε: the shutter and aperture bounds f_S, f_A are the "
+                 "frequencies beyond which |Ŝ| and |Â| stay below ε (smaller: finer grids, less "
+                 "blur of the shading)"});
+  s.real("aas.max_spacing", BLURSIM_FIELD(aas.max_spacing),
+         {.def = 8.0, .min = 1.0, .max = 64.0, .unit = "px",
+          .doc = "[choice] d_max: the coarsest AAS cell spacing on either axis (spacings are "
+                 "clamped to [1, d_max] px)"});
   s.integer("cache.capacity_quads", BLURSIM_FIELD(cache.capacity_quads),
             {.def = 1024, .min = 1, .max = 1048576, .unit = "quads",
              .doc = "memoization cache capacity per raster unit, in 2×2 shading quads"});

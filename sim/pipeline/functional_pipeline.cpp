@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <span>
 
@@ -15,6 +16,10 @@
 #include "models/raster/traversal.hpp"
 #include "models/resolve/framebuffer.hpp"
 #include "models/shaders/shader.hpp"
+#include "models/shading/aas_grid.hpp"
+#include "models/shading/aas_setup.hpp"
+#include "models/shading/counted_float.hpp"
+#include "models/shading/filter_spectrum.hpp"
 #include "models/shading/reference_triangle.hpp"
 #include "models/shading/shading_grid.hpp"
 #include "sim/kernel/errors.hpp"
@@ -56,6 +61,32 @@ models::PatternSettings pattern_settings(const RunConfig& c, std::uint32_t spp) 
   p.aperture_taper = static_cast<float>(c.sampling.aperture_taper);
   p.t_ref = static_cast<float>(c.shading.t_ref);
   return p;
+}
+
+// The frame constants of the AAS setup (MODEL.md §5). The CoC scale is the smaller of the two
+// axes' so the bound holds on both; with the lens not simulated there is no defocus reduction.
+models::AasCamera aas_camera(const traces::Frame& f, const models::Viewport& vp, bool defocus) {
+  models::AasCamera cam;
+  cam.width = vp.width;
+  cam.height = vp.height;
+  cam.focus = f.camera.focus_distance > 0.0f ? f.camera.focus_distance : 1.0f;
+  cam.near = f.camera.near;
+  if (defocus && f.camera.lens_radius > 0.0f)
+    cam.coc_scale = std::min(std::fabs(0.5f * vp.width * f.camera.proj_x),
+                             std::fabs(0.5f * vp.height * f.camera.proj_y)) *
+                    f.camera.lens_radius;
+  return cam;
+}
+
+models::AasParams aas_params(const RunConfig& c) {
+  const models::PatternSettings p = pattern_settings(c, 1);
+  const models::FilterBounds b = models::filter_bounds(p.shutter, p.shutter_taper, p.aperture,
+                                                       p.aperture_taper, c.aas.epsilon);
+  models::AasParams a;
+  a.f_shutter = static_cast<float>(b.f_shutter);
+  a.f_aperture = static_cast<float>(b.f_aperture);
+  a.max_spacing = static_cast<float>(c.aas.max_spacing);
+  return a;
 }
 
 SortLastConfig cache_config(const RunConfig& c) {
@@ -127,7 +158,13 @@ class FrameRenderer {
                                       frame.camera.lens_radius, frame.camera.focus_distance)),
         t_ref_(static_cast<float>(config.shading.t_ref)),
         grid_(static_cast<float>(config.shading.ds_spacing)),
+        unit_grid_(1.0f),
+        active_grid_(&grid_),
         caches_(cache_config(config)) {
+    if (config.shading.mode == config::ShadingMode::aas) {
+      aas_camera_ = aas_camera(frame, viewport_, effects_.defocus);
+      aas_params_ = aas_params(config);
+    }
     if (spp_ < 1 || spp_ > 64)
       throw InputError("the trace asks for " + std::to_string(spp_) +
                        " samples per pixel; set frame.spp to 1..64");
@@ -270,6 +307,8 @@ class FrameRenderer {
     }
     const models::CoverageTester tester(tri, near, c_.raster.backface_cull);
     Reference ref = reference_for(tri, near);
+    active_grid_ = &grid_;
+    if (c_.shading.mode == config::ShadingMode::aas) set_up_aas_grid(tri, ref);
     const ShadeContext ctx = context_of(draw);
     models::tiles_in_order(bounds.pixels(), static_cast<int>(c_.raster.tile_size),
                            c_.raster.traversal == config::Traversal::morton
@@ -362,6 +401,33 @@ class FrameRenderer {
     return {r, false};
   }
 
+  // The per-primitive AAS grid (MODEL.md §5), computed in counted float so its cost is reported.
+  // A primitive left at 1-px spacings gets the pixel-aligned DS grid, so an unblurred primitive
+  // shades exactly as in DS; one without a usable shading space keeps it too (a ref fallback).
+  void set_up_aas_grid(const models::Triangle5D& tri, const Reference& ref) {
+    active_grid_ = &unit_grid_;
+    if (!ref.valid) return;
+    models::AasPrimitive prim;
+    prim.open = tri.open;
+    prim.close = tri.close;
+    prim.moves = tri.moves;
+    prim.defocused = tri.defocused;
+    prim.reference_screen = ref.tri.screen_vertices();
+    const std::uint64_t ops_before = models::counted_float_ops();
+    const models::AasSetupT<float> setup =
+        models::to_float(models::aas_setup<models::CountedFloat>(prim, aas_camera_, aas_params_));
+    st_.aas_setup_ops.add(models::counted_float_ops() - ops_before);
+    st_.aas_primitives.add(1);
+    st_.aas_spacing_par.sample(setup.d_par);
+    st_.aas_spacing_perp.sample(setup.d_perp);
+    if (setup.anisotropic) st_.aas_anisotropic.add(1);
+    if (setup.motion_fallback) st_.aas_motion_fallbacks.add(1);
+    if (setup.isotropic_fallback) st_.aas_isotropic_fallbacks.add(1);
+    if (setup.d_par == 1.0f && setup.d_perp == 1.0f) return;
+    aas_grid_.emplace(setup);
+    active_grid_ = &*aas_grid_;
+  }
+
   // Supersampled shading (the reference): the sample's own surface point, 1-px derivatives.
   glm::vec4 shade_sample(const traces::Draw& draw, std::uint32_t ti, const Reference& ref,
                          const models::SampleHit& hit, const ShadeContext& ctx) {
@@ -392,7 +458,7 @@ class FrameRenderer {
                                 const ShadeContext& ctx, std::uint32_t px, std::uint32_t py,
                                 glm::vec2 own_position, std::size_t pixel) {
     const glm::vec2 x0 = ref.valid ? ref.tri.shading_position(hit.b) : own_position;
-    const Cell cell = grid_.cell_of(x0);
+    const Cell cell = active_grid_->cell_of(x0);
     const QuadKey key = models::quad_key(di, ti, cell);
     triangle_keys_.push_back(key);
     const Outcome outcome = caches_.lookup(px, py, key);
@@ -424,7 +490,7 @@ class FrameRenderer {
       if (ref.valid) {
         bool inside = false;
         const auto b = ref.tri.barycentrics_at(
-            grid_.cell_center(models::lane_cell(key.qx, key.qy, l)), inside);
+            active_grid_->cell_center(models::lane_cell(key.qx, key.qy, l)), inside);
         lanes[static_cast<std::size_t>(l)] = lane_at(draw, ti, b);
         if (count && !inside) st_.helper_lanes.add(1);
       } else {
@@ -444,7 +510,12 @@ class FrameRenderer {
   models::EffectSwitches effects_;
   models::LensShear lens_;
   float t_ref_;
-  models::DsGrid grid_;
+  models::DsGrid grid_;       // the DS grid of shading.ds_spacing
+  models::DsGrid unit_grid_;  // AAS: the 1-px DS grid for unreduced primitives
+  std::optional<models::AasGrid> aas_grid_;
+  const models::ShadingGrid* active_grid_;  // the current triangle's grid
+  models::AasCamera aas_camera_;
+  models::AasParams aas_params_;
   SortLastCaches caches_;
   ColourMemo memo_;
   std::vector<MipTexture> textures_;
@@ -477,6 +548,7 @@ void finish_statistics(const RunConfig& config, PipelineStats& s) {
   s.ste.set(ratio(s.samples_covered.value(), s.sample_tests.value()));
   s.rate.set(ratio(s.invocations.value(), s.pixels.value()));
   s.reshade_factor.set(ratio(s.quads_shaded.value(), s.unique_quads.value()));
+  s.aas_setup_ops_per_triangle.set(ratio(s.aas_setup_ops.value(), s.aas_primitives.value()));
   s.cache_hit_rate.set(
       ratio(s.cache_hits.value() + s.cache_hits_pending.value(), s.lookups.value()));
   s.image_rmse.set(std::numeric_limits<double>::quiet_NaN());

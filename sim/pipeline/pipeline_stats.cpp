@@ -57,6 +57,30 @@ PipelineStats::PipelineStats(stats::Registry& r)
       cache_misses(r.counter("cache.misses", "lookups", "lookups that allocated and shaded a quad")),
       cache_evictions(r.counter("cache.evictions", "entries", "valid entries replaced")),
       cache_hit_rate(r.value("cache.hit_rate", "1", "(hits + hits_pending) / lookups")),
+      aas_primitives(r.counter("aas.primitives", "triangles",
+                               "triangles given an AAS grid (aas mode; not culled before shading)")),
+      aas_anisotropic(r.counter("aas.anisotropic", "triangles",
+                                "AAS triangles whose spacings differ along and across the motion "
+                                "(their grid follows the motion direction)")),
+      aas_spacing_par(r.histogram("aas.spacing_par", "px",
+                                  "AAS cell spacing d∥ along the motion, per triangle", 1.0, 65.0,
+                                  128)),
+      aas_spacing_perp(r.histogram("aas.spacing_perp", "px",
+                                   "AAS cell spacing d⊥ across the motion, per triangle", 1.0,
+                                   65.0, 128)),
+      aas_motion_fallbacks(r.counter("aas.motion_fallbacks", "triangles",
+                                     "moving AAS triangles with a vertex at or behind the near "
+                                     "plane at t = 0 or 1: no motion reduction")),
+      aas_isotropic_fallbacks(r.counter("aas.isotropic_fallbacks", "triangles",
+                                        "moving AAS triangles whose hull of vertex motions "
+                                        "contains 0 (rotation, zoom): no common direction, no "
+                                        "motion reduction")),
+      aas_setup_ops(r.counter("aas.setup_ops", "operations",
+                              "arithmetic operations of the AAS setup (+ − × ÷ √ min max abs "
+                              "compare), summed over triangles")),
+      aas_setup_ops_per_triangle(r.value("aas.setup_ops_per_triangle", "operations/triangle",
+                                         "aas.setup_ops / aas.primitives (the paper quotes "
+                                         "about 100)")),
       image_rmse(r.value("image.rmse", "linear RGB",
                          "root-mean-square error against output.reference_image (RGB, all "
                          "pixels); null without a reference")),

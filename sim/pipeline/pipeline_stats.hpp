@@ -50,6 +50,15 @@ struct PipelineStats {
   stats::Counter& cache_evictions;
   stats::Value& cache_hit_rate;
 
+  stats::Counter& aas_primitives;
+  stats::Counter& aas_anisotropic;
+  stats::Histogram& aas_spacing_par;
+  stats::Histogram& aas_spacing_perp;
+  stats::Counter& aas_motion_fallbacks;
+  stats::Counter& aas_isotropic_fallbacks;
+  stats::Counter& aas_setup_ops;
+  stats::Value& aas_setup_ops_per_triangle;
+
   stats::Value& image_rmse;
   stats::Value& image_psnr;
 };
