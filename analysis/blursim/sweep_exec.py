@@ -29,7 +29,7 @@ import time
 from collections.abc import Iterator, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -222,12 +222,14 @@ def _manifest(result: SweepResult) -> dict[str, Any]:
             "values": p.point.values, "scene": p.point.scene.name if p.point.scene else None,
             "seed": p.point.seed,
             "dir": f"{POINTS_DIR}/{p.hash}" if p.hash else None}
+        if o is not None and o.status != DONE:
+            entry.update(seconds=round(o.seconds, 3), worker=o.worker)
         if o is not None and o.status == FAILED:
             entry.update(exit_code=o.exit_code, meaning=o.meaning, stderr_tail=o.stderr_tail,
                          command=o.command)
         points.append(entry)
     return {"sweep": result.spec.name, "file": str(result.spec.path),
-            "base": str(result.spec.base), "finished_utc": datetime.now(timezone.utc).strftime(
+            "base": str(result.spec.base), "finished_utc": datetime.now(UTC).strftime(
                 "%Y-%m-%dT%H:%M:%SZ"), "seconds": round(result.seconds, 3),
             "counts": {"points": len(result.planned), "ran": result.count(OK),
                        "already_done": result.count(DONE), "failed": result.count(FAILED)},
@@ -241,6 +243,37 @@ def write_outputs(result: SweepResult) -> None:
     results.write(results.build_table(rows), result.out_dir)
     result.table_rows = len(rows)
     _write_atomically(result.out_dir / MANIFEST, json.dumps(_manifest(result), indent=2) + "\n")
+
+
+def _tasks(result: SweepResult, exe: Path, timeout: float | None) -> list[PointTask]:
+    """Record rejected and finished points in ``result``; a task for each of the others."""
+    spec, points_dir = result.spec, result.out_dir / POINTS_DIR
+    tasks: list[PointTask] = []
+    for p in result.planned:
+        if p.hash is None:
+            result.outcomes[p.point.index] = p.rejected()
+        elif is_complete(points_dir / p.hash):
+            result.outcomes[p.point.index] = Outcome(p.point.index, p.hash, DONE)
+        else:
+            tasks.append(PointTask(
+                index=p.point.index, hash=p.hash, binary=str(exe), config=str(spec.base),
+                sets=tuple(set_arguments(p.point.overrides())[1::2]), cwd=str(spec.folder),
+                points_dir=str(points_dir), meta=_point_json(spec, p), timeout=timeout))
+    return tasks
+
+
+def _announce(result: SweepResult, to_run: int, where: str, removed: int,
+              stream: TextIO) -> None:
+    """The sweep's first lines: what is done, what was rejected, what will run where."""
+    name = result.spec.name
+    note = f", {removed} interrupted point(s) cleaned up" if removed else ""
+    print(f"{name}: {_n_points(len(result.planned))}, {result.count(DONE)} already done, "
+          f"{result.count(FAILED)} rejected by the simulator, {to_run} to run on a {where}"
+          f"{note}; output in {result.out_dir}", file=stream)
+    for o in result.failed:
+        print(f"{name}: point {o.index} failed ({o.meaning}): "
+              f"{result.planned[o.index].point.label()}\n    "
+              f"{(o.stderr_tail.splitlines() or [''])[-1]}", file=stream)
 
 
 def run_sweep(spec_path: PathLike, *, out: PathLike | None = None, jobs: int | None = None,
@@ -265,29 +298,11 @@ def run_sweep(spec_path: PathLike, *, out: PathLike | None = None, jobs: int | N
         removed = remove_stale_temporaries(out_dir / POINTS_DIR)
         shutil.copyfile(spec.path, out_dir / f".{SWEEP_COPY}.tmp")
         os.replace(out_dir / f".{SWEEP_COPY}.tmp", out_dir / SWEEP_COPY)
-        tasks: list[PointTask] = []
-        for p in planned:
-            if p.hash is None:
-                result.outcomes[p.point.index] = p.rejected()
-            elif is_complete(p.dir(out_dir)):
-                result.outcomes[p.point.index] = Outcome(p.point.index, p.hash, DONE)
-            else:
-                tasks.append(PointTask(
-                    index=p.point.index, hash=p.hash, binary=str(exe), config=str(spec.base),
-                    sets=tuple(set_arguments(p.point.overrides())[1::2]), cwd=str(spec.folder),
-                    points_dir=str(out_dir / POINTS_DIR), meta=_point_json(spec, p),
-                    timeout=timeout))
+        tasks = _tasks(result, exe, timeout)
         bar = Progress(len(planned), name=spec.name, already_done=result.count(DONE),
                        failed=result.count(FAILED), stream=stream, enabled=progress)
         if progress:
-            note = f", {removed} interrupted point(s) cleaned up" if removed else ""
-            print(f"{spec.name}: {len(planned)} points, {result.count(DONE)} already done, "
-                  f"{result.count(FAILED)} rejected by the simulator, {len(tasks)} to run on a "
-                  f"{pool.describe()}{note}; output in {out_dir}", file=stream)
-            for o in result.failed:
-                print(f"{spec.name}: point {o.index} failed ({o.meaning}): "
-                      f"{planned[o.index].point.label()}\n    "
-                      f"{(o.stderr_tail.splitlines() or [''])[-1]}", file=stream)
+            _announce(result, len(tasks), pool.describe(), removed, stream)
         labels = {p.point.index: p.point.label() for p in planned}
         try:
             if tasks:
@@ -305,6 +320,10 @@ def run_sweep(spec_path: PathLike, *, out: PathLike | None = None, jobs: int | N
     return result
 
 
+def _n_points(n: int) -> str:
+    return f"{n} point{'s' if n != 1 else ''}"
+
+
 def summary(result: SweepResult) -> str:
     """What a person reads when the sweep ends."""
     lines = []
@@ -312,8 +331,9 @@ def summary(result: SweepResult) -> str:
         lines.append(f"{result.spec.name}: interrupted after {format_duration(result.seconds)}; "
                      f"run the same command again to resume")
         return "\n".join(lines)
-    lines.append(f"{result.spec.name}: {len(result.planned)} points: {result.count(OK)} run, "
-                 f"{result.count(DONE)} already done, {result.count(FAILED)} failed "
+    lines.append(f"{result.spec.name}: {_n_points(len(result.planned))}: "
+                 f"{result.count(OK)} run, {result.count(DONE)} already done, "
+                 f"{result.count(FAILED)} failed "
                  f"({format_duration(result.seconds)})")
     for o in result.failed:
         lines.append(f"  point {o.index} ({result.planned[o.index].point.label()}): exit code "
@@ -326,7 +346,7 @@ def summary(result: SweepResult) -> str:
 
 def dry_run_listing(spec: SweepSpec, planned: Sequence[PlannedPoint], out_dir: Path) -> str:
     """A table of the points and whether each is done, to run, or rejected."""
-    head = [f"{spec.name} ({spec.path}): {len(planned)} points from {spec.base}"]
+    head = [f"{spec.name} ({spec.path}): {_n_points(len(planned))} from {spec.base}"]
     if spec.description:
         head.append(spec.description.strip())
     rows = []

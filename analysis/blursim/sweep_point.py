@@ -21,6 +21,7 @@ import os
 import secrets
 import shutil
 import signal
+import socket
 import subprocess
 import sys
 import threading
@@ -71,6 +72,7 @@ class Outcome:
     stderr_tail: str = ""
     seconds: float = 0.0
     command: str = ""
+    worker: str = ""  # host:pid of the process that ran the point
 
     @property
     def meaning(self) -> str:
@@ -179,9 +181,14 @@ def _check_outputs(tmp: Path, want_hash: str) -> str | None:
     return None
 
 
+def _worker() -> str:
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
 def run_point(task: PointTask) -> Outcome:
     """Run one point unless it is finished already; never raises for a failing run."""
     start = time.monotonic()
+    worker = _worker()
     final = task.final_dir
     if is_complete(final):
         return Outcome(task.index, task.hash, DONE)
@@ -196,16 +203,18 @@ def run_point(task: PointTask) -> Outcome:
         code, err = _run(command, task.cwd, task.timeout)
         seconds = time.monotonic() - start
         if code != 0:
-            return Outcome(task.index, task.hash, FAILED, code, stderr_tail(err), seconds, shown)
+            return Outcome(task.index, task.hash, FAILED, code, stderr_tail(err), seconds, shown,
+                           worker)
         problem = _check_outputs(tmp, task.hash)
         if problem is not None:
-            return Outcome(task.index, task.hash, FAILED, 1, problem, seconds, shown)
+            return Outcome(task.index, task.hash, FAILED, 1, problem, seconds, shown, worker)
         (tmp / POINT_JSON).write_text(json.dumps(task.meta, indent=2) + "\n", encoding="utf-8")
         _publish(tmp, final)
-        return Outcome(task.index, task.hash, OK, 0, "", time.monotonic() - start, shown)
+        return Outcome(task.index, task.hash, OK, 0, "", time.monotonic() - start, shown,
+                       worker)
     except OSError as exc:
         return Outcome(task.index, task.hash, FAILED, None, f"sweep: {exc}",
-                       time.monotonic() - start, shown)
+                       time.monotonic() - start, shown, worker)
     finally:
         if tmp.exists():
             shutil.rmtree(tmp, ignore_errors=True)

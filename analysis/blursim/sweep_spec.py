@@ -14,7 +14,9 @@ overrides, one scene and one seed. The file format (README, "Sweeps")::
       - {frame.width: [64, 128], frame.height: [36, 72]}   # each group is one axis of the product
     points:                         # explicit points, added after the product's
       - {shading.mode: supersample}
-    scenes: [../../traces/scenes/courtyard.yaml, {name: arena, path: ../../traces/scenes/arena.yaml}]
+    scenes:                         # scene YAMLs or traces; rows carry the stem or `name`
+      - ../../traces/scenes/courtyard.yaml
+      - {name: arena, path: ../../traces/scenes/arena.yaml}
     seeds: 3                        # seeds 1, 2, 3; or a list such as [1, 7, 42]
 
 Paths are relative to the sweep file. Points are ordered scene, then combination, then seed.
@@ -31,7 +33,6 @@ import json
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
 
 from blursim.strict_yaml import Node, SpecError, check_keys, did_you_mean, load
 
@@ -232,7 +233,8 @@ def _zip(value: Node, keys: _Keys) -> list[Axis]:
         for name, key, vals in columns[1:]:
             if len(vals) != length:
                 raise key.error(f"zipped lists must be of equal length: `{name}` has "
-                                f"{len(vals)} values, `{columns[0][0]}` has {length}")
+                                f"{len(vals)} value{'s' if len(vals) != 1 else ''}, "
+                                f"`{columns[0][0]}` has {length}")
         rows = tuple(zip(*(vals for _, _, vals in columns), strict=True))
         if len(set(map(repr, rows))) != len(rows):
             raise group.error("a `zip` group lists the same combination twice")

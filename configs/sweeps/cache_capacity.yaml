@@ -8,7 +8,7 @@
 # flat: capacity beyond the knee buys nothing. shading.mode is an axis of one value so that other
 # shading grids can join the comparison by adding a value.
 #
-#   .venv/bin/python -m blursim sweep configs/sweeps/cache_capacity.yaml     # -> out/sweeps/cache_capacity
+#   .venv/bin/python -m blursim sweep configs/sweeps/cache_capacity.yaml  # out/sweeps/cache_capacity/
 name: cache_capacity
 base: ../ds_1k.yaml
 set:

@@ -24,12 +24,11 @@ def python_m_blursim(*args: str, env: dict[str, str] | None = None
 def test_help_exits_zero_and_lists_the_subcommands() -> None:
     proc = python_m_blursim("--help")
     assert proc.returncode == 0, proc.stderr
-    for name in ("info", "check", "run"):
+    for name in ("info", "check", "run", "sweep"):
         assert name in proc.stdout
-    assert "sweep" not in proc.stdout
 
 
-@pytest.mark.parametrize("sub", ["info", "check", "run"])
+@pytest.mark.parametrize("sub", ["info", "check", "run", "sweep"])
 def test_subcommand_help(sub: str) -> None:
     proc = python_m_blursim(sub, "--help")
     assert proc.returncode == 0, proc.stderr
