@@ -296,6 +296,9 @@ def run_sweep(spec_path: PathLike, *, out: PathLike | None = None, jobs: int | N
 
     with _locked(out_dir):
         removed = remove_stale_temporaries(out_dir / POINTS_DIR)
+        for leftover in out_dir.glob(".*.tmp*"):  # a table or manifest cut off by a kill
+            if leftover.is_file():
+                leftover.unlink()
         shutil.copyfile(spec.path, out_dir / f".{SWEEP_COPY}.tmp")
         os.replace(out_dir / f".{SWEEP_COPY}.tmp", out_dir / SWEEP_COPY)
         tasks = _tasks(result, exe, timeout)

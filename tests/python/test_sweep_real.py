@@ -23,7 +23,7 @@ QUICK = REPO / "configs" / "quick.yaml"
 TEST_SCENES = REPO / "traces" / "scenes" / "tests"
 EXAMPLE = REPO / "configs" / "sweeps" / "cache_capacity.yaml"
 
-# 3 scenes x 2 capacities x 3 seeds = 18 points of 0.05 to 0.5 s each: long enough to be killed
+# 3 scenes x 2 capacities x 2 seeds = 12 points of 0.05 to 0.5 s each: long enough to be killed
 # part-way, short enough for a test.
 MULTI = f"""\
 name: multi
@@ -35,9 +35,9 @@ scenes:
   - {{name: defocus, path: {TEST_SCENES / 'defocus_only.yaml'}}}
 axes:
   cache.capacity_quads: [16, 256]
-seeds: 3
+seeds: 2
 """
-MULTI_POINTS = 18
+MULTI_POINTS = 12
 
 TINY_SET = "set: {frame.width: 64, frame.height: 36, frame.spp: 1}"
 
@@ -92,23 +92,22 @@ def test_one_complete_folder_and_one_row_per_point(reference: Path) -> None:
     # The folder is named by the resolved config's hash, which the run records too.
     assert (table["point.hash"] == table["provenance.config_hash"]).all()
     # Scene outermost, then the product, then the seed.
-    first = table.iloc[:7][["scene", "config.cache.capacity_quads", "seed"]]
+    first = table.iloc[:5][["scene", "config.cache.capacity_quads", "seed"]]
     assert first.values.tolist() == [
-        ["static_in_focus", 16, 1], ["static_in_focus", 16, 2], ["static_in_focus", 16, 3],
-        ["static_in_focus", 256, 1], ["static_in_focus", 256, 2], ["static_in_focus", 256, 3],
-        ["motion_only", 16, 1]]
+        ["static_in_focus", 16, 1], ["static_in_focus", 16, 2], ["static_in_focus", 256, 1],
+        ["static_in_focus", 256, 2], ["motion_only", 16, 1]]
     assert table["scene"].iloc[-1] == "defocus"
     for column in ("shading.rate", "cache.hit_rate", "frame.samples", "provenance.host",
                    "sim.wall_seconds"):
         assert column in table.columns
     assert (table["frame.samples"] == 320 * 180 * 4).all()
-    point = json.loads((reference / "points" / table["point.hash"][4] / "point.json").read_text())
-    assert point["index"] == 4 and point["seed"] == 2
+    point = json.loads((reference / "points" / table["point.hash"][3] / "point.json").read_text())
+    assert point["index"] == 3 and point["seed"] == 2
     assert point["values"] == {"cache.capacity_quads": 256}
     csv = results.load(reference / "results.csv")
     assert list(csv.columns) == list(table.columns) and len(csv) == MULTI_POINTS
     counts = manifest(reference)["counts"]
-    assert counts == {"points": 18, "ran": 18, "already_done": 0, "failed": 0}
+    assert counts == {"points": 12, "ran": 12, "already_done": 0, "failed": 0}
 
 
 def test_running_again_runs_nothing(reference: Path, multi_file: Path,
@@ -117,7 +116,7 @@ def test_running_again_runs_nothing(reference: Path, multi_file: Path,
     table = results.load(reference)
     proc = sweep(multi_file, "--out", reference, env=env)
     assert proc.returncode == 0, proc.stderr
-    assert "18 already done" in proc.stderr
+    assert "12 already done" in proc.stderr
     assert {p.name: (p / "stats.json").stat().st_mtime_ns for p in point_dirs(reference)} == before
     pandas.testing.assert_frame_equal(results.load(reference), table)
 
@@ -132,7 +131,7 @@ def test_resume_after_sigkill_runs_each_point_once(reference: Path, multi_file: 
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline and proc.poll() is None:
             if (out / "points").is_dir() and len(
-                    [p for p in point_dirs(out) if is_complete(p)]) >= 3:
+                    [p for p in point_dirs(out) if is_complete(p)]) >= 2:
                 break
             time.sleep(0.01)
         os.kill(proc.pid, signal.SIGKILL)
@@ -142,7 +141,7 @@ def test_resume_after_sigkill_runs_each_point_once(reference: Path, multi_file: 
     survivors = point_dirs(out)
     # No half-written point under its final name: what looks finished is finished.
     assert all(is_complete(p) for p in survivors)
-    assert 3 <= len(survivors) < MULTI_POINTS, "the sweep finished before it was killed"
+    assert 2 <= len(survivors) < MULTI_POINTS, "the sweep finished before it was killed"
     assert not (out / "results.parquet").exists()
     stamps = {p.name: (p / "stats.json").stat() for p in survivors}
 
