@@ -70,7 +70,7 @@ TEST(AasGrid, CellAreaIsTheProductOfTheSpacings) {
   std::set<std::pair<int, int>> cells;
   for (int y = 0; y < 800; ++y)
     for (int x = 0; x < 800; ++x) {
-      const Cell c = g.cell_of({0.25f * x, 0.25f * y});
+      const Cell c = g.cell_of({0.25f * static_cast<float>(x), 0.25f * static_cast<float>(y)});
       cells.insert({c.x, c.y});
     }
   const double expected = 200.0 * 200.0 / 10.0;
