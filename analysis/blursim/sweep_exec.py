@@ -97,8 +97,10 @@ def table_meta(spec: SweepSpec, planned: PlannedPoint) -> dict[str, Any]:
     assert planned.resolved is not None
     point = planned.point
     scene = point.scene.name if point.scene else Path(str(planned.resolved["scene"])).stem
-    meta: dict[str, Any] = {"point.index": point.index, "point.hash": planned.hash,
-                            "scene": scene, "seed": planned.resolved.get("seed")}
+    meta: dict[str, Any] = {"point.index": point.index, "point.hash": planned.hash}
+    if spec.point_names:  # named points (README, "Sweeps"): their names, None for the others
+        meta["point.name"] = point.name
+    meta.update({"scene": scene, "seed": planned.resolved.get("seed")})
     for key in spec.swept_keys:
         meta[f"config.{key}"] = _lookup(planned.resolved, key)
     return meta
@@ -107,7 +109,7 @@ def table_meta(spec: SweepSpec, planned: PlannedPoint) -> dict[str, Any]:
 def _point_json(spec: SweepSpec, planned: PlannedPoint) -> dict[str, Any]:
     point = planned.point
     return {"sweep": spec.name, "sweep_file": str(spec.path), "index": point.index,
-            "hash": planned.hash, "values": point.values,
+            "hash": planned.hash, "name": point.name, "values": point.values,
             "scene": point.scene.name if point.scene else None,
             "scene_path": str(point.scene.path) if point.scene else None,
             "seed": point.seed, "base": str(spec.base), "overrides": point.overrides()}
@@ -132,12 +134,16 @@ def _config_check(binary: Path, spec: SweepSpec, point: Point) -> PlannedPoint:
     return PlannedPoint(point, digest, resolved)
 
 
-def plan(spec_path: PathLike, *, binary: PathLike | None = None, jobs: int | None = None
-         ) -> tuple[SweepSpec, list[PlannedPoint]]:
-    """Validate and expand a sweep file and resolve every point (no point is run)."""
+def plan(spec_path: PathLike | SweepSpec, *, binary: PathLike | None = None,
+         jobs: int | None = None) -> tuple[SweepSpec, list[PlannedPoint]]:
+    """Validate and expand a sweep file and resolve every point (no point is run). A SweepSpec
+    (already validated, e.g. a part of a study) is taken as it is."""
     exe = Path(binary) if binary is not None else find_binary()
-    keys = [k["path"] for k in runner.info(binary=exe)["config_keys"]]
-    spec = load_spec(spec_path, keys)
+    if isinstance(spec_path, SweepSpec):
+        spec = spec_path
+    else:
+        keys = [k["path"] for k in runner.info(binary=exe)["config_keys"]]
+        spec = load_spec(spec_path, keys)
     points = spec.expand()
     with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
         planned = list(pool.map(lambda p: _config_check(exe, spec, p), points))
@@ -276,7 +282,7 @@ def _announce(result: SweepResult, to_run: int, where: str, removed: int,
               f"{(o.stderr_tail.splitlines() or [''])[-1]}", file=stream)
 
 
-def run_sweep(spec_path: PathLike, *, out: PathLike | None = None, jobs: int | None = None,
+def run_sweep(spec_path: PathLike | SweepSpec, *, out: PathLike | None = None, jobs: int | None = None,
               scheduler: str | None = None, dask_local: int | None = None,
               binary: PathLike | None = None, stream: TextIO | None = None,
               progress: bool = True, timeout: float | None = None) -> SweepResult:

@@ -14,6 +14,8 @@ overrides, one scene and one seed. The file format (README, "Sweeps")::
       - {frame.width: [64, 128], frame.height: [36, 72]}   # each group is one axis of the product
     points:                         # explicit points, added after the product's
       - {shading.mode: supersample}
+    # or named: a mapping of name -> point; the names become the table's `point.name` column
+    # points: {reference: {shading.mode: supersample}, DS 1k: {cache.capacity_quads: 1024}}
     scenes:                         # scene YAMLs or traces; rows carry the stem or `name`
       - ../../traces/scenes/courtyard.yaml
       - {name: arena, path: ../../traces/scenes/arena.yaml}
@@ -37,6 +39,8 @@ from pathlib import Path
 from blursim.strict_yaml import Node, SpecError, check_keys, did_you_mean, load
 
 TOP_LEVEL_KEYS = ("name", "description", "base", "set", "axes", "zip", "points", "scenes", "seeds")
+# Keys only a study file (study_spec.py) has; a sweep file naming one is pointed at `study`.
+STUDY_ONLY_KEYS = ("reference", "ratios", "parts", "variants")
 SCENE_KEYS = ("name", "path")
 # Config keys a sweep sets through its own sections rather than as overrides.
 RESERVED = {"scene": "list scenes under `scenes:`", "seed": "list seeds under `seeds:`"}
@@ -73,6 +77,7 @@ class Point:
     scene: Scene | None
     seed: int | None
     fixed: dict[str, Scalar] = field(default_factory=dict, repr=False)
+    name: str | None = None  # the name of a named explicit point, else None
 
     def overrides(self) -> dict[str, Scalar]:
         """Every ``--set`` of this point, in order: fixed, swept, scene, seed."""
@@ -91,6 +96,8 @@ class Point:
     def label(self) -> str:
         """``key=value, ...`` for messages."""
         parts = [f"{k}={v}" for k, v in self.values.items()]
+        if self.name is not None:
+            parts.insert(0, repr(self.name))
         if self.scene is not None:
             parts.append(f"scene={self.scene.name}")
         if self.seed is not None:
@@ -111,6 +118,7 @@ class SweepSpec:
     points: tuple[dict[str, Scalar], ...]
     scenes: tuple[Scene, ...] | None
     seeds: tuple[int, ...] | None
+    point_names: tuple[str, ...] = ()  # names of the explicit points, when they are named
 
     @property
     def folder(self) -> Path:
@@ -139,15 +147,25 @@ class SweepSpec:
         combos += [dict(p) for p in self.points]
         return combos or [{}]
 
+    def combination_names(self) -> list[str | None]:
+        """The name of each of ``combinations()``: the explicit points' names, else None."""
+        combos = self.combinations()
+        names: list[str | None] = [None] * len(combos)
+        if self.point_names:
+            names[len(combos) - len(self.point_names):] = self.point_names
+        return names
+
     def expand(self) -> list[Point]:
         """Every point: for each scene, each combination, each seed."""
         scenes: tuple[Scene | None, ...] = self.scenes or (None,)
         seeds: tuple[int | None, ...] = self.seeds or (None,)
         points: list[Point] = []
+        combos = list(zip(self.combinations(), self.combination_names(), strict=True))
         for scene in scenes:
-            for combo in self.combinations():
+            for combo, name in combos:
                 for seed in seeds:
-                    points.append(Point(len(points), combo, scene, seed, dict(self.fixed)))
+                    points.append(Point(len(points), combo, scene, seed, dict(self.fixed),
+                                        name))
         return points
 
 
@@ -242,10 +260,24 @@ def _zip(value: Node, keys: _Keys) -> list[Axis]:
     return axes
 
 
-def _points(value: Node, keys: _Keys) -> list[dict[str, Scalar]]:
+def _named_points(value: Node, keys: _Keys) -> tuple[list[dict[str, Scalar]], list[str]]:
+    """``points`` as a list (names empty) or as a mapping of name -> point."""
+    if not value.is_mapping():
+        return _points(value.elements(), keys), []
+    names: list[str] = []
+    elements: list[Node] = []
+    for name, key, element in value.items():
+        if not name.strip():
+            raise key.error("a point's name must not be empty")
+        names.append(name)
+        elements.append(element)
+    return _points(elements, keys), names
+
+
+def _points(elements: list[Node], keys: _Keys) -> list[dict[str, Scalar]]:
     points: list[dict[str, Scalar]] = []
     seen: dict[str, Node] = {}
-    for element in value.elements():
+    for element in elements:
         if not element.is_mapping():
             raise element.error(f"each entry of `points` must be a mapping of config keys to "
                                 f"values, found a {element.kind}")
@@ -325,14 +357,22 @@ def load_spec(path: str | Path, config_keys: Iterable[str] | None = None) -> Swe
         raise SweepSpecError(str(exc)) from None
 
 
-def _parse(root: Node, source: Path, config_keys: Iterable[str] | None) -> SweepSpec:
+def _parse(root: Node, source: Path, config_keys: Iterable[str] | None,
+           allowed: tuple[str, ...] = TOP_LEVEL_KEYS, what: str = "the sweep file") -> SweepSpec:
+    """The sweep of ``root``; ``allowed`` adds keys a caller (a study file) reads itself."""
     if not root.is_mapping():
-        raise root.error(f"a sweep file is a mapping with the keys {', '.join(TOP_LEVEL_KEYS)}; "
-                         f"found a {root.kind}")
-    entries = check_keys(root, TOP_LEVEL_KEYS, "the sweep file")
+        noun = what.removeprefix("the ")
+        raise root.error(f"a {noun} is a mapping with the keys {', '.join(allowed)}; found a "
+                         f"{root.kind}")
+    if allowed == TOP_LEVEL_KEYS:
+        for name, key, _ in root.items():
+            if name in STUDY_ONLY_KEYS:
+                raise key.error(f"`{name}` is a key of study files, not sweep files: run it "
+                                f"with `python -m blursim study {source}`")
+    entries = check_keys(root, allowed, what)
     folder = source.resolve().parent
     if "base" not in entries:
-        raise root.error("the sweep file needs `base:`, the run config every point starts from")
+        raise root.error(f"{what} needs `base:`, the run config every point starts from")
     keys = _Keys(config_keys)
 
     fixed: dict[str, Scalar] = {}
@@ -342,7 +382,8 @@ def _parse(root: Node, source: Path, config_keys: Iterable[str] | None) -> Sweep
             fixed[name] = _scalar(value, name)
     axes = _axes(entries["axes"][1], keys) if "axes" in entries else []
     axes += _zip(entries["zip"][1], keys) if "zip" in entries else []
-    points = _points(entries["points"][1], keys) if "points" in entries else []
+    points, point_names = (_named_points(entries["points"][1], keys) if "points" in entries
+                           else ([], []))
     name = _string(entries["name"][1], "`name`") if "name" in entries else source.stem
     if "/" in name or name.startswith("."):
         where = entries["name"][1] if "name" in entries else root
@@ -360,4 +401,5 @@ def _parse(root: Node, source: Path, config_keys: Iterable[str] | None) -> Sweep
         points=tuple(points),
         scenes=_scenes(entries["scenes"][1], folder) if "scenes" in entries else None,
         seeds=_seeds(entries["seeds"][1]) if "seeds" in entries else None,
+        point_names=tuple(point_names),
     )

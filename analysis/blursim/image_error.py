@@ -1,0 +1,144 @@
+"""Image error of a run against a reference run: RMSE and PSNR from the simulator, FLIP here.
+
+RMSE and PSNR are computed by ``blursim image compare IMAGE REFERENCE --json --error-map MAP``
+and only read here, never recomputed, so every table and figure quotes the simulator's numbers.
+FLIP (Andersson et al. 2020) comes from the ``flip-evaluator`` package: LDR-FLIP on the images
+as they are displayed (linear RGB clipped to [0, 1], then the sRGB curve; exr.srgb), at its
+default 67 pixels per degree. If the package is missing, FLIP is left empty (NaN) and
+``flip_unavailable()`` says why.
+
+Results are cached beside the error maps, one JSON file per (point, reference) pair, so a
+resumed study compares only what is new:
+
+    errors/<hash>.vs.<reference hash>.json   {"rmse", "psnr", "identical", "flip", ...}
+    errors/<hash>.vs.<reference hash>.exr    per-pixel RMS error over R, G, B (channel 'error')
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from blursim import exr
+from blursim.binary import find_binary
+from blursim.errors import BlursimError, ProtocolError
+
+PathLike = str | os.PathLike[str]
+ERRORS_DIR = "errors"
+FLIP_PACKAGE = "flip-evaluator"
+# Bump when what is cached changes, so old cache files are recomputed rather than misread.
+CACHE_VERSION = 1
+
+
+@dataclass(frozen=True)
+class ImageError:
+    """A point's image against its reference."""
+
+    hash: str
+    reference: str
+    rmse: float
+    psnr: float  # NaN for identical images (the simulator reports null)
+    identical: bool
+    flip: float  # NaN when flip-evaluator is not installed
+    error_map: Path
+
+
+_flip_problem: str | None = None
+
+
+def flip_unavailable() -> str | None:
+    """Why FLIP cannot be computed here, or None if it can."""
+    global _flip_problem
+    if _flip_problem is None:
+        try:
+            import flip_evaluator  # noqa: F401
+        except ImportError as exc:
+            _flip_problem = (f"FLIP not computed: the `{FLIP_PACKAGE}` package is not installed "
+                             f"({exc}); `.venv/bin/pip install {FLIP_PACKAGE}` adds it")
+        else:
+            _flip_problem = ""
+    return _flip_problem or None
+
+
+def flip(image: PathLike, reference: PathLike) -> float:
+    """Mean LDR-FLIP of two linear EXR images as displayed (clip, sRGB); NaN without FLIP."""
+    if flip_unavailable():
+        return math.nan
+    import flip_evaluator
+
+    ref = exr.srgb(exr.read_rgb(reference))
+    test = exr.srgb(exr.read_rgb(image))
+    _, mean, _ = flip_evaluator.evaluate(ref, test, "LDR", inputsRGB=True, applyMagma=False)
+    return float(mean)
+
+
+def compare(image: PathLike, reference: PathLike, error_map: PathLike | None = None, *,
+            binary: PathLike | None = None) -> dict[str, Any]:
+    """What ``blursim image compare IMAGE REFERENCE --json [--error-map MAP]`` prints:
+    ``{"rmse", "psnr", "identical", "image", "reference"}`` (psnr None for identical images)."""
+    exe = Path(binary) if binary is not None else find_binary()
+    command = [str(exe), "image", "compare", os.fspath(image), os.fspath(reference), "--json"]
+    if error_map is not None:
+        command += ["--error-map", os.fspath(error_map)]
+    proc = subprocess.run(command, capture_output=True, text=True, stdin=subprocess.DEVNULL,
+                          check=False)
+    if proc.returncode != 0:
+        raise BlursimError(command, proc.returncode, proc.stderr)
+    try:
+        data = json.loads(proc.stdout)
+        float(data["rmse"])
+    except (ValueError, KeyError, TypeError) as exc:
+        raise ProtocolError(command, f"`image compare --json` printed no rmse ({exc})",
+                            proc.stdout) from None
+    return data
+
+
+def _number(value: Any) -> float:
+    return math.nan if value is None else float(value)
+
+
+def point_error(point_dir: Path, reference_dir: Path, errors_dir: Path, *,
+                binary: PathLike | None = None) -> ImageError:
+    """The error of ``point_dir/image.exr`` against ``reference_dir/image.exr`` (cached)."""
+    hash_, ref_hash = point_dir.name, reference_dir.name
+    stem = f"{hash_}.vs.{ref_hash}"
+    cache, error_map = errors_dir / f"{stem}.json", errors_dir / f"{stem}.exr"
+    want_flip = flip_unavailable() is None
+    if cache.is_file() and error_map.is_file():
+        try:
+            data = json.loads(cache.read_text(encoding="utf-8"))
+            if data.get("version") == CACHE_VERSION and (
+                    not want_flip or data.get("flip") is not None):
+                return _from_cache(data, hash_, ref_hash, error_map)
+        except ValueError:
+            pass
+    errors_dir.mkdir(parents=True, exist_ok=True)
+    image, reference = point_dir / "image.exr", reference_dir / "image.exr"
+    tmp_map = errors_dir / f".{stem}.tmp-{os.getpid()}.exr"
+    try:
+        data = compare(image, reference, tmp_map, binary=binary)
+        os.replace(tmp_map, error_map)
+    finally:
+        if tmp_map.exists():
+            tmp_map.unlink()
+    value = flip(image, reference)
+    record = {"version": CACHE_VERSION, "hash": hash_, "reference": ref_hash,
+              "rmse": data["rmse"], "psnr": data.get("psnr"),
+              "identical": bool(data.get("identical", False)),
+              "flip": None if math.isnan(value) else value,
+              "flip_mode": "LDR-FLIP, clipped sRGB, 67 ppd", "compare": data}
+    tmp = cache.with_name(f".{cache.name}.tmp-{os.getpid()}")
+    tmp.write_text(json.dumps(record, indent=2) + "\n", encoding="utf-8")
+    os.replace(tmp, cache)
+    return _from_cache(record, hash_, ref_hash, error_map)
+
+
+def _from_cache(data: dict[str, Any], hash_: str, ref_hash: str, error_map: Path) -> ImageError:
+    return ImageError(hash=hash_, reference=ref_hash, rmse=_number(data["rmse"]),
+                      psnr=_number(data.get("psnr")), identical=bool(data.get("identical")),
+                      flip=_number(data.get("flip")), error_map=error_map)

@@ -1,0 +1,53 @@
+# The headline study of Vaidyanathan et al. (HPG 2012), on our three benchmark scenes: how much do
+# shading and the memoization cache shrink when the shading grid follows the blur?
+#
+# Headline part (this file's own sweep): five configurations per scene at 1280x720, 16 spp (the
+# scenes' own resolution):
+#   supersample    every covered sample shaded: the reference the other images are compared with
+#   DS 1k          decoupled sampling (1-px grid) with a 1,024-quad LRU cache: the paper's baseline
+#   DS 64          the same with a 64-quad cache: what DS loses when the cache shrinks 16x
+#   AAS 64         AAS (motion-aligned, blur-sized grid) with a 64-quad cache: the proposal
+#   AAS unbounded  AAS with a cache larger than the frame's working set (the study checks that
+#                  cache.evictions is 0): the floor the 64-quad cache is measured against
+# miss_curves part: configs/sweeps/miss_curves.yaml (capacities 16 to 16,384, DS and AAS, the
+# same three scenes) at the same size, so its points at 64 and 1,024 quads are the headline's own.
+#
+#   .venv/bin/python -m blursim study configs/studies/paper.yaml                  # full, ~30 min
+#   .venv/bin/python -m blursim study configs/studies/paper.yaml --variant quick  # 640x360, ~6 min
+#
+# writes, under out/studies/paper (or paper-quick): headline.csv, headline_ratios.csv and
+# headline.md (shaded quads, shading rate, hit rate, reshade factor, RMSE, PSNR and FLIP against
+# the supersampled image, wall time; the ratios below), figures/ and report.html / report.md.
+name: paper
+description: DS with a 1k-quad cache against AAS with a 64-quad cache (HPG 2012), 1280x720, 16 spp
+base: ../base.yaml
+set:
+  frame.width: 1280
+  frame.height: 720
+  frame.spp: 16
+  cache.policy: lru
+  cache.ways: 0
+  output.heatmap: true
+scenes:
+  - ../../traces/scenes/courtyard.yaml
+  - ../../traces/scenes/subd.yaml
+  - ../../traces/scenes/arena.yaml
+points:
+  supersample: {shading.mode: supersample}
+  DS 1k: {shading.mode: ds, cache.capacity_quads: 1024}
+  DS 64: {shading.mode: ds, cache.capacity_quads: 64}
+  AAS 64: {shading.mode: aas, cache.capacity_quads: 64}
+  AAS unbounded: {shading.mode: aas, cache.capacity_quads: 1048576}
+reference: {shading.mode: supersample}
+ratios:
+  - [AAS 64, DS 1k]
+  - [AAS 64, AAS unbounded]
+  - [DS 64, DS 1k]
+parts:
+  miss_curves:
+    sweep: ../sweeps/miss_curves.yaml
+    set: {frame.width: 1280, frame.height: 720, frame.spp: 16}
+variants:
+  quick:
+    description: a quarter of the pixels (640x360, 16 spp), for the README's main command
+    set: {frame.width: 640, frame.height: 360}
