@@ -144,11 +144,12 @@ class ColourMemo {
 class FrameRenderer {
  public:
   FrameRenderer(const RunConfig& config, const traces::Frame& frame, PipelineStats& stats,
-                std::ostream* cache_trace)
+                std::ostream* cache_trace, WorkObserver* observer)
       : c_(config),
         f_(frame),
         st_(stats),
         cache_trace_(cache_trace),
+        observer_(observer),
         W_(frame_dim(config.frame.width, frame.width)),
         H_(frame_dim(config.frame.height, frame.height)),
         spp_(config.frame.spp > 0 ? static_cast<std::uint32_t>(config.frame.spp) : frame.spp),
@@ -205,6 +206,7 @@ class FrameRenderer {
     st_.cache_hits_pending.add(cc.hits_pending);
     st_.cache_misses.add(cc.misses);
     st_.cache_evictions.add(cc.evictions);
+    if (observer_) observer_->frame_done();
   }
 
   FrameImages images() const {
@@ -291,23 +293,28 @@ class FrameRenderer {
     for (int i = 0; i < 3; ++i)
       all_behind = all_behind && !(tri.open[static_cast<std::size_t>(i)].w > near) &&
                    !(tri.close[static_cast<std::size_t>(i)].w > near);
+    TriangleWork work{di, ti, true, 0, 0};
     if (all_behind) {
       st_.culled_near.add(1);
+      if (observer_) observer_->triangle(work);
       return;
     }
     if (tri.open[0] == tri.open[1] && tri.open[1] == tri.open[2] && tri.close[0] == tri.close[1] &&
         tri.close[1] == tri.close[2]) {
       st_.culled_degenerate.add(1);
+      if (observer_) observer_->triangle(work);
       return;
     }
     const models::TriangleBounds bounds(tri, near, viewport_);
     if (bounds.pixels().empty()) {
       st_.culled_offscreen.add(1);
+      if (observer_) observer_->triangle(work);
       return;
     }
     const models::CoverageTester tester(tri, near, c_.raster.backface_cull);
     Reference ref = reference_for(tri, near);
     active_grid_ = &grid_;
+    last_setup_ops_ = 0;
     if (c_.shading.mode == config::ShadingMode::aas) set_up_aas_grid(tri, ref);
     const ShadeContext ctx = context_of(draw);
     models::tiles_in_order(bounds.pixels(), static_cast<int>(c_.raster.tile_size),
@@ -319,10 +326,19 @@ class FrameRenderer {
                                  : tri.path() == models::TestPath::time_only ? st_.tests_time
                                  : tri.path() == models::TestPath::lens_only ? st_.tests_lens
                                                                              : st_.tests_5d;
+    if (observer_) {
+      work.culled = false;
+      work.aas_setup_ops = last_setup_ops_;
+      work.tiles = static_cast<std::uint32_t>(tiles_.size());
+      observer_->triangle(work);
+    }
     triangle_keys_.clear();
     bool counted_fallback = false;
     for (const auto& tile : tiles_) {
       st_.tiles.add(1);
+      TileWork tile_work{caches_.unit_of(static_cast<std::uint32_t>(tile.x0),
+                                         static_cast<std::uint32_t>(tile.y0)),
+                         tile.x0, tile.y0, tile.x1, tile.y1, 0, 0, 0};
       std::uint32_t tmask = ~0u, umask = ~0u, vmask = ~0u;
       if (c_.raster.tile_bounds) {
         const float x0 = static_cast<float>(tile.x0), y0 = static_cast<float>(tile.y0);
@@ -344,6 +360,7 @@ class FrameRenderer {
               continue;
             }
             st_.sample_tests.add(1);
+            ++tile_work.sample_tests;
             path_tests.add(1);
             const float sx = static_cast<float>(px) + smp.sx, sy = static_cast<float>(py) + smp.sy;
             models::SampleHit hit;
@@ -353,12 +370,14 @@ class FrameRenderer {
             if (result == models::TestResult::back_facing) st_.samples_backfacing.add(1);
             if (result != models::TestResult::covered) continue;
             st_.samples_covered.add(1);
+            ++tile_work.samples_covered;
             counts_[pixel] += 1.0f;
             if (!(hit.depth < depth_[si])) {
               st_.depth_failed.add(1);
               continue;
             }
             st_.depth_passed.add(1);
+            ++tile_work.depth_passed;
             depth_[si] = hit.depth;
             st_.lookups.add(1);
             if (!ref.valid && !counted_fallback) {
@@ -373,6 +392,7 @@ class FrameRenderer {
                                                     pixel);
           }
         }
+      if (observer_) observer_->tile(tile_work);
     }
     // Keys name their primitive, so the frame's distinct keys are the sum over triangles.
     std::sort(triangle_keys_.begin(), triangle_keys_.end(), [](const QuadKey& x, const QuadKey& y) {
@@ -406,6 +426,7 @@ class FrameRenderer {
   // shades exactly as in DS; one without a usable shading space keeps it too (a ref fallback).
   void set_up_aas_grid(const models::Triangle5D& tri, const Reference& ref) {
     active_grid_ = &unit_grid_;
+    last_setup_ops_ = 0;
     if (!ref.valid) return;
     models::AasPrimitive prim;
     prim.open = tri.open;
@@ -416,7 +437,8 @@ class FrameRenderer {
     const std::uint64_t ops_before = models::counted_float_ops();
     const models::AasSetupT<float> setup =
         models::to_float(models::aas_setup<models::CountedFloat>(prim, aas_camera_, aas_params_));
-    st_.aas_setup_ops.add(models::counted_float_ops() - ops_before);
+    last_setup_ops_ = models::counted_float_ops() - ops_before;
+    st_.aas_setup_ops.add(last_setup_ops_);
     st_.aas_primitives.add(1);
     st_.aas_spacing_par.sample(setup.d_par);
     st_.aas_spacing_perp.sample(setup.d_perp);
@@ -432,6 +454,7 @@ class FrameRenderer {
   glm::vec4 shade_sample(const traces::Draw& draw, std::uint32_t ti, const Reference& ref,
                          const models::SampleHit& hit, const ShadeContext& ctx) {
     st_.invocations.add(1);
+    if (observer_) observer_->lookup(LookupWork{0, QuadKey{}, Outcome::miss, ctx.material->alu_ops_per_quad, 1});
     std::array<QuadLane, 4> lanes;
     lanes[0] = lane_at(draw, ti, hit.b);
     lanes[1] = lanes[2] = lanes[3] = lanes[0];
@@ -468,6 +491,9 @@ class FrameRenderer {
                     << unit << ',' << caches_.unit_cache(unit).set_of(key) << ','
                     << outcome_name(outcome) << '\n';
     }
+    if (observer_)
+      observer_->lookup(LookupWork{caches_.unit_of(px, py), key, outcome,
+                                   ctx.material->alu_ops_per_quad, 4});
     const std::array<glm::vec4, 4>* lanes = memo_.find(key);
     if (outcome == Outcome::miss) {
       st_.quads_shaded.add(1);
@@ -505,6 +531,8 @@ class FrameRenderer {
   const traces::Frame& f_;
   PipelineStats& st_;
   std::ostream* cache_trace_;
+  WorkObserver* observer_;
+  std::uint64_t last_setup_ops_ = 0;  // the current triangle's AAS setup operations
   std::uint32_t W_, H_, spp_;
   models::Viewport viewport_;
   models::EffectSwitches effects_;
@@ -531,9 +559,10 @@ class FrameRenderer {
 }  // namespace
 
 FrameImages render_frame(const RunConfig& config, const traces::Frame& frame, PipelineStats& stats,
-                         std::ostream* cache_trace, const ProgressFn& progress) {
+                         std::ostream* cache_trace, const ProgressFn& progress,
+                         WorkObserver* observer) {
   const std::uint64_t invocations_before = stats.invocations.value();
-  FrameRenderer renderer(config, frame, stats, cache_trace);
+  FrameRenderer renderer(config, frame, stats, cache_trace, observer);
   renderer.render(progress);
   if (config.shading.mode == config::ShadingMode::supersample)  // one invocation per sample
     stats.quads_shaded.add((stats.invocations.value() - invocations_before + 3) / 4);

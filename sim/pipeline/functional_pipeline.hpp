@@ -12,6 +12,7 @@
 #include "sim/config/run_config.hpp"
 #include "sim/io/image.hpp"
 #include "sim/pipeline/pipeline_stats.hpp"
+#include "sim/pipeline/work_observer.hpp"
 #include "traces/format/trace.hpp"
 
 namespace blursim::pipeline {
@@ -26,10 +27,11 @@ struct FrameImages {
 using ProgressFn = std::function<void(double fraction)>;
 
 // Renders `frame` as `config` asks. `cache_trace`, when given, receives one CSV line per cache
-// access. Throws InternalError when an invariant of MODEL.md §8 fails.
+// access; `observer`, when given, is told the work of every unit in order (work_observer.hpp).
+// Throws InternalError when an invariant of MODEL.md §8 fails.
 FrameImages render_frame(const config::RunConfig& config, const traces::Frame& frame,
                          PipelineStats& stats, std::ostream* cache_trace,
-                         const ProgressFn& progress);
+                         const ProgressFn& progress, WorkObserver* observer = nullptr);
 
 // Final derived statistics (rates) and the invariants, once all frames are rendered.
 void finish_statistics(const config::RunConfig& config, PipelineStats& stats);
