@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 from blursim import runner
 from blursim.binary import BinaryNotFoundError
@@ -101,6 +102,70 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return result.exit_code
 
 
+def cmd_study(args: argparse.Namespace) -> int:
+    from blursim import study
+    from blursim.sweep_exec import SweepBusyError
+    from blursim.sweep_spec import SweepSpecError
+
+    if args.jobs is not None and (args.scheduler or args.dask_local):
+        print("blursim: error: --jobs sizes the local pool; with Dask the cluster's workers "
+              "decide", file=sys.stderr)
+        return 2
+    try:
+        if args.dry_run:
+            text, code = study.dry_run(args.file, variant=args.variant, sets=tuple(args.sets),
+                                       out=args.out, jobs=args.jobs)
+            print(text)
+            return code
+        result = study.run_study(args.file, out=args.out, jobs=args.jobs, variant=args.variant,
+                                 sets=tuple(args.sets), scheduler=args.scheduler,
+                                 dask_local=args.dask_local, progress=not args.no_progress,
+                                 report=not args.no_report)
+    except SweepSpecError as exc:
+        print(f"blursim: error: {exc}", file=sys.stderr)
+        return 2
+    except BlursimError:
+        raise
+    except (SweepBusyError, RuntimeError, OSError) as exc:
+        print(f"blursim: error: {exc}", file=sys.stderr)
+        return EXIT_INTERNAL
+    print(study.summary(result), file=sys.stderr)
+    return result.exit_code
+
+
+def cmd_plot(args: argparse.Namespace) -> int:
+    from blursim import dataset, plots
+
+    try:
+        ds = dataset.load(args.results)
+    except (FileNotFoundError, ValueError) as exc:
+        print(f"blursim: error: {exc}", file=sys.stderr)
+        return 2
+    out = Path(args.out) if args.out else ds.root / "figures"
+    kinds = list(plots.KINDS) if args.kind == "all" else [args.kind]
+    for kind in kinds:
+        result = plots.make(kind, ds, out)
+        if result.skipped:
+            print(f"{kind}: skipped: {result.skipped}", file=sys.stderr)
+            continue
+        for note in result.notes:
+            print(f"{kind}: note: {note}", file=sys.stderr)
+        print(f"{kind}: {', '.join(str(f) for f in result.files)}")
+    return 0
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    from blursim import report
+
+    try:
+        rep = report.build(args.folder)
+    except (FileNotFoundError, ValueError) as exc:
+        print(f"blursim: error: {exc}", file=sys.stderr)
+        return 2
+    print(report.summary(rep))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="python -m blursim",
@@ -152,6 +217,58 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-progress", action="store_true",
                    help="print only failures and the summary")
     p.set_defaults(func=cmd_sweep)
+
+    p = sub.add_parser(
+        "study", help="run a study: its sweeps, image errors, headline table, figures, report",
+        description="Run every part of a study file (configs/studies/*.yaml: a sweep file "
+                    "plus `reference`, `ratios`, `parts` and `variants`; README, "
+                    "\"Studies\") as a sweep into OUT/parts/<part>/ with the points shared in "
+                    "OUT/points/ (running it again resumes), compare every image with its "
+                    "scene's reference (`blursim image compare`, maps in OUT/errors/), and "
+                    "write OUT/table.parquet, OUT/headline.csv and .md, OUT/figures/ and "
+                    "OUT/report.html and .md.")
+    p.add_argument("file", metavar="FILE", help="study YAML file")
+    p.add_argument("--variant", metavar="NAME",
+                   help="apply one of the file's `variants` (e.g. quick) to every point")
+    _add_sets(p)
+    p.add_argument("--jobs", "-j", type=_positive, metavar="N",
+                   help="points run at once by the local pool (default: the number of cores)")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", metavar="ADDR", help="run the points on a Dask cluster")
+    where.add_argument("--dask-local", type=_positive, metavar="N",
+                       help="run the points on a Dask LocalCluster of N workers")
+    p.add_argument("--out", metavar="DIR",
+                   help="output folder (default: out/studies/<name>[-<variant>])")
+    p.add_argument("--dry-run", action="store_true",
+                   help="validate and resolve every point of every part, running nothing")
+    p.add_argument("--no-report", action="store_true",
+                   help="stop after the study table (no figures, headline or report)")
+    p.add_argument("--no-progress", action="store_true",
+                   help="print only failures and the summary")
+    p.set_defaults(func=cmd_study)
+
+    from blursim.plots import CATALOG
+
+    p = sub.add_parser(
+        "plot", help="draw one kind of figure from a study or sweep folder",
+        description="Draw a figure (PNG and PDF, plus the plotted numbers as CSV) from a "
+                    "study folder, a sweep folder or a results file. Kinds: "
+                    + "; ".join(f"{k}: {m.description}" for k, m in CATALOG.items())
+                    + " A kind the data cannot make is skipped with the reason (exit 0).")
+    p.add_argument("kind", metavar="KIND", choices=[*CATALOG, "all"],
+                   help=f"one of {', '.join(CATALOG)}, or all")
+    p.add_argument("results", metavar="RESULTS",
+                   help="study folder, sweep folder, or results.parquet / results.csv")
+    p.add_argument("--out", metavar="DIR", help="output folder (default: RESULTS/figures)")
+    p.set_defaults(func=cmd_plot)
+
+    p = sub.add_parser(
+        "report", help="write report.html and report.md of a study (or sweep) folder",
+        description="Draw every figure into FOLDER/figures/, write the headline table "
+                    "(headline.csv, headline_ratios.csv, headline.md) and FOLDER/report.html "
+                    "and report.md: the tables, every figure (linked) and the configs used.")
+    p.add_argument("folder", metavar="STUDY_DIR", help="a study (or sweep) output folder")
+    p.set_defaults(func=cmd_report)
     return parser
 
 

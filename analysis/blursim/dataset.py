@@ -1,0 +1,239 @@
+"""The table plots, the headline table and the report read: a study's or a sweep's points.
+
+``load(path)`` takes a study folder (``python -m blursim study``), a sweep folder (``python -m
+blursim sweep``) or a results file and gives a Dataset: one row per finished point, with
+
+- the columns of the sweep's results table (results.py): ``point.index``, ``point.hash``,
+  ``point.name`` (named points only), ``scene``, ``seed``, every statistic, ``provenance.*``;
+- ``part``: the part of the study the row comes from (a plain sweep: the sweep's name);
+- ``point.dir``: the point's folder, relative to the dataset's root;
+- ``point.label``: the point's name, or one made from its config (``DS 1k``, ``AAS 64``,
+  ``supersample``);
+- ``config.<key>`` for every key of the point's resolved config (config.resolved.yaml), not
+  only the swept ones;
+- ``point.is_reference`` and, for the points compared with a reference (image_error.py),
+  ``error.reference`` (its hash), ``error.rmse``, ``error.psnr``, ``error.flip``,
+  ``error.identical`` and ``error.map`` (the error map, relative to the root).
+
+A study stores this table as ``table.parquet`` / ``table.csv``; for a sweep folder it is built
+when loaded (image errors are cached in the sweep's ``errors/`` folder).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Callable, Mapping, Sequence
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import pandas
+import yaml
+
+from blursim import results
+from blursim.image_error import ERRORS_DIR, point_error
+from blursim.study_spec import DEFAULT_REFERENCE, NON_IMAGE_SECTIONS
+
+PathLike = str | os.PathLike[str]
+TABLE_PARQUET = "table.parquet"
+TABLE_CSV = "table.csv"
+STUDY_JSON = "study.json"
+RESOLVED = "config.resolved.yaml"
+
+MODE = "config.shading.mode"
+CAPACITY = "config.cache.capacity_quads"
+
+
+def capacity_label(quads: Any) -> str:
+    """1024 -> '1k', 16384 -> '16k', 1048576 -> '1M', 64 -> '64'."""
+    try:
+        q = int(quads)
+    except (TypeError, ValueError):
+        return str(quads)
+    if q >= 1 << 20 and q % (1 << 20) == 0:
+        return f"{q >> 20}M"
+    if q >= 1024 and q % 1024 == 0:
+        return f"{q >> 10}k"
+    return str(q)
+
+
+def mode_name(mode: Any) -> str:
+    return {"ds": "DS", "aas": "AAS", "supersample": "supersample"}.get(str(mode), str(mode))
+
+
+def derived_label(mode: Any, capacity: Any) -> str:
+    """A point's label from its config: 'supersample', 'DS 1k', 'AAS 64'."""
+    if str(mode) == "supersample":
+        return "supersample"
+    return f"{mode_name(mode)} {capacity_label(capacity)}"
+
+
+def flatten(node: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    """A nested mapping as dotted keys."""
+    out: dict[str, Any] = {}
+    for key, value in node.items():
+        name = f"{prefix}.{key}" if prefix else str(key)
+        if isinstance(value, Mapping):
+            out.update(flatten(value, name))
+        else:
+            out[name] = value
+    return out
+
+
+def resolved_config(point_dir: Path) -> dict[str, Any]:
+    """The point's resolved config, flattened (``{"shading.mode": "ds", ...}``)."""
+    with (point_dir / RESOLVED).open(encoding="utf-8") as f:
+        return flatten(yaml.safe_load(f) or {})
+
+
+def image_key(config: Mapping[str, Any]) -> str:
+    """What a point renders (its config outside the shading, cache and output sections): a point
+    and its reference must agree on it."""
+    kept = {k: v for k, v in config.items() if not k.startswith(NON_IMAGE_SECTIONS)}
+    return json.dumps(kept, sort_keys=True, default=str)
+
+
+@dataclass
+class Dataset:
+    """The points of a study or a sweep, and what the study says about them."""
+
+    frame: pandas.DataFrame
+    root: Path
+    title: str
+    kind: str  # "study", "sweep" or "table"
+    names: list[str] = field(default_factory=list)  # the headline's named points, in order
+    ratios: list[tuple[str, str]] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+    meta: dict[str, Any] = field(default_factory=dict)
+
+    def point_dir(self, row: Mapping[str, Any]) -> Path:
+        return self.root / str(row["point.dir"])
+
+    def unique(self) -> pandas.DataFrame:
+        """One row per distinct point (a point two parts share appears once, in the first)."""
+        return self.frame.drop_duplicates("point.hash", keep="first").reset_index(drop=True)
+
+    @property
+    def scenes(self) -> list[str]:
+        return list(dict.fromkeys(self.frame["scene"]))
+
+    def has(self, column: str) -> bool:
+        return column in self.frame.columns and bool(self.frame[column].notna().any())
+
+
+def with_points(frame: pandas.DataFrame, part: str, points_rel: str, root: Path
+                ) -> pandas.DataFrame:
+    """A results table with ``part``, ``point.dir``, every resolved config key and a label."""
+    frame = frame.copy()
+    frame.insert(0, "part", part)
+    frame["point.dir"] = [f"{points_rel}/{h}" for h in frame["point.hash"]]
+    configs = [resolved_config(root / d) for d in frame["point.dir"]]
+    keys = list(dict.fromkeys(k for c in configs for k in c))
+    extra = {f"config.{k}": [results._cell(c.get(k)) for c in configs] for k in keys
+             if f"config.{k}" not in frame.columns}
+    frame = pandas.concat([frame, pandas.DataFrame(extra, index=frame.index)], axis=1)
+    labels = [derived_label(m, c) for m, c in zip(frame[MODE], frame[CAPACITY], strict=True)]
+    if "point.name" in frame.columns:
+        labels = [n if isinstance(n, str) and n else lab
+                  for n, lab in zip(frame["point.name"], labels, strict=True)]
+    frame["point.label"] = labels
+    return frame
+
+
+def _matches(row: Mapping[str, Any], selector: Mapping[str, Any]) -> bool:
+    for key, want in selector.items():
+        got = row.get(f"config.{key}")
+        if got != want and str(got) != str(want):
+            return False
+    return True
+
+
+def add_errors(frame: pandas.DataFrame, root: Path, reference: Mapping[str, Any] | None = None,
+               *, jobs: int | None = None, binary: PathLike | None = None,
+               progress: Callable[[str], None] | None = None) -> pandas.DataFrame:
+    """Mark the references and compare every other point with its own (see the module doc)."""
+    selector = dict(reference or DEFAULT_REFERENCE)
+    frame = frame.copy()
+    rows = frame.to_dict("records")
+    keys = [image_key({k[len("config."):]: v for k, v in r.items() if k.startswith("config.")})
+            for r in rows]
+    is_ref = [_matches(r, selector) for r in rows]
+    refs: dict[str, int] = {}
+    for i, (key, ref) in enumerate(zip(keys, is_ref, strict=True)):
+        if ref:
+            refs.setdefault(key, i)
+    frame["point.is_reference"] = is_ref
+    pairs = {}
+    for i, r in enumerate(rows):
+        j = refs.get(keys[i])
+        if not is_ref[i] and j is not None:
+            pairs[i] = (root / r["point.dir"], root / rows[j]["point.dir"])
+    errors_dir = root / ERRORS_DIR
+    unique = {(a, b) for a, b in pairs.values()}
+    if progress and unique:
+        progress(f"comparing {len(unique)} image(s) with their references (blursim image "
+                 f"compare) into {errors_dir}")
+    with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
+        done = dict(zip(unique, pool.map(lambda ab: point_error(ab[0], ab[1], errors_dir,
+                                                                binary=binary), unique)))
+    cols: dict[str, list[Any]] = {c: [] for c in ("error.reference", "error.rmse", "error.psnr",
+                                                  "error.flip", "error.identical", "error.map")}
+    for i in range(len(rows)):
+        e = done.get(pairs[i]) if i in pairs else None
+        cols["error.reference"].append(e.reference if e else None)
+        cols["error.rmse"].append(e.rmse if e else math.nan)
+        cols["error.psnr"].append(e.psnr if e else math.nan)
+        cols["error.flip"].append(e.flip if e else math.nan)
+        cols["error.identical"].append(e.identical if e else None)
+        cols["error.map"].append(str(e.error_map.relative_to(root)) if e else None)
+    for name, values in cols.items():
+        frame[name] = values
+    return frame
+
+
+def write_table(frame: pandas.DataFrame, root: Path) -> None:
+    """``table.parquet`` and ``table.csv`` in ``root`` (each written whole, then renamed)."""
+    frame = results.build_table(frame.to_dict("records"))
+    results._replace_atomically(root / TABLE_PARQUET,
+                                lambda p: frame.to_parquet(p, engine="pyarrow", index=False))
+    results._replace_atomically(root / TABLE_CSV, lambda p: frame.to_csv(p, index=False))
+
+
+def _from_sweep(folder: Path, **kw: Any) -> Dataset:
+    manifest = folder / "sweep.json"
+    name = folder.name
+    if manifest.is_file():
+        name = json.loads(manifest.read_text(encoding="utf-8")).get("sweep", name)
+    frame = with_points(results.load(folder), name, "points", folder)
+    frame = add_errors(frame, folder, **kw)
+    return Dataset(frame, folder, name, "sweep")
+
+
+def load(path: PathLike, **kw: Any) -> Dataset:
+    """A Dataset from a study folder, a sweep folder, or a table / results file (whose folder
+    must hold the points). ``kw`` go to add_errors when a sweep's errors are computed."""
+    p = Path(path).resolve()
+    if p.is_dir() and (p / STUDY_JSON).is_file() and (p / TABLE_PARQUET).is_file():
+        meta = json.loads((p / STUDY_JSON).read_text(encoding="utf-8"))
+        frame = pandas.read_parquet(p / TABLE_PARQUET, engine="pyarrow")
+        return Dataset(frame, p, meta.get("name", p.name), "study",
+                       names=list(meta.get("names", [])),
+                       ratios=[tuple(r) for r in meta.get("ratios", [])],
+                       notes=list(meta.get("notes", [])), meta=meta)
+    if p.is_dir():
+        return _from_sweep(p, **kw)
+    if p.name in (TABLE_PARQUET, TABLE_CSV) and (p.parent / STUDY_JSON).is_file():
+        return load(p.parent)
+    if p.name in (results.RESULTS_PARQUET, results.RESULTS_CSV):
+        return _from_sweep(p.parent, **kw)
+    raise FileNotFoundError(f"{p}: not a study folder (table.parquet and study.json), a sweep "
+                            f"folder (results.parquet) or a results file")
+
+
+def ordered(values: Sequence[Any], order: Sequence[Any]) -> list[Any]:
+    """``values`` (distinct) with those in ``order`` first, in that order."""
+    first = [v for v in order if v in values]
+    return first + [v for v in values if v not in first]

@@ -1,0 +1,211 @@
+"""Running a study: its parts as sweeps, image errors against the references, tables, report.
+
+``python -m blursim study FILE [--variant NAME] [--set KEY=VALUE ...] [--out DIR]``:
+
+1. The study file is validated (study_spec.py) with the variant and --set applied.
+2. Each part runs as a sweep (sweep_exec.run_sweep) into ``OUT/parts/<part>/``, whose
+   ``points`` folder links to the study's shared ``OUT/points/``: a point two parts share (the
+   same resolved config, so the same hash) runs once, and a rerun resumes where it stopped.
+3. The study table ``OUT/table.parquet`` / ``table.csv`` (dataset.py) joins the parts' results
+   with every point's resolved config, marks the references and adds each other point's image
+   error against its reference (``blursim image compare``, maps in ``OUT/errors/``).
+4. ``OUT/study.json`` records the study (parts, overrides, names, ratios, times); then
+   report.build draws ``OUT/figures/``, writes ``OUT/headline.{csv,md}`` and the report.
+
+A part whose points partly fail still gets its table and the report shows what finished; the
+study exits with the sweeps' exit code (0 only if every point of every part finished).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import sys
+import time
+from dataclasses import dataclass, field
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any, TextIO
+
+import pandas
+
+from blursim import dataset, results, runner
+from blursim.binary import find_binary
+from blursim.image_error import flip_unavailable
+from blursim.study_spec import Study, load_study
+from blursim.sweep_exec import SweepResult, _locked, run_sweep
+from blursim.sweep_point import POINTS_DIR
+
+PathLike = str | os.PathLike[str]
+PARTS_DIR = "parts"
+STUDY_COPY = "study.yaml"
+
+
+@dataclass
+class StudyResult:
+    study: Study
+    out_dir: Path
+    sweeps: dict[str, SweepResult] = field(default_factory=dict)
+    report: Any = None
+    seconds: float = 0.0
+
+    @property
+    def exit_code(self) -> int:
+        codes = [s.exit_code for s in self.sweeps.values() if s.exit_code != 0]
+        if not codes:
+            return 0
+        return codes[0] if len(set(codes)) == 1 else 1
+
+
+def load(path: PathLike, *, variant: str | None = None, sets: tuple[str, ...] = (),
+         binary: PathLike | None = None) -> Study:
+    """The study file validated against the simulator's config keys."""
+    exe = Path(binary) if binary is not None else find_binary()
+    keys = [k["path"] for k in runner.info(binary=exe)["config_keys"]]
+    return load_study(path, keys, variant=variant, sets=sets)
+
+
+def _link_points(part_dir: Path) -> None:
+    """``part_dir/points`` -> the study's shared ``points/`` folder."""
+    part_dir.mkdir(parents=True, exist_ok=True)
+    link = part_dir / POINTS_DIR
+    target = Path("..") / ".." / POINTS_DIR
+    if link.is_symlink() and os.readlink(link) == str(target):
+        return
+    if link.is_symlink() or link.is_file():
+        link.unlink()
+    elif link.is_dir():  # a part run as a plain sweep before: keep its points
+        for entry in link.iterdir():
+            dest = part_dir.parent.parent / POINTS_DIR / entry.name
+            if not entry.name.startswith(".") and not dest.exists():
+                dest.parent.mkdir(parents=True, exist_ok=True)
+                os.replace(entry, dest)
+        shutil.rmtree(link)
+    link.symlink_to(target, target_is_directory=True)
+
+
+def build_table(study: Study, out_dir: Path, *, jobs: int | None = None,
+                binary: PathLike | None = None, stream: TextIO | None = None
+                ) -> pandas.DataFrame:
+    """The study table from the parts' results tables (see dataset.py) and the image errors."""
+    frames = []
+    for part in study.parts:
+        part_dir = out_dir / PARTS_DIR / part.name
+        try:
+            frame = results.load(part_dir)
+        except FileNotFoundError:
+            continue
+        if frame.empty:
+            continue
+        frames.append(dataset.with_points(frame, part.name, POINTS_DIR, out_dir))
+    if not frames:
+        raise RuntimeError(f"no part of the study has finished points in {out_dir}")
+    table = pandas.concat(frames, ignore_index=True, sort=False)
+    say = (lambda m: print(f"{study.name}: {m}", file=stream)) if stream else None
+    return dataset.add_errors(table, out_dir, study.reference, jobs=jobs, binary=binary,
+                              progress=say)
+
+
+def _meta(study: Study, result: StudyResult, table: pandas.DataFrame) -> dict[str, Any]:
+    notes = []
+    problem = flip_unavailable()
+    if problem:
+        notes.append(problem)
+    seconds = float(table.drop_duplicates("point.hash")["provenance.wall_seconds"].sum()) \
+        if "provenance.wall_seconds" in table.columns else 0.0
+    return {
+        "name": study.name, "description": study.description, "file": str(study.path),
+        "variant": study.variant, "sets": study.sets,
+        "variants": {n: {"description": v.description, "sets": v.sets}
+                     for n, v in study.variants.items()},
+        "reference": study.reference, "names": list(study.point_names),
+        "ratios": [list(r) for r in study.ratios],
+        "parts": [{"name": p.name, "source": str(p.source), "overrides": p.overrides,
+                   "points": len(p.spec.expand()),
+                   "exit_code": result.sweeps[p.name].exit_code if p.name in result.sweeps
+                   else None}
+                  for p in study.parts],
+        "notes": notes, "seconds": round(result.seconds, 3),
+        "points_seconds": round(seconds, 3),
+        "finished_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
+    }
+
+
+def run_study(path: PathLike, *, out: PathLike | None = None, jobs: int | None = None,
+              variant: str | None = None, sets: tuple[str, ...] = (),
+              scheduler: str | None = None, dask_local: int | None = None,
+              binary: PathLike | None = None, stream: TextIO | None = None,
+              progress: bool = True, report: bool = True) -> StudyResult:
+    """Run (or resume) a study; see the module docstring. Raises StudySpecError for an invalid
+    study file (or --variant / --set) and SweepBusyError if the folder is in use."""
+    from blursim import report as report_mod
+
+    start = time.monotonic()
+    stream = stream if stream is not None else sys.stderr
+    exe = (Path(binary) if binary is not None else find_binary()).resolve()
+    study = load(path, variant=variant, sets=sets, binary=exe)
+    out_dir = Path(out if out is not None else study.default_out()).resolve()
+    result = StudyResult(study, out_dir)
+    with _locked(out_dir):
+        shutil.copyfile(study.path, out_dir / f".{STUDY_COPY}.tmp")
+        os.replace(out_dir / f".{STUDY_COPY}.tmp", out_dir / STUDY_COPY)
+        (out_dir / POINTS_DIR).mkdir(exist_ok=True)
+        for part in study.parts:
+            part_dir = out_dir / PARTS_DIR / part.name
+            _link_points(part_dir)
+            if progress:
+                print(f"{study.name}: part `{part.name}` ({part.source.name}, "
+                      f"{len(part.spec.expand())} points)", file=stream)
+            sweep = run_sweep(part.spec, out=part_dir, jobs=jobs, scheduler=scheduler,
+                              dask_local=dask_local, binary=exe, stream=stream,
+                              progress=progress)
+            result.sweeps[part.name] = sweep
+            if sweep.interrupted:
+                result.seconds = time.monotonic() - start
+                return result
+        table = build_table(study, out_dir, jobs=jobs, binary=exe,
+                            stream=stream if progress else None)
+        dataset.write_table(table, out_dir)
+        result.seconds = time.monotonic() - start
+        (out_dir / dataset.STUDY_JSON).write_text(
+            json.dumps(_meta(study, result, table), indent=2, default=str) + "\n",
+            encoding="utf-8")
+        if report:
+            result.report = report_mod.build(out_dir)
+        result.seconds = time.monotonic() - start
+        meta = json.loads((out_dir / dataset.STUDY_JSON).read_text(encoding="utf-8"))
+        meta["seconds"] = round(result.seconds, 3)
+        (out_dir / dataset.STUDY_JSON).write_text(json.dumps(meta, indent=2, default=str)
+                                                  + "\n", encoding="utf-8")
+    return result
+
+
+def summary(result: StudyResult) -> str:
+    from blursim import report as report_mod
+    from blursim.sweep_exec import summary as sweep_summary
+
+    lines = [sweep_summary(s) for s in result.sweeps.values()]
+    lines.append(f"{result.study.name}: study finished in {result.seconds:.0f} s; output in "
+                 f"{result.out_dir}")
+    if result.report is not None:
+        lines.append(report_mod.summary(result.report))
+    return "\n".join(lines)
+
+
+def dry_run(path: PathLike, *, variant: str | None = None, sets: tuple[str, ...] = (),
+            out: PathLike | None = None, jobs: int | None = None) -> tuple[str, int]:
+    """A listing of every part's points (resolved, none run) and the exit code."""
+    from blursim import sweep_exec
+
+    study = load(path, variant=variant, sets=sets)
+    out_dir = Path(out if out is not None else study.default_out()).resolve()
+    texts, code = [], 0
+    for part in study.parts:
+        spec, planned = sweep_exec.plan(part.spec, jobs=jobs)
+        part_dir = out_dir / PARTS_DIR / part.name
+        texts.append(f"part `{part.name}`:\n" + sweep_exec.dry_run_listing(spec, planned,
+                                                                          part_dir))
+        if any(p.error for p in planned):
+            code = 2
+    return "\n\n".join(texts), code
