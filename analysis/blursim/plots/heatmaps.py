@@ -62,8 +62,7 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
     first = exr.read_channel(data.iloc[0]["heatmap"], "invocations")
     aspect = first.shape[0] / first.shape[1]
     fig, axes = style.figure(len(scenes), len(labels), panel=(3.3, 3.3 * aspect + 0.45))
-    cmap = style.plt.get_cmap("inferno").copy()
-    cmap.set_bad("white")
+    cmap = style.plt.get_cmap("inferno").with_extremes(bad="white")
     norm = LogNorm(VMIN, VMAX, clip=True)
     image = None
     for i, scene in enumerate(scenes):

@@ -1,0 +1,452 @@
+"""`python -m blursim study`, `plot` and `report` end to end, on a tiny study run once by the real
+simulator: the headline table against the points' statistics and `blursim image compare`, every
+plot kind's numbers against the table (and the figure's own artists), the report's links.
+
+No expected AAS number is written here: AAS defaults may change, so every check compares two
+things the tools produced (the table, stats.json, image compare, the EXR files)."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas
+import pytest
+
+from blursim import dataset, exr, headline, plots, stats
+from blursim.plots import accuracy, style, timing
+from blursim.plots.common import Skip
+
+REPO = Path(__file__).resolve().parents[2]
+SCENES = REPO / "traces" / "scenes" / "tests"
+BASE = REPO / "configs" / "base.yaml"
+NAMES = ["supersample", "DS 1k", "DS 64", "AAS 64", "AAS unbounded"]
+
+CURVES = f"""\
+name: curves
+base: {BASE}
+set: {{frame.width: 64, frame.height: 36, frame.spp: 1, output.heatmap: true}}
+scenes:
+  - {SCENES / 'motion_only.yaml'}
+  - {{name: defocus, path: {SCENES / 'defocus_only.yaml'}}}
+axes:
+  shading.mode: [ds, aas]
+  cache.capacity_quads: [16, 64, 1024]
+"""
+
+STUDY = f"""\
+name: tiny
+description: the study tests' tiny study
+base: {BASE}
+set: {{frame.width: 96, frame.height: 54, frame.spp: 4, output.heatmap: true}}
+scenes:
+  - {SCENES / 'motion_only.yaml'}
+  - {{name: defocus, path: {SCENES / 'defocus_only.yaml'}}}
+points:
+  supersample: {{shading.mode: supersample}}
+  DS 1k: {{shading.mode: ds, cache.capacity_quads: 1024}}
+  DS 64: {{shading.mode: ds, cache.capacity_quads: 64}}
+  AAS 64: {{shading.mode: aas, cache.capacity_quads: 64}}
+  AAS unbounded: {{shading.mode: aas, cache.capacity_quads: 1048576}}
+ratios:
+  - [AAS 64, DS 1k]
+  - [AAS 64, AAS unbounded]
+  - [DS 64, DS 1k]
+parts:
+  curves: curves.yaml
+variants:
+  tiny: {{description: the test size, set: {{frame.width: 64, frame.height: 36}}}}
+"""
+
+
+def cli(*args: str | os.PathLike[str], env: dict[str, str], timeout: float = 300
+        ) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "blursim", *map(str, args)],
+                          capture_output=True, text=True, env=env, timeout=timeout, check=False)
+
+
+@pytest.fixture(scope="module")
+def env(real_blursim: Path) -> dict[str, str]:
+    return {**os.environ, "BLURSIM_BIN": str(real_blursim)}
+
+
+@pytest.fixture(scope="module")
+def study_dir(tmp_path_factory: pytest.TempPathFactory, env: dict[str, str]) -> Path:
+    """The tiny study at 64x36, 1 spp (variant `tiny` and --set): 10 headline points and 12
+    curve points, 6 of which are the headline's own."""
+    folder = tmp_path_factory.mktemp("study")
+    (folder / "curves.yaml").write_text(CURVES)
+    (folder / "tiny.yaml").write_text(STUDY)
+    out = folder / "out"
+    proc = cli("study", folder / "tiny.yaml", "--variant", "tiny", "--set", "frame.spp=1",
+               "--jobs", "2", "--out", out, "--no-progress", env=env)
+    assert proc.returncode == 0, proc.stderr
+    assert "report:" in proc.stderr
+    return out
+
+
+@pytest.fixture(scope="module")
+def ds(study_dir: Path) -> dataset.Dataset:
+    return dataset.load(study_dir)
+
+
+@pytest.fixture(scope="module")
+def point_stats(ds: dataset.Dataset) -> dict[str, stats.Stats]:
+    return {h: stats.load(ds.root / "points" / h) for h in ds.frame["point.hash"].unique()}
+
+
+def test_study_folder(study_dir: Path, ds: dataset.Dataset) -> None:
+    for name in ("table.parquet", "table.csv", "study.json", "study.yaml", "headline.csv",
+                 "headline_ratios.csv", "headline.md", "report.html", "report.md"):
+        assert (study_dir / name).is_file(), name
+    assert (study_dir / "parts" / "curves" / "points").is_symlink()
+    # the variant and --set reached every point of both parts
+    for _, row in ds.frame.iterrows():
+        assert (row["config.frame.width"], row["config.frame.height"], row["frame.spp"]) \
+            == (64, 36, 1)
+    assert set(ds.frame["part"]) == {"headline", "curves"}
+    # points the parts share ran once: DS 64, DS 1k and AAS 64 of each scene
+    curves = json.loads((study_dir / "parts" / "curves" / "sweep.json").read_text())
+    assert curves["counts"] == {"points": 12, "ran": 6, "already_done": 6, "failed": 0}
+    on_disk = {p.name for p in (study_dir / "points").iterdir() if not p.name.startswith(".")}
+    assert on_disk == set(ds.frame["point.hash"])
+    # one reference per scene, and every other point compared with its own scene's
+    refs = ds.frame[ds.frame["point.is_reference"]].drop_duplicates("point.hash")
+    assert sorted(refs["scene"]) == ["defocus", "motion_only"]
+    by_scene = dict(zip(refs["scene"], refs["point.hash"], strict=True))
+    others = ds.frame[~ds.frame["point.is_reference"]]
+    assert (others["error.reference"] == others["scene"].map(by_scene)).all()
+    assert others["error.rmse"].notna().all()
+
+
+def test_headline_numbers_are_the_points_statistics(
+        study_dir: Path, ds: dataset.Dataset, point_stats: dict[str, stats.Stats],
+        real_blursim: Path) -> None:
+    rows = pandas.read_csv(study_dir / "headline.csv")
+    assert list(rows["configuration"]) == NAMES * 2
+    assert list(rows["scene"]) == ["motion_only"] * 5 + ["defocus"] * 5
+    reference = {r["scene"]: r["point.hash"] for _, r in rows.iterrows() if r["reference"]}
+    for _, r in rows.iterrows():
+        s = point_stats[r["point.hash"]]
+        for col in ("shading.quads_shaded", "shading.rate", "cache.evictions",
+                    "sim.wall_seconds"):
+            assert r[col] == pytest.approx(s[col], rel=1e-12), col
+        mode = s_mode(ds, r["point.hash"])
+        assert mode == r["shading.mode"]
+        if mode == "supersample":
+            assert math.isnan(r["cache.hit_rate"])  # no cache: left empty on purpose
+            assert math.isnan(r["error.rmse"])
+            continue
+        assert r["cache.hit_rate"] == pytest.approx(s["cache.hit_rate"], rel=1e-12)
+        assert r["shading.reshade_factor"] == pytest.approx(s["shading.reshade_factor"],
+                                                            rel=1e-12)
+        # the image error is exactly what `blursim image compare` says
+        proc = subprocess.run(
+            [str(real_blursim), "image", "compare",
+             str(study_dir / "points" / r["point.hash"] / "image.exr"),
+             str(study_dir / "points" / reference[r["scene"]] / "image.exr"), "--json"],
+            capture_output=True, text=True, check=True)
+        compare = json.loads(proc.stdout)
+        assert r["error.rmse"] == pytest.approx(compare["rmse"], rel=1e-12)
+        if compare["psnr"] is None:
+            assert math.isnan(r["error.psnr"])
+        else:
+            assert r["error.psnr"] == pytest.approx(compare["psnr"], rel=1e-12)
+
+
+def s_mode(ds: dataset.Dataset, hash_: str) -> str:
+    return str(ds.frame[ds.frame["point.hash"] == hash_].iloc[0]["config.shading.mode"])
+
+
+def test_headline_ratios_notes_and_markdown(study_dir: Path) -> None:
+    rows = pandas.read_csv(study_dir / "headline.csv")
+    ratios = pandas.read_csv(study_dir / "headline_ratios.csv")
+    cell = {(r["scene"], r["configuration"]): r for _, r in rows.iterrows()}
+    assert set(ratios["ratio"]) == {"AAS 64 / DS 1k", "AAS 64 / AAS unbounded", "DS 64 / DS 1k"}
+    for _, q in ratios[ratios["scene"] != "geometric mean"].iterrows():
+        a, b = cell[(q["scene"], q["numerator"])], cell[(q["scene"], q["denominator"])]
+        for col in ("shading.quads_shaded", "error.rmse", "sim.wall_seconds"):
+            assert q[col] == pytest.approx(a[col] / b[col], rel=1e-12), (q["ratio"], col)
+    for name, group in ratios[ratios["scene"] != "geometric mean"].groupby("ratio"):
+        mean = ratios[(ratios["scene"] == "geometric mean") & (ratios["ratio"] == name)]
+        expect = math.exp(np.log(group["shading.quads_shaded"]).mean())
+        assert mean.iloc[0]["shading.quads_shaded"] == pytest.approx(expect, rel=1e-12)
+    md = (study_dir / "headline.md").read_text()
+    unbounded = rows[rows["configuration"] == "AAS unbounded"]
+    if (unbounded["cache.evictions"] == 0).all():
+        assert "AAS unbounded: cache.evictions = 0 on every scene" in md
+    else:
+        assert "WARNING: AAS unbounded is not unbounded" in md
+    for _, r in rows.iterrows():  # every number of the CSV is in the Markdown, formatted
+        assert f"{int(r['shading.quads_shaded']):,}" in md
+        assert f"{r['shading.rate']:.3f}" in md
+        if not r["reference"]:
+            assert f"{r['error.rmse']:.5f}" in md
+    assert "](figures/images.png)" in md
+
+
+def table_unique(ds: dataset.Dataset) -> pandas.DataFrame:
+    return ds.unique().set_index("point.hash")
+
+
+def figure_files(study_dir: Path, kind: str) -> list[Path]:
+    stem = plots.module(kind).STEM
+    return [study_dir / "figures" / f"{stem}.{ext}" for ext in ("png", "pdf", "csv")]
+
+
+def check_files(study_dir: Path, kind: str) -> pandas.DataFrame:
+    png, pdf, csv = figure_files(study_dir, kind)
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 5000
+    assert pdf.read_bytes()[:5] == b"%PDF-" and pdf.stat().st_size > 2000
+    data = pandas.read_csv(csv)
+    assert len(data) > 0
+    return data
+
+
+def draw(kind: str, ds: dataset.Dataset, data: pandas.DataFrame):  # noqa: ANN201
+    with style.context():
+        return plots.module(kind).draw(ds, data)
+
+
+def test_miss_curves(study_dir: Path, ds: dataset.Dataset) -> None:
+    saved = check_files(study_dir, "miss-curves")
+    data = plots.module("miss-curves").data(ds)
+    pandas.testing.assert_frame_equal(saved, data, check_dtype=False)
+    table = ds.unique()
+    for _, r in data.iterrows():
+        t = table[(table["scene"] == r["scene"]) & (table["config.shading.mode"] == r["mode"])
+                  & (table["config.cache.capacity_quads"] == r["capacity_quads"])]
+        assert len(t) == 1
+        t = t.iloc[0]
+        assert r["miss_rate"] == pytest.approx(t["cache.misses"] / t["shading.lookups"])
+        assert r["miss_rate"] == pytest.approx(1 - t["cache.hit_rate"])
+        assert r["quads_per_pixel"] == pytest.approx(t["shading.quads_shaded"]
+                                                     / t["frame.pixels"])
+    curve = data[data["kind"] == "curve"]
+    assert sorted(set(curve["capacity_quads"])) == [16, 64, 1024]
+    assert set(data[data["kind"] == "floor"]["capacity_quads"]) == {1048576}
+    fig = draw("miss-curves", ds, data)
+    plotted = {}
+    for ax in fig.axes:
+        scene, what = ax.get_title().split(": ")
+        metric = "miss_rate" if what == "miss rate" else "quads_per_pixel"
+        assert ax.get_xscale() == "log"
+        for line in ax.get_lines():
+            if line.get_label().startswith(("DS", "AAS")) and "unbounded" not in \
+                    line.get_label():
+                plotted[(scene, line.get_label(), metric)] = list(line.get_ydata())
+    for (scene, mode), g in curve.groupby(["scene", "mode"]):
+        name = dataset.mode_name(mode)
+        assert plotted[(scene, name, "miss_rate")] == pytest.approx(list(g["miss_rate"]))
+        assert plotted[(scene, name, "quads_per_pixel")] == \
+            pytest.approx(list(g["quads_per_pixel"]))
+
+
+def test_shading_rate(study_dir: Path, ds: dataset.Dataset) -> None:
+    check_files(study_dir, "shading-rate")
+    data = plots.module("shading-rate").data(ds)
+    table = table_unique(ds)
+    bars = data[data["kind"] == "bar"]
+    assert list(bars["label"]) == NAMES * 2
+    for _, r in bars.iterrows():
+        assert r["value"] == table.loc[r["point.hash"], "shading.rate"]
+    ratios = data[data["kind"] == "ratio"]
+    assert len(ratios) == 6
+    value = {(r["scene"], r["label"]): r["value"] for _, r in bars.iterrows()}
+    for _, r in ratios.iterrows():
+        num, den = r["label"].split(" / ")
+        assert r["value"] == pytest.approx(value[(r["scene"], num)] / value[(r["scene"], den)])
+    fig = draw("shading-rate", ds, data)
+    for ax in fig.axes:
+        heights = [p.get_height() for p in ax.patches]
+        assert heights == list(bars[bars["scene"] == ax.get_title()]["value"])
+        ratio_text = [t.get_text() for t in ax.texts if "×" in t.get_text()]
+        assert ratio_text and "AAS 64 / DS 1k: " in ratio_text[0]
+
+
+def test_heatmaps(study_dir: Path, ds: dataset.Dataset) -> None:
+    check_files(study_dir, "heatmaps")
+    data = plots.module("heatmaps").data(ds)
+    assert list(data["label"]) == ["DS 1k", "DS 64", "AAS 64", "AAS unbounded"] * 2
+    table = table_unique(ds)
+    for _, r in data.iterrows():
+        # every shader invocation is attributed to one pixel of the map
+        assert r["sum"] == table.loc[r["point.hash"], "shading.invocations"]
+        assert r["mean"] == pytest.approx(r["sum"] / table.loc[r["point.hash"],
+                                                               "frame.pixels"], rel=1e-6)
+    fig = draw("heatmaps", ds, data)
+    images = [im for ax in fig.axes for im in ax.get_images()]
+    assert len(images) == len(data)
+    for im, (_, r) in zip(images, data.iterrows(), strict=True):
+        shown = np.ma.filled(im.get_array(), 0.0)
+        np.testing.assert_array_equal(shown, exr.read_channel(r["heatmap"], "invocations"))
+        assert (im.norm.vmin, im.norm.vmax) == (1.0, 64.0)
+        assert type(im.norm).__name__ == "LogNorm"
+
+
+def test_images(study_dir: Path, ds: dataset.Dataset) -> None:
+    check_files(study_dir, "images")
+    data = plots.module("images").data(ds)
+    assert list(data["role"]) == ["reference", "DS", "AAS"] * 2
+    assert list(data["label"]) == ["supersample", "DS 1k", "AAS 64"] * 2
+    table = table_unique(ds)
+    for scene, g in data.groupby("scene"):
+        ref = g[g["role"] == "reference"].iloc[0]
+        assert bool(table.loc[ref["point.hash"], "point.is_reference"])
+        for _, r in g[g["role"] != "reference"].iterrows():
+            assert table.loc[r["point.hash"], "error.reference"] == ref["point.hash"]
+            assert r["error.rmse"] == table.loc[r["point.hash"], "error.rmse"]
+            err = exr.read_channel(r["error_map"], "error")
+            # the error map's RMS over pixels is the RMSE image compare reported
+            assert math.sqrt(float(np.mean(err.astype(np.float64) ** 2))) == \
+                pytest.approx(r["error.rmse"], rel=1e-4)
+    fig = draw("images", ds, data)
+    first = fig.axes[0].get_images()[0].get_array()
+    np.testing.assert_array_equal(first, exr.srgb(exr.read_rgb(data.iloc[0]["image"])))
+
+
+def test_srgb_display_curve() -> None:
+    x = np.array([-1.0, 0.0, 0.002, 0.0031308, 0.5, 1.0, 4.0, np.nan], dtype=np.float32)
+    y = exr.srgb(x)
+    assert y[0] == 0.0 and y[1] == 0.0 and y[-1] == 0.0
+    assert y[2] == pytest.approx(12.92 * 0.002)
+    assert y[4] == pytest.approx(1.055 * 0.5 ** (1 / 2.4) - 0.055)
+    assert y[5] == pytest.approx(1.0) and y[6] == pytest.approx(1.0)
+
+
+def test_spacing(study_dir: Path, ds: dataset.Dataset, point_stats: dict[str, stats.Stats]
+                 ) -> None:
+    check_files(study_dir, "spacing")
+    data = plots.module("spacing").data(ds)
+    assert set(data["label"]) == {"AAS 64"}
+    table = table_unique(ds)
+    for (hash_, name), g in data.groupby(["point.hash", "histogram"]):
+        t = table.loc[hash_]
+        assert g["count"].sum() + t[f"{name}.underflow"] + t[f"{name}.overflow"] \
+            == t[f"{name}.count"]
+        assert g["mean"].iloc[0] == t[f"{name}.mean"]
+        assert g["lo"].iloc[0] == t[f"{name}.lo"] and g["hi"].iloc[-1] == t[f"{name}.hi"]
+        assert list(g["count"]) == list(point_stats[hash_][name].buckets)
+    fig = draw("spacing", ds, data)
+    for ax in fig.axes:
+        scene = ax.get_title().split(":")[0]
+        stairs = [p for p in ax.patches if type(p).__name__ == "StepPatch"]
+        assert len(stairs) == 2
+        for patch, name in zip(stairs, ("aas.spacing_par", "aas.spacing_perp"), strict=True):
+            want = data[(data["scene"] == scene) & (data["histogram"] == name)]["count"]
+            np.testing.assert_array_equal(patch.get_data().values, want.to_numpy())
+
+
+def test_accuracy(study_dir: Path, ds: dataset.Dataset) -> None:
+    check_files(study_dir, "accuracy")
+    data = accuracy.data(ds)
+    table = ds.unique()
+    compared = table[table["error.rmse"].notna()]
+    assert sorted(data["point.hash"]) == sorted(compared["point.hash"])
+    indexed = compared.set_index("point.hash")
+    for _, r in data.iterrows():
+        assert r["error.rmse"] == indexed.loc[r["point.hash"], "error.rmse"]
+        assert r["sim.wall_seconds"] == indexed.loc[r["point.hash"], "sim.wall_seconds"]
+    # the Pareto front, by brute force over each scene's points
+    for _, g in data.groupby("scene"):
+        for i, r in g.iterrows():
+            beaten = ((g["sim.wall_seconds"] <= r["sim.wall_seconds"])
+                      & (g["error.rmse"] <= r["error.rmse"])
+                      & ((g["sim.wall_seconds"] < r["sim.wall_seconds"])
+                         | (g["error.rmse"] < r["error.rmse"]))).any()
+            assert bool(r["pareto.sim.wall_seconds.error.rmse"]) == (not beaten), i
+    if accuracy.frame_time_column(ds.frame) is None:
+        assert accuracy.FRAME_TIME_NOTE in data.attrs["notes"]
+        fig = draw("accuracy", ds, data)
+        assert all("wall time" in ax.get_title() for ax in fig.axes if ax.get_title())
+        assert any("frame_time_ms" in t.get_text() for t in fig.texts)
+    # with a frame time (as the timing model will write it), the frame-time column appears
+    ds2 = dataset.Dataset(ds.frame.assign(**{"timing.frame_time_ms":
+                                             ds.frame["sim.wall_seconds"] * 7.0}),
+                          ds.root, ds.title, ds.kind, ds.names, ds.ratios)
+    data2 = accuracy.data(ds2)
+    assert list(data2["frame_time_ms"]) == pytest.approx(list(data2["sim.wall_seconds"] * 7.0))
+    fig = draw("accuracy", ds2, data2)
+    titles = [ax.get_title() for ax in fig.axes if ax.get_title()]
+    assert any("frame time" in t for t in titles) and any("wall time" in t for t in titles)
+    for ax in fig.axes:
+        if ax.get_title().startswith("RMSE against frame time"):
+            xs = sorted(x for c in ax.collections for x, _ in c.get_offsets())
+            assert xs == pytest.approx(sorted(data2["frame_time_ms"]))
+
+
+def test_timing_skips_until_the_timing_model_writes_units(study_dir: Path,
+                                                           ds: dataset.Dataset) -> None:
+    if timing.columns(ds.frame):
+        check_files(study_dir, "timing")
+        return
+    assert not figure_files(study_dir, "timing")[0].exists()
+    with pytest.raises(Skip, match=r"units\.<unit>\.busy"):
+        timing.data(ds)
+    # with columns named as documented, the figure is drawn from them
+    frame = ds.frame.assign(**{"units.raster.busy": 60.0, "units.raster.starved": 30.0,
+                               "units.raster.blocked": 10.0, "units.shader.busy": 20.0,
+                               "units.shader.starved": 80.0, "units.shader.blocked": 0.0})
+    ds2 = dataset.Dataset(frame, ds.root, ds.title, ds.kind, ds.names, ds.ratios)
+    data = timing.data(ds2)
+    raster = data[data["unit"] == "raster"].iloc[0]
+    assert (raster["busy_fraction"], raster["starved_fraction"],
+            raster["blocked_fraction"]) == pytest.approx((0.6, 0.3, 0.1))
+    fig = draw("timing", ds2, data)
+    widths = [p.get_width() for p in fig.axes[0].patches]
+    assert widths == pytest.approx([0.6, 0.2, 0.3, 0.8, 0.1, 0.0])
+
+
+def test_report_links_every_figure(study_dir: Path) -> None:
+    html = (study_dir / "report.html").read_text()
+    md = (study_dir / "report.md").read_text()
+    links = set(re.findall(r"(?:href|src)='([^']+)'", html))
+    md_links = set(re.findall(r"\]\(([^)]+)\)", md))
+    for link in links | md_links:
+        assert (study_dir / link).is_file(), link
+    for kind in plots.KINDS:
+        files = figure_files(study_dir, kind)
+        if files[0].exists():
+            for f in files:
+                rel = f.relative_to(study_dir).as_posix()
+                assert rel in links and rel in md_links, rel
+        else:
+            assert f"<h3>{plots.CATALOG[kind].title}</h3>" in html
+            assert "Skipped: " in html and "*Skipped: " in md
+    for text in (html, md):
+        assert "headline.csv" in text and "AAS 64 / DS 1k" in text
+        assert "study.yaml" in text and "parts/curves/sweep.yaml" in text
+        assert text.count("resolved config: ") >= 10
+
+
+def test_plot_and_report_commands(study_dir: Path, env: dict[str, str], tmp_path: Path,
+                                  capsys: pytest.CaptureFixture[str]) -> None:
+    # the real command on a plain sweep folder (the study's curves part)
+    curves = study_dir / "parts" / "curves"
+    proc = cli("plot", "miss-curves", curves, "--out", tmp_path / "figs", env=env)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.startswith("miss-curves: ")
+    assert (tmp_path / "figs" / "miss_curves.png").is_file()
+    # in-process from here: the same main(), without starting Python again
+    from blursim.cli import main
+
+    assert main(["plot", "accuracy", str(curves), "--out", str(tmp_path / "figs")]) == 0
+    assert "accuracy: skipped: no point was compared with a reference" in \
+        capsys.readouterr().err
+    with pytest.raises(SystemExit) as exit_:
+        main(["plot", "nonsense", str(curves)])
+    assert exit_.value.code == 2 and "invalid choice" in capsys.readouterr().err
+    assert main(["report", str(tmp_path / "nowhere")]) == 2
+    assert "not a study folder" in capsys.readouterr().err
+
+
+def test_headline_module_matches_the_file(study_dir: Path, ds: dataset.Dataset) -> None:
+    h = headline.build(ds)
+    saved = pandas.read_csv(study_dir / "headline.csv")
+    pandas.testing.assert_frame_equal(h.rows.reset_index(drop=True), saved, check_dtype=False)
