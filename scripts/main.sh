@@ -1,7 +1,15 @@
 #!/usr/bin/env bash
 # The main job: set up everything, then run what blursim does end to end on the bundled scenes.
-# Outputs go to out/ (git-ignored): traces in out/traces, runs in out/runs/<config>/<scene>.
+# Outputs go to out/ (git-ignored): traces in out/traces, the paper study in out/studies/.
 set -euo pipefail
+full=0
+for arg in "$@"; do
+  case "$arg" in
+    --full) full=1 ;;
+    -h|--help) echo "usage: scripts/main.sh [--full]   (--full: the paper study at 1280x720, 16 spp)"; exit 0 ;;
+    *) echo "scripts/main.sh: unknown argument '$arg' (try --help)" >&2; exit 2 ;;
+  esac
+done
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 "$root/scripts/setup.sh" --preset release
@@ -26,20 +34,17 @@ for scene in traces/scenes/courtyard.yaml traces/scenes/subd.yaml traces/scenes/
   "$bin" trace info "$out/traces/$name.btrace"
 done
 
-echo "== rendering the benchmark scenes with DS and a 1,024-quad cache (configs/ds_1k.yaml)"
-for name in courtyard subd arena; do
-  "$bin" run configs/ds_1k.yaml --set "scene=$out/traces/$name.btrace" --set output.heatmap=true \
-    --out "$out/runs/ds_1k/$name"
-done
-"$root/.venv/bin/python" - "$out/runs/ds_1k" <<'PY'
-import sys
-from pathlib import Path
-from blursim import stats
-
-print(f"{'scene':<10} {'shaded quads':>13} {'shading rate':>13} {'cache hit rate':>15} {'STE':>7} {'wall s':>7}")
-for run in sorted(Path(sys.argv[1]).iterdir()):
-    s = stats.load(run)
-    print(f"{run.name:<10} {s['shading.quads_shaded']:>13,} {s['shading.rate']:>13.3f} "
-          f"{s['cache.hit_rate']:>15.3f} {s['raster.ste']:>7.3f} {s['sim.wall_seconds']:>7.1f}")
-PY
-echo "== images and per-pixel shading heat maps: $out/runs/ds_1k/<scene>/"
+echo "== the paper study (configs/studies/paper.yaml): DS with a 1,024-quad cache against AAS with 64"
+if [[ $full == 1 ]]; then
+  study_out="$out/studies/paper"
+  "$root/.venv/bin/python" -m blursim study configs/studies/paper.yaml --out "$study_out"
+else
+  echo "   (640x360, 16 spp; ./scripts/main.sh --full runs it at 1280x720)"
+  study_out="$out/studies/paper-quick"
+  "$root/.venv/bin/python" -m blursim study configs/studies/paper.yaml --variant quick \
+    --out "$study_out"
+fi
+echo
+cat "$study_out/headline.md"
+echo
+echo "== report: $study_out/report.html (figures in $study_out/figures/, runs in $study_out/points/)"
