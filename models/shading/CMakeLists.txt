@@ -1,2 +1,5 @@
-# models/shading: shading space (reference triangle), shading grids (DS, AAS), quad keys.
-blursim_library(blursim_shading SOURCES reference_triangle.cpp aas_setup.cpp DEPS blursim_geometry blursim_cache glm::glm)
+# models/shading: shading space (reference triangle), shading grids (DS, AAS), quad keys, filter
+# spectrum bounds (f_S, f_A of MODEL.md §5; blursim_raster has the shutter and aperture shapes).
+blursim_library(blursim_shading
+  SOURCES reference_triangle.cpp aas_setup.cpp filter_spectrum.cpp
+  DEPS blursim_geometry blursim_cache blursim_raster glm::glm)
