@@ -18,6 +18,7 @@ enum class Traversal { row_major, morton };
 enum class ShadingMode { supersample, ds, aas };
 enum class CachePolicy { lru, fifo, random, plru };
 enum class PixelFilter { box, tent, gaussian, blackman_harris };
+enum class TimingMode { functional, cycle };
 
 struct RunConfig {
   std::filesystem::path scene;
@@ -59,6 +60,22 @@ struct RunConfig {
     PixelFilter filter;
     double radius;
   } resolve;
+  // The timed model (sim/pipeline/timed/): rates, latencies and FIFO depths of one GPU slice.
+  struct {
+    TimingMode mode;
+    double clock_mhz;
+    std::int64_t ia_triangles_per_cycle;
+    std::int64_t setup_cycles_per_triangle, setup_alu_width;
+    std::int64_t raster_tests_per_cycle;
+    std::int64_t depth_samples_per_cycle;
+    std::int64_t mapper_lookups_per_cycle, mapper_hit_latency, mapper_pending_limit;
+    std::int64_t shader_cores, shader_simd_lanes, shader_latency, shader_quads_in_flight;
+    std::int64_t rop_samples_per_cycle;
+    std::int64_t fifo_ia_setup, fifo_setup_raster, fifo_raster_depth, fifo_depth_mapper,
+        fifo_mapper_shader, fifo_mapper_rop, fifo_latency;
+    bool timeline;
+    std::int64_t timeline_start, timeline_end;
+  } timing;
   struct {
     bool image, heatmap, sample_count_map, cache_trace;
     std::filesystem::path reference_image;

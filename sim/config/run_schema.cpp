@@ -153,6 +153,108 @@ Schema<RunConfig> build() {
          {.def = 0.5, .min = 0.5, .max = 4.0, .unit = "px",
           .doc = "filter radius; 0.5 with box is the 1-px box of MODEL.md §7"});
 
+  // The timed model's defaults describe one slice of a 2012-era GPU: a GPC of an NVIDIA GeForce
+  // GTX 680 (Kepler GK104, 1006 MHz: one raster engine of 8 px/clock, 2 SMX = 12 SIMD32 groups,
+  // 8 of the chip's 32 ROPs), rounded. The `timing` group is read only when timing.mode is cycle
+  // (timing.* costs also give cycles.estimate in both modes).
+  s.choice("timing.mode", BLURSIM_FIELD(timing.mode),
+           S::ChoiceOptions<TimingMode>{
+               .names = {{"functional", TimingMode::functional}, {"cycle", TimingMode::cycle}},
+               .def = "functional",
+               .doc = "functional: no timed model is built (MODEL.md §10); cycle: the timed model "
+                      "attaches cycles to the functional pipeline's work, trace-driven, so every "
+                      "functional statistic and the image are identical in both modes"});
+  s.real("timing.clock_mhz", BLURSIM_FIELD(timing.clock_mhz),
+         {.def = 1000.0, .min = 1.0, .max = 100000.0, .unit = "MHz",
+          .doc = "clock of every timed unit (GK104: 1006 MHz); frame_time_ms is at this clock"});
+  s.integer("timing.input_assembler.triangles_per_cycle",
+            BLURSIM_FIELD(timing.ia_triangles_per_cycle),
+            {.def = 1, .min = 1, .max = 64, .unit = "triangles/cycle",
+             .doc = "input assembler throughput (a Kepler PolyMorph/raster engine: about one "
+                    "triangle per clock per GPC)"});
+  s.integer("timing.setup.cycles_per_triangle", BLURSIM_FIELD(timing.setup_cycles_per_triangle),
+            {.def = 1, .min = 1, .max = 4096, .unit = "cycles",
+             .doc = "setup cycles of a triangle (edge equations, 5D bounds); a culled triangle "
+                    "costs one cycle"});
+  s.integer("timing.setup.alu_width", BLURSIM_FIELD(timing.setup_alu_width),
+            {.def = 16, .min = 1, .max = 4096, .unit = "ops/cycle",
+             .doc = "arithmetic operations per cycle of the setup unit's ALU: a triangle's AAS "
+                    "setup adds ceil(aas setup ops / alu_width) cycles (about 100 ops: +7)"});
+  s.integer("timing.rasterizer.sample_tests_per_cycle",
+            BLURSIM_FIELD(timing.raster_tests_per_cycle),
+            {.def = 32, .min = 1, .max = 4096, .unit = "tests/cycle",
+             .doc = "coverage tests per cycle of each raster unit (8 px/clock × 4 samples); a "
+                    "tile costs max(1, ceil(tests / rate)) cycles"});
+  s.integer("timing.depth.samples_per_cycle", BLURSIM_FIELD(timing.depth_samples_per_cycle),
+            {.def = 32, .min = 1, .max = 4096, .unit = "samples/cycle",
+             .doc = "early depth tests per cycle of each raster unit's depth unit (8 ZROPs × 4 "
+                    "samples); a tile with covered samples costs max(1, ceil(covered / rate))"});
+  s.integer("timing.mapper.lookups_per_cycle", BLURSIM_FIELD(timing.mapper_lookups_per_cycle),
+            {.def = 8, .min = 1, .max = 4096, .unit = "lookups/cycle",
+             .doc = "shading mapper (memoization cache) lookups per cycle of each raster unit"});
+  s.integer("timing.mapper.hit_latency", BLURSIM_FIELD(timing.mapper_hit_latency),
+            {.def = 4, .min = 0, .max = 4096, .unit = "cycles",
+             .doc = "cycles from a hit's lookup to its colour leaving for the ROP"});
+  s.integer("timing.mapper.pending_limit", BLURSIM_FIELD(timing.mapper_pending_limit),
+            {.def = 64, .min = 1, .max = 65536, .unit = "quads",
+             .doc = "pending entries per raster unit: quads sent to the shaders and not yet "
+                    "filled; at the limit a miss stalls the mapper"});
+  s.integer("timing.shader.cores", BLURSIM_FIELD(timing.shader_cores),
+            {.def = 12, .min = 1, .max = 4096, .unit = "cores",
+             .doc = "SIMD cores of the shader array (2 SMX × 6 SIMD32 groups), each shading one "
+                    "quad at a time"});
+  s.integer("timing.shader.simd_lanes", BLURSIM_FIELD(timing.shader_simd_lanes),
+            {.def = 32, .min = 1, .max = 4096, .unit = "lanes",
+             .doc = "lanes per core: a quad of `l` lanes (4; 1 in supersample mode) of a material "
+                    "of alu_ops_per_quad operations per lane occupies its core for "
+                    "ceil(l · alu_ops_per_quad / simd_lanes) cycles"});
+  s.integer("timing.shader.latency", BLURSIM_FIELD(timing.shader_latency),
+            {.def = 24, .min = 0, .max = 65536, .unit = "cycles",
+             .doc = "pipeline latency of a quad beyond its issue cycles (operand fetch, texture "
+                    "round trip, write-back)"});
+  s.integer("timing.shader.quads_in_flight", BLURSIM_FIELD(timing.shader_quads_in_flight),
+            {.def = 256, .min = 1, .max = 65536, .unit = "quads",
+             .doc = "quads issued to the shader array and not yet taken by the ROP; at the "
+                    "limit the array stops issuing"});
+  s.integer("timing.rop.samples_per_cycle", BLURSIM_FIELD(timing.rop_samples_per_cycle),
+            {.def = 16, .min = 1, .max = 4096, .unit = "samples/cycle",
+             .doc = "colour samples written per cycle by the ROP shared by the raster units (8 "
+                    "ROPs, two samples each per clock with 4× MSAA compression)"});
+  s.integer("timing.fifo.ia_setup", BLURSIM_FIELD(timing.fifo_ia_setup),
+            {.def = 16, .min = 1, .max = 65536, .unit = "triangles",
+             .doc = "depth of the FIFO from the input assembler to setup"});
+  s.integer("timing.fifo.setup_raster", BLURSIM_FIELD(timing.fifo_setup_raster),
+            {.def = 16, .min = 1, .max = 65536, .unit = "triangles",
+             .doc = "depth of each FIFO from setup to a raster unit"});
+  s.integer("timing.fifo.raster_depth", BLURSIM_FIELD(timing.fifo_raster_depth),
+            {.def = 16, .min = 1, .max = 65536, .unit = "tiles",
+             .doc = "depth of each FIFO from a rasterizer to its depth unit"});
+  s.integer("timing.fifo.depth_mapper", BLURSIM_FIELD(timing.fifo_depth_mapper),
+            {.def = 16, .min = 1, .max = 65536, .unit = "tiles",
+             .doc = "depth of each FIFO from a depth unit to its shading mapper"});
+  s.integer("timing.fifo.mapper_shader", BLURSIM_FIELD(timing.fifo_mapper_shader),
+            {.def = 32, .min = 1, .max = 65536, .unit = "quads",
+             .doc = "depth of each FIFO of missed quads from a mapper to the shader array"});
+  s.integer("timing.fifo.mapper_rop", BLURSIM_FIELD(timing.fifo_mapper_rop),
+            {.def = 16, .min = 1, .max = 65536, .unit = "batches",
+             .doc = "depth of each FIFO of hit samples (one batch per mapper cycle) from a "
+                    "mapper to the ROP"});
+  s.integer("timing.fifo.latency", BLURSIM_FIELD(timing.fifo_latency),
+            {.def = 1, .min = 1, .max = 4096, .unit = "cycles",
+             .doc = "latency of every FIFO between units"});
+  s.boolean("timing.timeline", BLURSIM_FIELD(timing.timeline),
+            {.def = false,
+             .doc = "cycle mode: write timeline.json (Chrome trace events, opens in Perfetto or "
+                    "chrome://tracing): a track per unit with its busy intervals, counters of "
+                    "FIFO occupancy and cache hit rate, for cycles [timeline_start, "
+                    "timeline_end) and at most 1,000,000 events"});
+  s.integer("timing.timeline_start", BLURSIM_FIELD(timing.timeline_start),
+            {.def = 0, .min = 0, .max = std::numeric_limits<std::int64_t>::max(), .unit = "cycles",
+             .doc = "first cycle of the timeline window"});
+  s.integer("timing.timeline_end", BLURSIM_FIELD(timing.timeline_end),
+            {.def = 200000, .min = 1, .max = std::numeric_limits<std::int64_t>::max(),
+             .unit = "cycles", .doc = "end (exclusive) of the timeline window"});
+
   s.boolean("output.image", BLURSIM_FIELD(output.image),
             {.def = true, .doc = "write image.exr (resolved linear RGB, 32-bit float)"});
   s.boolean("output.heatmap", BLURSIM_FIELD(output.heatmap),
@@ -183,6 +285,11 @@ Schema<RunConfig> build() {
                           "tree pseudo-LRU needs a power-of-two number of ways, found " +
                               std::to_string(ways));
     }
+    if (c.timing.timeline_end <= c.timing.timeline_start)
+      throw ConfigError(code, where("timing.timeline_end"), "timing.timeline_end",
+                        "the timeline window [" + std::to_string(c.timing.timeline_start) + ", " +
+                            std::to_string(c.timing.timeline_end) +
+                            ") is empty; timeline_end must exceed timeline_start");
     const std::int64_t t = c.raster.tile_size;
     if ((t & (t - 1)) != 0)
       throw ConfigError(code, where("raster.tile_size"), "raster.tile_size",
