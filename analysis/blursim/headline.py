@@ -135,7 +135,8 @@ def _notes(rows: pandas.DataFrame, ds: Dataset) -> list[str]:
             notes.append(f"WARNING: {name} is not unbounded: the cache evicted on {bad}.")
     refs = rows[rows["reference"]] if not rows.empty else rows
     if not refs.empty:
-        notes.append(f"Image error is measured against {', '.join(dict.fromkeys(refs['configuration']))} "
+        names = ", ".join(dict.fromkeys(refs["configuration"]))
+        notes.append(f"Image error is measured against the reference point ({names}) "
                      f"of the same scene (RMSE over linear RGB and PSNR with peak 1.0, by "
                      f"`blursim image compare`; FLIP: LDR-FLIP of the clipped sRGB images). "
                      f"Supersampling consults no cache, so its hit rate is left empty.")
@@ -207,8 +208,8 @@ def markdown(h: Headline, title: str, images: str | None = None) -> str:
     if h.notes:
         parts += ["## Notes", "", *(f"- {n}" for n in h.notes), ""]
     if images:
-        parts += ["## Images", "", f"![reference, DS and AAS side by side, with error maps]"
-                                   f"({images})", ""]
+        alt = "reference, DS and AAS side by side, with error maps"
+        parts += ["## Images", "", f"![{alt}]({images})", ""]
     return "\n".join(parts)
 
 

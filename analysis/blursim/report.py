@@ -11,7 +11,6 @@ it, and the resolved config of every headline point.
 from __future__ import annotations
 
 import html
-import json
 import os
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
@@ -70,9 +69,8 @@ def _configs(ds: Dataset) -> list[tuple[str, str, str]]:
     for _, r in rows.drop_duplicates("point.hash").iterrows():
         path = ds.point_dir(r) / dataset.RESOLVED
         if path.is_file():
-            out.append((f"resolved config: {r['scene']}, {r['point.label']} "
-                        f"(point {r['point.hash']})", _rel(path, root),
-                        path.read_text(encoding="utf-8")))
+            title = f"resolved config: {r['scene']}, {r['point.label']} (point {r['point.hash']})"
+            out.append((title, _rel(path, root), path.read_text(encoding="utf-8")))
     return out
 
 
@@ -87,6 +85,12 @@ def _provenance(ds: Dataset) -> list[str]:
     lines.append(f"points: {f['point.hash'].nunique()} distinct, in {len(f)} rows"
                  + (f" over the parts {', '.join(dict.fromkeys(f['part']))}"
                     if "part" in f.columns else ""))
+    if {"config.frame.width", "config.frame.height", "frame.spp"} <= set(f.columns):
+        sizes = dict.fromkeys(
+            f"{'scene size' if not w else f'{int(w)}x{int(h)}'}, {int(s)} spp"
+            for w, h, s in zip(f["config.frame.width"], f["config.frame.height"],
+                               f["frame.spp"], strict=True))
+        lines.append(f"frame: {'; '.join(sizes)}")
     meta = ds.meta
     if meta.get("variant"):
         lines.append(f"variant: {meta['variant']}")
@@ -94,8 +98,8 @@ def _provenance(ds: Dataset) -> list[str]:
         lines.append("overrides for every point: "
                      + ", ".join(f"{k}={v}" for k, v in meta["sets"].items()))
     if meta.get("seconds") is not None:
-        lines.append(f"study wall time: {meta['seconds']:.0f} s (the points: "
-                     f"{meta.get('points_seconds', 0):.0f} s of simulator time)")
+        lines.append(f"study wall time up to the table: {meta['seconds']:.0f} s (the points' "
+                     f"simulator wall times add up to {meta.get('points_seconds', 0):.0f} s)")
     return lines
 
 
@@ -122,16 +126,16 @@ def _markdown(rep: Report) -> str:
             out += [f"*Skipped: {fig.skipped}.*", ""]
             continue
         links = {p.suffix[1:]: _rel(p, rep.folder) for p in fig.files}
-        out += [f"![{fig.title}]({links['png']})", "",
-                f"Files: [PNG]({links['png']}), [PDF]({links['pdf']}), "
-                f"[data (CSV)]({links['csv']})", ""]
+        files = (f"Files: [PNG]({links['png']}), [PDF]({links['pdf']}), "
+                 f"[data (CSV)]({links['csv']})")
+        out += [f"![{fig.title}]({links['png']})", "", files, ""]
         out += [f"- {n}" for n in fig.notes] + ([""] if fig.notes else [])
     out += ["## Configs used", ""]
     for name, shown, text in _configs(ds):
         out += [f"### {name}", "", f"[{shown}]({shown})", "", "```yaml", text.rstrip("\n"),
                 "```", ""]
-    out += [f"*Written {datetime.now(UTC).strftime('%Y-%m-%d %H:%M UTC')} by `python -m "
-            f"blursim report`.*", ""]
+    when = datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC")
+    out += [f"*Written {when} by `python -m blursim report`.*", ""]
     return "\n".join(out)
 
 
@@ -160,8 +164,8 @@ def _html_table(cells: headline.Cells) -> str:
 def _html(rep: Report) -> str:
     ds, h, e = rep.dataset, rep.headline, html.escape
     title = f"{ds.title}: report"
-    out = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{e(title)}</title>"
-           f"<style>{CSS}</style></head><body><h1>{e(title)}</h1>"]
+    out = [(f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{e(title)}</title>"
+            f"<style>{CSS}</style></head><body><h1>{e(title)}</h1>")]
     if ds.meta.get("description"):
         out.append(f"<p>{e(ds.meta['description'])}</p>")
     out.append("<ul>" + "".join(f"<li>{e(x)}</li>" for x in _provenance(ds)) + "</ul>")
@@ -226,10 +230,3 @@ def summary(rep: Report) -> str:
         lines.append(f"  headline: {headline.HEADLINE_CSV}, {headline.RATIOS_CSV}, "
                      f"{headline.HEADLINE_MD}")
     return "\n".join(lines)
-
-
-def json_summary(rep: Report) -> str:
-    return json.dumps({"folder": str(rep.folder), "files": [str(p) for p in rep.files],
-                       "figures": {f.kind: {"files": [str(p) for p in f.files],
-                                            "skipped": f.skipped} for f in rep.figures}},
-                      indent=2)

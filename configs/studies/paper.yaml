@@ -19,7 +19,9 @@
 # headline.md (shaded quads, shading rate, hit rate, reshade factor, RMSE, PSNR and FLIP against
 # the supersampled image, wall time; the ratios below), figures/ and report.html / report.md.
 name: paper
-description: DS with a 1k-quad cache against AAS with a 64-quad cache (HPG 2012), 1280x720, 16 spp
+description: >-
+  DS with a 1k-quad cache against AAS with a 64-quad cache (HPG 2012) on the three benchmark
+  scenes
 base: ../base.yaml
 set:
   frame.width: 1280

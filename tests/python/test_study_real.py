@@ -18,7 +18,6 @@ from pathlib import Path
 import numpy as np
 import pandas
 import pytest
-
 from blursim import dataset, exr, headline, plots, stats
 from blursim.plots import accuracy, style, timing
 from blursim.plots.common import Skip
@@ -209,7 +208,7 @@ def check_files(study_dir: Path, kind: str) -> pandas.DataFrame:
     return data
 
 
-def draw(kind: str, ds: dataset.Dataset, data: pandas.DataFrame):  # noqa: ANN201
+def draw(kind: str, ds: dataset.Dataset, data: pandas.DataFrame):
     with style.context():
         return plots.module(kind).draw(ds, data)
 
@@ -427,23 +426,46 @@ def test_report_links_every_figure(study_dir: Path) -> None:
 
 def test_plot_and_report_commands(study_dir: Path, env: dict[str, str], tmp_path: Path,
                                   capsys: pytest.CaptureFixture[str]) -> None:
-    # the real command on a plain sweep folder (the study's curves part)
-    curves = study_dir / "parts" / "curves"
-    proc = cli("plot", "miss-curves", curves, "--out", tmp_path / "figs", env=env)
+    curves = study_dir / "parts" / "curves"  # a plain sweep folder: the study's curves part
+    # the real command: a kind the data cannot make is skipped with the reason, exit 0
+    proc = cli("plot", "accuracy", curves, "--out", tmp_path / "figs", env=env)
     assert proc.returncode == 0, proc.stderr
-    assert proc.stdout.startswith("miss-curves: ")
-    assert (tmp_path / "figs" / "miss_curves.png").is_file()
+    assert "accuracy: skipped: no point was compared with a reference" in proc.stderr
     # in-process from here: the same main(), without starting Python again
     from blursim.cli import main
 
-    assert main(["plot", "accuracy", str(curves), "--out", str(tmp_path / "figs")]) == 0
-    assert "accuracy: skipped: no point was compared with a reference" in \
-        capsys.readouterr().err
+    assert main(["plot", "miss-curves", str(curves), "--out", str(tmp_path / "figs")]) == 0
+    assert capsys.readouterr().out.startswith("miss-curves: ")
+    assert (tmp_path / "figs" / "miss_curves.png").stat().st_size > 5000
     with pytest.raises(SystemExit) as exit_:
         main(["plot", "nonsense", str(curves)])
     assert exit_.value.code == 2 and "invalid choice" in capsys.readouterr().err
     assert main(["report", str(tmp_path / "nowhere")]) == 2
     assert "not a study folder" in capsys.readouterr().err
+
+
+def test_dry_run_and_report_of_a_sweep(study_dir: Path, tmp_path: Path,
+                                       capsys: pytest.CaptureFixture[str]) -> None:
+    from blursim.cli import main
+
+    study_file = study_dir.parent / "tiny.yaml"
+    assert main(["study", str(study_file), "--variant", "tiny", "--set", "frame.spp=1",
+                 "--out", str(study_dir), "--dry-run"]) == 0
+    listing = capsys.readouterr().out
+    assert "part `headline`" in listing and "part `curves`" in listing
+    assert "to run" not in listing and listing.count(" done ") == 22  # all finished already
+    assert main(["study", str(study_file), "--variant", "huge"]) == 2
+    assert "no variant `huge`" in capsys.readouterr().err
+    # a plain sweep folder gets a report too (figures and configs; no headline without names)
+    curves = tmp_path / "curves"
+    (curves / "points").mkdir(parents=True)
+    for name in ("results.parquet", "results.csv", "sweep.json", "sweep.yaml"):
+        (curves / name).write_bytes((study_dir / "parts" / "curves" / name).read_bytes())
+    for h in pandas.read_parquet(curves / "results.parquet")["point.hash"]:
+        (curves / "points" / h).symlink_to(study_dir / "points" / h)
+    assert main(["report", str(curves)]) == 0
+    html = (curves / "report.html").read_text()
+    assert "figures/miss_curves.png" in html and "sweep.yaml" in html
 
 
 def test_headline_module_matches_the_file(study_dir: Path, ds: dataset.Dataset) -> None:

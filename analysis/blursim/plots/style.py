@@ -15,8 +15,8 @@ import matplotlib
 
 matplotlib.use("Agg")  # files only: no display, no GUI toolkit
 
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
+import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
 
 # Shading modes: DS blue, AAS orange, supersampling grey (the reference).
 MODE_COLORS = {"ds": "#1f6fb4", "aas": "#e0671b", "supersample": "#6b6b6b"}
@@ -40,7 +40,6 @@ RC: dict[str, Any] = {
     "axes.spines.right": False,
     "savefig.bbox": "tight",
     "savefig.pad_inches": 0.08,
-    "pdf.fonttype": 42,  # TrueType in PDFs, so text stays text in a paper's figure
 }
 
 
