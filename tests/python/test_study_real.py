@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import pandas
 import pytest
+
 from blursim import dataset, exr, headline, plots, stats
 from blursim.plots import accuracy, style, timing
 from blursim.plots.common import Skip

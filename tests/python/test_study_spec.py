@@ -82,8 +82,8 @@ def test_variant_and_set_apply_to_every_part(folder: Path) -> None:
     (("ratios:\n  - [AAS 64, DS 1k]", "ratios:\n  - [AAS 46, DS 1k]"), ":10:6",
      "`AAS 46` is not a named point of the study; did you mean `AAS 64`?"),
     (("parts:\n  curves:", "parts:\n  headline:"), ":12:3", "`headline` is the study's own"),
-    (("variants:", "variant:"), ":14:1", "unknown key `variant` in the study file; did you "
-                                         "mean `variants`?"),
+    (("variants:", "variant:"), ":14:1", ("unknown key `variant` in the study file; did you "
+                                          "mean `variants`?")),
     (("set: {frame.spp: 2}", "set: {frame.spq: 2}"), ":3:7",
      "unknown config key `frame.spq` in `set`; did you mean `frame.spp`?"),
     (("  curves: part.yaml", "  curves: nowhere.yaml"), ":12:11", "does not exist"),
