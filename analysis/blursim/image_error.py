@@ -12,14 +12,20 @@ resumed study compares only what is new:
 
     errors/<hash>.vs.<reference hash>.json   {"rmse", "psnr", "identical", "flip", ...}
     errors/<hash>.vs.<reference hash>.exr    per-pixel RMS error over R, G, B (channel 'error')
+    errors/flip/<image sha256>.vs.<reference sha256>.json   FLIP of two image files' contents
+
+FLIP is the slow part (seconds per frame) and many points render the same image (the cache
+capacity never changes it), so it is computed once per distinct pair of image contents.
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import os
 import subprocess
+import threading
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -77,6 +83,32 @@ def flip(image: PathLike, reference: PathLike) -> float:
     return float(mean)
 
 
+def _digest(path: Path) -> str:
+    h = hashlib.sha256()
+    with path.open("rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()[:32]
+
+
+def cached_flip(image: Path, reference: Path, errors_dir: Path) -> float:
+    """flip() of the two files, cached under errors/flip/ by the files' contents."""
+    if flip_unavailable():
+        return math.nan
+    cache = errors_dir / "flip" / f"{_digest(image)}.vs.{_digest(reference)}.json"
+    try:
+        return float(json.loads(cache.read_text(encoding="utf-8"))["flip"])
+    except (OSError, ValueError, KeyError, TypeError):
+        pass
+    value = flip(image, reference)
+    cache.parent.mkdir(parents=True, exist_ok=True)
+    tmp = cache.with_name(f".{cache.name}.tmp-{os.getpid()}-{threading.get_ident()}")
+    tmp.write_text(json.dumps({"flip": value, "image": str(image), "reference": str(reference)})
+                   + "\n", encoding="utf-8")
+    os.replace(tmp, cache)
+    return value
+
+
 def compare(image: PathLike, reference: PathLike, error_map: PathLike | None = None, *,
             binary: PathLike | None = None) -> dict[str, Any]:
     """What ``blursim image compare IMAGE REFERENCE --json [--error-map MAP]`` prints:
@@ -126,7 +158,7 @@ def point_error(point_dir: Path, reference_dir: Path, errors_dir: Path, *,
     finally:
         if tmp_map.exists():
             tmp_map.unlink()
-    value = flip(image, reference)
+    value = cached_flip(image, reference, errors_dir)
     record = {"version": CACHE_VERSION, "hash": hash_, "reference": ref_hash,
               "rmse": data["rmse"], "psnr": data.get("psnr"),
               "identical": bool(data.get("identical", False)),
