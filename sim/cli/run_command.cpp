@@ -19,6 +19,8 @@
 #include "sim/io/stats_writer.hpp"
 #include "sim/pipeline/functional_pipeline.hpp"
 #include "sim/pipeline/run_statistics.hpp"
+#include "sim/pipeline/timed/timed_pipeline.hpp"
+#include "sim/pipeline/timed/timing_params.hpp"
 #include "traces/format/reader.hpp"
 #include "traces/import/build_trace.hpp"
 
@@ -95,11 +97,21 @@ void run(const RunArgs& args) {
     cache_trace = std::make_unique<std::ofstream>(out / "cache_trace.csv.tmp");
     *cache_trace << "draw,triangle,qx,qy,unit,set,outcome\n";
   }
+  // Trace-driven timing (sim/pipeline/timed/): in cycle mode the timed model observes the
+  // functional work and attaches cycles to it; in functional mode only cycles.estimate's totals.
+  const pipeline::timed::TimingParams timing = pipeline::timed::TimingParams::from(c);
+  pipeline::timed::EstimateObserver estimate(timing);
+  std::unique_ptr<pipeline::timed::TimedPipeline> timed;
+  pipeline::WorkObserver* observer = &estimate;
+  if (c.timing.mode == config::TimingMode::cycle) {
+    timed = std::make_unique<pipeline::timed::TimedPipeline>(timing);
+    observer = timed.get();
+  }
   io::Image first_image;
   for (std::size_t f = 0; f < trace.frames.size(); ++f) {
     auto images = pipeline::render_frame(
         c, trace.frames[f], st, cache_trace.get(),
-        [&](double fraction) { progress.report(f, trace.frames.size(), fraction); });
+        [&](double fraction) { progress.report(f, trace.frames.size(), fraction); }, observer);
     if (c.output.image) io::write_exr(frame_file(out, "image", f), images.image);
     if (c.output.heatmap) io::write_exr(frame_file(out, "shading_heatmap", f), images.heatmap);
     if (c.output.sample_count_map)
@@ -117,7 +129,10 @@ void run(const RunArgs& args) {
     st.image_rmse.set(error.rmse);
     st.image_psnr.set(error.psnr);
   }
+  pipeline::timed::record_estimate(registry, timed ? timed->totals() : estimate.totals());
+  if (timed && c.timing.timeline) timed->write_timeline(out / "timeline.json");
   const double seconds = progress.seconds();
+  if (timed) timed->record_stats(registry, seconds);
   sim.wall_seconds.set(seconds);
   sim.peak_rss_bytes.add(io::peak_rss_bytes());
   sim.samples_per_second.set(static_cast<double>(st.samples.value()) / seconds);
@@ -127,9 +142,18 @@ void run(const RunArgs& args) {
   prov.peak_rss_bytes = io::peak_rss_bytes();
   io::write_stats_csv(out / "stats.csv", registry, prov);
   io::write_stats_json(out / "stats.json", registry, prov);
-  if (!args.quiet)
+  if (!args.quiet && timed) {
+    std::fprintf(stderr,
+                 "blursim: %s done in %.2f s: shading rate %.3f, cache hit rate %.3f, %llu cycles "
+                 "(%.4f ms at %.0f MHz), bottleneck %s (%.0f%% busy)\n",
+                 out.string().c_str(), seconds, st.rate.value(), st.cache_hit_rate.value(),
+                 static_cast<unsigned long long>(timed->cycles()), timed->frame_time_ms(),
+                 c.timing.clock_mhz, pipeline::timed::stage_name(timed->bottleneck()),
+                 100.0 * timed->bottleneck_share());
+  } else if (!args.quiet) {
     std::fprintf(stderr, "blursim: %s done in %.2f s: shading rate %.3f, cache hit rate %.3f\n",
                  out.string().c_str(), seconds, st.rate.value(), st.cache_hit_rate.value());
+  }
 }
 
 void install(CLI::App& app) {

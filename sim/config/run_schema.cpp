@@ -194,7 +194,8 @@ Schema<RunConfig> build() {
              .doc = "shading mapper (memoization cache) lookups per cycle of each raster unit"});
   s.integer("timing.mapper.hit_latency", BLURSIM_FIELD(timing.mapper_hit_latency),
             {.def = 4, .min = 0, .max = 4096, .unit = "cycles",
-             .doc = "cycles from a hit's lookup to its colour leaving for the ROP"});
+             .doc = "cycles from a hit's lookup, or a shaded quad's return, to its samples "
+                    "leaving for the ROP"});
   s.integer("timing.mapper.pending_limit", BLURSIM_FIELD(timing.mapper_pending_limit),
             {.def = 64, .min = 1, .max = 65536, .unit = "quads",
              .doc = "pending entries per raster unit: quads sent to the shaders and not yet "
@@ -214,8 +215,8 @@ Schema<RunConfig> build() {
                     "round trip, write-back)"});
   s.integer("timing.shader.quads_in_flight", BLURSIM_FIELD(timing.shader_quads_in_flight),
             {.def = 256, .min = 1, .max = 65536, .unit = "quads",
-             .doc = "quads issued to the shader array and not yet taken by the ROP; at the "
-                    "limit the array stops issuing"});
+             .doc = "quads issued to the shader array and not yet complete; at the limit the "
+                    "array stops issuing"});
   s.integer("timing.rop.samples_per_cycle", BLURSIM_FIELD(timing.rop_samples_per_cycle),
             {.def = 16, .min = 1, .max = 4096, .unit = "samples/cycle",
              .doc = "colour samples written per cycle by the ROP shared by the raster units (8 "

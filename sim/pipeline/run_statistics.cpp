@@ -1,6 +1,8 @@
 #include "sim/pipeline/run_statistics.hpp"
 
 #include "sim/pipeline/pipeline_stats.hpp"
+#include "sim/pipeline/timed/timed_pipeline.hpp"
+#include "sim/pipeline/timed/timing_params.hpp"
 
 namespace blursim::pipeline {
 
@@ -16,6 +18,11 @@ SimStats declare_sim_stats(stats::Registry& r) {
 void declare_all_statistics(stats::Registry& registry) {
   PipelineStats pipeline(registry);
   declare_sim_stats(registry);
+  // cycles.estimate in both timing modes; the timed model's statistics (of one raster unit) in
+  // cycle mode only.
+  const timed::TimingParams placeholder;
+  timed::record_estimate(registry, timed::WorkTotals(placeholder));
+  timed::declare_timing_statistics(registry);
 }
 
 }  // namespace blursim::pipeline

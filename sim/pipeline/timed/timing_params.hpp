@@ -1,0 +1,126 @@
+// The timed model's parameters (the `timing` config group, MODEL.md §9) and the cost of each work
+// item in each unit, shared by the timed units and by cycles.estimate: the estimate is the
+// busiest unit's total cost, a lower bound of the timed run's cycles that ignores latency and
+// back-pressure.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/config/run_config.hpp"
+#include "sim/kernel/stats.hpp"
+#include "sim/pipeline/work_observer.hpp"
+
+namespace blursim::pipeline::timed {
+
+// The values come from the config (from()); the initialisers are only valid placeholders (every
+// rate 1), for `blursim info` and tests: the defaults live in run_schema.cpp alone.
+struct TimingParams {
+  double clock_mhz = 1000.0;  // a placeholder too
+  std::uint32_t raster_units = 1;
+  std::uint32_t ia_rate = 1;          // triangles per cycle
+  std::uint32_t setup_cycles = 1;     // per triangle that is not culled
+  std::uint32_t setup_alu_width = 1;  // AAS setup operations per cycle
+  std::uint32_t raster_rate = 1;      // sample tests per cycle, per raster unit
+  std::uint32_t depth_rate = 1;       // covered samples per cycle, per depth unit
+  std::uint32_t mapper_rate = 1;      // lookups per cycle, per mapper
+  std::uint32_t hit_latency = 1;      // cycles
+  std::uint32_t pending_limit = 1;    // quads per mapper
+  std::uint32_t shader_cores = 1;
+  std::uint32_t simd_lanes = 1;
+  std::uint32_t shader_latency = 1;   // cycles beyond a quad's issue cycles
+  std::uint32_t quads_in_flight = 1;  // shader array to ROP
+  std::uint32_t rop_rate = 1;         // samples per cycle
+  std::uint32_t fifo_ia_setup = 1, fifo_setup_raster = 1, fifo_raster_depth = 1,
+                fifo_depth_mapper = 1, fifo_mapper_shader = 1, fifo_mapper_rop = 1;
+  std::uint32_t fifo_latency = 1;
+  bool timeline = false;
+  std::uint64_t timeline_start = 0, timeline_end = 1;
+
+  static TimingParams from(const config::RunConfig& c);
+
+  static std::uint64_t ceil_div(std::uint64_t a, std::uint64_t b) { return (a + b - 1) / b; }
+  // Setup: one cycle to cull; else cycles_per_triangle + ceil(AAS ops / ALU width).
+  std::uint64_t setup_cost(const TriangleWork& w) const {
+    return w.culled ? 1 : setup_cycles + ceil_div(w.aas_setup_ops, setup_alu_width);
+  }
+  // A tile is walked in at least one cycle, at raster_rate tests per cycle.
+  std::uint64_t raster_cost(std::uint32_t tests) const {
+    return std::max<std::uint64_t>(1, ceil_div(tests, raster_rate));
+  }
+  // Tiles with no covered sample never reach the depth unit.
+  std::uint64_t depth_cost(std::uint32_t covered) const {
+    return std::max<std::uint64_t>(1, ceil_div(covered, depth_rate));
+  }
+  // A quad of `lanes` lanes of alu_ops operations each on a SIMD of simd_lanes lanes.
+  std::uint64_t shader_cost(std::uint32_t alu_ops, std::uint32_t lanes) const {
+    return std::max<std::uint64_t>(1, ceil_div(std::uint64_t{lanes} * alu_ops, simd_lanes));
+  }
+};
+
+// The stages of the timed pipeline, in order; cycles.bottleneck is one of these codes.
+enum class Stage : std::uint8_t {
+  input_assembler = 0,
+  setup = 1,
+  rasterizer = 2,
+  depth = 3,
+  mapper = 4,
+  shader_array = 5,
+  rop = 6
+};
+inline constexpr int kStages = 7;
+const char* stage_name(Stage stage);
+// "input_assembler=0, setup=1, ...": the encoding, for statistic descriptions.
+std::string stage_codes();
+
+// The unit's name without the "units." prefix: rasterizer, or rasterizer_<u> with several units.
+std::string unit_name(Stage stage, std::uint32_t unit, std::uint32_t raster_units);
+
+// Each unit's total cost of the work it is given: cycles.estimate = max over units.
+class WorkTotals {
+ public:
+  explicit WorkTotals(const TimingParams& p);
+  void triangle(const TriangleWork& w) {
+    ++triangles_;
+    setup_ += p_.setup_cost(w);
+  }
+  void lookup(const LookupWork& w) {
+    ++lookups_;
+    ++mapper_[w.unit];
+    if (w.outcome == Outcome::miss) shader_ += p_.shader_cost(w.alu_ops_per_quad, w.lanes);
+  }
+  void tile(const TileWork& w) {
+    raster_[w.unit] += p_.raster_cost(w.sample_tests);
+    if (w.samples_covered > 0) depth_[w.unit] += p_.depth_cost(w.samples_covered);
+  }
+  // Per stage, the busiest unit's cycles.
+  std::vector<double> stage_cycles() const;
+  double estimate() const;
+  Stage bottleneck() const;
+
+ private:
+  TimingParams p_;
+  std::uint64_t triangles_ = 0, setup_ = 0, lookups_ = 0, shader_ = 0;
+  std::vector<std::uint64_t> raster_, depth_, mapper_;
+};
+
+// The functional mode's observer: only the totals behind cycles.estimate.
+class EstimateObserver final : public WorkObserver {
+ public:
+  explicit EstimateObserver(const TimingParams& p) : totals_(p) {}
+  void triangle(const TriangleWork& w) override { totals_.triangle(w); }
+  void lookup(const LookupWork& w) override { totals_.lookup(w); }
+  void tile(const TileWork& w) override { totals_.tile(w); }
+  void frame_done() override {}
+  const WorkTotals& totals() const { return totals_; }
+
+ private:
+  WorkTotals totals_;
+};
+
+// cycles.estimate (both modes).
+void record_estimate(stats::Registry& registry, const WorkTotals& totals);
+
+}  // namespace blursim::pipeline::timed
