@@ -1,6 +1,7 @@
-# sim/kernel: statistics registry, errors, build information (later: the event queue). Includes
-# nothing of ours.
+# sim/kernel: statistics registry, errors, build information, and the discrete-event kernel
+# (clock domains, event queue, engine, units, FIFOs, ready-made stages). Includes nothing of ours.
 blursim_library(blursim_kernel
-  SOURCES stats.cpp ${BLURSIM_GIT_REVISION_CPP}
+  SOURCES stats.cpp clock_domain.cpp engine.cpp unit.cpp fifo.cpp stages.cpp
+          ${BLURSIM_GIT_REVISION_CPP}
   DEPS)
 add_dependencies(blursim_kernel blursim_git_revision)
