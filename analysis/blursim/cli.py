@@ -33,6 +33,19 @@ def _assignment(text: str) -> str:
     return text
 
 
+def _add_execution(p: argparse.ArgumentParser) -> None:
+    """Where the points of a sweep or study run: --jobs, or --scheduler / --dask-local."""
+    p.add_argument("--jobs", "-j", type=_positive, metavar="N",
+                   help="points run at once by the local pool (default: the number of cores)")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", metavar="ADDR",
+                       help="run the points on a Dask cluster, e.g. tcp://host:8786 (workers "
+                            "must see the same paths, e.g. through a shared filesystem)")
+    where.add_argument("--dask-local", type=_positive, metavar="N",
+                       help="start a Dask LocalCluster of N workers on this machine and run "
+                            "the points there")
+
+
 def _add_sets(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--set", dest="sets", metavar="KEY=VALUE", action="append", default=[],
                         type=_assignment, help="override one config key (repeatable)")
@@ -201,15 +214,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "and OUT/sweep.json (every point's status). Exits 0 if every point "
                     "finished, else the failed points' exit code (1 if they differ).")
     p.add_argument("file", metavar="FILE", help="sweep YAML file")
-    p.add_argument("--jobs", "-j", type=_positive, metavar="N",
-                   help="points run at once by the local pool (default: the number of cores)")
-    where = p.add_mutually_exclusive_group()
-    where.add_argument("--scheduler", metavar="ADDR",
-                       help="run the points on a Dask cluster, e.g. tcp://host:8786 (workers "
-                            "must see the same paths, e.g. through a shared filesystem)")
-    where.add_argument("--dask-local", type=_positive, metavar="N",
-                       help="start a Dask LocalCluster of N workers on this machine and run "
-                            "the points there")
+    _add_execution(p)
     p.add_argument("--out", metavar="DIR",
                    help="output folder (default: out/sweeps/<sweep name>)")
     p.add_argument("--dry-run", action="store_true",
@@ -231,12 +236,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--variant", metavar="NAME",
                    help="apply one of the file's `variants` (e.g. quick) to every point")
     _add_sets(p)
-    p.add_argument("--jobs", "-j", type=_positive, metavar="N",
-                   help="points run at once by the local pool (default: the number of cores)")
-    where = p.add_mutually_exclusive_group()
-    where.add_argument("--scheduler", metavar="ADDR", help="run the points on a Dask cluster")
-    where.add_argument("--dask-local", type=_positive, metavar="N",
-                       help="run the points on a Dask LocalCluster of N workers")
+    _add_execution(p)
     p.add_argument("--out", metavar="DIR",
                    help="output folder (default: out/studies/<name>[-<variant>])")
     p.add_argument("--dry-run", action="store_true",
