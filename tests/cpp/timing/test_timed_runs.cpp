@@ -71,7 +71,7 @@ nlohmann::json without_wall_clock(nlohmann::json j) {
 
 TEST(TimedRun, DeterministicToTheByte) {
   TempDir dir;
-  auto sets = small("courtyard", "cycle");
+  auto sets = small("arena", "cycle");
   sets.push_back("timing.timeline=true");
   sets.push_back("timing.timeline_end=20000");
   ASSERT_TRUE(run_command("configs/base.yaml", sets, dir / "a"));
