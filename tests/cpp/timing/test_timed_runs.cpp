@@ -23,9 +23,13 @@ std::map<std::string, nlohmann::json> flat_stats(const nlohmann::json& j) {
   return {v.begin(), v.end()};
 }
 
+// 160×90, 4 spp; subd (380k triangles) at 96×54 to keep the suite fast under AddressSanitizer.
 std::vector<std::string> small(const std::string& scene, const char* mode) {
-  return {"scene=" + source_path("traces/scenes/" + scene + ".yaml").string(), "frame.width=160",
-          "frame.height=90", "frame.spp=4", std::string("timing.mode=") + mode};
+  const bool heavy = scene == "subd";
+  return {"scene=" + source_path("traces/scenes/" + scene + ".yaml").string(),
+          heavy ? "frame.width=96" : "frame.width=160",
+          heavy ? "frame.height=54" : "frame.height=90", "frame.spp=4",
+          std::string("timing.mode=") + mode};
 }
 
 class BundledScene : public ::testing::TestWithParam<std::string> {};
