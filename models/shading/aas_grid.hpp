@@ -4,8 +4,10 @@
 //   cell = floor(((x₀·e∥ − o∥)/d∥, (x₀·e⊥ − o⊥)/d⊥)), e⊥ = (−e∥.y, e∥.x).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include <glm/vec2.hpp>
 
@@ -24,15 +26,21 @@ class AasGrid final : public ShadingGrid {
         o_par_(s.origin_par),
         o_perp_(s.origin_perp) {}
 
+  // Both evaluate their dot products at half scale: halving is exact, so ordinary positions
+  // give the same bits as at full scale, while positions and origins near FLT_MAX (far-off
+  // extrapolations, primitives 1e38 px away) cannot overflow to ±∞, or to ∞ − ∞ = NaN, on the
+  // way: cells saturate in to_cell, centres at ±FLT_MAX.
   Cell cell_of(glm::vec2 x0) const override {
-    const float a = x0.x * e_par_.x + x0.y * e_par_.y - o_par_;
-    const float b = x0.x * e_perp_.x + x0.y * e_perp_.y - o_perp_;
-    return Cell{to_cell(a / d_par_), to_cell(b / d_perp_)};
+    const glm::vec2 h = 0.5f * x0;
+    const float a = h.x * e_par_.x + h.y * e_par_.y - 0.5f * o_par_;
+    const float b = h.x * e_perp_.x + h.y * e_perp_.y - 0.5f * o_perp_;
+    return Cell{to_cell(a / (0.5f * d_par_)), to_cell(b / (0.5f * d_perp_))};
   }
   glm::vec2 cell_center(Cell c) const override {
-    const float a = o_par_ + (static_cast<float>(c.x) + 0.5f) * d_par_;
-    const float b = o_perp_ + (static_cast<float>(c.y) + 0.5f) * d_perp_;
-    return {a * e_par_.x + b * e_perp_.x, a * e_par_.y + b * e_perp_.y};
+    const float a = 0.5f * o_par_ + (static_cast<float>(c.x) + 0.5f) * (0.5f * d_par_);
+    const float b = 0.5f * o_perp_ + (static_cast<float>(c.y) + 0.5f) * (0.5f * d_perp_);
+    return {twice_saturated(a * e_par_.x + b * e_perp_.x),
+            twice_saturated(a * e_par_.y + b * e_perp_.y)};
   }
 
   glm::vec2 e_par() const { return e_par_; }
@@ -40,6 +48,10 @@ class AasGrid final : public ShadingGrid {
   float d_perp() const { return d_perp_; }
 
  private:
+  static float twice_saturated(float v) {
+    constexpr float big = std::numeric_limits<float>::max();
+    return std::clamp(v + v, -big, big);
+  }
   // Clamped like the DS grid's: positions far outside (extrapolation) stay representable.
   static std::int32_t to_cell(float v) {
     const float f = std::floor(v);

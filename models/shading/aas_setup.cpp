@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <type_traits>
+#include <utility>
 
 #include "models/shading/counted_float.hpp"
 
@@ -35,12 +38,55 @@ bool finite(T x) {
   return isfinite(x);
 }
 
+// NaN checks, like the finiteness checks, read the exponent and mantissa bits: free.
+template <class T>
+bool is_nan(T x) {
+  if constexpr (std::is_same_v<T, double>)
+    return std::isnan(x);
+  else
+    return std::isnan(static_cast<float>(x));
+}
+
 template <class T>
 T cross(T ax, T ay, T bx, T by) {
   return ax * by - ay * bx;
 }
 
-// The point of segment [a, b] nearest to the origin, and its squared distance.
+// x·2^−k, exactly (unless it underflows), in steps a float can hold.
+template <class T>
+T times_pow2(T x, int k) {
+  for (; k > 100; k -= 100) x = x * T(0x1p-100f);
+  for (; k < -100; k += 100) x = x * T(0x1p100f);
+  return k == 0 ? x : x * T(std::ldexp(1.0f, -k));
+}
+
+// The power of two k such that every screen motion of the primitive, in units of 2^k px, stays
+// below 2^62, so that the hull and cone arithmetic (products and sums of two squares) cannot
+// overflow a float: 0 for any ordinary input. It reads only the exponents of the float inputs
+// (a range check, free in hardware like the finiteness checks). A motion is a difference of two
+// projections |x/w|·W/2 < 2^(ilogb x − ilogb w + 1 + ilogb(W/2) + 1).
+template <class T>
+int motion_scale_exponent(const AasPrimitive& prim, float half_w, float half_h) {
+  constexpr int limit = std::is_same_v<T, double> ? 510 : 62;  // half the exponent range, − 2
+  if (!(half_w > 0.0f) || !(half_h > 0.0f)) return 0;
+  int e = std::numeric_limits<int>::min();
+  for (std::size_t i = 0; i < 3; ++i)
+    for (const glm::vec4* p : {&prim.open[i], &prim.close[i]}) {
+      // An end at or behind the camera, or a non-finite coordinate: no usable motion (the
+      // fallback), whatever the scale.
+      if (!(p->w > 0.0f) || !std::isfinite(p->w) || !std::isfinite(p->x) || !std::isfinite(p->y))
+        return 0;
+      const int ew = std::ilogb(p->w);
+      if (p->x != 0.0f) e = std::max(e, std::ilogb(p->x) - ew + std::ilogb(half_w));
+      if (p->y != 0.0f) e = std::max(e, std::ilogb(p->y) - ew + std::ilogb(half_h));
+    }
+  return e == std::numeric_limits<int>::min() ? 0 : std::max(0, e + 3 - limit);
+}
+
+// The point of segment [a, b] nearest to the origin, and its squared distance. The caller puts
+// at a the endpoint nearer to the origin: a + t·(b − a) then keeps the precision of a small |p|
+// (from the far end, a huge |b| would round a nearby small endpoint away: b + (a − b) = 0 for
+// a = 4e9, b = 1.3e18 in float).
 template <class T>
 void nearest_on_segment(T ax, T ay, T bx, T by, T& px, T& py, T& dist2) {
   const T dx = bx - ax, dy = by - ay;
@@ -65,22 +111,37 @@ template <class T>
 HullNearest<T> hull_nearest_to_origin(const std::array<T, 3>& xs, const std::array<T, 3>& ys) {
   HullNearest<T> out;
   // Inside test: the origin is inside (or on) a non-degenerate triangle iff it is on the inner
-  // side of all three edges; cross(b − a, 0 − a) = cross(a, b).
-  const T o = cross(xs[1] - xs[0], ys[1] - ys[0], xs[2] - xs[0], ys[2] - ys[0]);
-  const T c0 = cross(xs[0], ys[0], xs[1], ys[1]);
-  const T c1 = cross(xs[1], ys[1], xs[2], ys[2]);
-  const T c2 = cross(xs[2], ys[2], xs[0], ys[0]);
+  // side of all three edges; cross(b − a, 0 − a) = cross(a, b) = cross(a, b − a). The last form
+  // is the one to evaluate: for a small hull far from 0 (a near-translation: motions of 2000 px
+  // that differ by 1e-4 px), cross(a, b) is the difference of two nearly equal products and its
+  // float sign is noise, which can put 0 "inside" a hull 2000 px away.
+  const T abx = xs[1] - xs[0], aby = ys[1] - ys[0], acx = xs[2] - xs[0], acy = ys[2] - ys[0];
+  const T bcx = xs[2] - xs[1], bcy = ys[2] - ys[1];
+  const T o = cross(abx, aby, acx, acy);
+  const T c0 = cross(xs[0], ys[0], abx, aby);
+  const T c1 = cross(xs[1], ys[1], bcx, bcy);
+  const T c2 = cross(xs[2], ys[2], -acx, -acy);
   const bool inside = o > T(0.0f)   ? c0 >= T(0.0f) && c1 >= T(0.0f) && c2 >= T(0.0f)
                       : o < T(0.0f) ? c0 <= T(0.0f) && c1 <= T(0.0f) && c2 <= T(0.0f)
                                     : false;
-  if (inside) return out;
+  // For a sliver hull (collinear motions of very different speeds, 28 px and 7e6 px along one
+  // direction) all three signs are rounding noise when 0 lies on the sliver's line, also beyond
+  // its end; the bounding box tells that case apart exactly. With it, "inside" means 0 is
+  // within the float resolution of the hull.
+  auto spans_zero = [](const std::array<T, 3>& v) {
+    return min_of(min_of(v[0], v[1]), v[2]) <= T(0.0f) &&
+           max_of(max_of(v[0], v[1]), v[2]) >= T(0.0f);
+  };
+  if (inside && spans_zero(xs) && spans_zero(ys)) return out;
   // Outside (or degenerate: a segment or a point): the nearest point is on an edge.
+  std::array<T, 3> norm2;
+  for (std::size_t i = 0; i < 3; ++i) norm2[i] = xs[i] * xs[i] + ys[i] * ys[i];
   T best = T(0.0f);
   for (int e = 0; e < 3; ++e) {
-    const int a = e, b = (e + 1) % 3;
+    auto a = static_cast<std::size_t>(e), b = static_cast<std::size_t>((e + 1) % 3);
+    if (norm2[b] < norm2[a]) std::swap(a, b);
     T px, py, d2;
-    nearest_on_segment(xs[static_cast<std::size_t>(a)], ys[static_cast<std::size_t>(a)],
-                       xs[static_cast<std::size_t>(b)], ys[static_cast<std::size_t>(b)], px, py, d2);
+    nearest_on_segment(xs[a], ys[a], xs[b], ys[b], px, py, d2);
     if (e == 0 || d2 < best) {
       best = d2;
       out.x = px;
@@ -121,11 +182,23 @@ AasSetupT<T> aas_setup(const AasPrimitive& prim, const AasCamera& cam, const Aas
         w_max = max_of(w_max, T(prim.close[i].w));
       }
     }
-    const T k(cam.coc_scale), inv_f(1.0f / cam.focus);
+    // φ(w) = k·(1/F − 1/w) = k·(w − F)/(w·F), evaluated so that it is exact in sign and
+    // accurate near the focal plane (w − F has no rounding there), and overflows only where φ
+    // itself is beyond float range: the ratio of w − F to the larger of w and F lies in [−1, 1],
+    // times k cannot overflow, and the last division by the smaller one is the result. (1/F and
+    // 1/w overflow for a tiny F or w, 1/F − 1/w is ∞ − ∞ when both are tiny, and k·(w − F) or
+    // (w − F)/w overflow for huge ones.)
+    const T k(cam.coc_scale), focus(cam.focus);
+    // An infinite k (a CoC scale beyond float range, as the pipeline's W/2·P00·a gives for a
+    // huge lens) times a zero w − F (a w exactly on the focal plane) is 0·∞: φ = 0 there.
+    auto coc = [&](T w) {
+      const T phi = w >= focus ? k * ((w - focus) / w) / focus : k * ((w - focus) / focus) / w;
+      return is_nan(phi) ? T(0.0f) : phi;
+    };
     if (w_max > near) {
       const T w_lo = max_of(w_min, near);
-      const T phi_lo = k * (inv_f - T(1.0f) / w_lo);
-      const T phi_hi = k * (inv_f - T(1.0f) / w_max);
+      const T phi_lo = coc(w_lo);
+      const T phi_hi = coc(w_max);
       const bool straddles = phi_lo <= T(0.0f) && phi_hi >= T(0.0f);
       out.phi_min = straddles ? T(0.0f) : min_of(abs_of(phi_lo), abs_of(phi_hi));
       const T f_a(params.f_aperture);
@@ -138,6 +211,11 @@ AasSetupT<T> aas_setup(const AasPrimitive& prim, const AasCamera& cam, const Aas
   if (prim.moves) {
     std::array<T, 3> mx{}, my{};
     const T half_w(0.5f * cam.width), half_h(0.5f * cam.height);
+    // Motions are computed in units of 2^scale px (scale = 0 but for extreme inputs, see
+    // motion_scale_exponent); s_min and f_S are compared in the same unit, the directions and
+    // angles do not depend on it.
+    const int scale = motion_scale_exponent<T>(prim, 0.5f * cam.width, 0.5f * cam.height);
+    auto scaled = [&](float v) { return scale == 0 ? T(v) : times_pow2(T(v), scale); };
     bool usable = true;
     bool any_motion = false;
     for (std::size_t i = 0; i < 3 && usable; ++i) {
@@ -146,9 +224,9 @@ AasSetupT<T> aas_setup(const AasPrimitive& prim, const AasCamera& cam, const Aas
         usable = false;
         break;
       }
-      const T r0 = T(1.0f) / w0, r1 = T(1.0f) / w1;
-      mx[i] = (T(prim.close[i].x) * r1 - T(prim.open[i].x) * r0) * half_w;
-      my[i] = (T(prim.open[i].y) * r0 - T(prim.close[i].y) * r1) * half_h;  // screen y is down
+      // x/w as one division: x·(1/w) overflows for a tiny w where x/w does not.
+      mx[i] = (scaled(prim.close[i].x) / w1 - scaled(prim.open[i].x) / w0) * half_w;
+      my[i] = (scaled(prim.open[i].y) / w0 - scaled(prim.close[i].y) / w1) * half_h;  // y down
       if (!finite(mx[i]) || !finite(my[i])) usable = false;
       any_motion = any_motion || !(mx[i] == T(0.0f)) || !(my[i] == T(0.0f));
     }
@@ -156,28 +234,34 @@ AasSetupT<T> aas_setup(const AasPrimitive& prim, const AasCamera& cam, const Aas
       out.motion_fallback = true;
     } else if (any_motion) {
       const HullNearest<T> nearest = hull_nearest_to_origin(mx, my);
-      out.s_min = nearest.distance;
-      if (!(out.s_min > T(0.0f)) || !finite(out.s_min)) {
-        out.s_min = T(0.0f);
+      const T s_min = nearest.distance;  // in units of 2^scale px
+      if (!(s_min > T(0.0f)) || !finite(s_min)) {
         out.isotropic_fallback = true;
       } else {
-        out.e_par_x = nearest.x / out.s_min;
-        out.e_par_y = nearest.y / out.s_min;
+        out.s_min = scale == 0 ? s_min : times_pow2(s_min, -scale);  // (∞ beyond float range)
+        out.e_par_x = nearest.x / s_min;
+        out.e_par_y = nearest.y / s_min;
         // The cone around e∥ that holds the hull holds its vertices; every vertex is on the far
-        // side of the line through the nearest point, so the half-angle is below 90°.
-        T cos_delta(1.0f);
+        // side of the line through the nearest point, so the half-angle is below 90°, where the
+        // largest angle has the smallest cosine and the largest sine. The sine comes from the
+        // cross products: √(1 − cos²) would cancel for a narrow cone (a float cosine one ulp
+        // below 1 gives a sine of 3.5e-4 for a pure translation, whose cone has none).
+        T cos_delta(1.0f), sin_delta(0.0f);
         for (std::size_t i = 0; i < 3; ++i) {
           const T len = sqrt_of(mx[i] * mx[i] + my[i] * my[i]);
-          if (len > T(0.0f))  // (a vertex whose motion underflows points along no direction)
+          if (len > T(0.0f)) {  // (a vertex whose motion underflows points along no direction)
             cos_delta = min_of(cos_delta, (mx[i] * out.e_par_x + my[i] * out.e_par_y) / len);
+            sin_delta =
+                max_of(sin_delta, abs_of(cross(mx[i], my[i], out.e_par_x, out.e_par_y)) / len);
+          }
         }
         out.cos_delta = max_of(cos_delta, T(0.0f));
-        const T sin_delta = sqrt_of(max_of(T(1.0f) - out.cos_delta * out.cos_delta, T(0.0f)));
+        sin_delta = min_of(sin_delta, T(1.0f));
         // The shutter's support for speed s is the slab |ω·μ| ≤ f_S, of half-width f_S/s: the
         // slowest motion gives the widest slab. Test before dividing: a tiny s_min means h ≥ ρ.
-        const T f_s(params.f_shutter);
-        if (out.rho * out.cos_delta * out.s_min > f_s)
-          out.omega_par = slab_extent(out.rho, out.cos_delta, sin_delta, f_s / out.s_min);
+        const T f_s = scaled(params.f_shutter);
+        if (out.rho * out.cos_delta * s_min > f_s)
+          out.omega_par = slab_extent(out.rho, out.cos_delta, sin_delta, f_s / s_min);
       }
     }
   }
@@ -199,13 +283,33 @@ AasSetupT<T> aas_setup(const AasPrimitive& prim, const AasCamera& cam, const Aas
     out.origin_par = i == 0 ? a : min_of(out.origin_par, a);
     out.origin_perp = i == 0 ? b : min_of(out.origin_perp, b);
   }
+  // Reference vertices within float range can still have a dot product with a diagonal e∥
+  // beyond it (|s|·√2 for |s| near FLT_MAX): the corner cannot be represented and is saturated
+  // to ±FLT_MAX (where AasGrid's cells saturate anyway), the minimum taken at half scale, where
+  // every dot product is finite.
+  if (!finite(out.origin_par) || !finite(out.origin_perp)) {
+    const T half(0.5f), big(std::numeric_limits<float>::max());
+    T a_min(0.0f), b_min(0.0f);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const T sx = half * T(prim.reference_screen[i].x), sy = half * T(prim.reference_screen[i].y);
+      const T a = sx * out.e_par_x + sy * out.e_par_y, b = sy * out.e_par_x - sx * out.e_par_y;
+      a_min = i == 0 ? a : min_of(a_min, a);
+      b_min = i == 0 ? b : min_of(b_min, b);
+    }
+    auto twice_saturated = [&](T v) {
+      const T w = v + v;
+      return finite(w) ? w : (v > T(0.0f) ? big : -big);
+    };
+    out.origin_par = twice_saturated(a_min);
+    out.origin_perp = twice_saturated(b_min);
+  }
   return out;
 }
 
-#define BLURSIM_AAS_INSTANTIATE(T)                                                          \
+#define BLURSIM_AAS_INSTANTIATE(T)                                                             \
   template AasSetupT<T> aas_setup<T>(const AasPrimitive&, const AasCamera&, const AasParams&); \
   template HullNearest<T> hull_nearest_to_origin<T>(const std::array<T, 3>&,                   \
-                                                    const std::array<T, 3>&);                 \
+                                                    const std::array<T, 3>&);                  \
   template T slab_extent<T>(T, T, T, T);
 BLURSIM_AAS_INSTANTIATE(float)
 BLURSIM_AAS_INSTANTIATE(double)
