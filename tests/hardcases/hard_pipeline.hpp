@@ -1,10 +1,13 @@
 // The whole pipeline in AAS mode on hard cases: frames of 64×64 px at 4 spp built in the test
-// from HardCases (each over a static background triangle, so that every ratio statistic has a
-// non-zero denominator), rendered with render_frame and finished with finish_statistics (which
-// throws on a violated MODEL.md §8 invariant), then checked:
-//  - every statistic the registry holds is finite (image.rmse and image.psnr excepted: they are
-//    documented as null without a reference image), and every pixel of the image, the heat map
-//    and the sample-count map;
+// from HardCases (each over a static background triangle, so that the ratio statistics have
+// non-zero denominators wherever the camera lets anything be seen), rendered with render_frame
+// and finished with finish_statistics (which throws on a violated MODEL.md §8 invariant), then
+// checked:
+//  - every statistic the registry holds is finite, but a ratio of nothing (0/0: a frame in which
+//    no sample is covered, under a lens whose CoC is beyond 1e20 px), which finish_statistics
+//    reports as NaN (null in stats.json), and image.rmse and image.psnr, documented as null
+//    without a reference image; every pixel of the image, the heat map and the sample-count map
+//    is finite;
 //  - the AAS spacing histograms are within [1, d_max], and are exactly those of the grid-level
 //    setups of the primitives the pipeline sets up (which every check of hard_checks.hpp then
 //    runs on, with the pipeline's camera and f_S, f_A).
