@@ -14,15 +14,18 @@ std::string scene_set(const char* name) {
   return "scene=" + source_path(std::string("traces/scenes/tests/") + name + ".yaml").string();
 }
 
-// Every statistic is a finite number; only image.* (no reference image) may be null.
-void expect_finite_stats(const nlohmann::json& node, const std::string& path) {
+// Every statistic is a finite number; only image.* (no reference image) and the AAS cost per
+// triangle when no triangle had an AAS setup (a ratio of nothing) may be null.
+void expect_finite_stats(const nlohmann::json& node, const std::string& path, bool aas_ran) {
   if (node.is_object()) {
     for (auto it = node.begin(); it != node.end(); ++it)
-      expect_finite_stats(it.value(), path.empty() ? it.key() : path + "." + it.key());
+      expect_finite_stats(it.value(), path.empty() ? it.key() : path + "." + it.key(), aas_ran);
   } else if (node.is_array()) {
-    for (const auto& e : node) expect_finite_stats(e, path + "[]");
+    for (const auto& e : node) expect_finite_stats(e, path + "[]", aas_ran);
   } else if (node.is_null()) {
-    EXPECT_EQ(path.rfind("image.", 0), 0u) << path << " is null";
+    const bool allowed =
+        path.rfind("image.", 0) == 0 || (!aas_ran && path == "aas.setup_ops_per_triangle");
+    EXPECT_TRUE(allowed) << path << " is null";
   } else if (node.is_number_float()) {
     EXPECT_TRUE(std::isfinite(node.get<double>())) << path;
   }
@@ -49,30 +52,43 @@ class RunHardCases : public ::testing::TestWithParam<HardCase> {};
 // AddressSanitizer.
 TEST_P(RunHardCases, FiniteStatisticsAndPixels) {
   const HardCase hc = GetParam();
-  TempDir dir;
-  const std::vector<std::string> sets = {scene_set("hard_cases"), "frame.spp=" + std::to_string(hc.spp),
-                                         "frame.width=" + std::to_string(hc.width),
-                                         "frame.height=" + std::to_string(hc.height), "output.heatmap=true",
-                                         "output.sample_count_map=true"};
-  ASSERT_TRUE(run_command("configs/quick.yaml", sets, dir.path()));
-  const auto j = read_json(dir / "stats.json");
-  expect_finite_stats(j.at("stats"), "");
-  EXPECT_GT(count(j, "raster.samples_covered"), 0u);
-  EXPECT_GT(count(j, "raster.tests_by_path.5d"), 0u);
-  EXPECT_EQ(count(j, "frame.spp"), static_cast<std::uint64_t>(hc.spp));
-  // The invariants of MODEL.md §8.
-  EXPECT_EQ(count(j, "cache.hits") + count(j, "cache.hits_pending") + count(j, "cache.misses"),
-            count(j, "shading.lookups"));
-  EXPECT_EQ(count(j, "shading.quads_shaded"), count(j, "cache.misses"));
-  EXPECT_LE(count(j, "shading.unique_quads"), count(j, "shading.quads_shaded"));
-  expect_finite_image(dir / "image.exr");
-  expect_finite_image(dir / "shading_heatmap.exr");
-  expect_finite_image(dir / "sample_counts.exr");
+  for (const char* mode : {"ds", "aas"}) {
+    SCOPED_TRACE(mode);
+    TempDir dir;
+    const std::vector<std::string> sets = {scene_set("hard_cases"),
+                                           "frame.spp=" + std::to_string(hc.spp),
+                                           "frame.width=" + std::to_string(hc.width),
+                                           "frame.height=" + std::to_string(hc.height),
+                                           "output.heatmap=true",
+                                           "output.sample_count_map=true",
+                                           std::string("shading.mode=") + mode};
+    ASSERT_TRUE(run_command("configs/quick.yaml", sets, dir.path()));
+    const auto j = read_json(dir / "stats.json");
+    const bool aas_ran = std::string(mode) == "aas";
+    if (aas_ran) {
+      EXPECT_GT(count(j, "aas.primitives"), 0u);
+    }
+    expect_finite_stats(j.at("stats"), "", aas_ran);
+    EXPECT_GT(count(j, "raster.samples_covered"), 0u);
+    EXPECT_GT(count(j, "raster.tests_by_path.5d"), 0u);
+    EXPECT_EQ(count(j, "frame.spp"), static_cast<std::uint64_t>(hc.spp));
+    // The invariants of MODEL.md §8.
+    EXPECT_EQ(count(j, "cache.hits") + count(j, "cache.hits_pending") + count(j, "cache.misses"),
+              count(j, "shading.lookups"));
+    EXPECT_EQ(count(j, "shading.quads_shaded"), count(j, "cache.misses"));
+    EXPECT_LE(count(j, "shading.unique_quads"), count(j, "shading.quads_shaded"));
+    expect_finite_image(dir / "image.exr");
+    expect_finite_image(dir / "shading_heatmap.exr");
+    expect_finite_image(dir / "sample_counts.exr");
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Spp, RunHardCases,
-                         ::testing::Values(HardCase{1, 96, 64}, HardCase{4, 48, 32}, HardCase{64, 8, 6}),
-                         [](const auto& param_info) { return "spp" + std::to_string(param_info.param.spp); });
+                         ::testing::Values(HardCase{1, 96, 64}, HardCase{4, 48, 32},
+                                           HardCase{64, 8, 6}),
+                         [](const auto& param_info) {
+                           return "spp" + std::to_string(param_info.param.spp);
+                         });
 
 struct Sweep {
   std::uint64_t shaded, unique, hits, lookups;
@@ -80,12 +96,13 @@ struct Sweep {
 
 Sweep run_sweep(const std::vector<std::string>& sets) {
   TempDir dir;
-  std::vector<std::string> all = {scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4"};
+  std::vector<std::string> all = {scene_set("motion_only"), "frame.width=96", "frame.height=64",
+                                  "frame.spp=4"};
   all.insert(all.end(), sets.begin(), sets.end());
   if (!run_command("configs/quick.yaml", all, dir.path())) return {};
   const auto j = read_json(dir / "stats.json");
-  return {count(j, "shading.quads_shaded"), count(j, "shading.unique_quads"), count(j, "cache.hits"),
-          count(j, "shading.lookups")};
+  return {count(j, "shading.quads_shaded"), count(j, "shading.unique_quads"),
+          count(j, "cache.hits"), count(j, "shading.lookups")};
 }
 
 TEST(RunCache, LargerLruCacheNeverShadesMore) {
@@ -94,7 +111,8 @@ TEST(RunCache, LargerLruCacheNeverShadesMore) {
   Sweep prev{};
   bool first = true;
   for (int cap : {1, 4, 16, 64, 256, 1024, 1048576}) {
-    const Sweep s = run_sweep({"cache.capacity_quads=" + std::to_string(cap), "cache.ways=0", "cache.policy=lru"});
+    const Sweep s = run_sweep(
+        {"cache.capacity_quads=" + std::to_string(cap), "cache.ways=0", "cache.policy=lru"});
     ASSERT_GT(s.lookups, 0u);
     if (!first) {
       EXPECT_LE(s.shaded, prev.shaded) << "capacity " << cap;
@@ -116,7 +134,8 @@ TEST(RunCache, SortLastUnitsShadeAtLeastOneUnit) {
   const Sweep one = run_sweep({big, "cache.raster_units=1"});
   EXPECT_EQ(one.shaded, one.unique);
   for (const char* units : {"2", "4"}) {
-    const Sweep s = run_sweep({big, std::string("cache.raster_units=") + units, "cache.unit_tile_px=16"});
+    const Sweep s =
+        run_sweep({big, std::string("cache.raster_units=") + units, "cache.unit_tile_px=16"});
     EXPECT_GE(s.shaded, one.shaded) << units << " units";
     EXPECT_EQ(s.unique, one.unique);
     EXPECT_EQ(s.lookups, one.lookups);
@@ -125,14 +144,16 @@ TEST(RunCache, SortLastUnitsShadeAtLeastOneUnit) {
   const Sweep one_d = run_sweep({"cache.raster_units=1"});
   const Sweep four_d = run_sweep({"cache.raster_units=4", "cache.unit_tile_px=16"});
   std::printf("default capacity: 1 unit shades %llu quads, 4 units %llu\n",
-              static_cast<unsigned long long>(one_d.shaded), static_cast<unsigned long long>(four_d.shaded));
+              static_cast<unsigned long long>(one_d.shaded),
+              static_cast<unsigned long long>(four_d.shaded));
 }
 
 TEST(RunCache, SupersampleShadesEveryPassedSample) {
   TempDir dir;
-  ASSERT_TRUE(run_command("configs/quick.yaml",
-                          {scene_set("motion_only"), "frame.width=64", "frame.height=40", "shading.mode=supersample"},
-                          dir.path()));
+  ASSERT_TRUE(run_command(
+      "configs/quick.yaml",
+      {scene_set("motion_only"), "frame.width=64", "frame.height=40", "shading.mode=supersample"},
+      dir.path()));
   const auto j = read_json(dir / "stats.json");
   EXPECT_EQ(count(j, "shading.invocations"), count(j, "depth.passed"));
   EXPECT_EQ(count(j, "shading.lookups"), count(j, "depth.passed"));
