@@ -336,8 +336,9 @@ class FrameRenderer {
     bool counted_fallback = false;
     for (const auto& tile : tiles_) {
       st_.tiles.add(1);
-      TileWork tile_work{caches_.unit_of(static_cast<std::uint32_t>(tile.x0),
-                                         static_cast<std::uint32_t>(tile.y0)),
+      TileWork tile_work{observer_ ? caches_.unit_of(static_cast<std::uint32_t>(tile.x0),
+                                                     static_cast<std::uint32_t>(tile.y0))
+                                   : 0u,
                          tile.x0, tile.y0, tile.x1, tile.y1, 0, 0, 0};
       std::uint32_t tmask = ~0u, umask = ~0u, vmask = ~0u;
       if (c_.raster.tile_bounds) {
@@ -426,7 +427,6 @@ class FrameRenderer {
   // shades exactly as in DS; one without a usable shading space keeps it too (a ref fallback).
   void set_up_aas_grid(const models::Triangle5D& tri, const Reference& ref) {
     active_grid_ = &unit_grid_;
-    last_setup_ops_ = 0;
     if (!ref.valid) return;
     models::AasPrimitive prim;
     prim.open = tri.open;

@@ -27,6 +27,20 @@ using kernel::kNoCycle;
 using kernel::Next;
 using kernel::State;
 
+// Round-robin arbitration over a unit's input FIFOs (one per raster unit): the first FIFO from
+// `next` on that has an item, with `next` moved past it; nullptr when none has one.
+template <class T>
+Fifo<T>* next_ready(const std::vector<Fifo<T>*>& inputs, std::size_t& next) {
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    const std::size_t i = (next + k) % inputs.size();
+    if (inputs[i]->can_pop()) {
+      next = (i + 1) % inputs.size();
+      return inputs[i];
+    }
+  }
+  return nullptr;
+}
+
 // The queued work of complete triangles, consumed in order by the units.
 struct TriRecord {
   std::uint32_t setup_cost = 0;
@@ -423,15 +437,7 @@ class ShaderArray final : public TimedUnit {
         at_limit = true;
         break;
       }
-      Fifo<QuadItem>* src = nullptr;
-      for (std::size_t k = 0; k < in_.size(); ++k) {
-        const std::size_t i = (next_input_ + k) % in_.size();
-        if (in_[i]->can_pop()) {
-          src = in_[i];
-          next_input_ = (i + 1) % in_.size();
-          break;
-        }
-      }
+      Fifo<QuadItem>* src = next_ready(in_, next_input_);
       if (src == nullptr) break;
       Fifo<Completion>& done = *done_[src->front().unit];
       if (!done.can_push()) {
@@ -483,15 +489,7 @@ class Rop final : public TimedUnit {
     std::uint32_t budget = rate_;
     while (budget > 0) {
       if (partial_ == 0) {
-        Fifo<Samples>* src = nullptr;
-        for (std::size_t k = 0; k < in_.size(); ++k) {
-          const std::size_t i = (next_input_ + k) % in_.size();
-          if (in_[i]->can_pop()) {
-            src = in_[i];
-            next_input_ = (i + 1) % in_.size();
-            break;
-          }
-        }
+        Fifo<Samples>* src = next_ready(in_, next_input_);
         if (src == nullptr) break;
         partial_ = src->pop().n;
       }
