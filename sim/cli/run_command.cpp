@@ -17,6 +17,7 @@
 #include "sim/io/image.hpp"
 #include "sim/io/image_compare.hpp"
 #include "sim/io/stats_writer.hpp"
+#include "sim/pipeline/blur_scale.hpp"
 #include "sim/pipeline/functional_pipeline.hpp"
 #include "sim/pipeline/run_statistics.hpp"
 #include "sim/pipeline/timed/timed_pipeline.hpp"
@@ -87,7 +88,8 @@ void run(const RunArgs& args) {
   std::filesystem::remove(out / "stats.json", ec);
   io::write_file_atomically(out / "config.resolved.yaml", config::resolved_yaml(c));
 
-  const traces::Trace trace = load_input(c);
+  traces::Trace trace = load_input(c);
+  pipeline::scale_blur(trace, c.effects.aperture_scale, c.effects.shutter_scale);
   stats::Registry registry;
   pipeline::PipelineStats st(registry);
   const pipeline::SimStats sim = pipeline::declare_sim_stats(registry);

@@ -28,6 +28,7 @@ struct RunConfig {
   } frame;
   struct {
     EffectMode motion, defocus;
+    double aperture_scale, shutter_scale;
   } effects;
   struct {
     SamplePatternKind pattern;

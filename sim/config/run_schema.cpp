@@ -45,6 +45,16 @@ Schema<RunConfig> build() {
   defocus.doc = "defocus blur: auto simulates it only where the lens radius is > 0, on forces the "
                 "general lens path, off renders through the lens centre";
   s.choice("effects.defocus", BLURSIM_FIELD(effects.defocus), defocus);
+  s.real("effects.aperture_scale", BLURSIM_FIELD(effects.aperture_scale),
+         {.def = 1.0, .min = 0.0, .max = 16.0, .unit = "1",
+          .doc = "what-if: multiplies the trace's lens radius, so every circle of confusion "
+                 "scales with it (0: a pinhole, no defocus is simulated; the focus distance is "
+                 "kept)"});
+  s.real("effects.shutter_scale", BLURSIM_FIELD(effects.shutter_scale),
+         {.def = 1.0, .min = 0.0, .max = 16.0, .unit = "1",
+          .doc = "what-if: scales the shutter interval about its middle, so every vertex's "
+                 "motion over the frame scales with it (motion is linear in clip space, MODEL.md "
+                 "§1; 0: the scene frozen at mid-shutter, no motion is simulated)"});
 
   s.choice("sampling.pattern", BLURSIM_FIELD(sampling.pattern),
            S::ChoiceOptions<SamplePatternKind>{

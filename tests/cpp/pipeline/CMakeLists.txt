@@ -4,4 +4,5 @@ blursim_test(test_pipeline
     test_golden.cpp
     test_run_cache.cpp
     test_run_effects.cpp
+    test_blur_scale.cpp
   DEPS blursim_core)
