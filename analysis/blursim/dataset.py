@@ -89,10 +89,12 @@ def resolved_config(point_dir: Path) -> dict[str, Any]:
         return flatten(yaml.safe_load(f) or {})
 
 
-def image_key(config: Mapping[str, Any]) -> str:
+def image_key(config: Mapping[str, Any], pinned: Sequence[str] = ()) -> str:
     """What a point renders (its config outside the shading, cache and output sections): a point
-    and its reference must agree on it."""
-    kept = {k: v for k, v in config.items() if not k.startswith(NON_IMAGE_SECTIONS)}
+    and its reference must agree on it. Keys the reference selector pins (``pinned``, e.g.
+    ``frame.spp`` for a ground truth at 64 spp) are left out: the selector fixes them."""
+    kept = {k: v for k, v in config.items()
+            if not k.startswith(NON_IMAGE_SECTIONS) and k not in pinned}
     return json.dumps(kept, sort_keys=True, default=str)
 
 
@@ -152,23 +154,35 @@ def _matches(row: Mapping[str, Any], selector: Mapping[str, Any]) -> bool:
 
 
 def add_errors(frame: pandas.DataFrame, root: Path, reference: Mapping[str, Any] | None = None,
-               *, jobs: int | None = None, binary: PathLike | None = None,
+               *, part_references: Mapping[str, Mapping[str, Any]] | None = None,
+               jobs: int | None = None, binary: PathLike | None = None,
                progress: Callable[[str], None] | None = None) -> pandas.DataFrame:
-    """Mark the references and compare every other point with its own (see the module doc)."""
-    selector = dict(reference or DEFAULT_REFERENCE)
+    """Mark the references and compare every other point with its own (see the module doc).
+
+    A row's reference selector is its part's entry in ``part_references``, else ``reference``.
+    Its reference is the first row of any part that the selector matches and that renders the
+    same image key (image_key, with the selector's own keys left out)."""
+    default = dict(reference or DEFAULT_REFERENCE)
+    per_part = {name: dict(sel) for name, sel in (part_references or {}).items()}
     frame = frame.copy()
     rows = frame.to_dict("records")
-    keys = [image_key({k[len("config."):]: v for k, v in r.items() if k.startswith("config.")})
-            for r in rows]
-    is_ref = [_matches(r, selector) for r in rows]
-    refs: dict[str, int] = {}
-    for i, (key, ref) in enumerate(zip(keys, is_ref, strict=True)):
-        if ref:
-            refs.setdefault(key, i)
+    configs = [{k[len("config."):]: v for k, v in r.items() if k.startswith("config.")}
+               for r in rows]
+    selectors = [per_part.get(str(r.get("part")), default) for r in rows]
+    is_ref = [_matches(r, sel) for r, sel in zip(rows, selectors, strict=True)]
+
+    def slot(sel: Mapping[str, Any], config: Mapping[str, Any]) -> tuple[str, str]:
+        return json.dumps(sel, sort_keys=True, default=str), image_key(config, list(sel))
+
+    refs: dict[tuple[str, str], int] = {}  # (selector, image key) -> first matching row
+    for sel in {json.dumps(s, sort_keys=True, default=str): s for s in selectors}.values():
+        for j, r in enumerate(rows):
+            if _matches(r, sel):
+                refs.setdefault(slot(sel, configs[j]), j)
     frame["point.is_reference"] = is_ref
     pairs = {}
     for i, r in enumerate(rows):
-        j = refs.get(keys[i])
+        j = refs.get(slot(selectors[i], configs[i]))
         if not is_ref[i] and j is not None:
             pairs[i] = (root / r["point.dir"], root / rows[j]["point.dir"])
     errors_dir = root / ERRORS_DIR

@@ -103,8 +103,10 @@ def build_table(study: Study, out_dir: Path, *, jobs: int | None = None,
         raise RuntimeError(f"no part of the study has finished points in {out_dir}")
     table = pandas.concat(frames, ignore_index=True, sort=False)
     say = (lambda m: print(f"{study.name}: {m}", file=stream)) if stream else None
-    return dataset.add_errors(table, out_dir, study.reference, jobs=jobs, binary=binary,
-                              progress=say)
+    return dataset.add_errors(table, out_dir, study.reference,
+                              part_references={p.name: p.reference for p in study.parts
+                                               if p.reference},
+                              jobs=jobs, binary=binary, progress=say)
 
 
 def _meta(study: Study, result: StudyResult, table: pandas.DataFrame) -> dict[str, Any]:
@@ -122,6 +124,7 @@ def _meta(study: Study, result: StudyResult, table: pandas.DataFrame) -> dict[st
         "reference": study.reference, "names": list(study.point_names),
         "ratios": [list(r) for r in study.ratios],
         "parts": [{"name": p.name, "source": str(p.source), "overrides": p.overrides,
+                   "reference": p.reference,
                    "points": len(p.spec.expand()),
                    "exit_code": result.sweeps[p.name].exit_code if p.name in result.sweeps
                    else None}

@@ -13,7 +13,8 @@ with four more keys; it is checked the same way (unknown keys and config keys ar
       DS 1k: {shading.mode: ds, cache.capacity_quads: 1024}
       AAS 64: {shading.mode: aas, cache.capacity_quads: 64}
     reference: {shading.mode: supersample}   # which points are references (this is the
-                                    # default); every other point of the study, of any part, is
+                                    # default; a part may give its own, below); every other
+                                    # point of the study, of any part, is
                                     # compared with the reference of the same scene whose
                                     # resolved config agrees outside shading.*, aas.*, cache.*,
                                     # output.* and timing.*
@@ -23,6 +24,10 @@ with four more keys; it is checked the same way (unknown keys and config keys ar
       miss_curves: ../sweeps/miss_curves.yaml            # a sweep file as it is, or
       big_curves: {sweep: ../sweeps/miss_curves.yaml,    # with `set` overriding its fixed keys
                    set: {frame.width: 1280, frame.height: 720}}
+      cost: {sweep: ../sweeps/accuracy_cost.yaml,         # with its own reference selector: its
+             reference: {shading.mode: supersample,       # points are compared with a 64-spp
+                         frame.spp: 64}}                  # ground truth (keys the selector
+                                                          # names need not agree)
     variants:                       # named sets of overrides for every point of every part,
       quick:                        # chosen with `study FILE --variant quick`
         description: half size, for a quick look
@@ -59,7 +64,7 @@ from blursim.sweep_spec import (
 from blursim.sweep_spec import load_spec as load_sweep_spec
 
 STUDY_KEYS = TOP_LEVEL_KEYS + STUDY_ONLY_KEYS
-PART_KEYS = ("sweep", "set")
+PART_KEYS = ("sweep", "set", "reference")
 VARIANT_KEYS = ("description", "set")
 HEADLINE = "headline"
 DEFAULT_REFERENCE: dict[str, Scalar] = {"shading.mode": "supersample"}
@@ -80,6 +85,7 @@ class Part:
     spec: SweepSpec
     source: Path  # the file its sweep comes from (the study file for the headline part)
     overrides: dict[str, Scalar]  # what the study, the variant and --set put on top of it
+    reference: dict[str, Scalar] | None = None  # the part's own reference selector, if any
 
 
 @dataclass(frozen=True)
@@ -166,7 +172,7 @@ def _apply(spec: SweepSpec, overrides: Mapping[str, Scalar], what: str, part: st
 
 
 def _parts(value: Node, folder: Path, config_keys: list[str] | None
-           ) -> list[tuple[str, Path, dict[str, Scalar], Node]]:
+           ) -> list[tuple[str, Path, dict[str, Scalar], dict[str, Scalar] | None, Node]]:
     out = []
     for name, key, entry in value.items():
         if name == HEADLINE:
@@ -176,6 +182,7 @@ def _parts(value: Node, folder: Path, config_keys: list[str] | None
             raise key.error(f"a part's name {name!r} must be non-empty, without '/', and not "
                             f"start with '.'")
         sets: dict[str, Scalar] = {}
+        reference: dict[str, Scalar] | None = None
         if entry.is_mapping():
             fields = check_keys(entry, PART_KEYS, f"part `{name}`")
             if "sweep" not in fields:
@@ -183,9 +190,15 @@ def _parts(value: Node, folder: Path, config_keys: list[str] | None
             path = _file(fields["sweep"][1], folder, f"part `{name}`'s sweep file")
             if "set" in fields:
                 sets = _set_section(fields["set"][1], _Keys(config_keys), f"parts.{name}.set")
+            if "reference" in fields:
+                reference = _set_section(fields["reference"][1], _Keys(config_keys),
+                                         f"parts.{name}.reference")
+                if not reference:
+                    raise fields["reference"][1].error(
+                        f"part `{name}`'s `reference` must give at least one config key")
         else:
             path = _file(entry, folder, f"part `{name}`'s sweep file")
-        out.append((name, path, sets, entry))
+        out.append((name, path, sets, reference, entry))
     return out
 
 
@@ -265,7 +278,7 @@ def _study(root: Node, source: Path, keys: list[str] | None, variant: str | None
     parts = [Part(HEADLINE, _apply(headline, common, _what(variant, sets), HEADLINE), source,
                   dict(common))]
     if "parts" in entries:
-        for name, path, part_sets, node in _parts(entries["parts"][1], folder, keys):
+        for name, path, part_sets, part_ref, node in _parts(entries["parts"][1], folder, keys):
             try:
                 spec = load_sweep_spec(path, keys)
             except SweepSpecError as exc:
@@ -275,7 +288,7 @@ def _study(root: Node, source: Path, keys: list[str] | None, variant: str | None
             except StudySpecError as exc:
                 raise node.error(str(exc)) from None
             spec = _apply(spec, common, _what(variant, sets), name)
-            parts.append(Part(name, spec, path, {**part_sets, **common}))
+            parts.append(Part(name, spec, path, {**part_sets, **common}, part_ref))
     name = headline.name
     return Study(path=source.resolve(), name=name, description=headline.description,
                  parts=tuple(parts), reference=reference, ratios=tuple(ratios),

@@ -211,7 +211,10 @@ class _Keys:
         self.owner[name] = "fixed in `set`" if section == "set" else f"varied in `{section}`"
 
 
-def _values(value: Node, key: str, section: str) -> tuple[Scalar, ...]:
+def _values(value: Node, key: str, section: str, *, distinct: bool = True
+            ) -> tuple[Scalar, ...]:
+    """The list of values of one key; an axis's must be distinct (a zipped key's need not be:
+    its group's combinations must)."""
     elements = value.elements() if value.is_list() else None
     if not elements:
         raise value.error(f"`{key}` in `{section}` must be a non-empty list of values, found "
@@ -219,7 +222,7 @@ def _values(value: Node, key: str, section: str) -> tuple[Scalar, ...]:
     out: list[Scalar] = []
     for element in elements:
         v = _scalar(element, key)
-        if any(type(v) is type(o) and v == o for o in out):
+        if distinct and any(type(v) is type(o) and v == o for o in out):
             raise element.error(f"`{key}` lists {v!r} twice")
         out.append(v)
     return tuple(out)
@@ -244,7 +247,7 @@ def _zip(value: Node, keys: _Keys) -> list[Axis]:
         columns: list[tuple[str, Node, tuple[Scalar, ...]]] = []
         for name, key, values in group.items():
             keys.check(name, key, "zip")
-            columns.append((name, key, _values(values, name, "zip")))
+            columns.append((name, key, _values(values, name, "zip", distinct=False)))
         if not columns:
             raise group.error("a `zip` group must vary at least one key")
         length = len(columns[0][2])

@@ -11,6 +11,9 @@
 #                  cache.evictions is 0): the floor the 64-quad cache is measured against
 # miss_curves part: configs/sweeps/miss_curves.yaml (capacities 16 to 16,384, DS and AAS, the
 # same three scenes) at the same size, so its points at 64 and 1,024 quads are the headline's own.
+# accuracy part: configs/sweeps/accuracy_cost.yaml (the headline's configurations at 1, 4, 16 and
+# 64 spp, functional and cycle-level), every point compared with the 64-spp supersampled image:
+# image error against simulated frame time and against wall time.
 #
 #   .venv/bin/python -m blursim study configs/studies/paper.yaml                  # full, ~30 min
 #   .venv/bin/python -m blursim study configs/studies/paper.yaml --variant quick  # 640x360, ~6 min
@@ -49,6 +52,10 @@ parts:
   miss_curves:
     sweep: ../sweeps/miss_curves.yaml
     set: {frame.width: 1280, frame.height: 720, frame.spp: 16}
+  accuracy:
+    sweep: ../sweeps/accuracy_cost.yaml
+    set: {frame.width: 1280, frame.height: 720}
+    reference: {shading.mode: supersample, frame.spp: 64, timing.mode: functional}
 variants:
   quick:
     description: a quarter of the pixels (640x360, 16 spp), for the README's main command

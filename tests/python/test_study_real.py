@@ -361,24 +361,29 @@ def test_accuracy(study_dir: Path, ds: dataset.Dataset) -> None:
                       & ((g["sim.wall_seconds"] < r["sim.wall_seconds"])
                          | (g["error.rmse"] < r["error.rmse"]))).any()
             assert bool(r["pareto.sim.wall_seconds.error.rmse"]) == (not beaten), i
-    if accuracy.frame_time_column(ds.frame) is None:
-        assert accuracy.FRAME_TIME_NOTE in data.attrs["notes"]
-        fig = draw("accuracy", ds, data)
-        assert all("wall time" in ax.get_title() for ax in fig.axes if ax.get_title())
-        assert any("frame_time_ms" in t.get_text() for t in fig.texts)
-    # with a frame time (as the timing model will write it), the frame-time column appears
-    ds2 = dataset.Dataset(ds.frame.assign(**{"timing.frame_time_ms":
-                                             ds.frame["sim.wall_seconds"] * 7.0}),
-                          ds.root, ds.title, ds.kind, ds.names, ds.ratios)
-    data2 = accuracy.data(ds2)
-    assert list(data2["frame_time_ms"]) == pytest.approx(list(data2["sim.wall_seconds"] * 7.0))
-    fig = draw("accuracy", ds2, data2)
+    # functional runs only: each point sits at its analytic frame time, cycles.estimate at
+    # the clock (test_study_accuracy.py covers cycle-mode points)
+    assert not data[accuracy.SIMULATED].any()
+    for _, r in data.iterrows():
+        row = indexed.loc[r["point.hash"]]
+        want = row["cycles.estimate"] / (row["config.timing.clock_mhz"] * 1e3)
+        assert r["frame_time_ms"] == pytest.approx(want, rel=1e-12)
+    fig = draw("accuracy", ds, data)
     titles = [ax.get_title() for ax in fig.axes if ax.get_title()]
     assert any("frame time" in t for t in titles) and any("wall time" in t for t in titles)
     for ax in fig.axes:
         if ax.get_title().startswith("RMSE against frame time"):
             xs = sorted(x for c in ax.collections for x, _ in c.get_offsets())
-            assert xs == pytest.approx(sorted(data2["frame_time_ms"]))
+            assert xs == pytest.approx(sorted(data["frame_time_ms"]))
+    # without any frame time (results older than the timing model) that column is left out
+    old = ds.frame.drop(columns=[c for c in ds.frame.columns
+                                 if c == "cycles.estimate" or c.endswith("frame_time_ms")])
+    ds2 = dataset.Dataset(old, ds.root, ds.title, ds.kind, ds.names, ds.ratios)
+    data2 = accuracy.data(ds2)
+    assert accuracy.FRAME_TIME_NOTE in data2.attrs["notes"]
+    fig = draw("accuracy", ds2, data2)
+    assert all("wall time" in ax.get_title() for ax in fig.axes if ax.get_title())
+    assert any("frame time" in t.get_text() for t in fig.texts)
 
 
 def test_timing_skips_until_the_timing_model_writes_units(study_dir: Path,

@@ -100,6 +100,25 @@ def test_errors_name_file_line_and_fix(folder: Path, edit: tuple[str, str], wher
     assert message in str(err.value)
 
 
+def test_a_part_may_name_its_own_reference(folder: Path) -> None:
+    text = filled(STUDY).replace(
+        "  curves: part.yaml",
+        "  curves: {sweep: part.yaml, reference: {shading.mode: ds, frame.spp: 2}}")
+    study = load_study(write(folder, text), KEYS)
+    assert study.part("curves").reference == {"shading.mode": "ds", "frame.spp": 2}
+    assert study.part("big").reference is None
+    assert study.reference == {"shading.mode": "supersample"}
+    for bad, message in (("reference: {shading.mode: ds, frame.spq: 2}",
+                          "unknown config key `frame.spq` in `parts.curves.reference`; did you "
+                          "mean `frame.spp`?"),
+                         ("reference: {}", "part `curves`'s `reference` must give at least one"),
+                         ("referense: {shading.mode: ds}", "did you mean `reference`?")):
+        wrong = text.replace("reference: {shading.mode: ds, frame.spp: 2}", bad)
+        with pytest.raises(StudySpecError, match=r":12:") as err:
+            load_study(write(folder, wrong), KEYS)
+        assert message in str(err.value)
+
+
 def test_set_and_variant_errors(folder: Path) -> None:
     path = write(folder, filled(STUDY))
     with pytest.raises(StudySpecError, match="no variant `smal`; did you mean `small`"):
@@ -132,13 +151,19 @@ def test_named_points_in_a_plain_sweep(folder: Path) -> None:
 
 def test_the_bundled_study_and_sweep_are_valid() -> None:
     study = load_study(REPO / "configs" / "studies" / "paper.yaml", variant="quick")
-    assert [p.name for p in study.parts] == [HEADLINE, "miss_curves"]
+    assert [p.name for p in study.parts] == [HEADLINE, "miss_curves", "accuracy"]
+    assert study.part("accuracy").reference == {"shading.mode": "supersample", "frame.spp": 64,
+                                                "timing.mode": "functional"}
+    assert study.part("miss_curves").reference is None
+    assert len(study.part("accuracy").spec.expand()) == 96
     assert study.point_names == ("supersample", "DS 1k", "DS 64", "AAS 64", "AAS unbounded")
     assert len(study.headline.spec.expand()) == 15
     curves = study.part("miss_curves").spec
     assert len(curves.expand()) == 66
-    for part in study.parts:  # the same size, so the curves share the headline's points
+    for part in study.parts[:2]:  # the same size, so the curves share the headline's points
         assert {k: part.spec.fixed[k] for k in ("frame.width", "frame.height", "frame.spp")} \
             == {"frame.width": 640, "frame.height": 360, "frame.spp": 16}
+    assert {k: study.part("accuracy").spec.fixed[k] for k in ("frame.width", "frame.height")} \
+        == {"frame.width": 640, "frame.height": 360}
     small = load_spec(REPO / "configs" / "sweeps" / "miss_curves.yaml")
     assert small.fixed["frame.width"] == 320

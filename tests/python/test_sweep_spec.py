@@ -71,6 +71,23 @@ def test_a_single_zip_group_may_be_given_as_a_mapping(folder: Path) -> None:
         {"frame.width": 64, "frame.height": 36}, {"frame.width": 128, "frame.height": 72}]
 
 
+def test_a_zipped_key_may_repeat_a_value_when_the_combinations_differ(folder: Path) -> None:
+    spec = spec_of(folder, """
+        base: base.yaml
+        zip:
+          - {shading.mode: [supersample, ds, ds, aas], cache.capacity_quads: [1024, 1024, 64, 64]}
+        """)
+    assert [(p.values["shading.mode"], p.values["cache.capacity_quads"])
+            for p in spec.expand()] == [("supersample", 1024), ("ds", 1024), ("ds", 64),
+                                        ("aas", 64)]
+    with pytest.raises(SweepSpecError, match="same combination twice"):
+        spec_of(folder, """
+            base: base.yaml
+            zip:
+              - {shading.mode: [ds, ds], cache.capacity_quads: [64, 64]}
+            """)
+
+
 def test_explicit_points_follow_the_product(folder: Path) -> None:
     spec = spec_of(folder, """
         base: base.yaml

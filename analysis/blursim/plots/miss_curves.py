@@ -25,6 +25,9 @@ MARKED = (64, 1024)
 UNBOUNDED = 1048576
 
 
+MIN_CAPACITIES = 3
+
+
 def data(ds: Dataset) -> pandas.DataFrame:
     frame = ds.unique()
     frame = frame[frame[MODE].isin(["ds", "aas"]) & frame[CAPACITY].notna()]
@@ -46,9 +49,11 @@ def data(ds: Dataset) -> pandas.DataFrame:
     out = pandas.DataFrame(rows)
     curves = out[out["kind"] == "curve"]
     counts = curves.groupby(["scene", "mode", "size"])["capacity_quads"].nunique()
-    out = out.set_index(["scene", "mode", "size"]).loc[counts[counts >= 2].index].reset_index()
+    # Two capacities (a headline's DS 64 and DS 1k, say) are a comparison, not a curve.
+    out = out.set_index(["scene", "mode", "size"]).loc[counts[counts >= MIN_CAPACITIES].index] \
+        .reset_index()
     if out.empty:
-        raise Skip("no series with two or more cache capacities (run "
+        raise Skip(f"no series with {MIN_CAPACITIES} or more cache capacities (run "
                    "configs/sweeps/miss_curves.yaml, or a study with a miss_curves part)")
     scenes = [s for s in ds.scenes if s in set(out["scene"])]
     out["scene"] = pandas.Categorical(out["scene"], scenes, ordered=True)
@@ -91,7 +96,9 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
             ax.xaxis.set_major_locator(FixedLocator(caps))
             ax.xaxis.set_minor_locator(NullLocator())
             ax.set_xticklabels([capacity_label(c) for c in caps], rotation=45)
-            ax.set_ylim(bottom=0)
+            # Headroom above the highest value, so a flat curve is not drawn on the frame.
+            top = float(data[data["scene"] == scene][metric].max())
+            ax.set_ylim(0, top * 1.15 if top > 0 else 1.0)
             for mark in MARKED:
                 ax.text(mark, 0.0, f" {capacity_label(mark)}", fontsize=7, color="#666666",
                         va="bottom", ha="left", transform=ax.get_xaxis_transform())

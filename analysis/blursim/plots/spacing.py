@@ -72,6 +72,10 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
         ax.legend(loc="upper right")
         if i == 0:
             ax.set_ylabel("triangles (log scale)")
+    # Room above the tallest bar (shared y axis, log scale) so the legends cover no bar.
+    peak = float(data["count"].max())
+    if peak > 0:
+        axes[0][0].set_ylim(top=peak * 60)
     fig.suptitle("AAS grid spacing per triangle, along and across the motion")
     fig.tight_layout()
     return fig
