@@ -121,6 +121,12 @@ def test_timing_modes_render_the_same_image(ds: dataset.Dataset) -> None:
 def test_accuracy_data_and_figure(study_dir: Path, ds: dataset.Dataset) -> None:
     data = accuracy.data(ds)
     cost = ds.frame[(ds.frame["part"] == "cost") & ds.frame["error.rmse"].notna()]
+    # the ground truth's own config in cycle mode renders the same image: not plotted
+    twins = cost[cost["error.identical"].fillna(False).astype(bool)]
+    assert sorted(twins["scene"]) == ["defocus", "motion_only"]
+    assert (twins["config.shading.mode"] == "supersample").all()
+    assert any("identical to its reference" in n for n in data.attrs["notes"])
+    cost = cost[~cost["point.hash"].isin(twins["point.hash"])]
     assert sorted(data["point.hash"]) == sorted(cost["point.hash"])
     indexed = cost.set_index("point.hash")
     for _, r in data.iterrows():
@@ -148,11 +154,11 @@ def test_accuracy_data_and_figure(study_dir: Path, ds: dataset.Dataset) -> None:
                 assert bool(r[flag]) == (not beaten.any()), (xcol, i)
     with style.context():
         fig = plots.module("accuracy").draw(ds, data)
-    for ax in fig.axes:
-        if ax.get_title().startswith("RMSE against frame time"):
-            xs = sorted(x for c in ax.collections for x, _ in c.get_offsets())
-            assert xs == pytest.approx(sorted(data["frame_time_ms"]))
-            hollow = sum(len(c.get_offsets()) for c in ax.collections
-                         if len(c.get_facecolors()) == 0 or c.get_facecolors()[0][3] == 0)
-            assert hollow == int((~data[accuracy.SIMULATED]).sum())
+    panels = [ax for ax in fig.axes if ax.get_title().endswith(": RMSE against frame time")]
+    assert sorted(ax.get_title().split(":")[0] for ax in panels) == ["defocus", "motion_only"]
+    xs = sorted(x for ax in panels for c in ax.collections for x, _ in c.get_offsets())
+    assert xs == pytest.approx(sorted(data["frame_time_ms"]))
+    hollow = sum(len(c.get_offsets()) for ax in panels for c in ax.collections
+                 if len(c.get_facecolors()) == 0 or c.get_facecolors()[0][3] == 0)
+    assert hollow == int((~data[accuracy.SIMULATED]).sum())
     assert (study_dir / "figures" / "accuracy_cost.png").stat().st_size > 5000

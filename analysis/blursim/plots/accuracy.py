@@ -24,7 +24,8 @@ import numpy as np
 import pandas
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from matplotlib.ticker import FormatStrFormatter, MaxNLocator, NullLocator
+from matplotlib.ticker import (FormatStrFormatter, FuncFormatter, LogLocator, MaxNLocator,
+                               NullFormatter, NullLocator)
 
 from blursim.dataset import CAPACITY, MODE, Dataset, mode_name
 from blursim.plots import style
@@ -89,6 +90,14 @@ def data(ds: Dataset) -> pandas.DataFrame:
     frame = frame[frame["error.rmse"].notna()]
     if frame.empty:
         raise Skip("no point was compared with a reference")
+    # A point whose image is its reference's (the ground truth run in cycle mode) has no error
+    # to plot; it would also force a linear error axis.
+    same = frame["error.identical"].fillna(False).astype(bool) if "error.identical" in \
+        frame.columns else pandas.Series(False, index=frame.index)
+    dropped = int(same.sum())
+    frame = frame[~same]
+    if frame.empty:
+        raise Skip("every compared point is identical to its reference")
     frame_ms, simulated = _frame_times(frame)
     spp = _column(frame, "frame.spp")
     labels = list(frame["point.label"])
@@ -115,6 +124,10 @@ def data(ds: Dataset) -> pandas.DataFrame:
                 flags[g.index] = pareto(list(g[xcol].astype(float)), list(g[ycol].astype(float)))
             out[f"pareto.{xcol}.{ycol}"] = flags
     notes = [] if has_frame else [FRAME_TIME_NOTE]
+    if dropped:
+        notes.append(f"identical to its reference, so not shown: {dropped} point"
+                     f"{'s' if dropped != 1 else ''} (e.g. the reference's own config with "
+                     f"timing.mode: cycle)")
     if out["error.flip"].isna().all():
         notes.append("FLIP: not available (flip-evaluator not installed)")
     out.attrs["notes"] = notes
@@ -122,62 +135,73 @@ def data(ds: Dataset) -> pandas.DataFrame:
     return out
 
 
-XLABEL = {FRAME: "frame time (ms): simulated (filled), cycles.estimate (hollow)",
-          WALL: "simulator wall time (s)"}
+XLABEL = {FRAME: "frame time (ms)", WALL: "simulator wall time (s)"}
 YLABEL = {"error.rmse": "RMSE vs reference (linear RGB)",
           "error.flip": "FLIP vs reference (LDR-FLIP)"}
+NAME = {"error.rmse": "RMSE", "error.flip": "FLIP", FRAME: "frame time", WALL: "wall time"}
 
 
-def _legend(ax, scenes: list[str], modes: list[str], filled_and_hollow: bool) -> None:
-    handles = [Line2D([], [], ls="", marker="o", color=style.scene_color(k), label=s)
-               for k, s in enumerate(scenes)]
-    handles += [Line2D([], [], ls="", marker=style.mode_marker(m), color="#555555",
-                       label=mode_name(m)) for m in modes]
+def _legend(ax, modes: list[str], filled_and_hollow: bool) -> None:
+    handles = [Line2D([], [], ls="", marker=style.mode_marker(m), color=style.mode_color(m),
+                      label=mode_name(m)) for m in modes]
     if filled_and_hollow:
-        handles += [Line2D([], [], ls="", marker="o", color="#555555", label="timing.mode cycle"),
+        handles += [Line2D([], [], ls="", marker="o", color="#555555",
+                           label="timing.mode cycle\n(frame time: simulated)"),
                     Line2D([], [], ls="", marker="o", color="#555555", mfc="none",
-                           label="timing.mode functional")]
-    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.12, 1.0), fontsize=7,
+                           label="timing.mode functional\n(frame time: cycles.estimate)")]
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.25, 1.0), fontsize=7.5,
               frameon=False)
 
 
+def _log_if_wide(values: pandas.Series) -> bool:
+    v = values.astype(float)
+    return bool((v > 0).all()) and v.max() / v.min() > 10
+
+
+def _plain_log(axis) -> None:
+    """Log ticks as plain numbers (0.5, 1, 2, 5), without crowded minor labels."""
+    axis.set_major_locator(LogLocator(base=10.0, subs=(1.0, 2.0, 5.0)))
+    axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    axis.set_minor_formatter(NullFormatter())
+
+
 def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
+    """Rows: each error against each time; columns: scenes. Colour and shape: shading mode."""
     xs = data.attrs.get("x") or [c for c in (FRAME, WALL) if c in data.columns]
     ys = data.attrs.get("y") or ["error.rmse"]
-    fig, axes = style.figure(len(ys), len(xs), panel=(5.2 if len(xs) > 1 else 6.4, 3.8))
+    panels = [(y, x) for y in ys for x in xs]
     scenes = list(dict.fromkeys(data["scene"]))
     modes = list(dict.fromkeys(data["mode"]))
     both = data[SIMULATED].any() and not data[SIMULATED].all()
-    for r, ycol in enumerate(ys):
-        for c, xcol in enumerate(xs):
+    fig, axes = style.figure(len(panels), len(scenes), panel=(4.4, 3.2))
+    for r, (ycol, xcol) in enumerate(panels):
+        for c, scene in enumerate(scenes):
             ax = axes[r][c]
-            for k, scene in enumerate(scenes):
-                g = data[data["scene"] == scene]
-                color = style.scene_color(k)
-                for (mode, sim), gm in g.groupby(["mode", SIMULATED], sort=False):
-                    ax.scatter(gm[xcol], gm[ycol], s=24, marker=style.mode_marker(mode),
-                               facecolors=color if sim else "none", edgecolors=color,
-                               linewidths=0.9, alpha=0.85)
-                front = g[g[f"pareto.{xcol}.{ycol}"]].sort_values(xcol)
-                if len(front):
-                    ax.step(front[xcol], front[ycol], where="post", color=color, lw=1.0,
-                            alpha=0.8)
-                    for _, p in front.iterrows():
-                        ax.annotate(p["label"], (p[xcol], p[ycol]), fontsize=6,
-                                    xytext=(3, 3), textcoords="offset points", color=color)
-            x = data[xcol].astype(float)
-            if bool((x > 0).all()) and x.max() / x.min() > 10:
+            g = data[data["scene"] == scene]
+            for (mode, sim), gm in g.groupby(["mode", SIMULATED], sort=False):
+                color = style.mode_color(mode)
+                ax.scatter(gm[xcol], gm[ycol], s=26, marker=style.mode_marker(mode),
+                           facecolors=color if sim else "none", edgecolors=color,
+                           linewidths=0.9, alpha=0.85)
+            front = g[g[f"pareto.{xcol}.{ycol}"]].sort_values(xcol)
+            if len(front):
+                ax.step(front[xcol], front[ycol], where="post", color="#333333", lw=0.9,
+                        alpha=0.7, zorder=0)
+                for _, p in front.iterrows():
+                    ax.annotate(p["label"], (p[xcol], p[ycol]), fontsize=6, xytext=(4, 2),
+                                textcoords="offset points", color=style.mode_color(p["mode"]))
+            if _log_if_wide(data[xcol]):
                 ax.set_xscale("log")
-            values = data[ycol].astype(float)
-            positive = bool((values > 0).all())
-            if positive and values.max() / values.min() > 10:  # log only for a wide range
+                _plain_log(ax.xaxis)
+            positive = bool((data[ycol].astype(float) > 0).all())
+            if _log_if_wide(data[ycol]):
                 ax.set_yscale("log")
+                _plain_log(ax.yaxis)
             ax.set_xlabel(XLABEL[xcol])
-            ax.set_ylabel(YLABEL[ycol])
-            ax.set_title(f"{'RMSE' if ycol == 'error.rmse' else 'FLIP'} against "
-                         f"{'frame time' if xcol == FRAME else 'wall time'} "
-                         f"(lower left is better)")
-            if ycol == "error.rmse" and positive:
+            if c == 0:
+                ax.set_ylabel(YLABEL[ycol])
+            ax.set_title(f"{scene}: {NAME[ycol]} against {NAME[xcol]}")
+            if ycol == "error.rmse" and positive and c == len(scenes) - 1:
                 sec = ax.secondary_yaxis("right", functions=(
                     lambda v: -20.0 * np.log10(np.clip(v, 1e-12, None)),
                     lambda p: np.power(10.0, -np.asarray(p) / 20.0)))
@@ -185,11 +209,14 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
                 sec.yaxis.set_major_locator(MaxNLocator(6))
                 sec.yaxis.set_minor_locator(NullLocator())
                 sec.yaxis.set_major_formatter(FormatStrFormatter("%.1f"))
-            if r == 0 and c == len(xs) - 1:
-                _legend(ax, scenes, modes, both)
-    fig.suptitle("What accuracy costs in time: one marker per configuration, Pareto front "
-                 "per scene (step line, named points)")
+            if r == 0 and c == len(scenes) - 1:
+                _legend(ax, modes, both)
+    fig.suptitle("What accuracy costs in time: one marker per configuration; the step line is "
+                 "the Pareto front (lower left is better), its points named")
     fig.tight_layout()
     if FRAME not in xs:
         style.note(fig, "Note: " + FRAME_TIME_NOTE + ".")
+    for text in data.attrs.get("notes", []):
+        if text.startswith("identical"):
+            style.note(fig, "Note: " + text + ".")
     return fig
