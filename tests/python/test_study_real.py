@@ -386,26 +386,90 @@ def test_accuracy(study_dir: Path, ds: dataset.Dataset) -> None:
     assert any("frame time" in t.get_text() for t in fig.texts)
 
 
-def test_timing_skips_until_the_timing_model_writes_units(study_dir: Path,
-                                                           ds: dataset.Dataset) -> None:
+TIMED = f"""\
+name: timed
+base: {BASE}
+set: {{frame.width: 64, frame.height: 36, frame.spp: 1}}
+scenes:
+  - {SCENES / 'motion_only.yaml'}
+axes:
+  timing.mode: [cycle]
+  cache.raster_units: [1, 2]
+  timing.shader.cores: [1, 12]
+points:
+  - {{cache.raster_units: 1, timing.shader.cores: 12, timing.mode: functional}}
+"""
+
+
+@pytest.fixture(scope="module")
+def timed_dir(tmp_path_factory: pytest.TempPathFactory, env: dict[str, str]) -> Path:
+    """A tiny cycle-mode sweep: 1 and 2 raster units (units rasterizer_0, rasterizer_1, ...),
+    1 and 12 shader cores, and one functional point (no timing statistics)."""
+    folder = tmp_path_factory.mktemp("timed")
+    (folder / "timed.yaml").write_text(TIMED)
+    out = folder / "out"
+    proc = cli("sweep", folder / "timed.yaml", "--jobs", "2", "--out", out, "--no-progress",
+               env=env)
+    assert proc.returncode == 0, proc.stderr
+    proc = cli("plot", "timing", out, env=env)
+    assert proc.returncode == 0, proc.stderr
+    return out
+
+
+def test_timing_skips_without_the_timing_model(study_dir: Path, ds: dataset.Dataset) -> None:
     if timing.columns(ds.frame):
         check_files(study_dir, "timing")
         return
     assert not figure_files(study_dir, "timing")[0].exists()
     with pytest.raises(Skip, match=r"units\.<unit>\.busy"):
         timing.data(ds)
-    # with columns named as documented, the figure is drawn from them
-    frame = ds.frame.assign(**{"units.raster.busy": 60.0, "units.raster.starved": 30.0,
-                               "units.raster.blocked": 10.0, "units.shader.busy": 20.0,
-                               "units.shader.starved": 80.0, "units.shader.blocked": 0.0})
-    ds2 = dataset.Dataset(frame, ds.root, ds.title, ds.kind, ds.names, ds.ratios)
-    data = timing.data(ds2)
-    raster = data[data["unit"] == "raster"].iloc[0]
-    assert (raster["busy_fraction"], raster["starved_fraction"],
-            raster["blocked_fraction"]) == pytest.approx((0.6, 0.3, 0.1))
-    fig = draw("timing", ds2, data)
-    widths = [p.get_width() for p in fig.axes[0].patches]
-    assert widths == pytest.approx([0.6, 0.2, 0.3, 0.8, 0.1, 0.0])
+
+
+def test_timing_against_the_table(timed_dir: Path) -> None:
+    ds = dataset.load(timed_dir)
+    saved = check_files(timed_dir, "timing")
+    data = timing.data(ds)
+    pandas.testing.assert_frame_equal(saved, data, check_dtype=False)
+    table = ds.unique().set_index("point.hash")
+    timed = table[table["config.timing.mode"] == "cycle"]
+    assert sorted(set(data["point.hash"])) == sorted(timed.index)  # the functional point is out
+    assert any("timing.mode: functional" in n for n in data.attrs["notes"])
+    assert list(dict.fromkeys(data["stage"])) == list(timing.STAGES)
+    for _, r in data.iterrows():
+        t = table.loc[r["point.hash"]]
+        units = int(t["config.cache.raster_units"])
+        names = ([f"{r['stage']}_{u}" for u in range(units)]
+                 if r["stage"] in timing.PER_RASTER_UNIT and units > 1 else [r["stage"]])
+        assert r["units"] == len(names)
+        util = [t[f"units.{n}.utilization"] for n in names]
+        assert r["busy_fraction"] == pytest.approx(sum(util) / len(util))
+        assert (r["busy_fraction_min"], r["busy_fraction_max"]) == pytest.approx(
+            (min(util), max(util)))
+        for state in timing.STATES:
+            assert r[state] == sum(t[f"units.{n}.{state}"] for n in names)
+        share = [t[f"units.{n}.{s}"] / t["cycles.total"] for n in names for s in timing.STATES]
+        assert sum(share) / len(names) == pytest.approx(1.0)  # every unit counts every cycle
+        assert r["cycles.total"] == t["cycles.total"]
+        assert r["bottleneck"] == timing.STAGES[int(t["cycles.bottleneck"])]
+        if r["stage"] == "shader_array":
+            assert r["core_utilization"] == t["units.shader_array.core_utilization"]
+        else:
+            assert math.isnan(r["core_utilization"])
+        # each row is labelled by the values the sweep varies
+        assert f"raster_units={units}" in r["point"]
+        assert f"cores={int(t['config.timing.shader.cores'])}" in r["point"]
+    # the figure's bars are those fractions, stage by stage, row by row
+    fig = draw("timing", ds, data)
+    ax = fig.axes[0]
+    bars = {c.get_label(): c for c in ax.containers}
+    for state in timing.STATES:
+        widths = [p.get_width() for p in bars[state]]
+        assert widths == pytest.approx(list(data[f"{state}_fraction"] * timing.CELL))
+    labels = [t.get_text() for t in ax.get_yticklabels()]
+    assert labels == list(dict.fromkeys(data["point"]))
+    # one outline per row, around its bottleneck stage
+    outlines = [p for p in ax.patches if not p.get_fill()]
+    assert len(outlines) == data["point.hash"].nunique()
 
 
 def test_report_links_every_figure(study_dir: Path) -> None:
