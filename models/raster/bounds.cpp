@@ -25,15 +25,72 @@ TriangleBounds::TriangleBounds(const Triangle5D& tri, float near, Viewport viewp
       !std::isfinite(all.y1))
     finite_ = false;  // overflow: the whole viewport, no intervals
   if (!finite_) return;
-  for (int k = 0; k < kTimeBins; ++k)
-    time_boxes_[static_cast<std::size_t>(k)] =
-        box(static_cast<float>(k) / kTimeBins, static_cast<float>(k + 1) / kTimeBins, -1, 1, -1, 1);
-  for (int k = 0; k < kLensBins; ++k) {
-    const float a = -1.0f + 2.0f * static_cast<float>(k) / kLensBins;
-    const float b = -1.0f + 2.0f * static_cast<float>(k + 1) / kLensBins;
-    u_boxes_[static_cast<std::size_t>(k)] = box(0, 1, a, b, -1, 1);
-    v_boxes_[static_cast<std::size_t>(k)] = box(0, 1, -1, 1, a, b);
+  // The bins' boxes share their ends: the projections at the kTimeBins + 1 shutter times and the
+  // kLensBins + 1 lens positions are each computed once, with box()'s expressions, and then
+  // bounded per bin. Min and max over the same values in another order can differ only in the
+  // sign of a zero, which the margin removes.
+  const float lens_lo = tri.defocused ? -1.0f : 0.0f, lens_hi = tri.defocused ? 1.0f : 0.0f;
+  const auto x_at = [&](const glm::vec4& p, float u) {
+    const float d = p.w - tri_.lens.focus;
+    return ndc_to_px_x((p.x + u * tri_.lens.kx * d) / p.w, viewport_.width);
+  };
+  const auto y_at = [&](const glm::vec4& p, float v) {
+    const float d = p.w - tri_.lens.focus;
+    return ndc_to_px_y((p.y + v * tri_.lens.ky * d) / p.w, viewport_.height);
+  };
+  const auto widen_x = [](ScreenBox& b) {
+    b.x0 -= margin(b.x0);
+    b.x1 += margin(b.x1);
+  };
+  const auto widen_y = [](ScreenBox& b) {
+    b.y0 -= margin(b.y0);
+    b.y1 += margin(b.y1);
+  };
+  constexpr ScreenBox none{INFINITY, INFINITY, -INFINITY, -INFINITY};
+  const auto add_x = [](ScreenBox& b, float x) {
+    b.x0 = std::min(b.x0, x);
+    b.x1 = std::max(b.x1, x);
+  };
+  const auto add_y = [](ScreenBox& b, float y) {
+    b.y0 = std::min(b.y0, y);
+    b.y1 = std::max(b.y1, y);
+  };
+  // Time bin k spans times k and k + 1 of kTimeBins + 1 (all the fixed time when not moving).
+  time_boxes_.fill(none);
+  for (int j = 0; j <= kTimeBins; ++j) {
+    const float t = static_cast<float>(j) / kTimeBins;
+    for (int i = 0; i < 3; ++i) {
+      const glm::vec4 p = tri.vertex_at(i, t);
+      const float xs[2] = {x_at(p, lens_lo), x_at(p, lens_hi)};
+      const float ys[2] = {y_at(p, lens_lo), y_at(p, lens_hi)};
+      for (int k : {j - 1, j}) {
+        if (k < 0 || k >= kTimeBins) continue;
+        ScreenBox& b = time_boxes_[static_cast<std::size_t>(k)];
+        for (float x : xs) add_x(b, x);
+        for (float y : ys) add_y(b, y);
+      }
+    }
   }
+  for (auto& b : time_boxes_) widen_x(b), widen_y(b);
+  // Lens bin k spans positions k and k + 1 of kLensBins + 1 on [-1, 1], over the whole shutter;
+  // the u bins keep only x extents and the v bins only y, as their masks read.
+  u_boxes_.fill(none);
+  v_boxes_.fill(none);
+  for (float t : {0.0f, 1.0f})
+    for (int i = 0; i < 3; ++i) {
+      const glm::vec4 p = tri.vertex_at(i, t);
+      for (int j = 0; j <= kLensBins; ++j) {
+        const float a = tri.defocused ? -1.0f + 2.0f * static_cast<float>(j) / kLensBins : 0.0f;
+        const float x = x_at(p, a), y = y_at(p, a);
+        for (int k : {j - 1, j}) {
+          if (k < 0 || k >= kLensBins) continue;
+          add_x(u_boxes_[static_cast<std::size_t>(k)], x);
+          add_y(v_boxes_[static_cast<std::size_t>(k)], y);
+        }
+      }
+    }
+  for (auto& b : u_boxes_) widen_x(b);
+  for (auto& b : v_boxes_) widen_y(b);
 }
 
 PixelRect TriangleBounds::snap(const ScreenBox& b, int vw, int vh) {

@@ -67,8 +67,8 @@ class TriangleBounds {
   bool finite_ = false;
   PixelRect pixels_;
   std::array<ScreenBox, kTimeBins> time_boxes_{};
-  std::array<ScreenBox, kLensBins> u_boxes_{};  // x extents per u bin (all t, all v)
-  std::array<ScreenBox, kLensBins> v_boxes_{};  // y extents per v bin (all t, all u)
+  std::array<ScreenBox, kLensBins> u_boxes_{};  // x extents per u bin (all t, all v); no y
+  std::array<ScreenBox, kLensBins> v_boxes_{};  // y extents per v bin (all t, all u); no x
 };
 
 }  // namespace blursim::models

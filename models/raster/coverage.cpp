@@ -1,5 +1,7 @@
 #include "models/raster/coverage.hpp"
 
+#include <cstring>
+
 
 namespace blursim::models {
 namespace {
@@ -35,6 +37,127 @@ TestResult CoverageTester::test_edges(const Edges& e, float x, float y, SampleHi
   hit.depth = (hit.b[0] * e.z[0] + hit.b[1] * e.z[1] + hit.b[2] * e.z[2]) / hit.w;
   if (hit.depth != hit.depth) return TestResult::degenerate;
   return TestResult::covered;
+}
+
+}  // namespace blursim::models
+
+namespace blursim::models {
+
+void SampleBatch::resize(std::size_t capacity) {
+  capacity = (capacity + 3) / 4 * 4;  // test_batch works on groups of four
+  for (auto* a : {&x, &y, &u, &v, &t, &b0, &b1, &b2, &depth}) a->resize(capacity);
+  covered.resize(capacity);
+  back_facing.resize(capacity);
+}
+
+void CoverageTester::test_batch(SampleBatch& batch) const {
+  // The last group's unused lanes compute on zeros, whatever the previous batch left there.
+  for (std::size_t i = batch.size; i % 4 != 0; ++i)
+    batch.x[i] = batch.y[i] = batch.u[i] = batch.v[i] = batch.t[i] = 0.0f;
+  switch (tri_.path()) {
+    case TestPath::static2d: test_batch_of<false, false>(batch); break;
+    case TestPath::time_only: test_batch_of<true, false>(batch); break;
+    case TestPath::lens_only: test_batch_of<false, true>(batch); break;
+    case TestPath::full5d: test_batch_of<true, true>(batch); break;
+  }
+}
+
+namespace {
+
+// Four samples at a time (SSE2, the x86-64 baseline): GCC's vector extensions compute each lane
+// with the same IEEE single-precision operation as scalar code, and no lane sees another.
+using F4 = float __attribute__((vector_size(16)));
+using I4 = std::int32_t __attribute__((vector_size(16)));
+
+F4 load(const float* p) {
+  F4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+void store(float* p, F4 v) { std::memcpy(p, &v, sizeof v); }
+void store(std::uint32_t* p, I4 v) { std::memcpy(p, &v, sizeof v); }
+F4 splat(float s) { return F4{s, s, s, s}; }
+
+}  // namespace
+
+// edges_at and test_edges written out for four samples without branches: every expression keeps
+// the operand order of glm's cross and dot and of test_edges, so the results are the same floats.
+template <bool Moves, bool Sheared>
+void CoverageTester::test_batch_of(SampleBatch& batch) const {
+  constexpr bool static2d = !Moves && !Sheared;
+  F4 o[3][4], d[3][4], f[3][4];  // vertex k: clip position o + t·d when moving, else f
+  for (std::size_t k = 0; k < 3; ++k)
+    for (int c = 0; c < 4; ++c) {
+      o[k][c] = splat(tri_.open[k][c]);
+      d[k][c] = splat(delta_[k][c]);
+      f[k][c] = splat(fixed_clip_[k][c]);
+    }
+  const F4 kx = splat(tri_.lens.kx), ky = splat(tri_.lens.ky), focus = splat(tri_.lens.focus);
+  const F4 zero = splat(0.0f), one = splat(1.0f), near = splat(near_);
+  const I4 cull = cull_ ? I4{-1, -1, -1, -1} : I4{0, 0, 0, 0};
+  const I4 one_bit = {1, 1, 1, 1};
+  for (std::size_t i = 0; i < batch.size; i += 4) {
+    F4 qx[3], qy[3], qw[3], z[3], nx[3], ny[3], nz[3], orientation;
+    if constexpr (static2d) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        nx[k] = splat(fixed_.n[k].x), ny[k] = splat(fixed_.n[k].y), nz[k] = splat(fixed_.n[k].z);
+        z[k] = splat(fixed_.z[k]);
+        qw[k] = splat(fixed_.w[k]);
+      }
+      orientation = splat(fixed_.orientation);
+    } else {
+      const F4 t = load(&batch.t[i]);
+      const F4 u = load(&batch.u[i]);
+      const F4 v = load(&batch.v[i]);
+      for (std::size_t k = 0; k < 3; ++k) {
+        F4 p[4];
+        for (int c = 0; c < 4; ++c) p[c] = Moves ? o[k][c] + t * d[k][c] : f[k][c];
+        if constexpr (Sheared) {
+          const F4 dist = p[3] - focus;
+          qx[k] = p[0] + u * kx * dist;
+          qy[k] = p[1] + v * ky * dist;
+        } else {
+          qx[k] = p[0], qy[k] = p[1];
+        }
+        qw[k] = p[3];
+        z[k] = p[2];
+      }
+      for (std::size_t k = 0; k < 3; ++k) {  // n[k] = cross(q[k+1], q[k+2])
+        const std::size_t a = (k + 1) % 3, b = (k + 2) % 3;
+        nx[k] = qy[a] * qw[b] - qy[b] * qw[a];
+        ny[k] = qw[a] * qx[b] - qw[b] * qx[a];
+        nz[k] = qx[a] * qy[b] - qx[b] * qy[a];
+      }
+      orientation = qx[0] * nx[0] + qy[0] * ny[0] + qw[0] * nz[0];
+      const I4 flip = orientation < zero;
+      for (std::size_t k = 0; k < 3; ++k) {
+        nx[k] = flip ? -nx[k] : nx[k];
+        ny[k] = flip ? -ny[k] : ny[k];
+        nz[k] = flip ? -nz[k] : nz[k];
+      }
+    }
+    const F4 x = load(&batch.x[i]), y = load(&batch.y[i]);
+    I4 inside = (orientation != zero) & (orientation == orientation);
+    F4 e[3];
+    for (std::size_t k = 0; k < 3; ++k) {
+      e[k] = nx[k] * x + ny[k] * y + nz[k];
+      const I4 owns = (nx[k] > zero) | ((nx[k] == zero) & (ny[k] > zero));
+      inside &= ~((e[k] < zero) | ((e[k] == zero) & ~owns) | (e[k] != e[k]));
+    }
+    const I4 back = inside & cull & (orientation < zero);
+    const F4 sum = e[0] + e[1] + e[2];
+    const F4 inv = one / sum;
+    const F4 b0 = e[0] * inv, b1 = e[1] * inv, b2 = e[2] * inv;
+    const F4 w = b0 * qw[0] + b1 * qw[1] + b2 * qw[2];
+    const F4 depth = (b0 * z[0] + b1 * z[1] + b2 * z[2]) / w;
+    store(&batch.b0[i], b0);
+    store(&batch.b1[i], b1);
+    store(&batch.b2[i], b2);
+    store(&batch.depth[i], depth);
+    store(&batch.covered[i],
+          inside & ~back & (sum > zero) & (w > near) & (depth == depth) & one_bit);
+    store(&batch.back_facing[i], back & one_bit);
+  }
 }
 
 }  // namespace blursim::models

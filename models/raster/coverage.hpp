@@ -17,6 +17,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -33,6 +34,16 @@ struct SampleHit {
 
 enum class TestResult : std::uint8_t { covered, outside, back_facing, degenerate, near_clipped };
 
+// Samples for CoverageTester::test_batch, one array per quantity so that the compiler can run
+// the test on several samples at once. The caller fills the inputs of samples [0, size).
+struct SampleBatch {
+  void resize(std::size_t capacity);
+  std::size_t size = 0;
+  std::vector<float> x, y, u, v, t;               // in: NDC position, lens point, time
+  std::vector<float> b0, b1, b2, depth;           // out: SampleHit::b and depth where covered
+  std::vector<std::uint32_t> covered, back_facing;  // out: the TestResult, where it matters
+};
+
 class CoverageTester {
  public:
   CoverageTester(const Triangle5D& tri, float near, bool cull_back_faces);
@@ -42,6 +53,11 @@ class CoverageTester {
     if (tri_.path() == TestPath::static2d) return test_edges(fixed_, x_ndc, y_ndc, hit);
     return test_edges(edges_at(u, v, t), x_ndc, y_ndc, hit);
   }
+
+  // test() on every sample of the batch: covered[i] is 1 iff test() returns covered (b and depth
+  // then equal its hit's), back_facing[i] iff it returns back_facing. Bit-identical to test():
+  // the same float operations in the same order, only without branches.
+  void test_batch(SampleBatch& batch) const;
 
   const Triangle5D& triangle() const { return tri_; }
 
@@ -71,6 +87,8 @@ class CoverageTester {
 
  private:
   TestResult test_edges(const Edges& e, float x, float y, SampleHit& hit) const;
+  template <bool Moves, bool Sheared>
+  void test_batch_of(SampleBatch& batch) const;
 
   Triangle5D tri_;
   std::array<glm::vec4, 3> delta_;       // close − open: p(t) = open + t·delta (MODEL.md §1)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -9,6 +10,7 @@
 #include <span>
 
 #include "models/cache/sort_last_caches.hpp"
+#include "models/cache/split_mix64.hpp"
 #include "models/geometry/triangle5d.hpp"
 #include "models/raster/bounds.hpp"
 #include "models/raster/coverage.hpp"
@@ -140,6 +142,52 @@ class ColourMemo {
   std::vector<Slot> slots_;
 };
 
+// The distinct quads one triangle looked up (shading.unique_quads): an open-addressing set of
+// (qx, qy), emptied per triangle by a new generation rather than by clearing, so that a small
+// triangle costs what it inserts, not the table's size.
+class QuadSet {
+ public:
+  QuadSet() : slots_(1024) {}
+  void clear() {
+    ++generation_;
+    size_ = 0;
+  }
+  void insert(std::int32_t qx, std::int32_t qy) {
+    const std::uint64_t key = (std::uint64_t{static_cast<std::uint32_t>(qx)} << 32) |
+                              static_cast<std::uint32_t>(qy);
+    if (place(key)) ++size_;
+    if (2 * size_ > slots_.size()) grow();
+  }
+  std::size_t size() const { return size_; }
+
+ private:
+  struct Slot {
+    std::uint64_t key = 0;
+    std::uint64_t generation = 0;  // the slot holds a key of this triangle iff = generation_
+  };
+  // False when the key is already in.
+  bool place(std::uint64_t key) {
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = splitmix64_mix(key) & mask;; i = (i + 1) & mask) {
+      Slot& s = slots_[i];
+      if (s.generation != generation_) {
+        s = {key, generation_};
+        return true;
+      }
+      if (s.key == key) return false;
+    }
+  }
+  void grow() {
+    std::vector<Slot> old(slots_.size() * 2);
+    old.swap(slots_);
+    for (const Slot& s : old)
+      if (s.generation == generation_) place(s.key);
+  }
+  std::vector<Slot> slots_;
+  std::uint64_t generation_ = 1;
+  std::size_t size_ = 0;
+};
+
 // Everything about one frame's sample buffers and shared state.
 class FrameRenderer {
  public:
@@ -177,7 +225,18 @@ class FrameRenderer {
       for (std::uint32_t x = 0; x < W_; ++x)
         pattern.pixel_samples(x, y, dims,
                               std::span<models::Sample5D>(&samples_[(std::size_t{y} * W_ + x) * spp_], spp_));
+    // The skip test of every triangle and tile reads only the bins, so they are found once here
+    // and kept apart from the samples: a skipped sample then costs two bytes of memory traffic.
+    bins_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      bins_[i] = {static_cast<std::uint8_t>(models::TriangleBounds::time_bin(samples_[i].t)),
+                  static_cast<std::uint8_t>(models::TriangleBounds::lens_bin(samples_[i].u) +
+                                            models::kLensBins *
+                                                models::TriangleBounds::lens_bin(samples_[i].v))};
     depth_.assign(n, kNoDepth);
+    const auto tile = static_cast<std::size_t>(config.raster.tile_size);
+    batch_.resize(tile * tile * spp_);
+    batch_entries_.resize(tile * tile * spp_);
     colour_.assign(n, glm::vec4(frame.background, 1.0f));
     heat_.assign(std::size_t{W_} * H_, 0.0f);
     counts_.assign(std::size_t{W_} * H_, 0.0f);
@@ -332,7 +391,7 @@ class FrameRenderer {
       work.tiles = static_cast<std::uint32_t>(tiles_.size());
       observer_->triangle(work);
     }
-    triangle_keys_.clear();
+    triangle_quads_.clear();
     bool counted_fallback = false;
     for (const auto& tile : tiles_) {
       st_.tiles.add(1);
@@ -348,59 +407,111 @@ class FrameRenderer {
         umask = bounds.lens_u_mask(x0, x1);
         vmask = bounds.lens_v_mask(y0, y1);
       }
-      for (int py = tile.y0; py < tile.y1; ++py)
-        for (int px = tile.x0; px < tile.x1; ++px) {
-          const std::size_t pixel = static_cast<std::size_t>(py) * W_ + static_cast<std::size_t>(px);
-          for (std::uint32_t s = 0; s < spp_; ++s) {
-            const std::size_t si = pixel * spp_ + s;
-            const models::Sample5D& smp = samples_[si];
-            if (!((tmask >> models::TriangleBounds::time_bin(smp.t)) & 1u) ||
-                !((umask >> models::TriangleBounds::lens_bin(smp.u)) & 1u) ||
-                !((vmask >> models::TriangleBounds::lens_bin(smp.v)) & 1u)) {
-              st_.samples_skipped.add(1);
-              continue;
-            }
-            st_.sample_tests.add(1);
-            ++tile_work.sample_tests;
-            path_tests.add(1);
-            const float sx = static_cast<float>(px) + smp.sx, sy = static_cast<float>(py) + smp.sy;
-            models::SampleHit hit;
-            const auto result = tester.test(models::px_to_ndc_x(sx, viewport_.width),
-                                            models::px_to_ndc_y(sy, viewport_.height), smp.u,
-                                            smp.v, smp.t, hit);
-            if (result == models::TestResult::back_facing) st_.samples_backfacing.add(1);
-            if (result != models::TestResult::covered) continue;
-            st_.samples_covered.add(1);
-            ++tile_work.samples_covered;
-            counts_[pixel] += 1.0f;
-            if (!(hit.depth < depth_[si])) {
-              st_.depth_failed.add(1);
-              continue;
-            }
-            st_.depth_passed.add(1);
-            ++tile_work.depth_passed;
-            depth_[si] = hit.depth;
-            st_.lookups.add(1);
-            if (!ref.valid && !counted_fallback) {
-              st_.ref_fallbacks.add(1);
-              counted_fallback = true;
-            }
-            colour_[si] = c_.shading.mode == config::ShadingMode::supersample
-                              ? shade_sample(draw, ti, ref, hit, ctx)
-                              : shade_through_cache(draw, di, ti, ref, hit, ctx,
-                                                    static_cast<std::uint32_t>(px),
-                                                    static_cast<std::uint32_t>(py), {sx, sy},
-                                                    pixel);
-          }
+      // Bit u + kLensBins·v: both lens bins of a sample may be covered, one shift per sample.
+      std::uint64_t uvmask = 0;
+      for (int v = 0; v < models::kLensBins; ++v)
+        if ((vmask >> v) & 1u)
+          uvmask |= std::uint64_t{umask & ((1u << models::kLensBins) - 1)}
+                    << (models::kLensBins * v);
+      // Counted here and added once per tile: the registry's counters are memory the compiler
+      // must update on every sample, as the stores to the sample buffers may alias them.
+      std::uint32_t backfacing = 0, depth_failed = 0;
+      // The tile's samples that pass the skip test are tested together (test_batch), then
+      // handled one by one in the order of the walk, as the cache must see them.
+      const std::uint32_t m = gather_tile(tile, tmask, uvmask);
+      const std::uint32_t skipped = static_cast<std::uint32_t>(tile.x1 - tile.x0) *
+                                        static_cast<std::uint32_t>(tile.y1 - tile.y0) * spp_ -
+                                    m;
+      tile_work.sample_tests = m;
+      tester.test_batch(batch_);
+      for (std::size_t j = 0; j < m; ++j) {
+        backfacing += batch_.back_facing[j];
+        if (!batch_.covered[j]) continue;
+        const BatchEntry& entry = batch_entries_[j];
+        const std::size_t si = entry.sample;
+        const std::size_t pixel = entry.pixel;
+        ++tile_work.samples_covered;
+        counts_[pixel] += 1.0f;
+        const float depth = batch_.depth[j];
+        if (!(depth < depth_[si])) {
+          ++depth_failed;
+          continue;
         }
+        ++tile_work.depth_passed;
+        depth_[si] = depth;
+        if (!ref.valid && !counted_fallback) {
+          st_.ref_fallbacks.add(1);
+          counted_fallback = true;
+        }
+        models::SampleHit hit;
+        hit.b = {batch_.b0[j], batch_.b1[j], batch_.b2[j]};
+        hit.depth = depth;
+        const std::uint32_t px = entry.px, py = entry.py;
+        const models::Sample5D& smp = samples_[si];
+        colour_[si] = c_.shading.mode == config::ShadingMode::supersample
+                          ? shade_sample(draw, ti, ref, hit, ctx)
+                          : shade_through_cache(
+                                draw, di, ti, ref, hit, ctx, px, py,
+                                {static_cast<float>(px) + smp.sx, static_cast<float>(py) + smp.sy},
+                                pixel);
+      }
+      st_.samples_skipped.add(skipped);
+      st_.sample_tests.add(tile_work.sample_tests);
+      path_tests.add(tile_work.sample_tests);
+      st_.samples_backfacing.add(backfacing);
+      st_.samples_covered.add(tile_work.samples_covered);
+      st_.depth_failed.add(depth_failed);
+      st_.depth_passed.add(tile_work.depth_passed);
+      st_.lookups.add(tile_work.depth_passed);
       if (observer_) observer_->tile(tile_work);
     }
     // Keys name their primitive, so the frame's distinct keys are the sum over triangles.
-    std::sort(triangle_keys_.begin(), triangle_keys_.end(), [](const QuadKey& x, const QuadKey& y) {
-      return x.qx != y.qx ? x.qx < y.qx : x.qy < y.qy;
-    });
-    const auto distinct = std::unique(triangle_keys_.begin(), triangle_keys_.end());
-    st_.unique_quads.add(static_cast<std::uint64_t>(distinct - triangle_keys_.begin()));
+    st_.unique_quads.add(triangle_quads_.size());
+  }
+
+  // Puts the tile's samples that pass the skip test into batch_, in the order of the walk
+  // (pixels row by row, samples in order), and returns how many. Apart from triangle() so that
+  // its few values stay in registers.
+  std::uint32_t gather_tile(const models::Tile& tile, std::uint32_t tmask, std::uint64_t uvmask) {
+    const SampleBins* const bins = bins_.data();
+    const models::Sample5D* const samples = samples_.data();
+    BatchEntry* const entries = batch_entries_.data();
+    float* const xs = batch_.x.data();
+    float* const ys = batch_.y.data();
+    float* const us = batch_.u.data();
+    float* const vs = batch_.v.data();
+    float* const ts = batch_.t.data();
+    const std::uint32_t spp = spp_;
+    std::size_t m = 0;
+    for (int py = tile.y0; py < tile.y1; ++py)
+      for (int px = tile.x0; px < tile.x1; ++px) {
+        const std::size_t pixel = static_cast<std::size_t>(py) * W_ + static_cast<std::size_t>(px);
+        const std::size_t first = pixel * spp;
+        const SampleBins* const b = bins + first;
+        // Without branches: which samples pass the skip test is close to random.
+        std::uint64_t active = 0;
+        for (std::uint32_t s = 0; s < spp; ++s)
+          active |= std::uint64_t{((tmask >> b[s].t) & (uvmask >> b[s].uv)) & 1u} << s;
+        const float fx = static_cast<float>(px), fy = static_cast<float>(py);
+        for (; active; active &= active - 1) {
+          const std::size_t si = first + static_cast<std::size_t>(std::countr_zero(active));
+          const models::Sample5D& smp = samples[si];
+          entries[m] = {si, pixel, static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py)};
+          xs[m] = fx + smp.sx;
+          ys[m] = fy + smp.sy;
+          us[m] = smp.u;
+          vs[m] = smp.v;
+          ts[m] = smp.t;
+          ++m;
+        }
+      }
+    const float width = viewport_.width, height = viewport_.height;
+    for (std::size_t j = 0; j < m; ++j) {
+      xs[j] = models::px_to_ndc_x(xs[j], width);
+      ys[j] = models::px_to_ndc_y(ys[j], height);
+    }
+    batch_.size = m;
+    return static_cast<std::uint32_t>(m);
   }
 
   // The reference projection of MODEL.md §4: at t_ref, else at a shutter end where every vertex
@@ -483,7 +594,7 @@ class FrameRenderer {
     const glm::vec2 x0 = ref.valid ? ref.tri.shading_position(hit.b) : own_position;
     const Cell cell = active_grid_->cell_of(x0);
     const QuadKey key = models::quad_key(di, ti, cell);
-    triangle_keys_.push_back(key);
+    triangle_quads_.insert(key.qx, key.qy);
     const Outcome outcome = caches_.lookup(px, py, key);
     if (cache_trace_) {
       const std::uint32_t unit = caches_.unit_of(px, py);
@@ -547,13 +658,25 @@ class FrameRenderer {
   SortLastCaches caches_;
   ColourMemo memo_;
   std::vector<MipTexture> textures_;
+  struct SampleBins {
+    std::uint8_t t;   // TriangleBounds::time_bin
+    std::uint8_t uv;  // lens_bin(u) + kLensBins · lens_bin(v)
+  };
   std::vector<models::Sample5D> samples_;
+  std::vector<SampleBins> bins_;
+  models::SampleBatch batch_;             // a tile's samples to test
+  struct BatchEntry {
+    std::size_t sample;  // index in samples_
+    std::size_t pixel;
+    std::uint32_t px, py;
+  };
+  std::vector<BatchEntry> batch_entries_;  // where batch_'s samples are
   std::vector<float> depth_;
   std::vector<glm::vec4> colour_;
   std::vector<float> heat_;
   std::vector<float> counts_;
   std::vector<models::Tile> tiles_;
-  std::vector<QuadKey> triangle_keys_;  // this triangle's requests, for shading.unique_quads
+  QuadSet triangle_quads_;  // this triangle's requests, for shading.unique_quads
 };
 
 }  // namespace
