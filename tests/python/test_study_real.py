@@ -371,10 +371,9 @@ def test_accuracy(study_dir: Path, ds: dataset.Dataset) -> None:
     fig = draw("accuracy", ds, data)
     titles = [ax.get_title() for ax in fig.axes if ax.get_title()]
     assert any("frame time" in t for t in titles) and any("wall time" in t for t in titles)
-    for ax in fig.axes:
-        if ax.get_title().startswith("RMSE against frame time"):
-            xs = sorted(x for c in ax.collections for x, _ in c.get_offsets())
-            assert xs == pytest.approx(sorted(data["frame_time_ms"]))
+    xs = sorted(x for ax in fig.axes if ax.get_title().endswith(": RMSE against frame time")
+                for c in ax.collections for x, _ in c.get_offsets())
+    assert xs == pytest.approx(sorted(data["frame_time_ms"]))
     # without any frame time (results older than the timing model) that column is left out
     old = ds.frame.drop(columns=[c for c in ds.frame.columns
                                  if c == "cycles.estimate" or c.endswith("frame_time_ms")])
