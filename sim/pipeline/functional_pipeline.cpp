@@ -595,15 +595,16 @@ class FrameRenderer {
     const Cell cell = active_grid_->cell_of(x0);
     const QuadKey key = models::quad_key(di, ti, cell);
     triangle_quads_.insert(key.qx, key.qy);
-    const Outcome outcome = caches_.lookup(px, py, key);
+    // unit_of divides: once per lookup, not once per use.
+    const std::uint32_t unit = caches_.unit_of(px, py);
+    const Outcome outcome = caches_.unit_cache(unit).lookup(key);
     if (cache_trace_) {
-      const std::uint32_t unit = caches_.unit_of(px, py);
       *cache_trace_ << key.draw << ',' << key.triangle << ',' << key.qx << ',' << key.qy << ','
                     << unit << ',' << caches_.unit_cache(unit).set_of(key) << ','
                     << outcome_name(outcome) << '\n';
     }
     if (observer_)
-      observer_->lookup(LookupWork{caches_.unit_of(px, py), key, outcome,
+      observer_->lookup(LookupWork{unit, key, outcome,
                                    ctx.material->alu_ops_per_quad, 4});
     const std::array<glm::vec4, 4>* lanes = memo_.find(key);
     if (outcome == Outcome::miss) {
