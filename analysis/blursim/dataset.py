@@ -126,6 +126,41 @@ class Dataset:
         return column in self.frame.columns and bool(self.frame[column].notna().any())
 
 
+# Config keys that never tell two configurations of a sweep apart in a label: the scene and the
+# seed have their own columns, and the mode and capacity are the label's own words.
+_LABEL_IGNORED = ("config.scene", "config.seed", MODE, CAPACITY)
+
+
+def _short(key: str, keys: Sequence[str]) -> str:
+    """``config.aas.epsilon`` -> ``epsilon``, unless another key ends the same way (or it is a
+    bare ``mode``): then the key without ``config.``."""
+    last = key.rsplit(".", 1)[-1]
+    clash = last == "mode" or sum(k.rsplit(".", 1)[-1] == last for k in keys) > 1
+    return key[len("config."):] if clash else last
+
+
+def distinct_labels(frame: pandas.DataFrame, labels: Sequence[str]) -> list[str]:
+    """``labels`` with, where several configurations share one (a sweep's 24 "AAS 64" points),
+    the config keys that differ among them appended: "AAS 64, epsilon=0.05, max_spacing=4"."""
+    out = list(labels)
+    cfg = [c for c in frame.columns if c.startswith("config.") and c not in _LABEL_IGNORED]
+    for label in dict.fromkeys(labels):
+        rows = [i for i, lab in enumerate(labels) if lab == label]
+        sub = frame.iloc[rows]
+        varying = [c for c in cfg if sub[c].astype(str).nunique() > 1]
+        for i in rows if varying else ():
+            r = frame.iloc[i]
+            out[i] = label + ", " + ", ".join(f"{_short(c, varying)}={_value(r[c])}"
+                                              for c in varying)
+    return out
+
+
+def _value(v: Any) -> str:
+    if isinstance(v, float) and v.is_integer():
+        return str(int(v))
+    return str(v)
+
+
 def with_points(frame: pandas.DataFrame, part: str, points_rel: str, root: Path
                 ) -> pandas.DataFrame:
     """A results table with ``part``, ``point.dir``, every resolved config key and a label."""
@@ -137,7 +172,8 @@ def with_points(frame: pandas.DataFrame, part: str, points_rel: str, root: Path
     extra = {f"config.{k}": [results._cell(c.get(k)) for c in configs] for k in keys
              if f"config.{k}" not in frame.columns}
     frame = pandas.concat([frame, pandas.DataFrame(extra, index=frame.index)], axis=1)
-    labels = [derived_label(m, c) for m, c in zip(frame[MODE], frame[CAPACITY], strict=True)]
+    labels = distinct_labels(frame, [derived_label(m, c)
+                                     for m, c in zip(frame[MODE], frame[CAPACITY], strict=True)])
     if "point.name" in frame.columns:
         labels = [n if isinstance(n, str) and n else lab
                   for n, lab in zip(frame["point.name"], labels, strict=True)]

@@ -27,7 +27,7 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import (FormatStrFormatter, FuncFormatter, LogLocator, MaxNLocator,
                                NullFormatter, NullLocator)
 
-from blursim.dataset import CAPACITY, MODE, Dataset, mode_name
+from blursim.dataset import CAPACITY, MODE, Dataset, derived_label, mode_name
 from blursim.plots import style
 from blursim.plots.common import Skip
 
@@ -100,7 +100,12 @@ def data(ds: Dataset) -> pandas.DataFrame:
         raise Skip("every compared point is identical to its reference")
     frame_ms, simulated = _frame_times(frame)
     spp = _column(frame, "frame.spp")
-    labels = list(frame["point.label"])
+    # Short names for the front's points: the point's name, or its mode and cache, and its spp
+    # (the marker's fill already says the timing mode).
+    names = frame["point.name"] if "point.name" in frame.columns else \
+        pandas.Series(None, index=frame.index)
+    labels = [n if isinstance(n, str) and n else derived_label(m, c)
+              for n, m, c in zip(names, frame[MODE], frame[CAPACITY], strict=True)]
     if spp.nunique() > 1:
         labels = [f"{lab}, {int(s)} spp" if not math.isnan(s) else lab
                   for lab, s in zip(labels, spp, strict=True)]

@@ -110,7 +110,10 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
             if col == 0:
                 ax.set_ylabel(ylabel)
             if row == 0 and col == len(scenes) - 1:
-                ax.legend(title="shading", loc="upper right")
-    fig.suptitle("Cache miss curves, DS and AAS (circled: the 64- and 1,024-quad caches)")
+                # Outside the panels: inside, it would cover a flat curve.
+                ax.legend(title="shading", loc="upper left", bbox_to_anchor=(1.02, 1.0),
+                          frameon=False)
+    shown = " and ".join(mode_name(m) for m in dict.fromkeys(data["mode"]))
+    fig.suptitle(f"Cache miss curves, {shown} (circled: the 64- and 1,024-quad caches)")
     fig.tight_layout()
     return fig

@@ -58,34 +58,70 @@ def data(ds: Dataset) -> pandas.DataFrame:
     return pandas.DataFrame(rows)
 
 
+MAX_COLUMN_BARS = 8  # more bars per scene: horizontal bars, one row of panels per scene
+MAX_RATIO_LINES = 6  # more ratios: they stay in the CSV, the panel says so
+
+
+def _ratio_text(ratios: pandas.DataFrame) -> str:
+    if len(ratios) > MAX_RATIO_LINES:
+        return f"{len(ratios)} ratios: see shading_rate.csv"
+    return "\n".join(f"{r['label']}: {r['value']:.2f}×" for _, r in ratios.iterrows())
+
+
 def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
     scenes = list(dict.fromkeys(data["scene"]))
     bars = data[data["kind"] == "bar"]
-    fig, axes = style.figure(1, len(scenes), panel=(max(2.6, 0.62 * bars["label"].nunique()
-                                                        + 1.0), 3.4), sharey=True)
-    top = float(bars["value"].max())
+    most = int(bars.groupby("scene")["label"].nunique().max())
+    horizontal = most > MAX_COLUMN_BARS
+    if horizontal:
+        longest = int(bars["label"].str.len().max())
+        fig, axes = style.figure(len(scenes), 1, panel=(4.0 + 0.055 * longest,
+                                                        0.2 * most + 1.2))
+    else:
+        fig, axes = style.figure(1, len(scenes), panel=(max(2.6, 0.62 * most + 1.0), 3.4))
     for i, scene in enumerate(scenes):
-        ax = axes[0][i]
+        ax = axes[i][0] if horizontal else axes[0][i]
         b = bars[bars["scene"] == scene]
-        x = range(len(b))
-        ax.bar(x, b["value"], color=[style.mode_color(m) for m in b["mode"]], width=0.7)
-        for xi, v in zip(x, b["value"], strict=True):
-            ax.text(xi, v, f"{v:.2f}", ha="center", va="bottom", fontsize=7)
-        ax.set_xticks(list(x), list(b["label"]), rotation=35, ha="right")
+        x = list(range(len(b)))
+        colors = [style.mode_color(m) for m in b["mode"]]
+        top = float(b["value"].max())
+        if horizontal:
+            ax.barh(x, b["value"], color=colors, height=0.7)
+            for xi, v in zip(x, b["value"], strict=True):
+                ax.text(v, xi, f" {v:.2f}", ha="left", va="center", fontsize=6.5)
+            ax.set_yticks(x, list(b["label"]), fontsize=7)
+            ax.invert_yaxis()
+            ax.grid(axis="y", visible=False)
+            ax.set_xlim(0, top * 1.12 if top > 0 and not math.isnan(top) else 1)
+            ax.set_xlabel("shading rate (shader invocations / px)")
+        else:
+            ax.bar(x, b["value"], color=colors, width=0.7)
+            for xi, v in zip(x, b["value"], strict=True):
+                ax.text(xi, v, f"{v:.2f}", ha="center", va="bottom", fontsize=7)
+            ax.set_xticks(x, list(b["label"]), rotation=35, ha="right")
+            ax.grid(axis="x", visible=False)
+            # Each panel its own scale (the numbers are printed), with room for the ratios.
+            ax.set_ylim(0, top * 1.4 if top > 0 and not math.isnan(top) else 1)
+            if i == 0:
+                ax.set_ylabel("shading rate (shader invocations / px)")
         ax.set_title(f"{scene}")
-        ax.grid(axis="x", visible=False)
         ratios = data[(data["scene"] == scene) & (data["kind"] == "ratio")]
         if not ratios.empty:
-            text = "\n".join(f"{r['label']}: {r['value']:.2f}×" for _, r in ratios.iterrows())
-            ax.text(0.98, 0.97, text, transform=ax.transAxes, ha="right", va="top", fontsize=7,
-                    bbox={"boxstyle": "round", "fc": "white", "ec": "#bbbbbb", "alpha": 0.9})
-        if i == 0:
-            ax.set_ylabel("shading rate (shader invocations / px)")
-    axes[0][0].set_ylim(0, top * (1.35 if not math.isnan(top) else 1))
+            ax.text(0.98, 0.97 if not horizontal else 0.03, _ratio_text(ratios),
+                    transform=ax.transAxes, ha="right", va="top" if not horizontal else "bottom",
+                    fontsize=7, bbox={"boxstyle": "round", "fc": "white", "ec": "#bbbbbb",
+                                      "alpha": 0.9})
     handles = [style.plt.Rectangle((0, 0), 1, 1, color=style.mode_color(m))
                for m in dict.fromkeys(bars["mode"])]
-    fig.legend(handles, [mode_name(m) for m in dict.fromkeys(bars["mode"])], loc="upper right",
-               ncol=3, frameon=False)
-    fig.suptitle("Shading rate per scene and configuration (ratios of shading rate printed)")
-    fig.tight_layout()
+    has_ratios = bool((data["kind"] == "ratio").any())
+    fig.suptitle("Shading rate per scene and configuration"
+                 + (" (ratios of shading rate printed)" if has_ratios else ""))
+    names = [mode_name(m) for m in dict.fromkeys(bars["mode"])]
+    if horizontal:  # a tall figure: the title needs room of its own above the first panel
+        fig.tight_layout(rect=(0, 0, 1, 1 - 0.45 / fig.get_figheight()))
+        fig.legend(handles, names, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=3,
+                   frameon=False)
+    else:
+        fig.legend(handles, names, loc="upper right", ncol=3, frameon=False)
+        fig.tight_layout()
     return fig
