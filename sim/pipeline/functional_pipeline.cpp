@@ -471,8 +471,8 @@ class FrameRenderer {
 
   // Puts the tile's samples that pass the skip test into batch_, in the order of the walk
   // (pixels row by row, samples in order), and returns how many. Apart from triangle() so that
-  // its few values stay in registers.
-  std::uint32_t gather_tile(const models::Tile& tile, std::uint32_t tmask, std::uint64_t uvmask) {
+  // its few values stay in registers (inlined, the masks were reloaded from the stack per sample).
+  [[gnu::noinline]] std::uint32_t gather_tile(const models::Tile& tile, std::uint32_t tmask, std::uint64_t uvmask) {
     const SampleBins* const bins = bins_.data();
     const models::Sample5D* const samples = samples_.data();
     BatchEntry* const entries = batch_entries_.data();
