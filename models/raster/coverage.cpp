@@ -44,7 +44,7 @@ TestResult CoverageTester::test_edges(const Edges& e, float x, float y, SampleHi
 namespace blursim::models {
 
 void SampleBatch::resize(std::size_t capacity) {
-  capacity = (capacity + 3) / 4 * 4;  // test_batch works on groups of four
+  capacity = (capacity + 7) / 8 * 8;  // test_batch works on groups of up to eight
   for (auto* a : {&x, &y, &u, &v, &t, &b0, &b1, &b2, &depth}) a->resize(capacity);
   covered.resize(capacity);
   back_facing.resize(capacity);
@@ -52,63 +52,110 @@ void SampleBatch::resize(std::size_t capacity) {
 
 void CoverageTester::test_batch(SampleBatch& batch) const {
   // The last group's unused lanes compute on zeros, whatever the previous batch left there.
-  for (std::size_t i = batch.size; i % 4 != 0; ++i)
+  for (std::size_t i = batch.size; i % 8 != 0; ++i)
     batch.x[i] = batch.y[i] = batch.u[i] = batch.v[i] = batch.t[i] = 0.0f;
+  static const bool avx = __builtin_cpu_supports("avx");
+  if (avx)
+    test_batch_avx(batch);
+  else
+    test_batch_sse2(batch);
+}
+
+void CoverageTester::test_batch_sse2(SampleBatch& batch) const {
   switch (tri_.path()) {
-    case TestPath::static2d: test_batch_of<false, false>(batch); break;
-    case TestPath::time_only: test_batch_of<true, false>(batch); break;
-    case TestPath::lens_only: test_batch_of<false, true>(batch); break;
-    case TestPath::full5d: test_batch_of<true, true>(batch); break;
+    case TestPath::static2d: test_batch_of<4, false, false>(batch); break;
+    case TestPath::time_only: test_batch_of<4, true, false>(batch); break;
+    case TestPath::lens_only: test_batch_of<4, false, true>(batch); break;
+    case TestPath::full5d: test_batch_of<4, true, true>(batch); break;
+  }
+}
+
+// The same code eight lanes wide where the CPU has AVX. AVX adds width, not operations: no
+// fused multiply-add (that is FMA, not enabled here), so every lane's result is unchanged.
+__attribute__((target("avx"))) void CoverageTester::test_batch_avx(SampleBatch& batch) const {
+  switch (tri_.path()) {
+    case TestPath::static2d: test_batch_of<8, false, false>(batch); break;
+    case TestPath::time_only: test_batch_of<8, true, false>(batch); break;
+    case TestPath::lens_only: test_batch_of<8, false, true>(batch); break;
+    case TestPath::full5d: test_batch_of<8, true, true>(batch); break;
   }
 }
 
 namespace {
 
-// Four samples at a time (SSE2, the x86-64 baseline): GCC's vector extensions compute each lane
-// with the same IEEE single-precision operation as scalar code, and no lane sees another.
-using F4 = float __attribute__((vector_size(16)));
-using I4 = std::int32_t __attribute__((vector_size(16)));
+// Lanes samples at a time: GCC's vector extensions compute each lane with the same IEEE
+// single-precision operation as scalar code, and no lane sees another. Everything is inlined
+// into test_batch_sse2 or test_batch_avx, so it is compiled for the CPU each of those targets.
+template <int Lanes>
+struct Vec;
+template <>
+struct Vec<4> {
+  using F = float __attribute__((vector_size(16)));
+  using I = std::int32_t __attribute__((vector_size(16)));
+};
+template <>
+struct Vec<8> {
+  using F = float __attribute__((vector_size(32)));
+  using I = std::int32_t __attribute__((vector_size(32)));
+};
 
-F4 load(const float* p) {
-  F4 v;
+// The helpers pass 32-byte vectors by value, which GCC warns changes the ABI without AVX; they
+// are always inlined, so no call with that ABI exists.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+template <class V>
+[[gnu::always_inline]] inline V load(const float* p) {
+  V v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-void store(float* p, F4 v) { std::memcpy(p, &v, sizeof v); }
-void store(std::uint32_t* p, I4 v) { std::memcpy(p, &v, sizeof v); }
-F4 splat(float s) { return F4{s, s, s, s}; }
+template <class V>
+[[gnu::always_inline]] inline void store(void* p, V v) {
+  std::memcpy(p, &v, sizeof v);
+}
+template <class V>
+[[gnu::always_inline]] inline V splat(float s) {
+  V v;
+  for (std::size_t i = 0; i < sizeof v / sizeof s; ++i) v[i] = s;
+  return v;
+}
 
 }  // namespace
 
-// edges_at and test_edges written out for four samples without branches: every expression keeps
-// the operand order of glm's cross and dot and of test_edges, so the results are the same floats.
-template <bool Moves, bool Sheared>
-void CoverageTester::test_batch_of(SampleBatch& batch) const {
+// edges_at and test_edges written out for Lanes samples without branches: every expression
+// keeps the operand order of glm's cross and dot and of test_edges, so the results are the same
+// floats.
+template <int Lanes, bool Moves, bool Sheared>
+[[gnu::always_inline]] inline void CoverageTester::test_batch_of(SampleBatch& batch) const {
+  using F4 = typename Vec<Lanes>::F;
+  using I4 = typename Vec<Lanes>::I;
   constexpr bool static2d = !Moves && !Sheared;
   F4 o[3][4], d[3][4], f[3][4];  // vertex k: clip position o + t·d when moving, else f
   for (std::size_t k = 0; k < 3; ++k)
     for (int c = 0; c < 4; ++c) {
-      o[k][c] = splat(tri_.open[k][c]);
-      d[k][c] = splat(delta_[k][c]);
-      f[k][c] = splat(fixed_clip_[k][c]);
+      o[k][c] = splat<F4>(tri_.open[k][c]);
+      d[k][c] = splat<F4>(delta_[k][c]);
+      f[k][c] = splat<F4>(fixed_clip_[k][c]);
     }
-  const F4 kx = splat(tri_.lens.kx), ky = splat(tri_.lens.ky), focus = splat(tri_.lens.focus);
-  const F4 zero = splat(0.0f), one = splat(1.0f), near = splat(near_);
-  const I4 cull = cull_ ? I4{-1, -1, -1, -1} : I4{0, 0, 0, 0};
-  const I4 one_bit = {1, 1, 1, 1};
-  for (std::size_t i = 0; i < batch.size; i += 4) {
+  const F4 kx = splat<F4>(tri_.lens.kx), ky = splat<F4>(tri_.lens.ky);
+  const F4 focus = splat<F4>(tri_.lens.focus);
+  const F4 zero = splat<F4>(0.0f), one = splat<F4>(1.0f), near = splat<F4>(near_);
+  const I4 cull = (zero == zero) & (cull_ ? (zero == zero) : (zero != zero));
+  const I4 one_bit = -(zero == zero);
+  for (std::size_t i = 0; i < batch.size; i += Lanes) {
     F4 qx[3], qy[3], qw[3], z[3], nx[3], ny[3], nz[3], orientation;
     if constexpr (static2d) {
       for (std::size_t k = 0; k < 3; ++k) {
-        nx[k] = splat(fixed_.n[k].x), ny[k] = splat(fixed_.n[k].y), nz[k] = splat(fixed_.n[k].z);
-        z[k] = splat(fixed_.z[k]);
-        qw[k] = splat(fixed_.w[k]);
+        nx[k] = splat<F4>(fixed_.n[k].x), ny[k] = splat<F4>(fixed_.n[k].y);
+        nz[k] = splat<F4>(fixed_.n[k].z);
+        z[k] = splat<F4>(fixed_.z[k]);
+        qw[k] = splat<F4>(fixed_.w[k]);
       }
-      orientation = splat(fixed_.orientation);
+      orientation = splat<F4>(fixed_.orientation);
     } else {
-      const F4 t = load(&batch.t[i]);
-      const F4 u = load(&batch.u[i]);
-      const F4 v = load(&batch.v[i]);
+      const F4 t = load<F4>(&batch.t[i]);
+      const F4 u = load<F4>(&batch.u[i]);
+      const F4 v = load<F4>(&batch.v[i]);
       for (std::size_t k = 0; k < 3; ++k) {
         F4 p[4];
         for (int c = 0; c < 4; ++c) p[c] = Moves ? o[k][c] + t * d[k][c] : f[k][c];
@@ -136,7 +183,7 @@ void CoverageTester::test_batch_of(SampleBatch& batch) const {
         nz[k] = flip ? -nz[k] : nz[k];
       }
     }
-    const F4 x = load(&batch.x[i]), y = load(&batch.y[i]);
+    const F4 x = load<F4>(&batch.x[i]), y = load<F4>(&batch.y[i]);
     I4 inside = (orientation != zero) & (orientation == orientation);
     F4 e[3];
     for (std::size_t k = 0; k < 3; ++k) {
@@ -159,5 +206,6 @@ void CoverageTester::test_batch_of(SampleBatch& batch) const {
     store(&batch.back_facing[i], back & one_bit);
   }
 }
+#pragma GCC diagnostic pop
 
 }  // namespace blursim::models
