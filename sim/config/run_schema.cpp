@@ -305,6 +305,15 @@ Schema<RunConfig> build() {
     if ((t & (t - 1)) != 0)
       throw ConfigError(code, where("raster.tile_size"), "raster.tile_size",
                         "expected a power of two, found " + std::to_string(t));
+    // Sort-last: a raster unit walks raster tiles inside the screen tiles it owns, so a raster
+    // tile may not span two units' tiles (raster tiles are aligned to multiples of their size).
+    if (c.cache.raster_units > 1 && c.cache.unit_tile_px % t != 0)
+      throw ConfigError(code, where("cache.unit_tile_px"), "cache.unit_tile_px",
+                        "with cache.raster_units > 1 each raster tile must lie in one unit's "
+                        "screen tile, so cache.unit_tile_px (" +
+                            std::to_string(c.cache.unit_tile_px) +
+                            ") must be a multiple of raster.tile_size (" + std::to_string(t) +
+                            "); raise unit_tile_px or lower tile_size");
   });
   return s;
 }

@@ -130,6 +130,23 @@ TEST_F(ConfigTest, PseudoLruNeedsPowerOfTwoWays) {
             32);
 }
 
+TEST_F(ConfigTest, RasterTilesMustLieInOneUnitsScreenTile) {
+  EXPECT_THAT(error_of("scene: scene.yaml\nraster: {tile_size: 16}\n"
+                       "cache: {raster_units: 4, unit_tile_px: 8}\n"),
+              HasSubstr("cache.unit_tile_px (8) must be a multiple of raster.tile_size (16)"));
+  EXPECT_THAT(error_of("scene: scene.yaml\nraster: {tile_size: 16}\n"
+                       "cache: {raster_units: 2, unit_tile_px: 40}\n"),
+              HasSubstr("(40) must be a multiple"));
+  // One unit owns the whole screen: any tile size is fine.
+  EXPECT_EQ(load("scene: scene.yaml\nraster: {tile_size: 16}\ncache: {unit_tile_px: 8}\n")
+                .cache.unit_tile_px,
+            8);
+  EXPECT_EQ(load("scene: scene.yaml\nraster: {tile_size: 16}\n"
+                 "cache: {raster_units: 4, unit_tile_px: 48}\n")
+                .cache.unit_tile_px,
+            48);
+}
+
 TEST_F(ConfigTest, TileSizeMustBeAPowerOfTwo) {
   EXPECT_THAT(error_of("scene: scene.yaml\nraster: {tile_size: 12}\n"),
               HasSubstr("power of two, found 12"));

@@ -142,6 +142,24 @@ TEST(TimedModel, RasterBoundFrameTakesSampleTestsOverRate) {
   EXPECT_NEAR(other / cycles, 1.0, 0.03);
 }
 
+// A mapper must get exactly its own tiles' lookups; work that breaks this (a raster tile spanning
+// two units' screen tiles, which the config check forbids) is an internal error, not a crash.
+TEST(TimedModel, LookupsOfAnotherUnitsTileAreAnInternalError) {
+  const auto c = make_config("", {"timing.mode=cycle", "cache.raster_units=2",
+                                  "cache.unit_tile_px=16"});
+  auto fed = [&](std::uint32_t lookup_unit, std::uint32_t tile_unit, std::uint32_t passed) {
+    pipeline::timed::TimedPipeline model(pipeline::timed::TimingParams::from(c));
+    model.triangle(pipeline::TriangleWork{0, 0, false, 0, 1});
+    model.lookup(pipeline::LookupWork{lookup_unit, QuadKey{}, Outcome::miss, 64, 4});
+    model.tile(pipeline::TileWork{tile_unit, 0, 0, 8, 8, 4, 1, passed});
+    model.frame_done();
+    return model.cycles();
+  };
+  EXPECT_GT(fed(1, 1, 1), 0u);
+  EXPECT_THROW(fed(1, 0, 1), InternalError);
+  EXPECT_THROW(fed(0, 0, 2), InternalError);  // a lookup missing
+}
+
 TEST(TimedModel, EstimateIsTheBusiestUnitsWork) {
   const traces::Frame f = test_frame(64, 64, 4, 16);
   const auto c =
