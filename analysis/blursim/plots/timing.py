@@ -28,7 +28,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
 
-from blursim.dataset import CAPACITY, MODE, Dataset
+from blursim.dataset import CAPACITY, MODE, Dataset, derived_label
 from blursim.plots import style
 from blursim.plots.common import Skip, number
 
@@ -103,7 +103,9 @@ def row_labels(frame: pandas.DataFrame) -> list[str]:
         if isinstance(name, str) and name:
             parts = [name]
         else:
-            parts = [str(r["point.label"])] if derived or not others else []
+            # The mode and cache in words; the varying keys follow (point.label may already
+            # carry them, for a sweep's shared labels).
+            parts = [derived_label(r[MODE], r[CAPACITY])] if derived or not others else []
             parts += [f"{short[c]}={_value_text(r[c])}" for c in others]
         if seeds:
             parts.append(f"seed {_value_text(r['seed'])}")
