@@ -131,12 +131,21 @@ class Dataset:
 _LABEL_IGNORED = ("config.scene", "config.seed", MODE, CAPACITY)
 
 
-def _short(key: str, keys: Sequence[str]) -> str:
+def short_names(keys: Sequence[str]) -> dict[str, str]:
     """``config.aas.epsilon`` -> ``epsilon``, unless another key ends the same way (or it is a
     bare ``mode``): then the key without ``config.``."""
-    last = key.rsplit(".", 1)[-1]
-    clash = last == "mode" or sum(k.rsplit(".", 1)[-1] == last for k in keys) > 1
-    return key[len("config."):] if clash else last
+    last = [k.rsplit(".", 1)[-1] for k in keys]
+    return {k: (s if s != "mode" and last.count(s) == 1 else k.removeprefix("config."))
+            for k, s in zip(keys, last, strict=True)}
+
+
+def value_text(value: Any) -> str:
+    """A config value as a label shows it: 4.0 -> '4', 0.05 -> '0.05', 'lru' -> 'lru'."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return str(value)
+    if math.isnan(value):
+        return str(value)
+    return str(int(value)) if value == int(value) else f"{value:g}"
 
 
 def distinct_labels(frame: pandas.DataFrame, labels: Sequence[str]) -> list[str]:
@@ -148,17 +157,11 @@ def distinct_labels(frame: pandas.DataFrame, labels: Sequence[str]) -> list[str]
         rows = [i for i, lab in enumerate(labels) if lab == label]
         sub = frame.iloc[rows]
         varying = [c for c in cfg if sub[c].astype(str).nunique() > 1]
+        short = short_names(varying)
         for i in rows if varying else ():
             r = frame.iloc[i]
-            out[i] = label + ", " + ", ".join(f"{_short(c, varying)}={_value(r[c])}"
-                                              for c in varying)
+            out[i] = label + ", " + ", ".join(f"{short[c]}={value_text(r[c])}" for c in varying)
     return out
-
-
-def _value(v: Any) -> str:
-    if isinstance(v, float) and v.is_integer():
-        return str(int(v))
-    return str(v)
 
 
 def with_points(frame: pandas.DataFrame, part: str, points_rel: str, root: Path

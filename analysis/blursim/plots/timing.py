@@ -28,7 +28,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
 
-from blursim.dataset import CAPACITY, MODE, Dataset, derived_label
+from blursim.dataset import CAPACITY, MODE, Dataset, derived_label, short_names, value_text
 from blursim.plots import style
 from blursim.plots.common import Skip, number
 
@@ -73,20 +73,6 @@ def _group_column(frame: pandas.DataFrame, name: str) -> str | None:
     return None
 
 
-def _value_text(value: Any) -> str:
-    v = number(value)
-    if math.isnan(v):
-        return str(value)
-    return str(int(v)) if v == int(v) else f"{v:g}"
-
-
-def _short_names(keys: list[str]) -> dict[str, str]:
-    """config.timing.shader.cores -> cores, unless two keys end alike."""
-    last = [k.rsplit(".", 1)[-1] for k in keys]
-    return {k: (s if last.count(s) == 1 else k.removeprefix("config."))
-            for k, s in zip(keys, last, strict=True)}
-
-
 def row_labels(frame: pandas.DataFrame) -> list[str]:
     """Each point's configuration, by the values the sweep varies: 'DS 1k, cores=4,
     simd_lanes=32' (a named point: its name), with the seed when seeds vary."""
@@ -95,7 +81,7 @@ def row_labels(frame: pandas.DataFrame) -> list[str]:
                and frame[c].astype(str).nunique(dropna=False) > 1]
     derived = any(c in varying for c in (MODE, CAPACITY))
     others = [c for c in varying if c not in (MODE, CAPACITY)]
-    short = _short_names(others)
+    short = short_names(others)
     seeds = "seed" in frame.columns and frame["seed"].astype(str).nunique() > 1
     labels = []
     for _, r in frame.iterrows():
@@ -106,9 +92,9 @@ def row_labels(frame: pandas.DataFrame) -> list[str]:
             # The mode and cache in words; the varying keys follow (point.label may already
             # carry them, for a sweep's shared labels).
             parts = [derived_label(r[MODE], r[CAPACITY])] if derived or not others else []
-            parts += [f"{short[c]}={_value_text(r[c])}" for c in others]
+            parts += [f"{short[c]}={value_text(r[c])}" for c in others]
         if seeds:
-            parts.append(f"seed {_value_text(r['seed'])}")
+            parts.append(f"seed {value_text(r['seed'])}")
         labels.append(", ".join(parts))
     return labels
 
