@@ -189,7 +189,8 @@ Schema<RunConfig> build() {
   s.integer("timing.setup.alu_width", BLURSIM_FIELD(timing.setup_alu_width),
             {.def = 16, .min = 1, .max = 4096, .unit = "ops/cycle",
              .doc = "arithmetic operations per cycle of the setup unit's ALU: a triangle's AAS "
-                    "setup adds ceil(aas setup ops / alu_width) cycles (about 100 ops: +7)"});
+                    "setup adds ceil(aas setup ops / alu_width) cycles "
+                    "(aas.setup_ops_per_triangle is about 250 on the bundled scenes: +16)"});
   s.integer("timing.rasterizer.sample_tests_per_cycle",
             BLURSIM_FIELD(timing.raster_tests_per_cycle),
             {.def = 32, .min = 1, .max = 4096, .unit = "tests/cycle",
