@@ -177,7 +177,8 @@ def _check_outputs(tmp: Path, want_hash: str) -> str | None:
         return f"stats.json has no provenance.config_hash ({exc})"
     if got != want_hash:
         return (f"blursim ran a config with hash {got}, but `config check` resolved this point "
-                f"to {want_hash}")
+                f"to {want_hash} when the sweep started: the simulator (its config keys or "
+                f"defaults) changed during the sweep; run the sweep again into a new --out")
     return None
 
 
