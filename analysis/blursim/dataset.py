@@ -209,19 +209,16 @@ def add_errors(frame: pandas.DataFrame, root: Path, reference: Mapping[str, Any]
                for r in rows]
     selectors = [per_part.get(str(r.get("part")), default) for r in rows]
     is_ref = [_matches(r, sel) for r, sel in zip(rows, selectors, strict=True)]
-
-    def slot(sel: Mapping[str, Any], config: Mapping[str, Any]) -> tuple[str, str]:
-        return json.dumps(sel, sort_keys=True, default=str), image_key(config, list(sel))
-
+    tags = [json.dumps(sel, sort_keys=True, default=str) for sel in selectors]
     refs: dict[tuple[str, str], int] = {}  # (selector, image key) -> first matching row
-    for sel in {json.dumps(s, sort_keys=True, default=str): s for s in selectors}.values():
+    for tag, sel in dict(zip(tags, selectors, strict=True)).items():
         for j, r in enumerate(rows):
             if _matches(r, sel):
-                refs.setdefault(slot(sel, configs[j]), j)
+                refs.setdefault((tag, image_key(configs[j], list(sel))), j)
     frame["point.is_reference"] = is_ref
     pairs = {}
     for i, r in enumerate(rows):
-        j = refs.get(slot(selectors[i], configs[i]))
+        j = refs.get((tags[i], image_key(configs[i], list(selectors[i]))))
         if not is_ref[i] and j is not None:
             pairs[i] = (root / r["point.dir"], root / rows[j]["point.dir"])
     errors_dir = root / ERRORS_DIR

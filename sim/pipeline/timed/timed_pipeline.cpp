@@ -647,10 +647,11 @@ struct TimedPipeline::Impl {
   std::uint32_t open_cost = 0;
   std::vector<std::uint32_t> open_tiles;
   std::vector<std::uint32_t> touched;
-  // Lookups reported since the last tile, and how many of them went to another raster unit than
-  // the one that tile names: a mapper must get exactly its own tiles' lookups.
-  std::uint64_t tile_lookups = 0, foreign_lookups = 0;
+  // Lookups reported since the last tile, the unit of the first, and whether any went to another
+  // unit: a mapper must get exactly its own tiles' lookups.
+  std::uint64_t tile_lookups = 0;
   std::uint32_t lookup_unit = 0;
+  bool mixed_units = false;
 
   std::unique_ptr<Fifo<TriItem>> ia_setup;
   std::vector<std::unique_ptr<Fifo<TileBatch>>> setup_raster;
@@ -703,7 +704,7 @@ void TimedPipeline::lookup(const LookupWork& w) {
   Impl& m = *impl_;
   m.totals.lookup(w);
   if (m.tile_lookups++ == 0) m.lookup_unit = w.unit;
-  if (w.unit != m.lookup_unit) ++m.foreign_lookups;
+  m.mixed_units = m.mixed_units || w.unit != m.lookup_unit;
   m.feed.lookups[w.unit].push_back(
       LookupRecord{w.key, static_cast<std::uint32_t>(m.p.shader_cost(w.alu_ops_per_quad, w.lanes)),
                    w.outcome, w.lanes == 4});
@@ -712,13 +713,14 @@ void TimedPipeline::lookup(const LookupWork& w) {
 void TimedPipeline::tile(const TileWork& w) {
   Impl& m = *impl_;
   m.totals.tile(w);
-  const bool own = m.tile_lookups == 0 || (m.foreign_lookups == 0 && m.lookup_unit == w.unit);
+  const bool own = m.tile_lookups == 0 || (!m.mixed_units && m.lookup_unit == w.unit);
   if (!own || m.tile_lookups != w.depth_passed)
     throw InternalError("timed pipeline: a raster tile's " + std::to_string(w.depth_passed) +
                         " lookups arrived as " + std::to_string(m.tile_lookups) +
                         ", not all for its raster unit " + std::to_string(w.unit) +
                         " (does the tile span several units' screen tiles?)");
-  m.tile_lookups = m.foreign_lookups = 0;
+  m.tile_lookups = 0;
+  m.mixed_units = false;
   m.feed.tiles[w.unit].push_back(TileRecord{w.sample_tests, w.samples_covered, w.depth_passed});
   if (m.open_tiles[w.unit]++ == 0) m.touched.push_back(w.unit);
 }

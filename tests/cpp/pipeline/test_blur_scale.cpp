@@ -74,8 +74,7 @@ TEST(BlurScale, ZeroScalesRemoveTheEffects) {
 }
 
 // Zero scales on a blurred scene: no sample takes a time or lens path (MODEL.md §10: no motion,
-// no time dimension; no lens, no defocus), and the result equals effects.*=off's frozen frame
-// only in which paths run, so only that is checked.
+// no time dimension; no lens, no defocus) and the frame counts neither effect.
 TEST(BlurScale, ZeroScalesSimulateNoTimeAndNoLens) {
   TempDir dir;
   const std::string scene = "scene=" + source_path("traces/scenes/tests/hard_cases.yaml").string();
