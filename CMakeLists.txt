@@ -7,6 +7,12 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# ccache, when installed, makes a rebuild after a branch switch or in a second work tree cheap.
+find_program(BLURSIM_CCACHE ccache)
+if(BLURSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${BLURSIM_CCACHE})
+endif()
+
 option(BLURSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BLURSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
