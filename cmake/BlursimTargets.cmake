@@ -14,10 +14,22 @@ function(blursim_target_options target)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
 endfunction()
 
-# blursim_library(<name> SOURCES ... DEPS ...): a static library of our own code.
+# blursim_library(<name> [PLUGINS] SOURCES ... DEPS ...): a static library of our own code.
+# PLUGINS: its files register implementations by name (models/common/registry.hpp) and nothing
+# references them otherwise, so whoever links <name> gets the whole archive (the linker would
+# drop those files from a plain static library). <name> is then an interface target over the
+# archive <name>_archive.
 function(blursim_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
-  add_library(${name} STATIC ${ARG_SOURCES})
-  blursim_target_options(${name})
-  target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+  cmake_parse_arguments(ARG "PLUGINS" "" "SOURCES;DEPS" ${ARGN})
+  set(archive ${name})
+  if(ARG_PLUGINS)
+    set(archive ${name}_archive)
+  endif()
+  add_library(${archive} STATIC ${ARG_SOURCES})
+  blursim_target_options(${archive})
+  target_link_libraries(${archive} PUBLIC ${ARG_DEPS})
+  if(ARG_PLUGINS)
+    add_library(${name} INTERFACE)
+    target_link_libraries(${name} INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${archive}>")
+  endif()
 endfunction()

@@ -1,0 +1,65 @@
+// A table of named implementations of one interface that fills itself: each implementation's
+// file registers its factory under its name with BLURSIM_REGISTER, so adding a replacement
+// policy, a shading grid, a pixel filter or a shader is one new file and no central list to edit
+// (the way Ramulator 2 and Mitsuba add components). Libraries holding registrations are linked
+// whole (blursim_library(... PLUGINS), cmake/BlursimTargets.cmake) so the linker keeps files that
+// nothing else references.
+//
+//   using PolicyRegistry = Registry<PolicyFactory>;              // in the interface's header
+//   BLURSIM_REGISTER(PolicyRegistry, "lru", 0, &make_lru_policy);  // in lru_policy.cpp
+//
+// `order` fixes the listing order (config docs, `blursim info`), independent of link order.
+#pragma once
+
+#include <algorithm>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace blursim::models {
+
+template <class Factory>
+class Registry {
+ public:
+  struct Entry {
+    std::string name;
+    int order;
+    Factory factory;
+  };
+
+  static bool add(std::string name, int order, Factory factory) {
+    auto& list = entries();
+    list.push_back({std::move(name), order, std::move(factory)});
+    std::stable_sort(list.begin(), list.end(),
+                     [](const Entry& a, const Entry& b) { return a.order < b.order; });
+    return true;
+  }
+  // nullptr when no implementation has that name.
+  static const Entry* find(std::string_view name) {
+    for (const Entry& e : entries())
+      if (e.name == name) return &e;
+    return nullptr;
+  }
+  static const std::vector<Entry>& all() { return entries(); }
+  static std::vector<std::string> names() {
+    std::vector<std::string> out;
+    for (const Entry& e : entries()) out.push_back(e.name);
+    return out;
+  }
+
+ private:
+  // A function-local static: registrations run during static initialisation, in any file order.
+  static std::vector<Entry>& entries() {
+    static std::vector<Entry> list;
+    return list;
+  }
+};
+
+}  // namespace blursim::models
+
+#define BLURSIM_REGISTRY_CONCAT_INNER(a, b) a##b
+#define BLURSIM_REGISTRY_CONCAT(a, b) BLURSIM_REGISTRY_CONCAT_INNER(a, b)
+#define BLURSIM_REGISTER(RegistryType, name, order, factory)                                 \
+  [[maybe_unused]] static const bool BLURSIM_REGISTRY_CONCAT(blursim_registered_, __LINE__) = \
+      RegistryType::add(name, order, factory)
