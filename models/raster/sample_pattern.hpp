@@ -25,6 +25,9 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
+#include <string_view>
+#include <array>
 #include <span>
 
 #include "models/raster/sample_sobol.hpp"
@@ -46,6 +49,9 @@ struct SampleDims {
 };
 
 enum class PatternKind : std::uint32_t { sobol, random, jittered };
+inline constexpr std::array<std::pair<std::string_view, PatternKind>, 3> pattern_kind_names{
+    {{"sobol", PatternKind::sobol}, {"random", PatternKind::random},
+     {"jittered", PatternKind::jittered}}};
 
 struct PatternSettings {
   static constexpr std::uint32_t max_spp = 64;

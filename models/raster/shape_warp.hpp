@@ -20,11 +20,13 @@
 #include <cstdint>
 #include <glm/vec2.hpp>
 
+#include "traces/format/trace.hpp"
+
 namespace blursim::models {
 
-// Mirrors of traces::ShutterShape / traces::ApertureShape: same enumerators, same values.
-enum class ShutterShape : std::uint32_t { box = 0, tapered_box = 1 };
-enum class ApertureShape : std::uint32_t { disk = 0, tapered_disk = 1 };
+// The trace's shapes (traces/format/trace.hpp): one enum per concept.
+using traces::ApertureShape;
+using traces::ShutterShape;
 
 inline constexpr double max_shutter_taper = 0.5;
 inline constexpr double max_aperture_taper = 1.0;

@@ -2,7 +2,10 @@
 // cache sees shading requests in this order, so its hit rate depends on it.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "models/raster/bounds.hpp"
@@ -10,6 +13,8 @@
 namespace blursim::models {
 
 enum class TileOrder { row_major, morton };
+inline constexpr std::array<std::pair<std::string_view, TileOrder>, 2> tile_order_names{
+    {{"row_major", TileOrder::row_major}, {"morton", TileOrder::morton}}};
 
 struct Tile {
   int x0, y0, x1, y1;  // pixels [x0, x1) × [y0, y1), clipped to the bounds

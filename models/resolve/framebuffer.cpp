@@ -20,7 +20,7 @@ Framebuffer::Framebuffer(std::uint32_t width, std::uint32_t height,
                                 std::to_string(height_) + " is empty; give both sides >= 1 px");
   }
   if (filter_ == nullptr) throw std::invalid_argument("framebuffer needs a pixel filter");
-  unit_box_ = filter_->kind() == PixelFilterKind::box && filter_->radius() == 0.5f;
+  unit_box_ = filter_->name() == "box" && filter_->radius() == 0.5f;
   pixels_.resize(std::size_t{width_} * height_);
 }
 

@@ -10,28 +10,12 @@
 namespace blursim {
 namespace {
 
-constexpr std::array<std::pair<PixelFilterKind, std::string_view>, 4> filter_names{{
-    {PixelFilterKind::box, "box"},
-    {PixelFilterKind::tent, "tent"},
-    {PixelFilterKind::gaussian, "gaussian"},
-    {PixelFilterKind::blackman_harris, "blackman_harris"},
-}};
+template <class Filter>
+std::unique_ptr<const PixelFilter> make(float radius) {
+  return std::make_unique<Filter>(radius);
+}
 
 }  // namespace
-
-std::string_view pixel_filter_name(PixelFilterKind kind) {
-  for (const auto& [k, name] : filter_names) {
-    if (k == kind) return name;
-  }
-  return "unknown";
-}
-
-std::optional<PixelFilterKind> pixel_filter_from_name(std::string_view name) {
-  for (const auto& [k, n] : filter_names) {
-    if (n == name) return k;
-  }
-  return std::nullopt;
-}
 
 PixelFilter::PixelFilter(float radius) : radius_(radius) {
   if (!(radius > 0.0f && radius <= PixelFilterSpec::max_radius)) {
@@ -41,15 +25,18 @@ PixelFilter::PixelFilter(float radius) : radius_(radius) {
   }
 }
 
+BLURSIM_REGISTER(PixelFilterRegistry, "box", 0, &make<BoxFilter>);
 float BoxFilter::weight_1d(float d) const {
   return (d > -radius() && d <= radius()) ? 1.0f : 0.0f;
 }
 
+BLURSIM_REGISTER(PixelFilterRegistry, "tent", 1, &make<TentFilter>);
 float TentFilter::weight_1d(float d) const {
   const float a = std::fabs(d);
   return a < radius() ? 1.0f - a / radius() : 0.0f;
 }
 
+BLURSIM_REGISTER(PixelFilterRegistry, "gaussian", 2, &make<GaussianFilter>);
 GaussianFilter::GaussianFilter(float radius)
     : PixelFilter(radius),
       sigma_(radius / 3.0f),
@@ -65,6 +52,7 @@ float GaussianFilter::weight_1d(float d) const {
   return w > 0.0 ? static_cast<float>(w) : 0.0f;
 }
 
+BLURSIM_REGISTER(PixelFilterRegistry, "blackman_harris", 3, &make<BlackmanHarrisFilter>);
 float BlackmanHarrisFilter::weight_1d(float d) const {
   const double a = std::fabs(static_cast<double>(d));
   if (!(a < radius())) return 0.0f;
@@ -75,17 +63,13 @@ float BlackmanHarrisFilter::weight_1d(float d) const {
 }
 
 std::unique_ptr<const PixelFilter> make_pixel_filter(const PixelFilterSpec& spec) {
-  switch (spec.kind) {
-    case PixelFilterKind::box:
-      return std::make_unique<BoxFilter>(spec.radius);
-    case PixelFilterKind::tent:
-      return std::make_unique<TentFilter>(spec.radius);
-    case PixelFilterKind::gaussian:
-      return std::make_unique<GaussianFilter>(spec.radius);
-    case PixelFilterKind::blackman_harris:
-      return std::make_unique<BlackmanHarrisFilter>(spec.radius);
+  const auto* entry = PixelFilterRegistry::find(spec.name);
+  if (!entry) {
+    std::string known;
+    for (const auto& n : PixelFilterRegistry::names()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown pixel filter '" + spec.name + "': use one of " + known);
   }
-  throw std::invalid_argument("unknown pixel filter kind");
+  return entry->factory(spec.radius);
 }
 
 }  // namespace blursim

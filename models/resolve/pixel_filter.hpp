@@ -14,34 +14,37 @@
 //                   0.01168) centred on 0 with its ends at ±radius; truncated to 0 at |x| >= R,
 //                   where the window itself is a0 − a1 + a2 − a3 = 6e-5
 //
-// One interface, one small class per filter; weight() is the separable product of weight_1d().
+// One interface, one small class per filter, each registered under its config name
+// (resolve.filter) in PixelFilterRegistry; weight() is the separable product of weight_1d().
 #pragma once
 
 #include <cstdint>
 #include <memory>
-#include <optional>
+#include <string>
 #include <string_view>
+
+#include "models/common/registry.hpp"
 
 namespace blursim {
 
-enum class PixelFilterKind : std::uint8_t { box, tent, gaussian, blackman_harris };
+class PixelFilter;
 
-// The name used in configs ("box", "tent", "gaussian", "blackman_harris") and back.
-std::string_view pixel_filter_name(PixelFilterKind kind);
-std::optional<PixelFilterKind> pixel_filter_from_name(std::string_view name);
+// Makes a filter of the given radius (px).
+using PixelFilterFactory = std::unique_ptr<const PixelFilter> (*)(float radius);
+using PixelFilterRegistry = models::Registry<PixelFilterFactory>;
 
 struct PixelFilterSpec {
   static constexpr float max_radius = 64.0f;  // px
 
-  PixelFilterKind kind = PixelFilterKind::box;  // MODEL.md §7 [choice: default]
-  float radius = 0.5f;                          // px, in (0, max_radius]
+  std::string name = "box";  // a PixelFilterRegistry name; MODEL.md §7 [choice: default]
+  float radius = 0.5f;       // px, in (0, max_radius]
 };
 
 class PixelFilter {
  public:
   virtual ~PixelFilter() = default;
 
-  virtual PixelFilterKind kind() const = 0;
+  virtual std::string_view name() const = 0;  // its registered name
   virtual float weight_1d(float d) const = 0;  // d in px, centre − sample
 
   float weight(float dx, float dy) const { return weight_1d(dx) * weight_1d(dy); }
@@ -58,21 +61,21 @@ class PixelFilter {
 class BoxFilter final : public PixelFilter {
  public:
   explicit BoxFilter(float radius = 0.5f) : PixelFilter(radius) {}
-  PixelFilterKind kind() const override { return PixelFilterKind::box; }
+  std::string_view name() const override { return "box"; }
   float weight_1d(float d) const override;
 };
 
 class TentFilter final : public PixelFilter {
  public:
   explicit TentFilter(float radius = 1.0f) : PixelFilter(radius) {}
-  PixelFilterKind kind() const override { return PixelFilterKind::tent; }
+  std::string_view name() const override { return "tent"; }
   float weight_1d(float d) const override;
 };
 
 class GaussianFilter final : public PixelFilter {
  public:
   explicit GaussianFilter(float radius = 1.5f);
-  PixelFilterKind kind() const override { return PixelFilterKind::gaussian; }
+  std::string_view name() const override { return "gaussian"; }
   float weight_1d(float d) const override;
   float sigma() const { return sigma_; }
 
@@ -84,7 +87,7 @@ class GaussianFilter final : public PixelFilter {
 class BlackmanHarrisFilter final : public PixelFilter {
  public:
   explicit BlackmanHarrisFilter(float radius = 2.0f) : PixelFilter(radius) {}
-  PixelFilterKind kind() const override { return PixelFilterKind::blackman_harris; }
+  std::string_view name() const override { return "blackman_harris"; }
   float weight_1d(float d) const override;
 };
 

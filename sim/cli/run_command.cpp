@@ -128,8 +128,8 @@ void run(const RunArgs& args) {
   if (!c.output.reference_image.empty()) {
     const auto error = io::compare_rgb(first_image, io::read_exr(c.output.reference_image),
                                        c.output.reference_image.string());
-    st.image_rmse.set(error.rmse);
-    st.image_psnr.set(error.psnr);
+    st.image.rmse.set(error.rmse);
+    st.image.psnr.set(error.psnr);
   }
   pipeline::timed::record_estimate(registry, timed ? timed->totals() : estimate.totals());
   if (timed && c.timing.timeline) timed->write_timeline(out / "timeline.json");
@@ -137,7 +137,7 @@ void run(const RunArgs& args) {
   if (timed) timed->record_stats(registry, seconds);
   sim.wall_seconds.set(seconds);
   sim.peak_rss_bytes.add(io::peak_rss_bytes());
-  sim.samples_per_second.set(static_cast<double>(st.samples.value()) / seconds);
+  sim.samples_per_second.set(static_cast<double>(st.frame.samples.value()) / seconds);
 
   io::Provenance prov = io::current_provenance(config::config_hash(c), c.seed);
   prov.wall_seconds = seconds;
@@ -148,13 +148,13 @@ void run(const RunArgs& args) {
     std::fprintf(stderr,
                  "blursim: %s done in %.2f s: shading rate %.3f, cache hit rate %.3f, %llu cycles "
                  "(%.4f ms at %.0f MHz), bottleneck %s (%.0f%% busy)\n",
-                 out.string().c_str(), seconds, st.rate.value(), st.cache_hit_rate.value(),
+                 out.string().c_str(), seconds, st.shading.rate.value(), st.shading.cache_hit_rate.value(),
                  static_cast<unsigned long long>(timed->cycles()), timed->frame_time_ms(),
                  c.timing.clock_mhz, pipeline::timed::stage_name(timed->bottleneck()),
                  100.0 * timed->bottleneck_share());
   } else if (!args.quiet) {
     std::fprintf(stderr, "blursim: %s done in %.2f s: shading rate %.3f, cache hit rate %.3f\n",
-                 out.string().c_str(), seconds, st.rate.value(), st.cache_hit_rate.value());
+                 out.string().c_str(), seconds, st.shading.rate.value(), st.shading.cache_hit_rate.value());
   }
 }
 

@@ -87,7 +87,8 @@ class Schema {
   };
   template <class E>
   struct ChoiceOptions {
-    std::vector<std::pair<std::string, E>> names;
+    using Names = std::vector<std::pair<std::string, E>>;
+    Names names;
     std::string def;
     std::string doc;
   };
@@ -327,11 +328,17 @@ class Schema {
     }
   }
 
+  // Every key at its default (required keys left empty), with no checks.
+  Root defaults() const {
+    Root r{};
+    for (const auto& k : keys_) k.set_default(r);
+    return r;
+  }
+
   // Builds the typed struct: defaults, then every given value, then required keys and checks.
   Root resolve(const FlatValues& flat, const SourceLocation& origin, const std::string& shown,
                ExitCode code) const {
-    Root r{};
-    for (const auto& k : keys_) k.set_default(r);
+    Root r = defaults();
     for (const auto& k : keys_) {
       auto it = flat.find(k.info.path);
       if (it != flat.end()) {

@@ -2,6 +2,7 @@
 # models/, wired from the config.
 blursim_library(blursim_pipeline
   SOURCES run_statistics.cpp pipeline_stats.cpp functional_pipeline.cpp blur_scale.cpp
+          model_settings.cpp sample_buffers.cpp raster_loop.cpp shading_mapper.cpp
           timed/timing_params.cpp timed/timeline.cpp timed/timed_pipeline.cpp
   DEPS blursim_kernel blursim_config blursim_io blursim_geometry blursim_raster blursim_shading
        blursim_cache blursim_shaders blursim_resolve)

@@ -20,7 +20,7 @@ void declare_all_statistics(stats::Registry& registry) {
   declare_sim_stats(registry);
   // cycles.estimate in both timing modes; the timed model's statistics (of one raster unit) in
   // cycle mode only.
-  const timed::TimingParams placeholder;
+  const timed::TimingParams placeholder;  // the defaults
   timed::record_estimate(registry, timed::WorkTotals(placeholder));
   timed::declare_timing_statistics(registry);
 }

@@ -2,7 +2,10 @@
 // The byte layout on disk is specified in traces/FORMAT.md; reader.hpp and writer.hpp convert.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <utility>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -29,8 +32,13 @@ enum class FilterMode : std::uint32_t { nearest = 0, linear = 1 };
 
 // Shutter and aperture weight shapes (MODEL.md §1); the taper parameter of the smoothed shapes is
 // the fraction of the support over which the weight ramps (0 = the hard shape).
+// The names tables are the configs' and scene files' spelling of the same values.
 enum class ShutterShape : std::uint32_t { box = 0, tapered_box = 1 };
 enum class ApertureShape : std::uint32_t { disk = 0, tapered_disk = 1 };
+inline constexpr std::array<std::pair<std::string_view, ShutterShape>, 2> shutter_shape_names{
+    {{"box", ShutterShape::box}, {"tapered_box", ShutterShape::tapered_box}}};
+inline constexpr std::array<std::pair<std::string_view, ApertureShape>, 2> aperture_shape_names{
+    {{"disk", ApertureShape::disk}, {"tapered_disk", ApertureShape::tapered_disk}}};
 
 struct Sampler {
   WrapMode wrap_s = WrapMode::repeat;

@@ -2,42 +2,11 @@
 
 namespace blursim::pipeline::timed {
 
-namespace {
-std::uint32_t u32(std::int64_t v) {
-  return static_cast<std::uint32_t>(v);
-}
-}  // namespace
+TimingParams::TimingParams() : TimingParams(config::default_run_config()) {}
 
-TimingParams TimingParams::from(const config::RunConfig& c) {
-  const auto& t = c.timing;
-  TimingParams p;
-  p.clock_mhz = t.clock_mhz;
-  p.raster_units = u32(c.cache.raster_units);
-  p.ia_rate = u32(t.ia_triangles_per_cycle);
-  p.setup_cycles = u32(t.setup_cycles_per_triangle);
-  p.setup_alu_width = u32(t.setup_alu_width);
-  p.raster_rate = u32(t.raster_tests_per_cycle);
-  p.depth_rate = u32(t.depth_samples_per_cycle);
-  p.mapper_rate = u32(t.mapper_lookups_per_cycle);
-  p.hit_latency = u32(t.mapper_hit_latency);
-  p.pending_limit = u32(t.mapper_pending_limit);
-  p.shader_cores = u32(t.shader_cores);
-  p.simd_lanes = u32(t.shader_simd_lanes);
-  p.shader_latency = u32(t.shader_latency);
-  p.quads_in_flight = u32(t.shader_quads_in_flight);
-  p.rop_rate = u32(t.rop_samples_per_cycle);
-  p.fifo_ia_setup = u32(t.fifo_ia_setup);
-  p.fifo_setup_raster = u32(t.fifo_setup_raster);
-  p.fifo_raster_depth = u32(t.fifo_raster_depth);
-  p.fifo_depth_mapper = u32(t.fifo_depth_mapper);
-  p.fifo_mapper_shader = u32(t.fifo_mapper_shader);
-  p.fifo_mapper_rop = u32(t.fifo_mapper_rop);
-  p.fifo_latency = u32(t.fifo_latency);
-  p.timeline = t.timeline;
-  p.timeline_start = static_cast<std::uint64_t>(t.timeline_start);
-  p.timeline_end = static_cast<std::uint64_t>(t.timeline_end);
-  return p;
-}
+TimingParams::TimingParams(const config::RunConfig& c)
+    : config::RunConfig::Timing(c.timing),
+      raster_units(static_cast<std::uint32_t>(c.cache.raster_units)) {}
 
 const char* stage_name(Stage stage) {
   switch (stage) {

@@ -15,31 +15,14 @@
 
 namespace blursim::pipeline::timed {
 
-// The values come from the config (from()); the initialisers are only valid placeholders (every
-// rate 1), for `blursim info` and tests: the defaults live in run_schema.cpp alone.
-struct TimingParams {
-  double clock_mhz = 1000.0;  // a placeholder too
+// The timing keys of the run config (declared once, in sim/config/run_config.hpp), plus the
+// raster unit count of the cache group, with the cost of each work item.
+struct TimingParams : config::RunConfig::Timing {
   std::uint32_t raster_units = 1;
-  std::uint32_t ia_rate = 1;          // triangles per cycle
-  std::uint32_t setup_cycles = 1;     // per triangle that is not culled
-  std::uint32_t setup_alu_width = 1;  // AAS setup operations per cycle
-  std::uint32_t raster_rate = 1;      // sample tests per cycle, per raster unit
-  std::uint32_t depth_rate = 1;       // covered samples per cycle, per depth unit
-  std::uint32_t mapper_rate = 1;      // lookups per cycle, per mapper
-  std::uint32_t hit_latency = 1;      // cycles
-  std::uint32_t pending_limit = 1;    // quads per mapper
-  std::uint32_t shader_cores = 1;
-  std::uint32_t simd_lanes = 1;
-  std::uint32_t shader_latency = 1;   // cycles beyond a quad's issue cycles
-  std::uint32_t quads_in_flight = 1;  // shader array to ROP
-  std::uint32_t rop_rate = 1;         // samples per cycle
-  std::uint32_t fifo_ia_setup = 1, fifo_setup_raster = 1, fifo_raster_depth = 1,
-                fifo_depth_mapper = 1, fifo_mapper_shader = 1, fifo_mapper_rop = 1;
-  std::uint32_t fifo_latency = 1;
-  bool timeline = false;
-  std::uint64_t timeline_start = 0, timeline_end = 1;
 
-  static TimingParams from(const config::RunConfig& c);
+  // The keys' defaults: for `blursim info` and tests.
+  TimingParams();
+  static TimingParams from(const config::RunConfig& c) { return TimingParams(c); }
 
   static std::uint64_t ceil_div(std::uint64_t a, std::uint64_t b) { return (a + b - 1) / b; }
   // Setup: one cycle to cull; else cycles_per_triangle + ceil(AAS ops / ALU width).
@@ -58,6 +41,9 @@ struct TimingParams {
   std::uint64_t shader_cost(std::uint32_t alu_ops, std::uint32_t lanes) const {
     return std::max<std::uint64_t>(1, ceil_div(std::uint64_t{lanes} * alu_ops, simd_lanes));
   }
+
+ private:
+  explicit TimingParams(const config::RunConfig& c);
 };
 
 // The stages of the timed pipeline, in order; cycles.bottleneck is one of these codes.

@@ -27,13 +27,13 @@ std::vector<Sample> random_samples(std::uint32_t w, std::uint32_t h, std::size_t
   return samples;
 }
 
-const std::vector<PixelFilterSpec> specs = {{PixelFilterKind::box, 0.5f},
-                                            {PixelFilterKind::box, 1.0f},
-                                            {PixelFilterKind::tent, 1.0f},
-                                            {PixelFilterKind::tent, 2.0f},
-                                            {PixelFilterKind::gaussian, 1.5f},
-                                            {PixelFilterKind::gaussian, 0.8f},
-                                            {PixelFilterKind::blackman_harris, 2.0f}};
+const std::vector<PixelFilterSpec> specs = {{"box", 0.5f},
+                                            {"box", 1.0f},
+                                            {"tent", 1.0f},
+                                            {"tent", 2.0f},
+                                            {"gaussian", 1.5f},
+                                            {"gaussian", 0.8f},
+                                            {"blackman_harris", 2.0f}};
 
 TEST(Framebuffer, ResolveOfAConstantColourIsThatColour) {
   const glm::vec4 c(0.2f, 0.4f, 0.6f, 0.8f);
@@ -113,7 +113,7 @@ TEST(Framebuffer, FilteredResolveMatchesABruteForceSum) {
   const std::uint32_t w = 12, h = 8;
   const auto samples = random_samples(w, h, 600, 33, 3.0f);
   for (const PixelFilterSpec& spec : specs) {
-    SCOPED_TRACE(std::string(pixel_filter_name(spec.kind)) + " r=" + std::to_string(spec.radius));
+    SCOPED_TRACE(spec.name + " r=" + std::to_string(spec.radius));
     Framebuffer fb(w, h, spec, glm::vec4(0.25f));
     for (const Sample& s : samples) fb.add_sample(s.x, s.y, s.rgba);
     const auto filter = make_pixel_filter(spec);
@@ -140,7 +140,7 @@ TEST(Framebuffer, FilteredResolveMatchesABruteForceSum) {
 // -> weights 0.2, 0.8, 0. Rows: centres 0.5, 1.5, 2.5 -> d = −1.1, −0.1, 0.9 -> 0, 0.9, 0.1.
 TEST(Framebuffer, SingleTentSampleSpreadsOverItsNeighbours) {
   const glm::vec4 bg(0.1f, 0.2f, 0.3f, 0.0f);
-  Framebuffer fb(5, 4, PixelFilterSpec{PixelFilterKind::tent, 1.0f}, bg);
+  Framebuffer fb(5, 4, PixelFilterSpec{"tent", 1.0f}, bg);
   EXPECT_FALSE(fb.uses_box_fast_path());
   const glm::vec4 c(1.0f, 0.5f, 0.25f, 1.0f);
   fb.add_sample(2.3f, 1.6f, c);
@@ -191,7 +191,7 @@ TEST(Framebuffer, SamplesOutsideOrNonFiniteAreDropped) {
     }
   }
   // Just outside the viewport, a wide filter still reaches the edge pixels.
-  Framebuffer fb(4, 4, PixelFilterSpec{PixelFilterKind::tent, 2.0f}, glm::vec4(0.0f));
+  Framebuffer fb(4, 4, PixelFilterSpec{"tent", 2.0f}, glm::vec4(0.0f));
   fb.add_sample(-0.5f, 2.0f, glm::vec4(1.0f));
   EXPECT_NEAR(fb.weight_sum(0, 1), 0.5 * 0.75, 1e-6);
   EXPECT_EQ(fb.samples_dropped(), 0u);
@@ -200,7 +200,7 @@ TEST(Framebuffer, SamplesOutsideOrNonFiniteAreDropped) {
 TEST(Framebuffer, AccumulationIsDeterministicInTheCallersOrder) {
   const auto samples = random_samples(8, 8, 3000, 77, 1.0f);
   const auto run = [&] {
-    Framebuffer fb(8, 8, PixelFilterSpec{PixelFilterKind::gaussian, 1.5f}, glm::vec4(0.0f));
+    Framebuffer fb(8, 8, PixelFilterSpec{"gaussian", 1.5f}, glm::vec4(0.0f));
     for (const Sample& s : samples) fb.add_sample(s.x, s.y, s.rgba);
     return fb.resolve();
   };

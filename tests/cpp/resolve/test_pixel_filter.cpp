@@ -12,8 +12,7 @@ namespace {
 
 std::vector<std::unique_ptr<const PixelFilter>> all_filters() {
   std::vector<std::unique_ptr<const PixelFilter>> filters;
-  for (const PixelFilterKind kind : {PixelFilterKind::box, PixelFilterKind::tent,
-                                     PixelFilterKind::gaussian, PixelFilterKind::blackman_harris}) {
+  for (const std::string& kind : PixelFilterRegistry::names()) {
     for (const float radius : {0.5f, 1.0f, 1.5f, 2.0f, 3.7f}) {
       filters.push_back(make_pixel_filter({kind, radius}));
     }
@@ -24,7 +23,7 @@ std::vector<std::unique_ptr<const PixelFilter>> all_filters() {
 TEST(PixelFilter, UnitAtTheCentreAndZeroAtAndBeyondTheRadius) {
   for (const auto& f : all_filters()) {
     const float r = f->radius();
-    SCOPED_TRACE(std::string(pixel_filter_name(f->kind())) + " r=" + std::to_string(r));
+    SCOPED_TRACE(std::string(f->name()) + " r=" + std::to_string(r));
     EXPECT_NEAR(f->weight_1d(0.0f), 1.0f, 1e-6f);
     EXPECT_NEAR(f->weight(0.0f, 0.0f), 1.0f, 1e-6f);
     EXPECT_EQ(f->weight_1d(-r), 0.0f);
@@ -33,14 +32,14 @@ TEST(PixelFilter, UnitAtTheCentreAndZeroAtAndBeyondTheRadius) {
     EXPECT_EQ(f->weight_1d(100.0f), 0.0f);
     EXPECT_EQ(f->weight_1d(std::numeric_limits<float>::quiet_NaN()), 0.0f);
     // At +radius: 0, except the half-open box (1 on (−r, r]), documented.
-    EXPECT_EQ(f->weight_1d(r), f->kind() == PixelFilterKind::box ? 1.0f : 0.0f);
+    EXPECT_EQ(f->weight_1d(r), f->name() == "box" ? 1.0f : 0.0f);
   }
 }
 
 TEST(PixelFilter, SymmetricNonNegativeNonIncreasingAndSeparable) {
   for (const auto& f : all_filters()) {
     const float r = f->radius();
-    SCOPED_TRACE(std::string(pixel_filter_name(f->kind())) + " r=" + std::to_string(r));
+    SCOPED_TRACE(std::string(f->name()) + " r=" + std::to_string(r));
     float previous = f->weight_1d(0.0f);
     for (int k = 1; k < 200; ++k) {
       const float d = r * static_cast<float>(k) / 200.0f;
@@ -68,21 +67,22 @@ TEST(PixelFilter, ShapesAtKnownPoints) {
 }
 
 TEST(PixelFilter, NamesAndSpecs) {
-  for (const PixelFilterKind kind : {PixelFilterKind::box, PixelFilterKind::tent,
-                                     PixelFilterKind::gaussian, PixelFilterKind::blackman_harris}) {
-    EXPECT_EQ(pixel_filter_from_name(pixel_filter_name(kind)), kind);
-    EXPECT_EQ(make_pixel_filter({kind, 1.25f})->kind(), kind);
+  for (const std::string& kind : PixelFilterRegistry::names()) {
+    EXPECT_EQ(make_pixel_filter({kind, 1.25f})->name(), kind);
     EXPECT_EQ(make_pixel_filter({kind, 1.25f})->radius(), 1.25f);
   }
-  EXPECT_EQ(pixel_filter_from_name("mitchell"), std::nullopt);
-  EXPECT_EQ(PixelFilterSpec{}.kind, PixelFilterKind::box);
+  EXPECT_EQ(PixelFilterRegistry::names(),
+            (std::vector<std::string>{"box", "tent", "gaussian", "blackman_harris"}));
+  EXPECT_EQ(PixelFilterRegistry::find("mitchell"), nullptr);
+  EXPECT_THROW(make_pixel_filter({"mitchell", 1.0f}), std::invalid_argument);
+  EXPECT_EQ(PixelFilterSpec{}.name, "box");
   EXPECT_EQ(PixelFilterSpec{}.radius, 0.5f);
 }
 
 TEST(PixelFilter, BadRadiusIsRejected) {
   for (const float r : {0.0f, -1.0f, 65.0f, std::numeric_limits<float>::quiet_NaN(),
                         std::numeric_limits<float>::infinity()}) {
-    EXPECT_THROW(make_pixel_filter({PixelFilterKind::tent, r}), std::invalid_argument) << r;
+    EXPECT_THROW(make_pixel_filter({"tent", r}), std::invalid_argument) << r;
   }
 }
 

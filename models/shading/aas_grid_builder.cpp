@@ -1,0 +1,59 @@
+// Adaptive anisotropic shading (Vaidyanathan et al. 2012): a per-primitive motion-aligned grid
+// from the blur's frequency bounds (MODEL.md §5), its setup computed in counted float so that
+// its cost is reported. A primitive left at 1-px spacings gets the pixel-aligned 1-px DS grid,
+// so an unblurred primitive shades exactly as in DS; one without a usable shading space keeps it
+// too (a reference fallback).
+#include <optional>
+
+#include "models/shading/aas_grid.hpp"
+#include "models/shading/counted_float.hpp"
+#include "models/shading/shading_grid_registry.hpp"
+
+namespace blursim::models {
+namespace {
+
+class AasGridBuilder final : public GridBuilder {
+ public:
+  explicit AasGridBuilder(const GridFrameSettings& s)
+      : camera_(s.aas_camera), params_(s.aas_params), unit_grid_(1.0f) {}
+
+  const ShadingGrid& grid_for(const Triangle5D& tri, const ReferenceTriangle* reference,
+                              GridSetupReport& report) override {
+    report = {};
+    if (!reference) return unit_grid_;
+    AasPrimitive prim;
+    prim.open = tri.open;
+    prim.close = tri.close;
+    prim.moves = tri.moves;
+    prim.defocused = tri.defocused;
+    prim.reference_screen = reference->screen_vertices();
+    const std::uint64_t ops_before = counted_float_ops();
+    const AasSetupT<float> setup = to_float(aas_setup<CountedFloat>(prim, camera_, params_));
+    report.ran = true;
+    report.ops = counted_float_ops() - ops_before;
+    report.d_par = setup.d_par;
+    report.d_perp = setup.d_perp;
+    report.anisotropic = setup.anisotropic;
+    report.motion_fallback = setup.motion_fallback;
+    report.isotropic_fallback = setup.isotropic_fallback;
+    if (setup.d_par == 1.0f && setup.d_perp == 1.0f) return unit_grid_;
+    grid_.emplace(setup);
+    return *grid_;
+  }
+
+ private:
+  AasCamera camera_;
+  AasParams params_;
+  DsGrid unit_grid_;  // the 1-px DS grid of unreduced primitives
+  std::optional<AasGrid> grid_;
+};
+
+std::unique_ptr<GridBuilder> make_aas(const GridFrameSettings& s) {
+  return std::make_unique<AasGridBuilder>(s);
+}
+
+}  // namespace
+
+BLURSIM_REGISTER(ShadingGridRegistry, "aas", 1, &make_aas);
+
+}  // namespace blursim::models

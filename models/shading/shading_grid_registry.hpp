@@ -1,0 +1,48 @@
+// Shading grids by name (config key shading.mode): each grid's file registers a factory of
+// per-frame GridBuilders in ShadingGridRegistry, so a new grid is one new file and one
+// registration (ds_grid_builder.cpp, aas_grid_builder.cpp). `supersample` is not a grid: it
+// shades every sample at its own position and is the reference (MODEL.md §4).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string_view>
+
+#include "models/common/registry.hpp"
+#include "models/geometry/triangle5d.hpp"
+#include "models/shading/aas_setup.hpp"
+#include "models/shading/reference_triangle.hpp"
+#include "models/shading/shading_grid.hpp"
+
+namespace blursim::models {
+
+inline constexpr std::string_view kSupersampleMode = "supersample";
+
+// What any grid may need, fixed for a frame.
+struct GridFrameSettings {
+  float ds_spacing = 1.0f;  // shading.ds_spacing, px
+  AasCamera aas_camera;     // the frame constants of the AAS setup
+  AasParams aas_params;     // its bounds and clamps
+};
+
+// What a grid's per-primitive setup did, for the aas.* statistics and the timed setup unit.
+struct GridSetupReport {
+  bool ran = false;        // a counted per-primitive setup ran (AAS)
+  std::uint64_t ops = 0;   // its arithmetic operations
+  float d_par = 1.0f, d_perp = 1.0f;
+  bool anisotropic = false, motion_fallback = false, isotropic_fallback = false;
+};
+
+class GridBuilder {
+ public:
+  virtual ~GridBuilder() = default;
+  // The grid of one primitive, valid until the next call. `reference` is its shading space, or
+  // nullptr when it has none (a fallback: shading at each sample's own position).
+  virtual const ShadingGrid& grid_for(const Triangle5D& tri, const ReferenceTriangle* reference,
+                                      GridSetupReport& report) = 0;
+};
+
+using GridFactory = std::unique_ptr<GridBuilder> (*)(const GridFrameSettings&);
+using ShadingGridRegistry = Registry<GridFactory>;
+
+}  // namespace blursim::models

@@ -1,0 +1,40 @@
+#include "sim/pipeline/model_settings.hpp"
+
+namespace blursim::pipeline {
+
+models::EffectSwitches effect_switches(const config::RunConfig& c, const traces::Frame& f) {
+  auto pick = [](config::EffectMode m, bool scene_has) {
+    return m == config::EffectMode::on || (m == config::EffectMode::automatic && scene_has);
+  };
+  models::EffectSwitches e;
+  e.motion = pick(c.effects.motion, f.effects.motion);
+  e.defocus = pick(c.effects.defocus, f.effects.defocus);
+  e.force_general =
+      c.effects.motion == config::EffectMode::on || c.effects.defocus == config::EffectMode::on;
+  return e;
+}
+
+models::PatternSettings pattern_settings(const config::RunConfig& c, const traces::Frame& f,
+                                         std::uint32_t spp) {
+  models::PatternSettings p;
+  p.kind = c.sampling.pattern;
+  p.seed = c.seed;
+  p.spp = spp;
+  p.shutter = c.sampling.shutter_shape.value_or(f.shutter.shape);
+  p.shutter_taper = c.sampling.shutter_shape ? static_cast<float>(c.sampling.shutter_taper)
+                                             : f.shutter.taper;
+  p.aperture = c.sampling.aperture_shape.value_or(f.shutter.aperture_shape);
+  p.aperture_taper = c.sampling.aperture_shape ? static_cast<float>(c.sampling.aperture_taper)
+                                               : f.shutter.aperture_taper;
+  p.t_ref = static_cast<float>(c.shading.t_ref);
+  return p;
+}
+
+PixelFilterSpec filter_spec(const config::RunConfig& c) {
+  PixelFilterSpec spec;
+  spec.name = c.resolve.filter;
+  spec.radius = static_cast<float>(c.resolve.radius);
+  return spec;
+}
+
+}  // namespace blursim::pipeline

@@ -1,0 +1,25 @@
+// The run config (and the trace, where a key defers to it) as the settings the models take:
+// the one place where config values are translated for models/.
+#pragma once
+
+#include <cstdint>
+
+#include "models/geometry/triangle5d.hpp"
+#include "models/raster/sample_pattern.hpp"
+#include "models/resolve/pixel_filter.hpp"
+#include "sim/config/run_config.hpp"
+#include "traces/format/trace.hpp"
+
+namespace blursim::pipeline {
+
+// Which effects the frame simulates (MODEL.md §10): `auto` follows what the frame carries.
+models::EffectSwitches effect_switches(const config::RunConfig& c, const traces::Frame& f);
+
+// The sample pattern of `spp` samples per pixel. sampling.shutter_shape / aperture_shape
+// `scene` take the trace's shape and taper; a named shape uses sampling.*_taper.
+models::PatternSettings pattern_settings(const config::RunConfig& c, const traces::Frame& f,
+                                         std::uint32_t spp);
+
+PixelFilterSpec filter_spec(const config::RunConfig& c);
+
+}  // namespace blursim::pipeline

@@ -1,0 +1,51 @@
+#include "sim/pipeline/sample_buffers.hpp"
+
+#include <limits>
+#include <span>
+
+#include "models/raster/bounds.hpp"
+
+namespace blursim::pipeline {
+
+FrameStats::FrameStats(stats::Registry& r)
+    : frames(r.counter("frame.count", "frames", "frames rendered")),
+      pixels(r.counter("frame.pixels", "px", "W·H, summed over frames")),
+      spp(r.counter("frame.spp", "samples", "visibility samples per pixel")),
+      samples(r.counter("frame.samples", "samples", "W·H·spp, summed over frames")),
+      effects_motion(r.counter("frame.effects.motion", "frames",
+                               "frames in which motion blur is simulated (time is sampled)")),
+      effects_defocus(r.counter("frame.effects.defocus", "frames",
+                                "frames in which defocus blur is simulated (the lens is sampled)")) {}
+
+SampleBuffers::SampleBuffers(std::uint32_t w, std::uint32_t h, std::uint32_t n_spp,
+                             const models::PatternSettings& pattern_settings,
+                             const models::EffectSwitches& effects, const glm::vec4& background,
+                             FrameStats& stats)
+    : width(w), height(h), spp(n_spp) {
+  const std::size_t n = std::size_t{w} * h * n_spp;
+  samples.resize(n);
+  const models::SamplePattern pattern(pattern_settings);
+  const models::SampleDims dims{effects.motion, effects.defocus};
+  for (std::uint32_t y = 0; y < h; ++y)
+    for (std::uint32_t x = 0; x < w; ++x)
+      pattern.pixel_samples(x, y, dims,
+                            std::span<models::Sample5D>(&samples[index(x, y) * n_spp], n_spp));
+  bins.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    bins[i] = {static_cast<std::uint8_t>(models::TriangleBounds::time_bin(samples[i].t)),
+               static_cast<std::uint8_t>(models::TriangleBounds::lens_bin(samples[i].u) +
+                                         models::kLensBins *
+                                             models::TriangleBounds::lens_bin(samples[i].v))};
+  depth.assign(n, std::numeric_limits<float>::infinity());
+  colour.assign(n, background);
+  heat.assign(std::size_t{w} * h, 0.0f);
+  counts.assign(std::size_t{w} * h, 0.0f);
+  stats.frames.add(1);
+  if (stats.frames.value() == 1) stats.spp.add(n_spp);
+  stats.pixels.add(std::uint64_t{w} * h);
+  stats.samples.add(n);
+  stats.effects_motion.add(effects.motion ? 1 : 0);
+  stats.effects_defocus.add(effects.defocus ? 1 : 0);
+}
+
+}  // namespace blursim::pipeline

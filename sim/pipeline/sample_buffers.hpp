@@ -1,0 +1,55 @@
+// One frame's per-sample state: the visibility samples of every pixel, their skip bins, the
+// depth buffer and the sample colours, plus the per-pixel heat and sample-count maps. The
+// raster loop fills them, the resolve reads them.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "models/geometry/triangle5d.hpp"
+#include "models/raster/sample_pattern.hpp"
+#include "sim/kernel/stats.hpp"
+
+namespace blursim::pipeline {
+
+// frame.*: the frames and their sizes (MODEL.md §8).
+struct FrameStats {
+  explicit FrameStats(stats::Registry& r);
+  stats::Counter& frames;
+  stats::Counter& pixels;
+  stats::Counter& spp;
+  stats::Counter& samples;
+  stats::Counter& effects_motion;
+  stats::Counter& effects_defocus;
+};
+
+struct SampleBins {
+  std::uint8_t t;   // TriangleBounds::time_bin
+  std::uint8_t uv;  // lens_bin(u) + kLensBins · lens_bin(v)
+};
+
+struct SampleBuffers {
+  // Draws the pattern of every pixel (only the dimensions `effects` simulates) and counts the
+  // frame in `stats`.
+  SampleBuffers(std::uint32_t width, std::uint32_t height, std::uint32_t spp,
+                const models::PatternSettings& pattern, const models::EffectSwitches& effects,
+                const glm::vec4& background, FrameStats& stats);
+
+  std::size_t index(std::uint32_t px, std::uint32_t py) const {
+    return std::size_t{py} * width + px;
+  }
+
+  std::uint32_t width, height, spp;
+  std::vector<models::Sample5D> samples;  // pixel-major: (y·W + x)·spp + s
+  // The skip test of every triangle and tile reads only the bins, so they are found once and
+  // kept apart from the samples: a skipped sample then costs two bytes of memory traffic.
+  std::vector<SampleBins> bins;
+  std::vector<float> depth;
+  std::vector<glm::vec4> colour;
+  std::vector<float> heat;    // per pixel: shader invocations attributed to the pixel that missed
+  std::vector<float> counts;  // per pixel: covered samples
+};
+
+}  // namespace blursim::pipeline

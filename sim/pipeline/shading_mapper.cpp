@@ -1,0 +1,389 @@
+#include "sim/pipeline/shading_mapper.hpp"
+
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <string>
+
+#include "models/cache/split_mix64.hpp"
+#include "models/shading/filter_spectrum.hpp"
+#include "sim/kernel/errors.hpp"
+#include "sim/pipeline/model_settings.hpp"
+
+namespace blursim::pipeline {
+
+ShadingStats::ShadingStats(stats::Registry& r)
+    : lookups(r.counter("shading.lookups", "samples",
+                        "shading requests: samples that passed the depth test")),
+      quads_shaded(r.counter("shading.quads_shaded", "quads",
+                             "2×2 quads sent to the shaders (cache misses; in supersample mode, "
+                             "shaded samples / 4 rounded up)")),
+      invocations(r.counter("shading.invocations", "lanes",
+                            "shader invocations = 4·quads_shaded (supersample: shaded samples)")),
+      rate(r.value("shading.rate", "invocations/px", "shading.invocations / frame.pixels")),
+      unique_quads(r.counter("shading.unique_quads", "quads", "distinct quad keys requested")),
+      reshade_factor(r.value("shading.reshade_factor", "1",
+                             "quads_shaded / unique_quads: 1 means no quad was shaded twice")),
+      helper_lanes(r.counter("shading.helper_lanes", "lanes",
+                             "shaded lanes whose cell centre lies outside the primitive")),
+      ref_fallbacks(r.counter("shading.ref_fallbacks", "triangles",
+                              "triangles with a vertex behind the near plane at every reference "
+                              "time: shaded at each sample's own position")),
+      ref_time_moved(r.counter("shading.ref_time_moved", "triangles",
+                               "triangles whose reference time moved from t_ref to a shutter end "
+                               "because a vertex was behind the near plane at t_ref")),
+      cache_hits(r.counter("cache.hits", "lookups", "lookups that found a valid entry")),
+      cache_hits_pending(r.counter("cache.hits_pending", "lookups",
+                                   "lookups that found the quad being shaded (no new shading)")),
+      cache_misses(r.counter("cache.misses", "lookups", "lookups that allocated and shaded a quad")),
+      cache_evictions(r.counter("cache.evictions", "entries", "valid entries replaced")),
+      cache_hit_rate(r.value("cache.hit_rate", "1", "(hits + hits_pending) / lookups")),
+      aas_primitives(r.counter("aas.primitives", "triangles",
+                               "triangles given an AAS grid (aas mode; not culled before shading)")),
+      aas_anisotropic(r.counter("aas.anisotropic", "triangles",
+                                "AAS triangles whose spacings differ along and across the motion "
+                                "(their grid follows the motion direction)")),
+      aas_spacing_par(r.histogram("aas.spacing_par", "px",
+                                  "AAS cell spacing d∥ along the motion, per triangle", 1.0, 65.0,
+                                  128)),
+      aas_spacing_perp(r.histogram("aas.spacing_perp", "px",
+                                   "AAS cell spacing d⊥ across the motion, per triangle", 1.0,
+                                   65.0, 128)),
+      aas_motion_fallbacks(r.counter("aas.motion_fallbacks", "triangles",
+                                     "moving AAS triangles with a vertex at or behind the near "
+                                     "plane at t = 0 or 1: no motion reduction")),
+      aas_isotropic_fallbacks(r.counter("aas.isotropic_fallbacks", "triangles",
+                                        "moving AAS triangles whose hull of vertex motions "
+                                        "contains 0 (rotation, zoom): no common direction, no "
+                                        "motion reduction")),
+      aas_setup_ops(r.counter("aas.setup_ops", "operations",
+                              "arithmetic operations of the AAS setup (+ − × ÷ √ min max abs "
+                              "compare), summed over triangles")),
+      aas_setup_ops_per_triangle(r.value("aas.setup_ops_per_triangle", "operations/triangle",
+                                         "aas.setup_ops / aas.primitives (the paper quotes "
+                                         "about 100)")) {}
+
+namespace {
+
+double ratio(std::uint64_t a, std::uint64_t b) {
+  return b ? static_cast<double>(a) / static_cast<double>(b)
+           : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+void ShadingStats::finish() {
+  rate.set(ratio(invocations.value(), pixels ? pixels->value() : 0));
+  reshade_factor.set(ratio(quads_shaded.value(), unique_quads.value()));
+  aas_setup_ops_per_triangle.set(ratio(aas_setup_ops.value(), aas_primitives.value()));
+  cache_hit_rate.set(ratio(cache_hits.value() + cache_hits_pending.value(), lookups.value()));
+}
+
+// The shaded colours of recently shaded quads, so that a cache hit can return the colour the
+// miss computed. It is only a speed-up of the simulator: shading is a pure function of the key,
+// so a quad not found here is shaded again without being counted.
+struct ShadingMapper::ColourMemo {
+  ColourMemo() : slots(1u << 16) {}
+  const std::array<glm::vec4, 4>* find(const QuadKey& k) const {
+    const Slot& s = slots[index(k)];
+    return s.used && s.key == k ? &s.lanes : nullptr;
+  }
+  void put(const QuadKey& k, const std::array<glm::vec4, 4>& lanes) {
+    slots[index(k)] = {k, lanes, true};
+  }
+
+  struct Slot {
+    QuadKey key;
+    std::array<glm::vec4, 4> lanes;
+    bool used = false;
+  };
+  std::size_t index(const QuadKey& k) const { return quad_key_hash(k) & (slots.size() - 1); }
+  std::vector<Slot> slots;
+};
+
+// The distinct quads one triangle looked up (shading.unique_quads): an open-addressing set of
+// (qx, qy), emptied per triangle by a new generation rather than by clearing, so that a small
+// triangle costs what it inserts, not the table's size.
+struct ShadingMapper::QuadSet {
+  QuadSet() : slots(1024) {}
+  void clear() {
+    ++generation;
+    size = 0;
+  }
+  void insert(std::int32_t qx, std::int32_t qy) {
+    const std::uint64_t key = (std::uint64_t{static_cast<std::uint32_t>(qx)} << 32) |
+                              static_cast<std::uint32_t>(qy);
+    if (place(key)) ++size;
+    if (2 * size > slots.size()) grow();
+  }
+
+  struct Slot {
+    std::uint64_t key = 0;
+    std::uint64_t generation = 0;  // the slot holds a key of this triangle iff = generation
+  };
+  // False when the key is already in.
+  bool place(std::uint64_t key) {
+    const std::size_t mask = slots.size() - 1;
+    for (std::size_t i = splitmix64_mix(key) & mask;; i = (i + 1) & mask) {
+      Slot& s = slots[i];
+      if (s.generation != generation) {
+        s = {key, generation};
+        return true;
+      }
+      if (s.key == key) return false;
+    }
+  }
+  void grow() {
+    std::vector<Slot> old(slots.size() * 2);
+    old.swap(slots);
+    for (const Slot& s : old)
+      if (s.generation == generation) place(s.key);
+  }
+  std::vector<Slot> slots;
+  std::uint64_t generation = 1;
+  std::size_t size = 0;
+};
+
+namespace {
+
+const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::hit: return "hit";
+    case Outcome::hit_pending: return "hit_pending";
+    case Outcome::miss: return "miss";
+    case Outcome::stall: return "stall";
+  }
+  return "?";
+}
+
+SortLastConfig cache_config(const config::RunConfig& c) {
+  SortLastConfig s;
+  s.units = static_cast<std::uint32_t>(c.cache.raster_units);
+  s.tile_px = static_cast<std::uint32_t>(c.cache.unit_tile_px);
+  s.cache.capacity = static_cast<std::uint32_t>(c.cache.capacity_quads);
+  s.cache.ways = static_cast<std::uint32_t>(c.cache.ways);
+  s.cache.policy = c.cache.policy == "plru" ? ReplacementPolicyKind::tree_plru
+                                            : parse_replacement_policy(c.cache.policy);
+  s.cache.seed = c.seed;
+  s.cache.functional = true;  // each quad is shaded at once: no pending entries without timing
+  return s;
+}
+
+// The frame constants of the AAS setup (MODEL.md §5). The CoC scale is the smaller of the two
+// axes' so the bound holds on both; with the lens not simulated there is no defocus reduction.
+models::AasCamera aas_camera(const traces::Frame& f, const models::Viewport& vp, bool defocus) {
+  models::AasCamera cam;
+  cam.width = vp.width;
+  cam.height = vp.height;
+  cam.focus = f.camera.focus_distance > 0.0f ? f.camera.focus_distance : 1.0f;
+  cam.near = f.camera.near;
+  if (defocus && f.camera.lens_radius > 0.0f)
+    cam.coc_scale = std::min(std::fabs(0.5f * vp.width * f.camera.proj_x),
+                             std::fabs(0.5f * vp.height * f.camera.proj_y)) *
+                    f.camera.lens_radius;
+  return cam;
+}
+
+models::AasParams aas_params(const config::RunConfig& c, const traces::Frame& f) {
+  const models::PatternSettings p = pattern_settings(c, f, 1);
+  const models::FilterBounds b = models::filter_bounds(p.shutter, p.shutter_taper, p.aperture,
+                                                       p.aperture_taper, c.aas.epsilon);
+  models::AasParams a;
+  a.f_shutter = static_cast<float>(b.f_shutter);
+  a.f_aperture = static_cast<float>(b.f_aperture);
+  a.max_spacing = static_cast<float>(c.aas.max_spacing);
+  return a;
+}
+
+std::unique_ptr<models::GridBuilder> make_grids(const config::RunConfig& c,
+                                                const traces::Frame& f, models::Viewport vp,
+                                                bool defocus) {
+  if (c.shading.mode == models::kSupersampleMode) return nullptr;
+  const auto* entry = models::ShadingGridRegistry::find(c.shading.mode);
+  if (!entry)
+    throw UsageError("shading.mode: no shading grid is registered as `" + c.shading.mode + "`");
+  models::GridFrameSettings s;
+  s.ds_spacing = static_cast<float>(c.shading.ds_spacing);
+  s.aas_camera = aas_camera(f, vp, defocus);
+  s.aas_params = aas_params(c, f);
+  return entry->factory(s);
+}
+
+}  // namespace
+
+ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Frame& frame,
+                             models::Viewport viewport, bool defocus, ShadingStats& stats,
+                             std::ostream* cache_trace, WorkObserver* observer)
+    : f_(frame),
+      st_(stats),
+      cache_trace_(cache_trace),
+      observer_(observer),
+      viewport_(viewport),
+      t_ref_(static_cast<float>(config.shading.t_ref)),
+      grids_(make_grids(config, frame, viewport, defocus)),
+      caches_(cache_config(config)),
+      memo_(std::make_unique<ColourMemo>()),
+      triangle_quads_(std::make_unique<QuadSet>()) {
+  for (const auto& t : frame.textures) textures_.emplace_back(t);
+}
+
+ShadingMapper::~ShadingMapper() = default;
+
+std::uint64_t ShadingMapper::begin_triangle(std::uint32_t di, std::uint32_t ti,
+                                            const models::Triangle5D& tri, float near) {
+  draw_ = &f_.draws[di];
+  draw_index_ = di;
+  triangle_ = ti;
+  counted_fallback_ = false;
+  triangle_quads_->clear();
+  // The reference projection of MODEL.md §4: at t_ref, else at a shutter end where every vertex
+  // is beyond the near plane (moving triangles only), else none (fallback).
+  ref_.emplace(tri, t_ref_, near, viewport_);
+  if (!ref_->valid() && tri.moves) {
+    for (float t : {0.0f, 1.0f}) {
+      models::ReferenceTriangle alt(tri, t, near, viewport_);
+      if (alt.valid()) {
+        st_.ref_time_moved.add(1);
+        ref_.emplace(alt);
+        break;
+      }
+    }
+  }
+  if (!ref_->valid()) ref_.reset();
+  std::uint64_t ops = 0;
+  if (grids_) {
+    models::GridSetupReport report;
+    grid_ = &grids_->grid_for(tri, ref_ ? &*ref_ : nullptr, report);
+    if (report.ran) {
+      ops = report.ops;
+      st_.aas_setup_ops.add(report.ops);
+      st_.aas_primitives.add(1);
+      st_.aas_spacing_par.sample(report.d_par);
+      st_.aas_spacing_perp.sample(report.d_perp);
+      if (report.anisotropic) st_.aas_anisotropic.add(1);
+      if (report.motion_fallback) st_.aas_motion_fallbacks.add(1);
+      if (report.isotropic_fallback) st_.aas_isotropic_fallbacks.add(1);
+    }
+  }
+  ctx_ = {};
+  ctx_.material = &f_.materials[draw_->material];
+  const std::int32_t tex = ctx_.material->base_color_texture;
+  ctx_.base_texture = tex >= 0 ? &textures_[static_cast<std::size_t>(tex)] : nullptr;
+  ctx_.light = &f_.light;
+  return ops;
+}
+
+void ShadingMapper::end_triangle() {
+  // Keys name their primitive, so the frame's distinct keys are the sum over triangles.
+  st_.unique_quads.add(triangle_quads_->size);
+}
+
+void ShadingMapper::end_frame() {
+  // The cache counters are the caches' own; copy them once per frame.
+  const MemoCacheCounters cc = caches_.total_counters();
+  st_.cache_hits.add(cc.hits);
+  st_.cache_hits_pending.add(cc.hits_pending);
+  st_.cache_misses.add(cc.misses);
+  st_.cache_evictions.add(cc.evictions);
+}
+
+QuadLane ShadingMapper::lane_at(const std::array<float, 3>& b) const {
+  QuadLane lane;
+  lane.normal = glm::vec3(0.0f);
+  lane.uv = glm::vec2(0.0f);
+  lane.vertex_color = glm::vec4(0.0f);
+  for (int k = 0; k < 3; ++k) {
+    const auto& v = draw_->vertices[draw_->indices[triangle_ * 3 + static_cast<std::uint32_t>(k)]];
+    const float w = b[static_cast<std::size_t>(k)];
+    lane.normal += w * v.normal;
+    lane.uv += w * v.uv;
+    lane.vertex_color += w * v.color;
+  }
+  return lane;
+}
+
+glm::vec4 ShadingMapper::shade(const models::SampleHit& hit, std::uint32_t px, std::uint32_t py,
+                               glm::vec2 own_position, std::size_t pixel,
+                               std::vector<float>& heat) {
+  if (!ref_ && !counted_fallback_) {
+    st_.ref_fallbacks.add(1);
+    counted_fallback_ = true;
+  }
+  return grids_ ? shade_through_cache(hit, px, py, own_position, pixel, heat) : shade_sample(hit);
+}
+
+// Supersampled shading (the reference): the sample's own surface point, 1-px derivatives.
+glm::vec4 ShadingMapper::shade_sample(const models::SampleHit& hit) {
+  st_.invocations.add(1);
+  if (observer_)
+    observer_->lookup(LookupWork{0, QuadKey{}, Outcome::miss, ctx_.material->alu_ops_per_quad, 1});
+  std::array<QuadLane, 4> lanes;
+  lanes[0] = lane_at(hit.b);
+  lanes[1] = lanes[2] = lanes[3] = lanes[0];
+  if (ref_) {
+    const glm::vec2 x0 = ref_->shading_position(hit.b);
+    bool inside = false;
+    lanes[1] = lane_at(ref_->barycentrics_at(x0 + glm::vec2(1, 0), inside));
+    lanes[2] = lane_at(ref_->barycentrics_at(x0 + glm::vec2(0, 1), inside));
+  }
+  ShadeInput in;
+  in.normal = lanes[0].normal;
+  in.uv = lanes[0].uv;
+  in.vertex_color = lanes[0].vertex_color;
+  const QuadDerivatives d = quad_derivatives(lanes);
+  in.duv_dx = d.duv_dx;
+  in.duv_dy = d.duv_dy;
+  return ::blursim::shade(in, ctx_);
+}
+
+// Decoupled sampling: the sample's shading-space point picks a cell of the primitive's grid;
+// its quad is looked up in the memoization cache and shaded on a miss.
+glm::vec4 ShadingMapper::shade_through_cache(const models::SampleHit& hit, std::uint32_t px,
+                                             std::uint32_t py, glm::vec2 own_position,
+                                             std::size_t pixel, std::vector<float>& heat) {
+  const glm::vec2 x0 = ref_ ? ref_->shading_position(hit.b) : own_position;
+  const models::Cell cell = grid_->cell_of(x0);
+  const QuadKey key = models::quad_key(draw_index_, triangle_, cell);
+  triangle_quads_->insert(key.qx, key.qy);
+  // unit_of divides: once per lookup, not once per use.
+  const std::uint32_t unit = caches_.unit_of(px, py);
+  const Outcome outcome = caches_.unit_cache(unit).lookup(key);
+  if (cache_trace_) {
+    *cache_trace_ << key.draw << ',' << key.triangle << ',' << key.qx << ',' << key.qy << ','
+                  << unit << ',' << caches_.unit_cache(unit).set_of(key) << ','
+                  << outcome_name(outcome) << '\n';
+  }
+  if (observer_)
+    observer_->lookup(LookupWork{unit, key, outcome, ctx_.material->alu_ops_per_quad, 4});
+  const std::array<glm::vec4, 4>* lanes = memo_->find(key);
+  if (outcome == Outcome::miss) {
+    st_.quads_shaded.add(1);
+    st_.invocations.add(4);
+    heat[pixel] += 4.0f;
+  }
+  if (outcome == Outcome::miss || !lanes) {
+    memo_->put(key, shade_quad_of(hit, key, outcome == Outcome::miss));
+    lanes = memo_->find(key);
+  }
+  return (*lanes)[static_cast<std::size_t>(models::lane_of(cell))];
+}
+
+std::array<glm::vec4, 4> ShadingMapper::shade_quad_of(const models::SampleHit& hit,
+                                                      const QuadKey& key, bool count) {
+  std::array<QuadLane, 4> lanes;
+  for (int l = 0; l < 4; ++l) {
+    if (ref_) {
+      bool inside = false;
+      const auto b = ref_->barycentrics_at(
+          grid_->cell_center(models::lane_cell(key.qx, key.qy, l)), inside);
+      lanes[static_cast<std::size_t>(l)] = lane_at(b);
+      if (count && !inside) st_.helper_lanes.add(1);
+    } else {
+      // No usable shading space: every lane takes the attributes of the sample that missed.
+      lanes[static_cast<std::size_t>(l)] = lane_at(hit.b);
+    }
+  }
+  return shade_quad(lanes, ctx_);
+}
+
+}  // namespace blursim::pipeline

@@ -1,0 +1,129 @@
+// The shading side of the functional pipeline (MODEL.md §4, §6): per triangle, its shading space
+// (the reference projection) and its shading grid from the registered grid of shading.mode; per
+// sample that passed the depth test, its colour: shaded at its own position (supersample), or
+// looked up by quad key in the memoization caches and shaded on a miss (DS, AAS, ...).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include "models/cache/sort_last_caches.hpp"
+#include "models/geometry/triangle5d.hpp"
+#include "models/raster/coverage.hpp"
+#include "models/shaders/mip_texture.hpp"
+#include "models/shaders/shader.hpp"
+#include "models/shading/reference_triangle.hpp"
+#include "models/shading/shading_grid_registry.hpp"
+#include "sim/config/run_config.hpp"
+#include "sim/kernel/stats.hpp"
+#include "sim/pipeline/work_observer.hpp"
+#include "traces/format/trace.hpp"
+
+namespace blursim::pipeline {
+
+// shading.*, cache.* and aas.* (MODEL.md §8).
+struct ShadingStats {
+  explicit ShadingStats(stats::Registry& r);
+  // The ratios, once every frame is rendered.
+  void finish();
+
+  stats::Counter& lookups;
+  stats::Counter& quads_shaded;
+  stats::Counter& invocations;
+  stats::Value& rate;
+  stats::Counter& unique_quads;
+  stats::Value& reshade_factor;
+  stats::Counter& helper_lanes;
+  stats::Counter& ref_fallbacks;
+  stats::Counter& ref_time_moved;
+
+  stats::Counter& cache_hits;
+  stats::Counter& cache_hits_pending;
+  stats::Counter& cache_misses;
+  stats::Counter& cache_evictions;
+  stats::Value& cache_hit_rate;
+
+  stats::Counter& aas_primitives;
+  stats::Counter& aas_anisotropic;
+  stats::Histogram& aas_spacing_par;
+  stats::Histogram& aas_spacing_perp;
+  stats::Counter& aas_motion_fallbacks;
+  stats::Counter& aas_isotropic_fallbacks;
+  stats::Counter& aas_setup_ops;
+  stats::Value& aas_setup_ops_per_triangle;
+
+  // frame.pixels, for shading.rate.
+  const stats::Counter* pixels = nullptr;
+};
+
+class ShadingMapper {
+ public:
+  // Throws UsageError when shading.mode names no registered grid.
+  ShadingMapper(const config::RunConfig& config, const traces::Frame& frame,
+                models::Viewport viewport, bool defocus, ShadingStats& stats,
+                std::ostream* cache_trace, WorkObserver* observer);
+  ~ShadingMapper();
+
+  bool supersample() const { return !grids_; }
+  // The raster unit of pixel (px, py) (sort-last: screen tiles interleaved over the units).
+  std::uint32_t unit_of(std::uint32_t px, std::uint32_t py) const {
+    return caches_.unit_of(px, py);
+  }
+
+  // A triangle that will be rasterized: finds its shading space and grid. Returns the counted
+  // operations of its grid setup (0 for grids without one).
+  std::uint64_t begin_triangle(std::uint32_t draw, std::uint32_t triangle,
+                               const models::Triangle5D& tri, float near);
+  // The colour of a sample of the current triangle that passed the depth test. `pixel` indexes
+  // `heat`; `own_position` is the sample's screen position (for a triangle with no shading space).
+  glm::vec4 shade(const models::SampleHit& hit, std::uint32_t px, std::uint32_t py,
+                  glm::vec2 own_position, std::size_t pixel, std::vector<float>& heat);
+  // Samples that passed the depth test in a tile (shading.lookups), counted once per tile.
+  void count_lookups(std::uint32_t n) { st_.lookups.add(n); }
+  // The current triangle's distinct quads (shading.unique_quads).
+  void end_triangle();
+  // The caches' counters into the statistics, once per frame.
+  void end_frame();
+
+ private:
+  struct QuadSet;
+  struct ColourMemo;
+
+  // The lanes' attributes at barycentrics b of the current triangle.
+  QuadLane lane_at(const std::array<float, 3>& b) const;
+  glm::vec4 shade_sample(const models::SampleHit& hit);
+  glm::vec4 shade_through_cache(const models::SampleHit& hit, std::uint32_t px, std::uint32_t py,
+                                glm::vec2 own_position, std::size_t pixel,
+                                std::vector<float>& heat);
+  std::array<glm::vec4, 4> shade_quad_of(const models::SampleHit& hit, const QuadKey& key,
+                                         bool count);
+
+  const traces::Frame& f_;
+  ShadingStats& st_;
+  std::ostream* cache_trace_;
+  WorkObserver* observer_;
+  models::Viewport viewport_;
+  float t_ref_;
+  std::unique_ptr<models::GridBuilder> grids_;  // null in supersample mode
+  SortLastCaches caches_;
+  std::unique_ptr<ColourMemo> memo_;
+  std::unique_ptr<QuadSet> triangle_quads_;  // this triangle's requests
+  std::vector<MipTexture> textures_;
+
+  // The current triangle.
+  const traces::Draw* draw_ = nullptr;
+  std::uint32_t draw_index_ = 0, triangle_ = 0;
+  ShadeContext ctx_;
+  std::optional<models::ReferenceTriangle> ref_;  // its shading space, if it has one
+  const models::ShadingGrid* grid_ = nullptr;
+  bool counted_fallback_ = false;
+};
+
+}  // namespace blursim::pipeline
