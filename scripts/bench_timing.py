@@ -23,8 +23,10 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 STAGES = ["input_assembler", "setup", "rasterizer", "depth", "mapper", "shader_array", "rop"]
-MODES = {"DS 1k": ["shading.mode=ds", "cache.capacity_quads=1024"],
-         "AAS 64": ["shading.mode=aas", "cache.capacity_quads=64"]}
+MODES = {
+    "DS 1k": ["shading.mode=ds", "cache.capacity_quads=1024"],
+    "AAS 64": ["shading.mode=aas", "cache.capacity_quads=64"],
+}
 
 
 def stat(stats: dict, dotted: str):
@@ -35,8 +37,16 @@ def stat(stats: dict, dotted: str):
 
 
 def run(binary: Path, scene: str, sets: list[str], out: Path) -> dict:
-    cmd = [str(binary), "run", str(ROOT / "configs/ds_1k.yaml"), "-q", "--out", str(out),
-           "--set", f"scene={ROOT / 'traces/scenes' / (scene + '.yaml')}"]
+    cmd = [
+        str(binary),
+        "run",
+        str(ROOT / "configs/ds_1k.yaml"),
+        "-q",
+        "--out",
+        str(out),
+        "--set",
+        f"scene={ROOT / 'traces/scenes' / (scene + '.yaml')}",
+    ]
     for s in sets:
         cmd += ["--set", s]
     done = subprocess.run(cmd, capture_output=True, text=True, check=False)
@@ -62,35 +72,50 @@ def main() -> int:
                 walls = {}
                 for timing in ("functional", "cycle"):
                     print(f"  {scene}, {mode}, {timing} ...", file=sys.stderr, flush=True)
-                    s = run(args.binary, scene, size + sets + [f"timing.mode={timing}"],
-                            Path(tmp) / f"{scene}-{mode}-{timing}".replace(" ", ""))
+                    s = run(
+                        args.binary,
+                        scene,
+                        size + sets + [f"timing.mode={timing}"],
+                        Path(tmp) / f"{scene}-{mode}-{timing}".replace(" ", ""),
+                    )
                     walls[timing] = stat(s, "sim.wall_seconds")
                     if timing == "cycle":
                         cycle = s
                 total = stat(cycle, "cycles.total")
                 estimate = stat(cycle, "cycles.estimate")
-                rows.append({
-                    "scene": scene, "mode": mode, "cycles": total,
-                    "frame_time_ms": stat(cycle, "frame_time_ms"),
-                    "bottleneck": STAGES[int(stat(cycle, "cycles.bottleneck"))],
-                    "bottleneck_busy": stat(cycle, "cycles.bottleneck_share"),
-                    "cycles_per_second": stat(cycle, "sim.cycles_per_second"),
-                    "events_per_second": stat(cycle, "sim.events") / walls["cycle"],
-                    "wall_functional_s": walls["functional"], "wall_cycle_s": walls["cycle"],
-                    "wall_ratio": walls["cycle"] / walls["functional"],
-                    "estimate": estimate, "total_over_estimate": total / estimate,
-                    "sample_tests": stat(cycle, "raster.sample_tests"),
-                    "quads_shaded": stat(cycle, "shading.quads_shaded")})
+                rows.append(
+                    {
+                        "scene": scene,
+                        "mode": mode,
+                        "cycles": total,
+                        "frame_time_ms": stat(cycle, "frame_time_ms"),
+                        "bottleneck": STAGES[int(stat(cycle, "cycles.bottleneck"))],
+                        "bottleneck_busy": stat(cycle, "cycles.bottleneck_share"),
+                        "cycles_per_second": stat(cycle, "sim.cycles_per_second"),
+                        "events_per_second": stat(cycle, "sim.events") / walls["cycle"],
+                        "wall_functional_s": walls["functional"],
+                        "wall_cycle_s": walls["cycle"],
+                        "wall_ratio": walls["cycle"] / walls["functional"],
+                        "estimate": estimate,
+                        "total_over_estimate": total / estimate,
+                        "sample_tests": stat(cycle, "raster.sample_tests"),
+                        "quads_shaded": stat(cycle, "shading.quads_shaded"),
+                    }
+                )
     print(f"\n{width}x{height}, {args.spp} spp, timing.* defaults (`blursim info`)\n")
-    print("| scene | mode | cycles | frame ms | bottleneck (busy) | Mcycles/s | Mevents/s "
-          "| wall functional | wall cycle | cycle/functional | total/estimate |")
+    print(
+        "| scene | mode | cycles | frame ms | bottleneck (busy) | Mcycles/s | Mevents/s "
+        "| wall functional | wall cycle | cycle/functional | total/estimate |"
+    )
     print("| --- | --- | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: |")
     for r in rows:
-        print(f"| {r['scene']} | {r['mode']} | {r['cycles']:,} | {r['frame_time_ms']:.3f} "
-              f"| {r['bottleneck']} ({100 * r['bottleneck_busy']:.0f}%) "
-              f"| {r['cycles_per_second'] / 1e6:.3f} | {r['events_per_second'] / 1e6:.2f} "
-              f"| {r['wall_functional_s']:.2f} s | {r['wall_cycle_s']:.2f} s "
-              f"| {r['wall_ratio']:.3f} | {r['total_over_estimate']:.4f} |")
+        print(
+            f"| {r['scene']} | {r['mode']} | {r['cycles']:,} | {r['frame_time_ms']:.3f} "
+            f"| {r['bottleneck']} ({100 * r['bottleneck_busy']:.0f}%) "
+            f"| {r['cycles_per_second'] / 1e6:.3f} | {r['events_per_second'] / 1e6:.2f} "
+            f"| {r['wall_functional_s']:.2f} s | {r['wall_cycle_s']:.2f} s "
+            f"| {r['wall_ratio']:.3f} | {r['total_over_estimate']:.4f} |"
+        )
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(rows, indent=2) + "\n", encoding="utf-8")

@@ -13,11 +13,13 @@ import shutil
 from collections.abc import Mapping
 from pathlib import Path
 
+from blursim.errors import AnalysisError
+
 ENV_VAR = "BLURSIM_BIN"
 BUILD_RELATIVE = Path("build") / "release" / "bin" / "blursim"
 
 
-class BinaryNotFoundError(FileNotFoundError):
+class BinaryNotFoundError(AnalysisError, FileNotFoundError):
     """No usable blursim executable; the message says where we looked and how to build one."""
 
 
@@ -47,7 +49,8 @@ def find_binary(environ: Mapping[str, str] | None = None, repo_root: Path | None
         state = "is not executable" if path.exists() else "does not exist"
         raise BinaryNotFoundError(
             f"{ENV_VAR}={pinned} {state}; point {ENV_VAR} at a built blursim, or unset it and "
-            f"run scripts/setup.sh to build {root / BUILD_RELATIVE}")
+            f"run scripts/setup.sh to build {root / BUILD_RELATIVE}"
+        )
 
     built = root / BUILD_RELATIVE
     if _is_executable(built):
@@ -59,4 +62,11 @@ def find_binary(environ: Mapping[str, str] | None = None, repo_root: Path | None
 
     raise BinaryNotFoundError(
         f"the blursim executable was not found: {ENV_VAR} is not set, {built} does not exist and "
-        f"no blursim is on PATH; run scripts/setup.sh to build it (or set {ENV_VAR})")
+        f"no blursim is on PATH; run scripts/setup.sh to build it (or set {ENV_VAR})"
+    )
+
+
+def binary_path(binary: str | os.PathLike[str] | None = None) -> Path:
+    """``binary`` when a caller names one (a test, a sweep passing its own on), else
+    find_binary()."""
+    return Path(binary) if binary is not None else find_binary()

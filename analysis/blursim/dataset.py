@@ -45,6 +45,11 @@ RESOLVED = "config.resolved.yaml"
 
 MODE = "config.shading.mode"
 CAPACITY = "config.cache.capacity_quads"
+# The simulator's largest cache: the top of the range of its config key cache.capacity_quads
+# (`.max` of that key in sim/config/run_config.hpp). A point with it is "unbounded" and must
+# evict nothing. A copy, because a report is made from a folder without running the simulator;
+# tests/python/test_simulator_contract.py checks it against `blursim info --json`.
+UNBOUNDED_QUADS = 1 << 20
 
 
 def capacity_label(quads: Any) -> str:
@@ -71,30 +76,23 @@ def derived_label(mode: Any, capacity: Any) -> str:
     return f"{mode_name(mode)} {capacity_label(capacity)}"
 
 
-def flatten(node: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
-    """A nested mapping as dotted keys."""
-    out: dict[str, Any] = {}
-    for key, value in node.items():
-        name = f"{prefix}.{key}" if prefix else str(key)
-        if isinstance(value, Mapping):
-            out.update(flatten(value, name))
-        else:
-            out[name] = value
-    return out
-
-
 def resolved_config(point_dir: Path) -> dict[str, Any]:
-    """The point's resolved config, flattened (``{"shading.mode": "ds", ...}``)."""
+    """The point's resolved config, flattened (``{"shading.mode": "ds", ...}``).
+
+    json_normalize lists a mapping's top-level scalars before its sections; the simulator
+    writes them first (scene, seed), so the keys keep the file's order. Records, unlike a row,
+    give Python values (int, not numpy.int64), as yaml did."""
     with (point_dir / RESOLVED).open(encoding="utf-8") as f:
-        return flatten(yaml.safe_load(f) or {})
+        return pandas.json_normalize(yaml.safe_load(f) or {}, sep=".").to_dict("records")[0]
 
 
 def image_key(config: Mapping[str, Any], pinned: Sequence[str] = ()) -> str:
     """What a point renders (its config outside the shading, cache and output sections): a point
     and its reference must agree on it. Keys the reference selector pins (``pinned``, e.g.
     ``frame.spp`` for a ground truth at 64 spp) are left out: the selector fixes them."""
-    kept = {k: v for k, v in config.items()
-            if not k.startswith(NON_IMAGE_SECTIONS) and k not in pinned}
+    kept = {
+        k: v for k, v in config.items() if not k.startswith(NON_IMAGE_SECTIONS) and k not in pinned
+    }
     return json.dumps(kept, sort_keys=True, default=str)
 
 
@@ -135,8 +133,10 @@ def short_names(keys: Sequence[str]) -> dict[str, str]:
     """``config.aas.epsilon`` -> ``epsilon``, unless another key ends the same way (or it is a
     bare ``mode``): then the key without ``config.``."""
     last = [k.rsplit(".", 1)[-1] for k in keys]
-    return {k: (s if s != "mode" and last.count(s) == 1 else k.removeprefix("config."))
-            for k, s in zip(keys, last, strict=True)}
+    return {
+        k: (s if s != "mode" and last.count(s) == 1 else k.removeprefix("config."))
+        for k, s in zip(keys, last, strict=True)
+    }
 
 
 def value_text(value: Any) -> str:
@@ -164,22 +164,29 @@ def distinct_labels(frame: pandas.DataFrame, labels: Sequence[str]) -> list[str]
     return out
 
 
-def with_points(frame: pandas.DataFrame, part: str, points_rel: str, root: Path
-                ) -> pandas.DataFrame:
+def with_points(
+    frame: pandas.DataFrame, part: str, points_rel: str, root: Path
+) -> pandas.DataFrame:
     """A results table with ``part``, ``point.dir``, every resolved config key and a label."""
     frame = frame.copy()
     frame.insert(0, "part", part)
     frame["point.dir"] = [f"{points_rel}/{h}" for h in frame["point.hash"]]
     configs = [resolved_config(root / d) for d in frame["point.dir"]]
     keys = list(dict.fromkeys(k for c in configs for k in c))
-    extra = {f"config.{k}": [results._cell(c.get(k)) for c in configs] for k in keys
-             if f"config.{k}" not in frame.columns}
+    extra = {
+        f"config.{k}": [results.table_cell(c.get(k)) for c in configs]
+        for k in keys
+        if f"config.{k}" not in frame.columns
+    }
     frame = pandas.concat([frame, pandas.DataFrame(extra, index=frame.index)], axis=1)
-    labels = distinct_labels(frame, [derived_label(m, c)
-                                     for m, c in zip(frame[MODE], frame[CAPACITY], strict=True)])
+    labels = distinct_labels(
+        frame, [derived_label(m, c) for m, c in zip(frame[MODE], frame[CAPACITY], strict=True)]
+    )
     if "point.name" in frame.columns:
-        labels = [n if isinstance(n, str) and n else lab
-                  for n, lab in zip(frame["point.name"], labels, strict=True)]
+        labels = [
+            n if isinstance(n, str) and n else lab
+            for n, lab in zip(frame["point.name"], labels, strict=True)
+        ]
     frame["point.label"] = labels
     return frame
 
@@ -192,10 +199,16 @@ def _matches(row: Mapping[str, Any], selector: Mapping[str, Any]) -> bool:
     return True
 
 
-def add_errors(frame: pandas.DataFrame, root: Path, reference: Mapping[str, Any] | None = None,
-               *, part_references: Mapping[str, Mapping[str, Any]] | None = None,
-               jobs: int | None = None, binary: PathLike | None = None,
-               progress: Callable[[str], None] | None = None) -> pandas.DataFrame:
+def add_errors(
+    frame: pandas.DataFrame,
+    root: Path,
+    reference: Mapping[str, Any] | None = None,
+    *,
+    part_references: Mapping[str, Mapping[str, Any]] | None = None,
+    jobs: int | None = None,
+    binary: PathLike | None = None,
+    progress: Callable[[str], None] | None = None,
+) -> pandas.DataFrame:
     """Mark the references and compare every other point with its own (see the module doc).
 
     A row's reference selector is its part's entry in ``part_references``, else ``reference``.
@@ -205,8 +218,9 @@ def add_errors(frame: pandas.DataFrame, root: Path, reference: Mapping[str, Any]
     per_part = {name: dict(sel) for name, sel in (part_references or {}).items()}
     frame = frame.copy()
     rows = frame.to_dict("records")
-    configs = [{k[len("config."):]: v for k, v in r.items() if k.startswith("config.")}
-               for r in rows]
+    configs = [
+        {k[len("config.") :]: v for k, v in r.items() if k.startswith("config.")} for r in rows
+    ]
     selectors = [per_part.get(str(r.get("part")), default) for r in rows]
     is_ref = [_matches(r, sel) for r, sel in zip(rows, selectors, strict=True)]
     tags = [json.dumps(sel, sort_keys=True, default=str) for sel in selectors]
@@ -224,13 +238,24 @@ def add_errors(frame: pandas.DataFrame, root: Path, reference: Mapping[str, Any]
     errors_dir = root / ERRORS_DIR
     unique = {(a, b) for a, b in pairs.values()}
     if progress and unique:
-        progress(f"comparing {len(unique)} image(s) with their references (blursim image "
-                 f"compare) into {errors_dir}")
+        progress(
+            f"comparing {len(unique)} image(s) with their references (blursim image "
+            f"compare) into {errors_dir}"
+        )
     with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
-        done = dict(zip(unique, pool.map(lambda ab: point_error(ab[0], ab[1], errors_dir,
-                                                                binary=binary), unique)))
-    cols: dict[str, list[Any]] = {c: [] for c in ("error.reference", "error.rmse", "error.psnr",
-                                                  "error.flip", "error.identical", "error.map")}
+        compared = pool.map(lambda ab: point_error(*ab, errors_dir, binary=binary), unique)
+        done = dict(zip(unique, compared, strict=True))
+    cols: dict[str, list[Any]] = {
+        c: []
+        for c in (
+            "error.reference",
+            "error.rmse",
+            "error.psnr",
+            "error.flip",
+            "error.identical",
+            "error.map",
+        )
+    }
     for i in range(len(rows)):
         e = done.get(pairs[i]) if i in pairs else None
         cols["error.reference"].append(e.reference if e else None)
@@ -246,10 +271,9 @@ def add_errors(frame: pandas.DataFrame, root: Path, reference: Mapping[str, Any]
 
 def write_table(frame: pandas.DataFrame, root: Path) -> None:
     """``table.parquet`` and ``table.csv`` in ``root`` (each written whole, then renamed)."""
-    frame = results.build_table(frame.to_dict("records"))
-    results._replace_atomically(root / TABLE_PARQUET,
-                                lambda p: frame.to_parquet(p, engine="pyarrow", index=False))
-    results._replace_atomically(root / TABLE_CSV, lambda p: frame.to_csv(p, index=False))
+    results.write_pair(
+        results.build_table(frame.to_dict("records")), root / TABLE_PARQUET, root / TABLE_CSV
+    )
 
 
 def _from_sweep(folder: Path, **kw: Any) -> Dataset:
@@ -269,18 +293,26 @@ def load(path: PathLike, **kw: Any) -> Dataset:
     if p.is_dir() and (p / STUDY_JSON).is_file() and (p / TABLE_PARQUET).is_file():
         meta = json.loads((p / STUDY_JSON).read_text(encoding="utf-8"))
         frame = pandas.read_parquet(p / TABLE_PARQUET, engine="pyarrow")
-        return Dataset(frame, p, meta.get("name", p.name), "study",
-                       names=list(meta.get("names", [])),
-                       ratios=[tuple(r) for r in meta.get("ratios", [])],
-                       notes=list(meta.get("notes", [])), meta=meta)
+        return Dataset(
+            frame,
+            p,
+            meta.get("name", p.name),
+            "study",
+            names=list(meta.get("names", [])),
+            ratios=[tuple(r) for r in meta.get("ratios", [])],
+            notes=list(meta.get("notes", [])),
+            meta=meta,
+        )
     if p.is_dir():
         return _from_sweep(p, **kw)
     if p.name in (TABLE_PARQUET, TABLE_CSV) and (p.parent / STUDY_JSON).is_file():
         return load(p.parent)
     if p.name in (results.RESULTS_PARQUET, results.RESULTS_CSV):
         return _from_sweep(p.parent, **kw)
-    raise FileNotFoundError(f"{p}: not a study folder (table.parquet and study.json), a sweep "
-                            f"folder (results.parquet) or a results file")
+    raise FileNotFoundError(
+        f"{p}: not a study folder (table.parquet and study.json), a sweep "
+        f"folder (results.parquet) or a results file"
+    )
 
 
 def ordered(values: Sequence[Any], order: Sequence[Any]) -> list[Any]:

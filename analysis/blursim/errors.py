@@ -1,4 +1,9 @@
-"""Errors raised when the ``blursim`` command fails or breaks its output contract.
+"""The package's errors: their common root, and those raised when the ``blursim`` command fails
+or breaks its output contract.
+
+Every error the package raises derives from AnalysisError, so ``python -m blursim`` (and any
+caller) can catch them all in one place; each keeps the builtin base its callers already catch
+(a bad file is a ValueError, a missing binary a FileNotFoundError) as a second base.
 
 The simulator reports what went wrong through its exit code (sim/kernel/errors.hpp) and a message
 on stderr. We keep both on the exception so callers (sweeps, the CLI) can decide by code whether
@@ -20,6 +25,22 @@ EXIT_MEANINGS: dict[int, str] = {
 # How much of stderr an error message carries: enough for the simulator's own error line and a
 # little context, not a whole log.
 STDERR_TAIL_LINES = 20
+
+# What `python -m blursim` exits with, in the simulator's scheme: 1 for the package's own
+# failures (no binary, a broken output contract, a busy folder), 2 for a usage error (argparse,
+# a bad sweep or study file), as blursim does.
+EXIT_INTERNAL = 1
+EXIT_USAGE = 2
+
+
+class AnalysisError(Exception):
+    """The root of every error this package raises.
+
+    ``exit_status`` is what ``python -m blursim`` exits with when the error reaches it: 1 (an
+    internal error) unless a subclass says otherwise.
+    """
+
+    exit_status = EXIT_INTERNAL
 
 
 def exit_meaning(code: int | None) -> str:
@@ -44,15 +65,22 @@ def format_command(args: Sequence[str]) -> str:
     return " ".join(["blursim", *args[1:]])
 
 
-class BlursimError(RuntimeError):
+class BlursimError(AnalysisError, RuntimeError):
     """The blursim command exited with a non-zero code.
 
     Attributes: ``exit_code`` (None if it never finished), ``meaning`` (from EXIT_MEANINGS),
-    ``stderr`` (all of it), ``stderr_tail`` (what the message shows) and ``command``.
+    ``stderr`` (all of it), ``stderr_tail`` (what the message shows) and ``command``. The
+    command line passes the simulator's exit code on, so scripts see the same code either way.
     """
 
-    def __init__(self, command: Sequence[str], exit_code: int | None, stderr: str,
-                 detail: str | None = None) -> None:
+    @property
+    def exit_status(self) -> int:
+        code = self.exit_code
+        return code if code is not None and code > 0 else EXIT_INTERNAL
+
+    def __init__(
+        self, command: Sequence[str], exit_code: int | None, stderr: str, detail: str | None = None
+    ) -> None:
         self.command = list(command)
         self.exit_code = exit_code
         self.meaning = exit_meaning(exit_code)

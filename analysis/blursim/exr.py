@@ -14,10 +14,12 @@ from pathlib import Path
 
 import numpy as np
 
+from blursim.errors import AnalysisError
+
 PathLike = str | os.PathLike[str]
 
 
-class ExrError(ValueError):
+class ExrError(AnalysisError, ValueError):
     """An EXR file that cannot be read or lacks the channels asked for."""
 
 
@@ -64,8 +66,9 @@ def read_channel(path: PathLike, name: str | None = None) -> np.ndarray:
 def srgb(linear: np.ndarray) -> np.ndarray:
     """Display values in [0, 1]: clip linear values to [0, 1], then the sRGB curve."""
     x = np.clip(np.nan_to_num(linear, nan=0.0, posinf=1.0, neginf=0.0), 0.0, 1.0)
-    return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1.0 / 2.4) - 0.055
-                    ).astype(np.float32)
+    return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1.0 / 2.4) - 0.055).astype(
+        np.float32
+    )
 
 
 def write_png(path: PathLike, rgb_display: np.ndarray) -> Path:

@@ -20,14 +20,12 @@ from typing import Any
 
 import pandas
 
-from blursim.dataset import CAPACITY, MODE, Dataset
+from blursim.dataset import CAPACITY, MODE, UNBOUNDED_QUADS, Dataset
 from blursim.study_spec import HEADLINE
 
 HEADLINE_CSV = "headline.csv"
 RATIOS_CSV = "headline_ratios.csv"
 HEADLINE_MD = "headline.md"
-# The simulator's largest cache: a point with it is "unbounded" and must evict nothing.
-UNBOUNDED_QUADS = 1048576
 
 # (column in the study table, heading in Markdown, format)
 COLUMNS: list[tuple[str, str, str]] = [
@@ -66,10 +64,13 @@ def _headline_rows(ds: Dataset) -> pandas.DataFrame:
             if match.empty:
                 continue
             r = match.iloc[0]
-            row: dict[str, Any] = {"scene": scene, "configuration": name,
-                                   "shading.mode": r[MODE],
-                                   "cache.capacity_quads": r[CAPACITY],
-                                   "reference": bool(r.get("point.is_reference", False))}
+            row: dict[str, Any] = {
+                "scene": scene,
+                "configuration": name,
+                "shading.mode": r[MODE],
+                "cache.capacity_quads": r[CAPACITY],
+                "reference": bool(r.get("point.is_reference", False)),
+            }
             for col, _, _ in COLUMNS:
                 row[col] = r[col] if col in r.index else math.nan
             if r[MODE] == "supersample":  # no cache is consulted: its hit rate means nothing
@@ -99,49 +100,70 @@ def _ratio_rows(rows: pandas.DataFrame, pairs: list[tuple[str, str]]) -> pandas.
             b = rows[(rows["scene"] == scene) & (rows["configuration"] == den)]
             if a.empty or b.empty:
                 continue
-            row = {"scene": scene, "ratio": f"{num} / {den}", "numerator": num,
-                   "denominator": den}
+            row = {"scene": scene, "ratio": f"{num} / {den}", "numerator": num, "denominator": den}
             for col, _ in RATIO_COLUMNS:
                 row[col] = _ratio(a.iloc[0][col], b.iloc[0][col])
             per_scene.append(row)
         out += per_scene
         if len(per_scene) > 1:
-            mean = {"scene": "geometric mean", "ratio": f"{num} / {den}", "numerator": num,
-                    "denominator": den}
+            mean = {
+                "scene": "geometric mean",
+                "ratio": f"{num} / {den}",
+                "numerator": num,
+                "denominator": den,
+            }
             for col, _ in RATIO_COLUMNS:
                 vals = [r[col] for r in per_scene if not math.isnan(r[col]) and r[col] > 0]
-                mean[col] = (math.exp(sum(map(math.log, vals)) / len(vals))
-                             if len(vals) == len(per_scene) else math.nan)
+                mean[col] = (
+                    math.exp(sum(map(math.log, vals)) / len(vals))
+                    if len(vals) == len(per_scene)
+                    else math.nan
+                )
             out.append(mean)
-    return pandas.DataFrame(out, columns=["scene", "ratio", "numerator", "denominator",
-                                          *(c for c, _ in RATIO_COLUMNS)])
+    return pandas.DataFrame(
+        out, columns=["scene", "ratio", "numerator", "denominator", *(c for c, _ in RATIO_COLUMNS)]
+    )
 
 
 def _notes(rows: pandas.DataFrame, ds: Dataset) -> list[str]:
     notes = []
-    unbounded = rows[(rows["cache.capacity_quads"] == UNBOUNDED_QUADS)
-                     & (rows["shading.mode"] != "supersample")] if not rows.empty else rows
+    unbounded = (
+        rows[
+            (rows["cache.capacity_quads"] == UNBOUNDED_QUADS)
+            & (rows["shading.mode"] != "supersample")
+        ]
+        if not rows.empty
+        else rows
+    )
     for name in dict.fromkeys(unbounded["configuration"]) if not unbounded.empty else []:
         sel = unbounded[unbounded["configuration"] == name]
         evicting = sel[sel["cache.evictions"] != 0]
         if evicting.empty:
-            notes.append(f"{name}: cache.evictions = 0 on every scene "
-                         f"({', '.join(sel['scene'])}): the {UNBOUNDED_QUADS:,}-quad cache "
-                         f"held each frame's whole working set, so its shaded quads are the "
-                         f"floor for its grid (each quad shaded once).")
+            notes.append(
+                f"{name}: cache.evictions = 0 on every scene "
+                f"({', '.join(sel['scene'])}): the {UNBOUNDED_QUADS:,}-quad cache "
+                f"held each frame's whole working set, so its shaded quads are the "
+                f"floor for its grid (each quad shaded once)."
+            )
         else:
-            bad = ", ".join(f"{r['scene']} ({int(r['cache.evictions']):,} evictions)"
-                            for _, r in evicting.iterrows())
+            bad = ", ".join(
+                f"{r['scene']} ({int(r['cache.evictions']):,} evictions)"
+                for _, r in evicting.iterrows()
+            )
             notes.append(f"WARNING: {name} is not unbounded: the cache evicted on {bad}.")
     refs = rows[rows["reference"]] if not rows.empty else rows
     if not refs.empty:
         names = ", ".join(dict.fromkeys(refs["configuration"]))
-        notes.append(f"Image error is measured against the reference point ({names}) "
-                     f"of the same scene (RMSE over linear RGB and PSNR with peak 1.0, by "
-                     f"`blursim image compare`; FLIP: LDR-FLIP of the clipped sRGB images). "
-                     f"Supersampling consults no cache, so its hit rate is left empty.")
-    notes.append("Wall time is the simulator's (sim.wall_seconds) on a shared machine: compare "
-                 "it within one study only.")
+        notes.append(
+            f"Image error is measured against the reference point ({names}) "
+            f"of the same scene (RMSE over linear RGB and PSNR with peak 1.0, by "
+            f"`blursim image compare`; FLIP: LDR-FLIP of the clipped sRGB images). "
+            f"Supersampling consults no cache, so its hit rate is left empty."
+        )
+    notes.append(
+        "Wall time is the simulator's (sim.wall_seconds) on a shared machine: compare "
+        "it within one study only."
+    )
     notes += [n for n in ds.notes if n not in notes]
     return notes
 
@@ -161,44 +183,53 @@ def _fmt(value: Any, spec: str) -> str:
         return str(value)
 
 
-def markdown_table(headers: list[str], rows: list[list[str]], right: set[int]) -> str:
-    lines = ["| " + " | ".join(headers) + " |",
-             "| " + " | ".join("---:" if i in right else "---" for i in range(len(headers)))
-             + " |"]
-    lines += ["| " + " | ".join(r) + " |" for r in rows]
-    return "\n".join(lines)
+# The first two columns of both tables are names (scene, configuration; ratio, scene), the rest
+# numbers: right-aligned in Markdown and in the report's HTML (its CSS does the same).
+NAME_COLUMNS = 2
 
 
-Cells = tuple[list[str], list[list[str]], set[int]]
-
-
-def rows_cells(h: Headline) -> Cells:
-    """Headers, formatted rows and right-aligned columns of the headline table."""
-    headers = ["scene", "configuration", *(title for _, title, _ in COLUMNS)]
+def rows_table(h: Headline) -> pandas.DataFrame:
+    """The headline table as people read it: headings in words, numbers formatted as text."""
     body = []
     for _, r in h.rows.iterrows():
-        cells = [str(r["scene"]), str(r["configuration"])
-                 + (" (reference)" if r["reference"] else "")]
+        cells = [
+            str(r["scene"]),
+            str(r["configuration"]) + (" (reference)" if r["reference"] else ""),
+        ]
         for col, _, spec in COLUMNS:
-            cells.append("reference" if r["reference"] and col.startswith("error.")
-                         else _fmt(r[col], spec))
+            cells.append(
+                "reference" if r["reference"] and col.startswith("error.") else _fmt(r[col], spec)
+            )
         body.append(cells)
-    return headers, body, set(range(2, len(headers)))
+    return pandas.DataFrame(
+        body, columns=["scene", "configuration", *(title for _, title, _ in COLUMNS)]
+    )
 
 
-def ratios_cells(h: Headline) -> Cells:
-    headers = ["ratio", "scene", *(title for _, title in RATIO_COLUMNS)]
-    body = [[str(r["ratio"]), str(r["scene"]), *(_fmt(r[c], "{:.3f}") for c, _ in RATIO_COLUMNS)]
-            for _, r in h.ratios.iterrows()]
-    return headers, body, set(range(2, len(headers)))
+def ratios_table(h: Headline) -> pandas.DataFrame:
+    """The ratio table as people read it."""
+    body = [
+        [str(r["ratio"]), str(r["scene"]), *(_fmt(r[c], "{:.3f}") for c, _ in RATIO_COLUMNS)]
+        for _, r in h.ratios.iterrows()
+    ]
+    return pandas.DataFrame(
+        body, columns=["ratio", "scene", *(title for _, title in RATIO_COLUMNS)]
+    )
+
+
+def markdown_table(table: pandas.DataFrame) -> str:
+    """A formatted table (rows_table, ratios_table) in Markdown. Its cells are text already:
+    tabulate must not parse them as numbers (it would rewrite 0.12300 as 0.123)."""
+    align = ["left"] * NAME_COLUMNS + ["right"] * (len(table.columns) - NAME_COLUMNS)
+    return table.to_markdown(index=False, disable_numparse=True, colalign=align)
 
 
 def rows_markdown(h: Headline) -> str:
-    return markdown_table(*rows_cells(h))
+    return markdown_table(rows_table(h))
 
 
 def ratios_markdown(h: Headline) -> str:
-    return markdown_table(*ratios_cells(h))
+    return markdown_table(ratios_table(h))
 
 
 def markdown(h: Headline, title: str, images: str | None = None) -> str:

@@ -24,15 +24,12 @@ import hashlib
 import json
 import math
 import os
-import subprocess
-import threading
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from blursim import exr
-from blursim.binary import find_binary
-from blursim.errors import BlursimError, ProtocolError
+from blursim import exr, runner
+from blursim.atomic import write_atomically, write_text_atomically
 
 PathLike = str | os.PathLike[str]
 ERRORS_DIR = "errors"
@@ -42,7 +39,7 @@ CACHE_VERSION = 1
 
 
 @dataclass(frozen=True)
-class ImageError:
+class ImageErrorMetrics:
     """A point's image against its reference."""
 
     hash: str
@@ -64,8 +61,10 @@ def flip_unavailable() -> str | None:
         try:
             import flip_evaluator  # noqa: F401
         except ImportError as exc:
-            _flip_problem = (f"FLIP not computed: the `{FLIP_PACKAGE}` package is not installed "
-                             f"({exc}); `.venv/bin/pip install {FLIP_PACKAGE}` adds it")
+            _flip_problem = (
+                f"FLIP not computed: the `{FLIP_PACKAGE}` package is not installed "
+                f"({exc}); `.venv/bin/pip install {FLIP_PACKAGE}` adds it"
+            )
         else:
             _flip_problem = ""
     return _flip_problem or None
@@ -84,11 +83,9 @@ def flip(image: PathLike, reference: PathLike) -> float:
 
 
 def _digest(path: Path) -> str:
-    h = hashlib.sha256()
+    """The first 32 hex digits of the file's SHA-256: what names its FLIP cache entries."""
     with path.open("rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()[:32]
+        return hashlib.file_digest(f, "sha256").hexdigest()[:32]
 
 
 def cached_flip(image: Path, reference: Path, errors_dir: Path) -> float:
@@ -102,40 +99,21 @@ def cached_flip(image: Path, reference: Path, errors_dir: Path) -> float:
         pass
     value = flip(image, reference)
     cache.parent.mkdir(parents=True, exist_ok=True)
-    tmp = cache.with_name(f".{cache.name}.tmp-{os.getpid()}-{threading.get_ident()}")
-    tmp.write_text(json.dumps({"flip": value, "image": str(image), "reference": str(reference)})
-                   + "\n", encoding="utf-8")
-    os.replace(tmp, cache)
+    # Threads comparing other points with the same image contents may write it too: the same
+    # value, each from its own temporary file.
+    write_text_atomically(
+        cache, json.dumps({"flip": value, "image": str(image), "reference": str(reference)}) + "\n"
+    )
     return value
-
-
-def compare(image: PathLike, reference: PathLike, error_map: PathLike | None = None, *,
-            binary: PathLike | None = None) -> dict[str, Any]:
-    """What ``blursim image compare IMAGE REFERENCE --json [--error-map MAP]`` prints:
-    ``{"rmse", "psnr", "identical", "image", "reference"}`` (psnr None for identical images)."""
-    exe = Path(binary) if binary is not None else find_binary()
-    command = [str(exe), "image", "compare", os.fspath(image), os.fspath(reference), "--json"]
-    if error_map is not None:
-        command += ["--error-map", os.fspath(error_map)]
-    proc = subprocess.run(command, capture_output=True, text=True, stdin=subprocess.DEVNULL,
-                          check=False)
-    if proc.returncode != 0:
-        raise BlursimError(command, proc.returncode, proc.stderr)
-    try:
-        data = json.loads(proc.stdout)
-        float(data["rmse"])
-    except (ValueError, KeyError, TypeError) as exc:
-        raise ProtocolError(command, f"`image compare --json` printed no rmse ({exc})",
-                            proc.stdout) from None
-    return data
 
 
 def _number(value: Any) -> float:
     return math.nan if value is None else float(value)
 
 
-def point_error(point_dir: Path, reference_dir: Path, errors_dir: Path, *,
-                binary: PathLike | None = None) -> ImageError:
+def point_error(
+    point_dir: Path, reference_dir: Path, errors_dir: Path, *, binary: PathLike | None = None
+) -> ImageErrorMetrics:
     """The error of ``point_dir/image.exr`` against ``reference_dir/image.exr`` (cached)."""
     hash_, ref_hash = point_dir.name, reference_dir.name
     stem = f"{hash_}.vs.{ref_hash}"
@@ -145,32 +123,42 @@ def point_error(point_dir: Path, reference_dir: Path, errors_dir: Path, *,
         try:
             data = json.loads(cache.read_text(encoding="utf-8"))
             if data.get("version") == CACHE_VERSION and (
-                    not want_flip or data.get("flip") is not None):
+                not want_flip or data.get("flip") is not None
+            ):
                 return _from_cache(data, hash_, ref_hash, error_map)
         except ValueError:
             pass
     errors_dir.mkdir(parents=True, exist_ok=True)
     image, reference = point_dir / "image.exr", reference_dir / "image.exr"
-    tmp_map = errors_dir / f".{stem}.tmp-{os.getpid()}.exr"
-    try:
-        data = compare(image, reference, tmp_map, binary=binary)
-        os.replace(tmp_map, error_map)
-    finally:
-        if tmp_map.exists():
-            tmp_map.unlink()
+    # The simulator writes the error map; renamed into place only once it has exited 0.
+    data = write_atomically(
+        error_map, lambda tmp: runner.compare_images(image, reference, tmp, binary=binary)
+    )
     value = cached_flip(image, reference, errors_dir)
-    record = {"version": CACHE_VERSION, "hash": hash_, "reference": ref_hash,
-              "rmse": data["rmse"], "psnr": data.get("psnr"),
-              "identical": bool(data.get("identical", False)),
-              "flip": None if math.isnan(value) else value,
-              "flip_mode": "LDR-FLIP, clipped sRGB, 67 ppd", "compare": data}
-    tmp = cache.with_name(f".{cache.name}.tmp-{os.getpid()}")
-    tmp.write_text(json.dumps(record, indent=2) + "\n", encoding="utf-8")
-    os.replace(tmp, cache)
+    record = {
+        "version": CACHE_VERSION,
+        "hash": hash_,
+        "reference": ref_hash,
+        "rmse": data["rmse"],
+        "psnr": data.get("psnr"),
+        "identical": bool(data.get("identical", False)),
+        "flip": None if math.isnan(value) else value,
+        "flip_mode": "LDR-FLIP, clipped sRGB, 67 ppd",
+        "compare": data,
+    }
+    write_text_atomically(cache, json.dumps(record, indent=2) + "\n")
     return _from_cache(record, hash_, ref_hash, error_map)
 
 
-def _from_cache(data: dict[str, Any], hash_: str, ref_hash: str, error_map: Path) -> ImageError:
-    return ImageError(hash=hash_, reference=ref_hash, rmse=_number(data["rmse"]),
-                      psnr=_number(data.get("psnr")), identical=bool(data.get("identical")),
-                      flip=_number(data.get("flip")), error_map=error_map)
+def _from_cache(
+    data: dict[str, Any], hash_: str, ref_hash: str, error_map: Path
+) -> ImageErrorMetrics:
+    return ImageErrorMetrics(
+        hash=hash_,
+        reference=ref_hash,
+        rmse=_number(data["rmse"]),
+        psnr=_number(data.get("psnr")),
+        identical=bool(data.get("identical")),
+        flip=_number(data.get("flip")),
+        error_map=error_map,
+    )

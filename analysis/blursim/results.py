@@ -10,12 +10,14 @@ renamed, so a reader never sees half a table.
 
 from __future__ import annotations
 
+import json
 import os
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from blursim import stats
+from blursim.atomic import write_atomically
 
 if TYPE_CHECKING:
     import pandas
@@ -48,11 +50,9 @@ def point_row(meta: Mapping[str, Any], run_dir: PathLike) -> dict[str, Any]:
     return row
 
 
-def _cell(value: Any) -> Any:
+def table_cell(value: Any) -> Any:
     """Lists and mappings (not expected, but possible config values) as text."""
     if isinstance(value, list | tuple | dict):
-        import json
-
         return json.dumps(value)
     return value
 
@@ -62,13 +62,14 @@ def build_table(rows: Iterable[Mapping[str, Any]]) -> pandas.DataFrame:
     (e.g. numbers and strings) becomes text so that it can be stored in Parquet."""
     import pandas
 
-    rows = [{k: _cell(v) for k, v in row.items()} for row in rows]
+    rows = [{k: table_cell(v) for k, v in row.items()} for row in rows]
     columns: dict[str, None] = {}
     for row in rows:
         columns.update(dict.fromkeys(row))
     for name in columns:
-        kinds = {type(row[name]) for row in rows
-                 if row.get(name) is not None and not _is_nan(row[name])}
+        kinds = {
+            type(row[name]) for row in rows if row.get(name) is not None and not _is_nan(row[name])
+        }
         if len(kinds) > 1 and not kinds <= {int, float}:
             for row in rows:
                 if row.get(name) is not None and not _is_nan(row[name]):
@@ -80,23 +81,17 @@ def _is_nan(value: Any) -> bool:
     return isinstance(value, float) and value != value
 
 
-def _replace_atomically(path: Path, write: Any) -> None:
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+def write_pair(frame: pandas.DataFrame, parquet_path: Path, csv_path: Path) -> None:
+    """``frame`` as Parquet and as CSV, each written whole and then renamed into place."""
+    write_atomically(parquet_path, lambda p: frame.to_parquet(p, engine="pyarrow", index=False))
+    write_atomically(csv_path, lambda p: frame.to_csv(p, index=False))
 
 
 def write(frame: pandas.DataFrame, out_dir: PathLike) -> tuple[Path, Path]:
     """Write ``results.csv`` and ``results.parquet`` into ``out_dir``; their paths."""
     out = Path(out_dir)
     csv_path, parquet_path = out / RESULTS_CSV, out / RESULTS_PARQUET
-    _replace_atomically(parquet_path, lambda p: frame.to_parquet(p, engine="pyarrow",
-                                                                 index=False))
-    _replace_atomically(csv_path, lambda p: frame.to_csv(p, index=False))
+    write_pair(frame, parquet_path, csv_path)
     return csv_path, parquet_path
 
 
@@ -112,9 +107,11 @@ def load(path: PathLike) -> pandas.DataFrame:
                 p = p / name
                 break
         else:
-            raise FileNotFoundError(f"no {RESULTS_PARQUET} or {RESULTS_CSV} in {p} (has the "
-                                    f"sweep finished? `python -m blursim sweep FILE --out {p}` "
-                                    f"resumes it)")
+            raise FileNotFoundError(
+                f"no {RESULTS_PARQUET} or {RESULTS_CSV} in {p} (has the "
+                f"sweep finished? `python -m blursim sweep FILE --out {p}` "
+                f"resumes it)"
+            )
     if p.suffix == ".parquet":
         return pandas.read_parquet(p, engine="pyarrow")
     if p.suffix == ".csv":

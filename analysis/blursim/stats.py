@@ -20,6 +20,8 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from blursim.errors import AnalysisError
+
 if TYPE_CHECKING:
     import pandas
 
@@ -30,7 +32,7 @@ PathLike = str | os.PathLike[str]
 Scalar = int | float
 
 
-class StatsError(ValueError):
+class StatsError(AnalysisError, ValueError):
     """A stats file that is not in the simulator's format; the message names the file."""
 
 
@@ -129,8 +131,11 @@ def _number(value: Any, *, integer: bool, where: str, source: Path) -> Scalar:
 def _distribution(node: Mapping[str, Any], name: str, source: Path) -> Distribution:
     return Distribution(
         count=_number(node["count"], integer=True, where=f"{name}.count", source=source),
-        **{k: _number(node[k], integer=False, where=f"{name}.{k}", source=source)
-           for k in ("sum", "mean", "min", "max", "stddev")})
+        **{
+            k: _number(node[k], integer=False, where=f"{name}.{k}", source=source)
+            for k in ("sum", "mean", "min", "max", "stddev")
+        },
+    )
 
 
 def _histogram(node: Mapping[str, Any], name: str, source: Path) -> Histogram:
@@ -138,12 +143,17 @@ def _histogram(node: Mapping[str, Any], name: str, source: Path) -> Histogram:
     if not isinstance(buckets, list):
         raise StatsError(f"{source}: {name}.buckets is not a list")
     ints = {"underflow", "overflow", "count"}
-    values = {k: _number(node[k], integer=k in ints, where=f"{name}.{k}", source=source)
-              for k in _HISTOGRAM_KEYS - {"buckets"}}
+    values = {
+        k: _number(node[k], integer=k in ints, where=f"{name}.{k}", source=source)
+        for k in _HISTOGRAM_KEYS - {"buckets"}
+    }
     return Histogram(
-        buckets=tuple(_number(b, integer=True, where=f"{name}.buckets[{i}]", source=source)
-                      for i, b in enumerate(buckets)),
-        **values)
+        buckets=tuple(
+            _number(b, integer=True, where=f"{name}.buckets[{i}]", source=source)
+            for i, b in enumerate(buckets)
+        ),
+        **values,
+    )
 
 
 def _leaf_kind(node: Mapping[str, Any], name: str, source: Path) -> str | None:
@@ -158,8 +168,9 @@ def _leaf_kind(node: Mapping[str, Any], name: str, source: Path) -> str | None:
         if missing:
             raise StatsError(f"{source}: histogram {name!r} lacks {', '.join(sorted(missing))}")
         return "histogram"
-    if _DISTRIBUTION_KEYS <= frozenset(node) and not any(
-            isinstance(v, dict | list) for v in node.values()):
+    if frozenset(node) >= _DISTRIBUTION_KEYS and not any(
+        isinstance(v, dict | list) for v in node.values()
+    ):
         return "distribution"
     return None
 
@@ -184,8 +195,10 @@ def _walk(node: Mapping[str, Any], prefix: str, out: dict[str, Stat], source: Pa
             else:
                 raise StatsError(f"{source}: statistic group {name!r} is empty")
         else:
-            raise StatsError(f"{source}: statistic {name!r} is {value!r}, which is not a "
-                             f"counter, value, distribution or histogram")
+            raise StatsError(
+                f"{source}: statistic {name!r} is {value!r}, which is not a "
+                f"counter, value, distribution or histogram"
+            )
 
 
 class Stats(Mapping[str, Stat]):
@@ -195,8 +208,9 @@ class Stats(Mapping[str, Stat]):
     can be looked up too.
     """
 
-    def __init__(self, stats: Mapping[str, Stat], provenance: Provenance,
-                 source: Path | None = None) -> None:
+    def __init__(
+        self, stats: Mapping[str, Stat], provenance: Provenance, source: Path | None = None
+    ) -> None:
         self._stats = dict(stats)
         self.provenance = provenance
         self.source = source
@@ -230,7 +244,7 @@ class Stats(Mapping[str, Stat]):
     def group(self, prefix: str) -> dict[str, Stat]:
         """The statistics under ``prefix`` (e.g. ``"cache"``), keyed by the rest of the name."""
         head = prefix.rstrip(".") + "."
-        return {name[len(head):]: v for name, v in self._stats.items() if name.startswith(head)}
+        return {name[len(head) :]: v for name, v in self._stats.items() if name.startswith(head)}
 
     def flat(self) -> dict[str, Scalar]:
         """Every statistic as scalars: distribution and histogram fields become ``name.field``
@@ -261,11 +275,17 @@ def _resolve(path: PathLike, filename: str) -> Path:
     if p.is_dir():
         p = p / filename
         if not p.is_file():
-            raise FileNotFoundError(errno.ENOENT, f"no {filename} in the run folder {p.parent} "
-                                    f"(did the run finish?)", str(p))
+            raise FileNotFoundError(
+                errno.ENOENT,
+                f"no {filename} in the run folder {p.parent} (did the run finish?)",
+                str(p),
+            )
     elif not p.is_file():
-        raise FileNotFoundError(errno.ENOENT, f"no such file or run folder: {p} (expected "
-                                f"{filename} or a folder holding one)", str(p))
+        raise FileNotFoundError(
+            errno.ENOENT,
+            f"no such file or run folder: {p} (expected {filename} or a folder holding one)",
+            str(p),
+        )
     return p
 
 
@@ -306,8 +326,7 @@ def load_csv(path_or_dir: PathLike) -> pandas.DataFrame:
         raise StatsError(f"{path}: expected a header and one row, found {len(rows)} line(s)")
     header, values = rows
     if len(header) != len(values):
-        raise StatsError(f"{path}: header has {len(header)} columns but the row has "
-                         f"{len(values)}")
+        raise StatsError(f"{path}: header has {len(header)} columns but the row has {len(values)}")
     if len(set(header)) != len(header):
         raise StatsError(f"{path}: duplicate column names in the header")
     try:

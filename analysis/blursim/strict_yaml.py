@@ -16,9 +16,15 @@ from typing import Any
 
 import yaml
 
+from blursim.errors import EXIT_USAGE, AnalysisError
 
-class SpecError(ValueError):
-    """A file that does not follow its schema; the message starts with ``file:line:column``."""
+
+class SpecError(AnalysisError, ValueError):
+    """A file that does not follow its schema; the message starts with ``file:line:column``.
+
+    A usage error (exit status 2), like a config the simulator rejects."""
+
+    exit_status = EXIT_USAGE
 
 
 @dataclass(frozen=True)
@@ -47,7 +53,8 @@ class Node:
         if value is None:
             return "null"
         return {bool: "boolean", int: "integer", float: "number", str: "string"}.get(
-            type(value), type(value).__name__)
+            type(value), type(value).__name__
+        )
 
     def value(self) -> Any:
         """The plain Python value of this node (and everything under it)."""
@@ -92,8 +99,10 @@ def check_keys(mapping: Node, allowed: Iterable[str], what: str) -> dict[str, tu
     out: dict[str, tuple[Node, Node]] = {}
     for name, key, value in mapping.items():
         if name not in allowed:
-            raise key.error(f"unknown key `{name}` in {what}{did_you_mean(name, allowed)} "
-                            f"(known keys: {', '.join(allowed)})")
+            raise key.error(
+                f"unknown key `{name}` in {what}{did_you_mean(name, allowed)} "
+                f"(known keys: {', '.join(allowed)})"
+            )
         out[name] = (key, value)
     return out
 

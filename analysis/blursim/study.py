@@ -31,10 +31,11 @@ from typing import Any, TextIO
 import pandas
 
 from blursim import dataset, results, runner
-from blursim.binary import find_binary
+from blursim.atomic import remove_leftovers, write_atomically, write_text_atomically
+from blursim.binary import binary_path
 from blursim.image_error import flip_unavailable
 from blursim.study_spec import Study, load_study
-from blursim.sweep_exec import SweepResult, _locked, run_sweep
+from blursim.sweep_exec import SweepResult, locked, run_sweep
 from blursim.sweep_point import POINTS_DIR
 
 PathLike = str | os.PathLike[str]
@@ -58,12 +59,15 @@ class StudyResult:
         return codes[0] if len(set(codes)) == 1 else 1
 
 
-def load(path: PathLike, *, variant: str | None = None, sets: tuple[str, ...] = (),
-         binary: PathLike | None = None) -> Study:
+def load(
+    path: PathLike,
+    *,
+    variant: str | None = None,
+    sets: tuple[str, ...] = (),
+    binary: PathLike | None = None,
+) -> Study:
     """The study file validated against the simulator's config keys."""
-    exe = Path(binary) if binary is not None else find_binary()
-    keys = [k["path"] for k in runner.info(binary=exe)["config_keys"]]
-    return load_study(path, keys, variant=variant, sets=sets)
+    return load_study(path, runner.config_key_paths(binary=binary), variant=variant, sets=sets)
 
 
 def _link_points(part_dir: Path) -> None:
@@ -85,9 +89,14 @@ def _link_points(part_dir: Path) -> None:
     link.symlink_to(target, target_is_directory=True)
 
 
-def build_table(study: Study, out_dir: Path, *, jobs: int | None = None,
-                binary: PathLike | None = None, stream: TextIO | None = None
-                ) -> pandas.DataFrame:
+def build_table(
+    study: Study,
+    out_dir: Path,
+    *,
+    jobs: int | None = None,
+    binary: PathLike | None = None,
+    stream: TextIO | None = None,
+) -> pandas.DataFrame:
     """The study table from the parts' results tables (see dataset.py) and the image errors."""
     frames = []
     for part in study.parts:
@@ -103,10 +112,15 @@ def build_table(study: Study, out_dir: Path, *, jobs: int | None = None,
         raise RuntimeError(f"no part of the study has finished points in {out_dir}")
     table = pandas.concat(frames, ignore_index=True, sort=False)
     say = (lambda m: print(f"{study.name}: {m}", file=stream)) if stream else None
-    return dataset.add_errors(table, out_dir, study.reference,
-                              part_references={p.name: p.reference for p in study.parts
-                                               if p.reference},
-                              jobs=jobs, binary=binary, progress=say)
+    return dataset.add_errors(
+        table,
+        out_dir,
+        study.reference,
+        part_references={p.name: p.reference for p in study.parts if p.reference},
+        jobs=jobs,
+        binary=binary,
+        progress=say,
+    )
 
 
 def _meta(study: Study, result: StudyResult, table: pandas.DataFrame) -> dict[str, Any]:
@@ -114,73 +128,113 @@ def _meta(study: Study, result: StudyResult, table: pandas.DataFrame) -> dict[st
     problem = flip_unavailable()
     if problem:
         notes.append(problem)
-    seconds = float(table.drop_duplicates("point.hash")["provenance.wall_seconds"].sum()) \
-        if "provenance.wall_seconds" in table.columns else 0.0
+    seconds = (
+        float(table.drop_duplicates("point.hash")["provenance.wall_seconds"].sum())
+        if "provenance.wall_seconds" in table.columns
+        else 0.0
+    )
     return {
-        "name": study.name, "description": study.description, "file": str(study.path),
-        "variant": study.variant, "sets": study.sets,
-        "variants": {n: {"description": v.description, "sets": v.sets}
-                     for n, v in study.variants.items()},
-        "reference": study.reference, "names": list(study.point_names),
+        "name": study.name,
+        "description": study.description,
+        "file": str(study.path),
+        "variant": study.variant,
+        "sets": study.sets,
+        "variants": {
+            n: {"description": v.description, "sets": v.sets} for n, v in study.variants.items()
+        },
+        "reference": study.reference,
+        "names": list(study.point_names),
         "ratios": [list(r) for r in study.ratios],
-        "parts": [{"name": p.name, "source": str(p.source), "overrides": p.overrides,
-                   "reference": p.reference,
-                   "points": len(p.spec.expand()),
-                   "exit_code": result.sweeps[p.name].exit_code if p.name in result.sweeps
-                   else None}
-                  for p in study.parts],
-        "notes": notes, "seconds": round(result.seconds, 3),
+        "parts": [
+            {
+                "name": p.name,
+                "source": str(p.source),
+                "overrides": p.overrides,
+                "reference": p.reference,
+                "points": len(p.spec.expand()),
+                "exit_code": result.sweeps[p.name].exit_code if p.name in result.sweeps else None,
+            }
+            for p in study.parts
+        ],
+        "notes": notes,
+        "seconds": round(result.seconds, 3),
         "points_seconds": round(seconds, 3),
         "finished_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
     }
 
 
-def run_study(path: PathLike, *, out: PathLike | None = None, jobs: int | None = None,
-              variant: str | None = None, sets: tuple[str, ...] = (),
-              scheduler: str | None = None, dask_local: int | None = None,
-              binary: PathLike | None = None, stream: TextIO | None = None,
-              progress: bool = True, report: bool = True) -> StudyResult:
+def _write_meta(out_dir: Path, meta: dict[str, Any]) -> None:
+    """study.json, which the report reads (the second write adds the report's time)."""
+    write_text_atomically(
+        out_dir / dataset.STUDY_JSON, json.dumps(meta, indent=2, default=str) + "\n"
+    )
+
+
+def run_study(
+    path: PathLike,
+    *,
+    out: PathLike | None = None,
+    jobs: int | None = None,
+    variant: str | None = None,
+    sets: tuple[str, ...] = (),
+    scheduler: str | None = None,
+    dask_local: int | None = None,
+    binary: PathLike | None = None,
+    stream: TextIO | None = None,
+    progress: bool = True,
+    report: bool = True,
+) -> StudyResult:
     """Run (or resume) a study; see the module docstring. Raises StudySpecError for an invalid
     study file (or --variant / --set) and SweepBusyError if the folder is in use."""
     from blursim import report as report_mod
 
     start = time.monotonic()
     stream = stream if stream is not None else sys.stderr
-    exe = (Path(binary) if binary is not None else find_binary()).resolve()
+    exe = binary_path(binary).resolve()
     study = load(path, variant=variant, sets=sets, binary=exe)
     out_dir = Path(out if out is not None else study.default_out()).resolve()
     result = StudyResult(study, out_dir)
-    with _locked(out_dir):
-        shutil.copyfile(study.path, out_dir / f".{STUDY_COPY}.tmp")
-        os.replace(out_dir / f".{STUDY_COPY}.tmp", out_dir / STUDY_COPY)
+    with locked(out_dir):
+        remove_leftovers(out_dir)  # a table or study.json cut off by a kill
+        write_atomically(out_dir / STUDY_COPY, lambda tmp: shutil.copyfile(study.path, tmp))
         (out_dir / POINTS_DIR).mkdir(exist_ok=True)
         for part in study.parts:
             part_dir = out_dir / PARTS_DIR / part.name
             _link_points(part_dir)
             if progress:
-                print(f"{study.name}: part `{part.name}` ({part.source.name}, "
-                      f"{len(part.spec.expand())} points)", file=stream)
-            sweep = run_sweep(part.spec, out=part_dir, jobs=jobs, scheduler=scheduler,
-                              dask_local=dask_local, binary=exe, stream=stream,
-                              progress=progress)
+                print(
+                    f"{study.name}: part `{part.name}` ({part.source.name}, "
+                    f"{len(part.spec.expand())} points)",
+                    file=stream,
+                )
+            sweep = run_sweep(
+                part.spec,
+                out=part_dir,
+                jobs=jobs,
+                scheduler=scheduler,
+                dask_local=dask_local,
+                binary=exe,
+                stream=stream,
+                progress=progress,
+            )
             result.sweeps[part.name] = sweep
             if sweep.interrupted:
                 result.seconds = time.monotonic() - start
                 return result
-        table = build_table(study, out_dir, jobs=jobs, binary=exe,
-                            stream=stream if progress else None)
+        table = build_table(
+            study, out_dir, jobs=jobs, binary=exe, stream=stream if progress else None
+        )
         dataset.write_table(table, out_dir)
         result.seconds = time.monotonic() - start
-        (out_dir / dataset.STUDY_JSON).write_text(
-            json.dumps(_meta(study, result, table), indent=2, default=str) + "\n",
-            encoding="utf-8")
+        _write_meta(out_dir, _meta(study, result, table))
         if report:
             result.report = report_mod.build(out_dir)
         result.seconds = time.monotonic() - start
-        meta = json.loads((out_dir / dataset.STUDY_JSON).read_text(encoding="utf-8"))
-        meta["seconds"] = round(result.seconds, 3)
-        (out_dir / dataset.STUDY_JSON).write_text(json.dumps(meta, indent=2, default=str)
-                                                  + "\n", encoding="utf-8")
+        _write_meta(
+            out_dir,
+            json.loads((out_dir / dataset.STUDY_JSON).read_text(encoding="utf-8"))
+            | {"seconds": round(result.seconds, 3)},
+        )
     return result
 
 
@@ -189,15 +243,22 @@ def summary(result: StudyResult) -> str:
     from blursim.sweep_exec import summary as sweep_summary
 
     lines = [sweep_summary(s) for s in result.sweeps.values()]
-    lines.append(f"{result.study.name}: study finished in {result.seconds:.0f} s; output in "
-                 f"{result.out_dir}")
+    lines.append(
+        f"{result.study.name}: study finished in {result.seconds:.0f} s; output in {result.out_dir}"
+    )
     if result.report is not None:
         lines.append(report_mod.summary(result.report))
     return "\n".join(lines)
 
 
-def dry_run(path: PathLike, *, variant: str | None = None, sets: tuple[str, ...] = (),
-            out: PathLike | None = None, jobs: int | None = None) -> tuple[str, int]:
+def dry_run(
+    path: PathLike,
+    *,
+    variant: str | None = None,
+    sets: tuple[str, ...] = (),
+    out: PathLike | None = None,
+    jobs: int | None = None,
+) -> tuple[str, int]:
     """A listing of every part's points (resolved, none run) and the exit code."""
     from blursim import sweep_exec
 
@@ -207,8 +268,7 @@ def dry_run(path: PathLike, *, variant: str | None = None, sets: tuple[str, ...]
     for part in study.parts:
         spec, planned = sweep_exec.plan(part.spec, jobs=jobs)
         part_dir = out_dir / PARTS_DIR / part.name
-        texts.append(f"part `{part.name}`:\n" + sweep_exec.dry_run_listing(spec, planned,
-                                                                          part_dir))
+        texts.append(f"part `{part.name}`:\n" + sweep_exec.dry_run_listing(spec, planned, part_dir))
         if any(p.error for p in planned):
             code = 2
     return "\n\n".join(texts), code

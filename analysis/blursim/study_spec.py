@@ -136,12 +136,15 @@ def parse_sets(assignments: Sequence[str], keys: _Keys | None = None) -> dict[st
         key, raw = parse_assignment(text)
         if keys is not None:
             if key in ("scene", "seed"):
-                raise StudySpecError(f"--set {text}: `{key}` is given by each part's "
-                                     f"`{key}s:`, not by --set")
+                raise StudySpecError(
+                    f"--set {text}: `{key}` is given by each part's `{key}s:`, not by --set"
+                )
             if keys.known is not None and key not in keys.known:
-                raise StudySpecError(f"--set {text}: unknown config key `{key}`"
-                                     f"{did_you_mean(key, keys.known)} (`blursim info` lists "
-                                     f"every key)")
+                raise StudySpecError(
+                    f"--set {text}: unknown config key `{key}`"
+                    f"{did_you_mean(key, keys.known)} (`blursim info` lists "
+                    f"every key)"
+                )
         try:
             value = yaml.safe_load(raw) if raw.strip() else ""
         except yaml.YAMLError:
@@ -160,27 +163,32 @@ def _set_section(value: Node, keys: _Keys, section: str) -> dict[str, Scalar]:
     return out
 
 
-def _apply(spec: SweepSpec, overrides: Mapping[str, Scalar], what: str, part: str
-           ) -> SweepSpec:
+def _apply(spec: SweepSpec, overrides: Mapping[str, Scalar], what: str, part: str) -> SweepSpec:
     """``spec`` with ``overrides`` replacing its fixed keys; a swept key cannot be overridden."""
     swept = set(spec.swept_keys)
     for key in overrides:
         if key in swept:
-            raise StudySpecError(f"{what} sets `{key}`, which part `{part}` ({spec.path}) "
-                                 f"varies; a key is either fixed or varied")
+            raise StudySpecError(
+                f"{what} sets `{key}`, which part `{part}` ({spec.path}) "
+                f"varies; a key is either fixed or varied"
+            )
     return dataclasses.replace(spec, fixed={**spec.fixed, **overrides})
 
 
-def _parts(value: Node, folder: Path, config_keys: list[str] | None
-           ) -> list[tuple[str, Path, dict[str, Scalar], dict[str, Scalar] | None, Node]]:
+def _parts(
+    value: Node, folder: Path, config_keys: list[str] | None
+) -> list[tuple[str, Path, dict[str, Scalar], dict[str, Scalar] | None, Node]]:
     out = []
     for name, key, entry in value.items():
         if name == HEADLINE:
-            raise key.error(f"`{HEADLINE}` is the study's own sweep (its base, points, ...); "
-                            f"give this part another name")
+            raise key.error(
+                f"`{HEADLINE}` is the study's own sweep (its base, points, ...); "
+                f"give this part another name"
+            )
         if "/" in name or name.startswith(".") or not name.strip():
-            raise key.error(f"a part's name {name!r} must be non-empty, without '/', and not "
-                            f"start with '.'")
+            raise key.error(
+                f"a part's name {name!r} must be non-empty, without '/', and not start with '.'"
+            )
         sets: dict[str, Scalar] = {}
         reference: dict[str, Scalar] | None = None
         if entry.is_mapping():
@@ -191,11 +199,13 @@ def _parts(value: Node, folder: Path, config_keys: list[str] | None
             if "set" in fields:
                 sets = _set_section(fields["set"][1], _Keys(config_keys), f"parts.{name}.set")
             if "reference" in fields:
-                reference = _set_section(fields["reference"][1], _Keys(config_keys),
-                                         f"parts.{name}.reference")
+                reference = _set_section(
+                    fields["reference"][1], _Keys(config_keys), f"parts.{name}.reference"
+                )
                 if not reference:
                     raise fields["reference"][1].error(
-                        f"part `{name}`'s `reference` must give at least one config key")
+                        f"part `{name}`'s `reference` must give at least one config key"
+                    )
         else:
             path = _file(entry, folder, f"part `{name}`'s sweep file")
         out.append((name, path, sets, reference, entry))
@@ -206,13 +216,20 @@ def _variants(value: Node, config_keys: list[str] | None) -> dict[str, Variant]:
     out: dict[str, Variant] = {}
     for name, key, entry in value.items():
         if not name.strip() or "/" in name or name.startswith("."):
-            raise key.error(f"a variant's name {name!r} must be non-empty, without '/', and "
-                            f"not start with '.'")
+            raise key.error(
+                f"a variant's name {name!r} must be non-empty, without '/', and not start with '.'"
+            )
         fields = check_keys(entry, VARIANT_KEYS, f"variant `{name}`")
-        description = (_string(fields["description"][1], "a variant's description")
-                       if "description" in fields else "")
-        sets = (_set_section(fields["set"][1], _Keys(config_keys), f"variants.{name}.set")
-                if "set" in fields else {})
+        description = (
+            _string(fields["description"][1], "a variant's description")
+            if "description" in fields
+            else ""
+        )
+        sets = (
+            _set_section(fields["set"][1], _Keys(config_keys), f"variants.{name}.set")
+            if "set" in fields
+            else {}
+        )
         out[name] = Variant(name, description, sets)
     return out
 
@@ -222,17 +239,21 @@ def _ratios(value: Node, names: Sequence[str]) -> list[tuple[str, str]]:
     for element in value.elements():
         pair = element.elements() if element.is_list() else None
         if pair is None or len(pair) != 2:
-            raise element.error("a ratio is a pair [numerator, denominator] of named points, "
-                                "e.g. `- [AAS 64, DS 1k]`")
+            raise element.error(
+                "a ratio is a pair [numerator, denominator] of named points, "
+                "e.g. `- [AAS 64, DS 1k]`"
+            )
         labels = []
         for item in pair:
             label = item.value()
             if not isinstance(label, str) or label not in names:
-                known = ", ".join(names) if names else "none: name the points (`points:` as a " \
-                                                       "mapping)"
+                known = (
+                    ", ".join(names) if names else "none: name the points (`points:` as a mapping)"
+                )
                 hint = did_you_mean(str(label), names)
-                raise item.error(f"`{label}` is not a named point of the study{hint} (named "
-                                 f"points: {known})")
+                raise item.error(
+                    f"`{label}` is not a named point of the study{hint} (named points: {known})"
+                )
             labels.append(label)
         if labels[0] == labels[1]:
             raise element.error("a ratio of a point to itself")
@@ -240,8 +261,13 @@ def _ratios(value: Node, names: Sequence[str]) -> list[tuple[str, str]]:
     return out
 
 
-def load_study(path: str | Path, config_keys: Iterable[str] | None = None, *,
-               variant: str | None = None, sets: Sequence[str] = ()) -> Study:
+def load_study(
+    path: str | Path,
+    config_keys: Iterable[str] | None = None,
+    *,
+    variant: str | None = None,
+    sets: Sequence[str] = (),
+) -> Study:
     """Read and validate a study file, with ``variant`` and ``--set`` strings applied to every
     part. ``config_keys`` as for sweep_spec.load_spec. Raises StudySpecError."""
     source = Path(path)
@@ -255,8 +281,9 @@ def load_study(path: str | Path, config_keys: Iterable[str] | None = None, *,
         raise StudySpecError(str(exc)) from None
 
 
-def _study(root: Node, source: Path, keys: list[str] | None, variant: str | None,
-           sets: Sequence[str]) -> Study:
+def _study(
+    root: Node, source: Path, keys: list[str] | None, variant: str | None, sets: Sequence[str]
+) -> Study:
     headline = _parse(root, source, keys, allowed=STUDY_KEYS, what="the study file")
     entries = check_keys(root, STUDY_KEYS, "the study file")
     folder = source.resolve().parent
@@ -265,18 +292,22 @@ def _study(root: Node, source: Path, keys: list[str] | None, variant: str | None
         reference = _set_section(entries["reference"][1], _Keys(keys), "reference")
         if not reference:
             raise entries["reference"][1].error("`reference` must give at least one config key")
-    ratios = (_ratios(entries["ratios"][1], headline.point_names) if "ratios" in entries
-              else [])
+    ratios = _ratios(entries["ratios"][1], headline.point_names) if "ratios" in entries else []
     variants = _variants(entries["variants"][1], keys) if "variants" in entries else {}
     if variant is not None and variant not in variants:
         known = ", ".join(variants) if variants else "none"
-        raise StudySpecError(f"{source}: no variant `{variant}`{did_you_mean(variant, variants)}"
-                             f" (the file's variants: {known})")
+        raise StudySpecError(
+            f"{source}: no variant `{variant}`{did_you_mean(variant, variants)}"
+            f" (the file's variants: {known})"
+        )
     common: dict[str, Scalar] = dict(variants[variant].sets) if variant is not None else {}
     common.update(parse_sets(sets, _Keys(keys)))
 
-    parts = [Part(HEADLINE, _apply(headline, common, _what(variant, sets), HEADLINE), source,
-                  dict(common))]
+    parts = [
+        Part(
+            HEADLINE, _apply(headline, common, _what(variant, sets), HEADLINE), source, dict(common)
+        )
+    ]
     if "parts" in entries:
         for name, path, part_sets, part_ref, node in _parts(entries["parts"][1], folder, keys):
             try:
@@ -290,9 +321,17 @@ def _study(root: Node, source: Path, keys: list[str] | None, variant: str | None
             spec = _apply(spec, common, _what(variant, sets), name)
             parts.append(Part(name, spec, path, {**part_sets, **common}, part_ref))
     name = headline.name
-    return Study(path=source.resolve(), name=name, description=headline.description,
-                 parts=tuple(parts), reference=reference, ratios=tuple(ratios),
-                 variants=variants, variant=variant, sets=common)
+    return Study(
+        path=source.resolve(),
+        name=name,
+        description=headline.description,
+        parts=tuple(parts),
+        reference=reference,
+        ratios=tuple(ratios),
+        variants=variants,
+        variant=variant,
+        sets=common,
+    )
 
 
 def _what(variant: str | None, sets: Sequence[str]) -> str:

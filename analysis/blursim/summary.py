@@ -10,6 +10,8 @@ import json
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from tabulate import tabulate
+
 
 def cell(value: Any) -> str:
     """A JSON value as a short table cell: strings bare, absent values as '-'."""
@@ -34,32 +36,40 @@ def value_domain(key: Mapping[str, Any]) -> str:
 
 
 def format_table(headers: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
-    """Left-aligned columns separated by two spaces; the last column is not padded."""
-    widths = [len(h) for h in headers]
-    for row in rows:
-        for i, text in enumerate(row):
-            widths[i] = max(widths[i], len(text))
+    """Left-aligned columns separated by two spaces under a rule of dashes.
 
-    def line(items: Sequence[str]) -> str:
-        padded = [text.ljust(widths[i]) for i, text in enumerate(items[:-1])]
-        return "  ".join([*padded, items[-1]]).rstrip()
-
-    rule = ["-" * w for w in widths]
-    return "\n".join([line(headers), line(rule), *(line(r) for r in rows)])
+    The cells are text already: numeric parsing is off, so a hash or a version stays as given.
+    Trailing blanks are cut, as a terminal shows none and a diff of two listings should not
+    either."""
+    text = tabulate(rows, headers=list(headers), tablefmt="simple", disable_numparse=True)
+    return "\n".join(line.rstrip() for line in text.splitlines())
 
 
 def info_summary(info: Mapping[str, Any]) -> str:
     """Two tables: the config keys and the statistics the simulator declares."""
     keys = info.get("config_keys", [])
     stats = info.get("statistics", [])
-    key_rows = [[cell(k.get("path")), cell(k.get("type")), cell(k.get("default")),
-                 value_domain(k), cell(k.get("unit")), cell(k.get("doc"))] for k in keys]
-    stat_rows = [[cell(s.get("name")), cell(s.get("kind")), cell(s.get("unit")),
-                  cell(s.get("description"))] for s in stats]
-    return "\n".join([
-        f"Config keys ({len(key_rows)})",
-        format_table(["path", "type", "default", "range/allowed", "unit", "doc"], key_rows),
-        "",
-        f"Statistics ({len(stat_rows)})",
-        format_table(["name", "kind", "unit", "description"], stat_rows),
-    ])
+    key_rows = [
+        [
+            cell(k.get("path")),
+            cell(k.get("type")),
+            cell(k.get("default")),
+            value_domain(k),
+            cell(k.get("unit")),
+            cell(k.get("doc")),
+        ]
+        for k in keys
+    ]
+    stat_rows = [
+        [cell(s.get("name")), cell(s.get("kind")), cell(s.get("unit")), cell(s.get("description"))]
+        for s in stats
+    ]
+    return "\n".join(
+        [
+            f"Config keys ({len(key_rows)})",
+            format_table(["path", "type", "default", "range/allowed", "unit", "doc"], key_rows),
+            "",
+            f"Statistics ({len(stat_rows)})",
+            format_table(["name", "kind", "unit", "description"], stat_rows),
+        ]
+    )

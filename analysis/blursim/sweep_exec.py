@@ -34,8 +34,9 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from blursim import results, runner
-from blursim.binary import find_binary
-from blursim.errors import BlursimError, ProtocolError, format_command, stderr_tail
+from blursim.atomic import remove_leftovers, write_atomically, write_text_atomically
+from blursim.binary import binary_path
+from blursim.errors import AnalysisError, BlursimError, ProtocolError, format_command, stderr_tail
 from blursim.overrides import set_arguments
 from blursim.summary import format_table
 from blursim.sweep_point import (
@@ -60,7 +61,7 @@ EXIT_INTERRUPTED = 130
 PathLike = str | os.PathLike[str]
 
 
-class SweepBusyError(RuntimeError):
+class SweepBusyError(AnalysisError, RuntimeError):
     """Another sweep holds the output folder's lock."""
 
 
@@ -79,8 +80,15 @@ class PlannedPoint:
     def rejected(self) -> Outcome:
         """The failed outcome of a point that did not resolve."""
         assert self.error is not None
-        return Outcome(self.point.index, None, FAILED, self.error.exit_code,
-                       self.error.stderr_tail, 0.0, format_command(self.error.command))
+        return Outcome(
+            self.point.index,
+            None,
+            FAILED,
+            self.error.exit_code,
+            self.error.stderr_tail,
+            0.0,
+            format_command(self.error.command),
+        )
 
 
 def _lookup(resolved: dict[str, Any], key: str) -> Any:
@@ -108,42 +116,66 @@ def table_meta(spec: SweepSpec, planned: PlannedPoint) -> dict[str, Any]:
 
 def _point_json(spec: SweepSpec, planned: PlannedPoint) -> dict[str, Any]:
     point = planned.point
-    return {"sweep": spec.name, "sweep_file": str(spec.path), "index": point.index,
-            "hash": planned.hash, "name": point.name, "values": point.values,
-            "scene": point.scene.name if point.scene else None,
-            "scene_path": str(point.scene.path) if point.scene else None,
-            "seed": point.seed, "base": str(spec.base), "overrides": point.overrides()}
+    return {
+        "sweep": spec.name,
+        "sweep_file": str(spec.path),
+        "index": point.index,
+        "hash": planned.hash,
+        "name": point.name,
+        "values": point.values,
+        "scene": point.scene.name if point.scene else None,
+        "scene_path": str(point.scene.path) if point.scene else None,
+        "seed": point.seed,
+        "base": str(spec.base),
+        "overrides": point.overrides(),
+    }
 
 
 def _config_check(binary: Path, spec: SweepSpec, point: Point) -> PlannedPoint:
-    command = [str(binary), "config", "check", str(spec.base),
-               *set_arguments(point.overrides()), "--json"]
-    proc = subprocess.run(command, cwd=spec.folder, capture_output=True, text=True,
-                          stdin=subprocess.DEVNULL, check=False)
+    command = [
+        str(binary),
+        "config",
+        "check",
+        str(spec.base),
+        *set_arguments(point.overrides()),
+        "--json",
+    ]
+    proc = subprocess.run(
+        command,
+        cwd=spec.folder,
+        capture_output=True,
+        text=True,
+        stdin=subprocess.DEVNULL,
+        check=False,
+    )
     if proc.returncode != 0:
         return PlannedPoint(point, error=BlursimError(command, proc.returncode, proc.stderr))
     try:
         data = json.loads(proc.stdout)
         resolved, digest = data["resolved"], data["hash"]
     except (ValueError, KeyError, TypeError) as exc:
-        raise ProtocolError(command, f"`config check --json` printed no resolved config and "
-                                     f"hash ({exc})", proc.stdout) from None
+        raise ProtocolError(
+            command,
+            f"`config check --json` printed no resolved config and hash ({exc})",
+            proc.stdout,
+        ) from None
     if not isinstance(resolved, dict) or not isinstance(digest, str) or not digest:
-        raise ProtocolError(command, "`config check --json` gave a malformed resolved config "
-                                     "or hash", proc.stdout)
+        raise ProtocolError(
+            command, "`config check --json` gave a malformed resolved config or hash", proc.stdout
+        )
     return PlannedPoint(point, digest, resolved)
 
 
-def plan(spec_path: PathLike | SweepSpec, *, binary: PathLike | None = None,
-         jobs: int | None = None) -> tuple[SweepSpec, list[PlannedPoint]]:
+def plan(
+    spec_path: PathLike | SweepSpec, *, binary: PathLike | None = None, jobs: int | None = None
+) -> tuple[SweepSpec, list[PlannedPoint]]:
     """Validate and expand a sweep file and resolve every point (no point is run). A SweepSpec
     (already validated, e.g. a part of a study) is taken as it is."""
-    exe = Path(binary) if binary is not None else find_binary()
+    exe = binary_path(binary)
     if isinstance(spec_path, SweepSpec):
         spec = spec_path
     else:
-        keys = [k["path"] for k in runner.info(binary=exe)["config_keys"]]
-        spec = load_spec(spec_path, keys)
+        spec = load_spec(spec_path, runner.config_key_paths(binary=exe))
     points = spec.expand()
     with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
         planned = list(pool.map(lambda p: _config_check(exe, spec, p), points))
@@ -156,7 +188,8 @@ def plan(spec_path: PathLike | SweepSpec, *, binary: PathLike | None = None,
             raise SweepSpecError(
                 f"{spec.path}: points {first.index} ({first.label()}) and {p.point.index} "
                 f"({p.point.label()}) resolve to the same config (hash {p.hash}); each point "
-                f"must differ from the others")
+                f"must differ from the others"
+            )
         by_hash[p.hash] = p
     return spec, planned
 
@@ -167,25 +200,20 @@ def default_out(spec: SweepSpec, out: PathLike | None) -> Path:
 
 
 @contextlib.contextmanager
-def _locked(out_dir: Path) -> Iterator[None]:
+def locked(out_dir: Path) -> Iterator[None]:
     """Hold an exclusive lock on the output folder (released by the kernel if we are killed)."""
     out_dir.mkdir(parents=True, exist_ok=True)
     with (out_dir / LOCK_NAME).open("a+") as handle:
         try:
             fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            raise SweepBusyError(f"another sweep is writing to {out_dir}; wait for it, or "
-                                 f"give --out another folder") from None
+            raise SweepBusyError(
+                f"another sweep is writing to {out_dir}; wait for it, or give --out another folder"
+            ) from None
         try:
             yield
         finally:
             fcntl.flock(handle, fcntl.LOCK_UN)
-
-
-def _write_atomically(path: Path, text: str) -> None:
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
 
 
 @dataclass
@@ -205,8 +233,9 @@ class SweepResult:
 
     @property
     def failed(self) -> list[Outcome]:
-        return sorted((o for o in self.outcomes.values() if o.status == FAILED),
-                      key=lambda o: o.index)
+        return sorted(
+            (o for o in self.outcomes.values() if o.status == FAILED), key=lambda o: o.index
+        )
 
     @property
     def exit_code(self) -> int:
@@ -224,31 +253,51 @@ def _manifest(result: SweepResult) -> dict[str, Any]:
     for p in result.planned:
         o = result.outcomes.get(p.point.index)
         entry: dict[str, Any] = {
-            "index": p.point.index, "hash": p.hash, "status": o.status if o else "not run",
-            "values": p.point.values, "scene": p.point.scene.name if p.point.scene else None,
+            "index": p.point.index,
+            "hash": p.hash,
+            "status": o.status if o else "not run",
+            "values": p.point.values,
+            "scene": p.point.scene.name if p.point.scene else None,
             "seed": p.point.seed,
-            "dir": f"{POINTS_DIR}/{p.hash}" if p.hash else None}
+            "dir": f"{POINTS_DIR}/{p.hash}" if p.hash else None,
+        }
         if o is not None and o.status != DONE:
             entry.update(seconds=round(o.seconds, 3), worker=o.worker)
         if o is not None and o.status == FAILED:
-            entry.update(exit_code=o.exit_code, meaning=o.meaning, stderr_tail=o.stderr_tail,
-                         command=o.command)
+            entry.update(
+                exit_code=o.exit_code,
+                meaning=o.meaning,
+                stderr_tail=o.stderr_tail,
+                command=o.command,
+            )
         points.append(entry)
-    return {"sweep": result.spec.name, "file": str(result.spec.path),
-            "base": str(result.spec.base), "finished_utc": datetime.now(UTC).strftime(
-                "%Y-%m-%dT%H:%M:%SZ"), "seconds": round(result.seconds, 3),
-            "counts": {"points": len(result.planned), "ran": result.count(OK),
-                       "already_done": result.count(DONE), "failed": result.count(FAILED)},
-            "exit_code": result.exit_code, "points": points}
+    return {
+        "sweep": result.spec.name,
+        "file": str(result.spec.path),
+        "base": str(result.spec.base),
+        "finished_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        "seconds": round(result.seconds, 3),
+        "counts": {
+            "points": len(result.planned),
+            "ran": result.count(OK),
+            "already_done": result.count(DONE),
+            "failed": result.count(FAILED),
+        },
+        "exit_code": result.exit_code,
+        "points": points,
+    }
 
 
 def write_outputs(result: SweepResult) -> None:
     """The results table (finished points) and sweep.json (every point)."""
-    rows = [results.point_row(table_meta(result.spec, p), p.dir(result.out_dir))
-            for p in result.planned if p.hash and is_complete(p.dir(result.out_dir))]
+    rows = [
+        results.point_row(table_meta(result.spec, p), p.dir(result.out_dir))
+        for p in result.planned
+        if p.hash and is_complete(p.dir(result.out_dir))
+    ]
     results.write(results.build_table(rows), result.out_dir)
     result.table_rows = len(rows)
-    _write_atomically(result.out_dir / MANIFEST, json.dumps(_manifest(result), indent=2) + "\n")
+    write_text_atomically(result.out_dir / MANIFEST, json.dumps(_manifest(result), indent=2) + "\n")
 
 
 def _tasks(result: SweepResult, exe: Path, timeout: float | None) -> list[PointTask]:
@@ -261,36 +310,58 @@ def _tasks(result: SweepResult, exe: Path, timeout: float | None) -> list[PointT
         elif is_complete(points_dir / p.hash):
             result.outcomes[p.point.index] = Outcome(p.point.index, p.hash, DONE)
         else:
-            tasks.append(PointTask(
-                index=p.point.index, hash=p.hash, binary=str(exe), config=str(spec.base),
-                sets=tuple(set_arguments(p.point.overrides())[1::2]), cwd=str(spec.folder),
-                points_dir=str(points_dir), meta=_point_json(spec, p), timeout=timeout))
+            tasks.append(
+                PointTask(
+                    index=p.point.index,
+                    hash=p.hash,
+                    binary=str(exe),
+                    config=str(spec.base),
+                    sets=tuple(set_arguments(p.point.overrides())[1::2]),
+                    cwd=str(spec.folder),
+                    points_dir=str(points_dir),
+                    meta=_point_json(spec, p),
+                    timeout=timeout,
+                )
+            )
     return tasks
 
 
-def _announce(result: SweepResult, to_run: int, where: str, removed: int,
-              stream: TextIO) -> None:
+def _announce(result: SweepResult, to_run: int, where: str, removed: int, stream: TextIO) -> None:
     """The sweep's first lines: what is done, what was rejected, what will run where."""
     name = result.spec.name
     note = f", {removed} interrupted point(s) cleaned up" if removed else ""
-    print(f"{name}: {_n_points(len(result.planned))}, {result.count(DONE)} already done, "
-          f"{result.count(FAILED)} rejected by the simulator, {to_run} to run on a {where}"
-          f"{note}; output in {result.out_dir}", file=stream)
+    print(
+        f"{name}: {_n_points(len(result.planned))}, {result.count(DONE)} already done, "
+        f"{result.count(FAILED)} rejected by the simulator, {to_run} to run on a {where}"
+        f"{note}; output in {result.out_dir}",
+        file=stream,
+    )
     for o in result.failed:
-        print(f"{name}: point {o.index} failed ({o.meaning}): "
-              f"{result.planned[o.index].point.label()}\n    "
-              f"{(o.stderr_tail.splitlines() or [''])[-1]}", file=stream)
+        print(
+            f"{name}: point {o.index} failed ({o.meaning}): "
+            f"{result.planned[o.index].point.label()}\n    "
+            f"{(o.stderr_tail.splitlines() or [''])[-1]}",
+            file=stream,
+        )
 
 
-def run_sweep(spec_path: PathLike | SweepSpec, *, out: PathLike | None = None, jobs: int | None = None,
-              scheduler: str | None = None, dask_local: int | None = None,
-              binary: PathLike | None = None, stream: TextIO | None = None,
-              progress: bool = True, timeout: float | None = None) -> SweepResult:
+def run_sweep(
+    spec_path: PathLike | SweepSpec,
+    *,
+    out: PathLike | None = None,
+    jobs: int | None = None,
+    scheduler: str | None = None,
+    dask_local: int | None = None,
+    binary: PathLike | None = None,
+    stream: TextIO | None = None,
+    progress: bool = True,
+    timeout: float | None = None,
+) -> SweepResult:
     """Run (or resume) a sweep; see the module docstring. Raises SweepSpecError for an invalid
     sweep file and SweepBusyError if another sweep is writing to the same folder."""
     stream = stream if stream is not None else sys.stderr
     start = time.monotonic()
-    exe = (Path(binary) if binary is not None else find_binary()).resolve()
+    exe = binary_path(binary).resolve()
     spec, planned = plan(spec_path, binary=exe, jobs=jobs)
     out_dir = default_out(spec, out)
     result = SweepResult(spec, out_dir, planned)
@@ -300,16 +371,19 @@ def run_sweep(spec_path: PathLike | SweepSpec, *, out: PathLike | None = None, j
     else:
         pool = LocalPool(jobs)
 
-    with _locked(out_dir):
+    with locked(out_dir):
         removed = remove_stale_temporaries(out_dir / POINTS_DIR)
-        for leftover in out_dir.glob(".*.tmp*"):  # a table or manifest cut off by a kill
-            if leftover.is_file():
-                leftover.unlink()
-        shutil.copyfile(spec.path, out_dir / f".{SWEEP_COPY}.tmp")
-        os.replace(out_dir / f".{SWEEP_COPY}.tmp", out_dir / SWEEP_COPY)
+        remove_leftovers(out_dir)  # a table or manifest cut off by a kill
+        write_atomically(out_dir / SWEEP_COPY, lambda tmp: shutil.copyfile(spec.path, tmp))
         tasks = _tasks(result, exe, timeout)
-        bar = Progress(len(planned), name=spec.name, already_done=result.count(DONE),
-                       failed=result.count(FAILED), stream=stream, enabled=progress)
+        bar = Progress(
+            len(planned),
+            name=spec.name,
+            already_done=result.count(DONE),
+            failed=result.count(FAILED),
+            stream=stream,
+            enabled=progress,
+        )
         if progress:
             _announce(result, len(tasks), pool.describe(), removed, stream)
         labels = {p.point.index: p.point.label() for p in planned}
@@ -337,19 +411,27 @@ def summary(result: SweepResult) -> str:
     """What a person reads when the sweep ends."""
     lines = []
     if result.interrupted:
-        lines.append(f"{result.spec.name}: interrupted after {format_duration(result.seconds)}; "
-                     f"run the same command again to resume")
+        lines.append(
+            f"{result.spec.name}: interrupted after {format_duration(result.seconds)}; "
+            f"run the same command again to resume"
+        )
         return "\n".join(lines)
-    lines.append(f"{result.spec.name}: {_n_points(len(result.planned))}: "
-                 f"{result.count(OK)} run, {result.count(DONE)} already done, "
-                 f"{result.count(FAILED)} failed "
-                 f"({format_duration(result.seconds)})")
+    lines.append(
+        f"{result.spec.name}: {_n_points(len(result.planned))}: "
+        f"{result.count(OK)} run, {result.count(DONE)} already done, "
+        f"{result.count(FAILED)} failed "
+        f"({format_duration(result.seconds)})"
+    )
     for o in result.failed:
-        lines.append(f"  point {o.index} ({result.planned[o.index].point.label()}): exit code "
-                     f"{o.exit_code} ({o.meaning})")
+        lines.append(
+            f"  point {o.index} ({result.planned[o.index].point.label()}): exit code "
+            f"{o.exit_code} ({o.meaning})"
+        )
         lines += [f"    {line}" for line in o.stderr_tail.splitlines()[-3:]]
-    lines.append(f"results: {result.out_dir / results.RESULTS_PARQUET} and "
-                 f"{results.RESULTS_CSV} ({result.table_rows} rows), {MANIFEST}")
+    lines.append(
+        f"results: {result.out_dir / results.RESULTS_PARQUET} and "
+        f"{results.RESULTS_CSV} ({result.table_rows} rows), {MANIFEST}"
+    )
     return "\n".join(lines)
 
 
@@ -369,11 +451,37 @@ def dry_run_listing(spec: SweepSpec, planned: Sequence[PlannedPoint], out_dir: P
             meta = table_meta(spec, p)
             shown = [meta["scene"], meta["seed"], *(meta[f"config.{k}"] for k in spec.swept_keys)]
         else:
-            shown = [p.point.scene.name if p.point.scene else "-", p.point.seed,
-                     *(p.point.values.get(k) for k in spec.swept_keys)]
-        rows.append([str(p.point.index), p.hash or "-", state,
-                     *("-" if v is None else str(v) for v in shown)])
+            shown = [
+                p.point.scene.name if p.point.scene else "-",
+                p.point.seed,
+                *(p.point.values.get(k) for k in spec.swept_keys),
+            ]
+        rows.append(
+            [
+                str(p.point.index),
+                p.hash or "-",
+                state,
+                *("-" if v is None else str(v) for v in shown),
+            ]
+        )
     table = format_table(["#", "hash", "state", "scene", "seed", *spec.swept_keys], rows)
-    notes = [f"point {p.point.index}: {stderr_tail(p.error.stderr, 1)}"
-             for p in planned if p.error is not None]
+    notes = [
+        f"point {p.point.index}: {stderr_tail(p.error.stderr, 1)}"
+        for p in planned
+        if p.error is not None
+    ]
     return "\n".join([*head, table, *notes, f"output folder: {out_dir}"])
+
+
+def dry_run(
+    spec_path: PathLike, *, out: PathLike | None = None, jobs: int | None = None
+) -> tuple[str, int]:
+    """What ``sweep --dry-run`` prints, and its exit code: the sweep's, were the points the
+    simulator rejects its only failures."""
+    spec, planned = plan(spec_path, jobs=jobs)
+    out_dir = default_out(spec, out)
+    rejected = {p.point.index: p.rejected() for p in planned if p.error}
+    return (
+        dry_run_listing(spec, planned, out_dir),
+        SweepResult(spec, out_dir, planned, rejected).exit_code,
+    )

@@ -131,9 +131,16 @@ def _die_with_parent() -> Callable[[], None] | None:
 
 def _run(command: list[str], cwd: str, timeout: float | None) -> tuple[int | None, str]:
     """Run one blursim process; the exit code (None on timeout) and its stderr."""
-    proc = subprocess.Popen(command, cwd=cwd, stdin=subprocess.DEVNULL,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                            errors="replace", preexec_fn=_die_with_parent())
+    proc = subprocess.Popen(
+        command,
+        cwd=cwd,
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+        errors="replace",
+        preexec_fn=_die_with_parent(),
+    )
     with _running_lock:
         _running.add(proc)
     try:
@@ -172,13 +179,16 @@ def _check_outputs(tmp: Path, want_hash: str) -> str | None:
         return f"blursim exited 0 but did not write {', '.join(missing)}"
     try:
         got = json.loads((tmp / "stats.json").read_text(encoding="utf-8"))["provenance"][
-            "config_hash"]
+            "config_hash"
+        ]
     except (OSError, ValueError, KeyError, TypeError) as exc:
         return f"stats.json has no provenance.config_hash ({exc})"
     if got != want_hash:
-        return (f"blursim ran a config with hash {got}, but `config check` resolved this point "
-                f"to {want_hash} when the sweep started: the simulator (its config keys or "
-                f"defaults) changed during the sweep; run the sweep again into a new --out")
+        return (
+            f"blursim ran a config with hash {got}, but `config check` resolved this point "
+            f"to {want_hash} when the sweep started: the simulator (its config keys or "
+            f"defaults) changed during the sweep; run the sweep again into a new --out"
+        )
     return None
 
 
@@ -204,18 +214,26 @@ def run_point(task: PointTask) -> Outcome:
         code, err = _run(command, task.cwd, task.timeout)
         seconds = time.monotonic() - start
         if code != 0:
-            return Outcome(task.index, task.hash, FAILED, code, stderr_tail(err), seconds, shown,
-                           worker)
+            return Outcome(
+                task.index, task.hash, FAILED, code, stderr_tail(err), seconds, shown, worker
+            )
         problem = _check_outputs(tmp, task.hash)
         if problem is not None:
             return Outcome(task.index, task.hash, FAILED, 1, problem, seconds, shown, worker)
         (tmp / POINT_JSON).write_text(json.dumps(task.meta, indent=2) + "\n", encoding="utf-8")
         _publish(tmp, final)
-        return Outcome(task.index, task.hash, OK, 0, "", time.monotonic() - start, shown,
-                       worker)
+        return Outcome(task.index, task.hash, OK, 0, "", time.monotonic() - start, shown, worker)
     except OSError as exc:
-        return Outcome(task.index, task.hash, FAILED, None, f"sweep: {exc}",
-                       time.monotonic() - start, shown, worker)
+        return Outcome(
+            task.index,
+            task.hash,
+            FAILED,
+            None,
+            f"sweep: {exc}",
+            time.monotonic() - start,
+            shown,
+            worker,
+        )
     finally:
         if tmp.exists():
             shutil.rmtree(tmp, ignore_errors=True)

@@ -78,15 +78,22 @@ class DaskPool:
         try:
             from distributed import Client, LocalCluster
         except ImportError as exc:
-            raise RuntimeError("running on Dask needs the `distributed` package: "
-                               "pip install 'dask[distributed]'") from exc
+            raise RuntimeError(
+                "running on Dask needs the `distributed` package: pip install 'dask[distributed]'"
+            ) from exc
         with self._stack:
             if self.scheduler is not None:
                 self.client = self._stack.enter_context(Client(self.scheduler))
             else:
-                cluster = self._stack.enter_context(LocalCluster(
-                    n_workers=self.local_workers, threads_per_worker=1, processes=True,
-                    dashboard_address=None, silence_logs=logging.ERROR))
+                cluster = self._stack.enter_context(
+                    LocalCluster(
+                        n_workers=self.local_workers,
+                        threads_per_worker=1,
+                        processes=True,
+                        dashboard_address=None,
+                        silence_logs=logging.ERROR,
+                    )
+                )
                 self.client = self._stack.enter_context(Client(cluster))
             self._stack = self._stack.pop_all()
         return self
@@ -99,9 +106,12 @@ class DaskPool:
 
         futures = {}
         for task in tasks:
-            future = self.client.submit(run_point, task, pure=False,
-                                        key=f"blursim-point-{task.index}-{task.hash}-"
-                                            f"{os.urandom(4).hex()}")
+            future = self.client.submit(
+                run_point,
+                task,
+                pure=False,
+                key=f"blursim-point-{task.index}-{task.hash}-{os.urandom(4).hex()}",
+            )
             futures[future.key] = (future, task)
         finished = False
         try:

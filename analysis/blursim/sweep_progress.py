@@ -34,9 +34,18 @@ def format_duration(seconds: float) -> str:
 class Progress:
     """Counts finished points and shows them on ``stream``."""
 
-    def __init__(self, total: int, *, name: str = "sweep", already_done: int = 0,
-                 failed: int = 0, stream: TextIO | None = None, tty: bool | None = None,
-                 clock: Callable[[], float] = time.monotonic, enabled: bool = True) -> None:
+    def __init__(
+        self,
+        total: int,
+        *,
+        name: str = "sweep",
+        already_done: int = 0,
+        failed: int = 0,
+        stream: TextIO | None = None,
+        tty: bool | None = None,
+        clock: Callable[[], float] = time.monotonic,
+        enabled: bool = True,
+    ) -> None:
         self.total = total
         self.name = name
         self.done = already_done
@@ -63,8 +72,10 @@ class Progress:
     def status(self) -> str:
         eta = self.eta_seconds()
         left = "--" if eta is None else format_duration(eta)
-        return (f"{self.done}/{self.total} done, {self.failed} failed, "
-                f"{self.remaining} remaining, ETA {left}")
+        return (
+            f"{self.done}/{self.total} done, {self.failed} failed, "
+            f"{self.remaining} remaining, ETA {left}"
+        )
 
     def bar(self) -> str:
         filled = int(BAR_WIDTH * (self.done + self.failed) / self.total) if self.total else 0
@@ -82,13 +93,17 @@ class Progress:
             return
         if outcome.status == FAILED:
             last = outcome.stderr_tail.splitlines()[-1:] or [""]
-            self._print(f"{self.name}: point {outcome.index} failed ({outcome.meaning}): "
-                        f"{label}\n    {last[0]}")
+            self._print(
+                f"{self.name}: point {outcome.index} failed ({outcome.meaning}): "
+                f"{label}\n    {last[0]}"
+            )
         if self.tty:
             self.draw()
         elif outcome.status != DONE:
-            self._print(f"{self.name}: {self.status()}  (point {outcome.index} "
-                        f"{outcome.status}, {outcome.seconds:.2f} s)")
+            self._print(
+                f"{self.name}: {self.status()}  (point {outcome.index} "
+                f"{outcome.status}, {outcome.seconds:.2f} s)"
+            )
 
     def draw(self, force: bool = False) -> None:
         """Redraw the bar in place (terminals only), at most every MIN_REDRAW_SECONDS."""

@@ -152,7 +152,7 @@ class SweepSpec:
         combos = self.combinations()
         names: list[str | None] = [None] * len(combos)
         if self.point_names:
-            names[len(combos) - len(self.point_names):] = self.point_names
+            names[len(combos) - len(self.point_names) :] = self.point_names
         return names
 
     def expand(self) -> list[Point]:
@@ -164,8 +164,7 @@ class SweepSpec:
         for scene in scenes:
             for combo, name in combos:
                 for seed in seeds:
-                    points.append(Point(len(points), combo, scene, seed, dict(self.fixed),
-                                        name))
+                    points.append(Point(len(points), combo, scene, seed, dict(self.fixed), name))
         return points
 
 
@@ -179,8 +178,10 @@ def _string(value: Node, what: str) -> str:
 def _file(value: Node, folder: Path, what: str) -> Path:
     path = (folder / _string(value, what)).resolve()
     if not path.is_file():
-        raise value.error(f"{what} {value.value()!r} does not exist (looked for {path}; paths "
-                          f"are relative to the sweep file)")
+        raise value.error(
+            f"{what} {value.value()!r} does not exist (looked for {path}; paths "
+            f"are relative to the sweep file)"
+        )
     return path
 
 
@@ -201,24 +202,29 @@ class _Keys:
         if name in RESERVED:
             raise key.error(f"`{name}` cannot be set in `{section}`: {RESERVED[name]}")
         if self.known is not None and name not in self.known:
-            raise key.error(f"unknown config key `{name}` in `{section}`"
-                            f"{did_you_mean(name, self.known)} (`blursim info` lists every key)")
+            raise key.error(
+                f"unknown config key `{name}` in `{section}`"
+                f"{did_you_mean(name, self.known)} (`blursim info` lists every key)"
+            )
         if not claim:
             return
         if name in self.owner:
-            raise key.error(f"`{name}` is already {self.owner[name]}; a key is either fixed "
-                            f"in `set` or varied by one axis")
+            raise key.error(
+                f"`{name}` is already {self.owner[name]}; a key is either fixed "
+                f"in `set` or varied by one axis"
+            )
         self.owner[name] = "fixed in `set`" if section == "set" else f"varied in `{section}`"
 
 
-def _values(value: Node, key: str, section: str, *, distinct: bool = True
-            ) -> tuple[Scalar, ...]:
+def _values(value: Node, key: str, section: str, *, distinct: bool = True) -> tuple[Scalar, ...]:
     """The list of values of one key; an axis's must be distinct (a zipped key's need not be:
     its group's combinations must)."""
     elements = value.elements() if value.is_list() else None
     if not elements:
-        raise value.error(f"`{key}` in `{section}` must be a non-empty list of values, found "
-                          f"{'an empty list' if elements == [] else 'a ' + value.kind}")
+        raise value.error(
+            f"`{key}` in `{section}` must be a non-empty list of values, found "
+            f"{'an empty list' if elements == [] else 'a ' + value.kind}"
+        )
     out: list[Scalar] = []
     for element in elements:
         v = _scalar(element, key)
@@ -239,9 +245,11 @@ def _axes(value: Node, keys: _Keys) -> list[Axis]:
 def _zip(value: Node, keys: _Keys) -> list[Axis]:
     groups = [value] if value.is_mapping() else value.elements() if value.is_list() else None
     if groups is None:
-        raise value.error(f"`zip` must be a list of groups such as "
-                          f"`- {{frame.width: [64, 128], frame.height: [36, 72]}}`, found a "
-                          f"{value.kind}")
+        raise value.error(
+            f"`zip` must be a list of groups such as "
+            f"`- {{frame.width: [64, 128], frame.height: [36, 72]}}`, found a "
+            f"{value.kind}"
+        )
     axes = []
     for group in groups:
         columns: list[tuple[str, Node, tuple[Scalar, ...]]] = []
@@ -253,9 +261,11 @@ def _zip(value: Node, keys: _Keys) -> list[Axis]:
         length = len(columns[0][2])
         for name, key, vals in columns[1:]:
             if len(vals) != length:
-                raise key.error(f"zipped lists must be of equal length: `{name}` has "
-                                f"{len(vals)} value{'s' if len(vals) != 1 else ''}, "
-                                f"`{columns[0][0]}` has {length}")
+                raise key.error(
+                    f"zipped lists must be of equal length: `{name}` has "
+                    f"{len(vals)} value{'s' if len(vals) != 1 else ''}, "
+                    f"`{columns[0][0]}` has {length}"
+                )
         rows = tuple(zip(*(vals for _, _, vals in columns), strict=True))
         if len(set(map(repr, rows))) != len(rows):
             raise group.error("a `zip` group lists the same combination twice")
@@ -282,14 +292,17 @@ def _points(elements: list[Node], keys: _Keys) -> list[dict[str, Scalar]]:
     seen: dict[str, Node] = {}
     for element in elements:
         if not element.is_mapping():
-            raise element.error(f"each entry of `points` must be a mapping of config keys to "
-                                f"values, found a {element.kind}")
+            raise element.error(
+                f"each entry of `points` must be a mapping of config keys to "
+                f"values, found a {element.kind}"
+            )
         point: dict[str, Scalar] = {}
         for name, key, v in element.items():
             keys.check(name, key, "points", claim=False)
             if keys.owner.get(name) == "fixed in `set`":
-                raise key.error(f"`{name}` is already fixed in `set`; a key is either fixed "
-                                f"in `set` or varied")
+                raise key.error(
+                    f"`{name}` is already fixed in `set`; a key is either fixed in `set` or varied"
+                )
             point[name] = _scalar(v, name)
         ident = json.dumps(point, sort_keys=True, default=str)
         if ident in seen:
@@ -302,8 +315,9 @@ def _points(elements: list[Node], keys: _Keys) -> list[dict[str, Scalar]]:
 def _scenes(value: Node, folder: Path) -> tuple[Scene, ...]:
     elements = value.elements()
     if not elements:
-        raise value.error("`scenes` must list at least one scene (or be left out to use the "
-                          "base config's scene)")
+        raise value.error(
+            "`scenes` must list at least one scene (or be left out to use the base config's scene)"
+        )
     scenes: list[Scene] = []
     for element in elements:
         if element.is_mapping():
@@ -317,8 +331,10 @@ def _scenes(value: Node, folder: Path) -> tuple[Scene, ...]:
             name = path.stem
         clash = next((s for s in scenes if s.name == name), None)
         if clash is not None:
-            raise element.error(f"two scenes are named `{name}`; give one a `name:` "
-                                f"(`- {{name: other, path: ...}}`)")
+            raise element.error(
+                f"two scenes are named `{name}`; give one a `name:` "
+                f"(`- {{name: other, path: ...}}`)"
+            )
         scenes.append(Scene(name, path))
     return tuple(scenes)
 
@@ -330,8 +346,10 @@ def _seeds(value: Node) -> tuple[int, ...]:
             raise value.error(f"`seeds` as a count must be at least 1, found {raw}")
         return tuple(range(1, raw + 1))
     if not value.is_list() or not raw:
-        raise value.error(f"`seeds` must be a count (3 gives seeds 1, 2, 3) or a non-empty list "
-                          f"of seeds, found {'an empty list' if raw == [] else 'a ' + value.kind}")
+        raise value.error(
+            f"`seeds` must be a count (3 gives seeds 1, 2, 3) or a non-empty list "
+            f"of seeds, found {'an empty list' if raw == [] else 'a ' + value.kind}"
+        )
     seeds: list[int] = []
     for element in value.elements():
         seed = element.value()
@@ -360,18 +378,26 @@ def load_spec(path: str | Path, config_keys: Iterable[str] | None = None) -> Swe
         raise SweepSpecError(str(exc)) from None
 
 
-def _parse(root: Node, source: Path, config_keys: Iterable[str] | None,
-           allowed: tuple[str, ...] = TOP_LEVEL_KEYS, what: str = "the sweep file") -> SweepSpec:
+def _parse(
+    root: Node,
+    source: Path,
+    config_keys: Iterable[str] | None,
+    allowed: tuple[str, ...] = TOP_LEVEL_KEYS,
+    what: str = "the sweep file",
+) -> SweepSpec:
     """The sweep of ``root``; ``allowed`` adds keys a caller (a study file) reads itself."""
     if not root.is_mapping():
         noun = what.removeprefix("the ")
-        raise root.error(f"a {noun} is a mapping with the keys {', '.join(allowed)}; found a "
-                         f"{root.kind}")
+        raise root.error(
+            f"a {noun} is a mapping with the keys {', '.join(allowed)}; found a {root.kind}"
+        )
     if allowed == TOP_LEVEL_KEYS:
         for name, key, _ in root.items():
             if name in STUDY_ONLY_KEYS:
-                raise key.error(f"`{name}` is a key of study files, not sweep files: run it "
-                                f"with `python -m blursim study {source}`")
+                raise key.error(
+                    f"`{name}` is a key of study files, not sweep files: run it "
+                    f"with `python -m blursim study {source}`"
+                )
     entries = check_keys(root, allowed, what)
     folder = source.resolve().parent
     if "base" not in entries:
@@ -385,8 +411,9 @@ def _parse(root: Node, source: Path, config_keys: Iterable[str] | None,
             fixed[name] = _scalar(value, name)
     axes = _axes(entries["axes"][1], keys) if "axes" in entries else []
     axes += _zip(entries["zip"][1], keys) if "zip" in entries else []
-    points, point_names = (_named_points(entries["points"][1], keys) if "points" in entries
-                           else ([], []))
+    points, point_names = (
+        _named_points(entries["points"][1], keys) if "points" in entries else ([], [])
+    )
     name = _string(entries["name"][1], "`name`") if "name" in entries else source.stem
     if "/" in name or name.startswith("."):
         where = entries["name"][1] if "name" in entries else root

@@ -40,8 +40,9 @@ class FakeBlursim:
     log: Path
     monkeypatch: pytest.MonkeyPatch
 
-    def respond(self, stdout: str = "", stderr: str = "", exit_code: int = 0,
-                sleep: float = 0.0) -> None:
+    def respond(
+        self, stdout: str = "", stderr: str = "", exit_code: int = 0, sleep: float = 0.0
+    ) -> None:
         self.monkeypatch.setenv("FAKE_BLURSIM_STDOUT", stdout)
         self.monkeypatch.setenv("FAKE_BLURSIM_STDERR", stderr)
         self.monkeypatch.setenv("FAKE_BLURSIM_EXIT", str(exit_code))
@@ -64,8 +65,7 @@ def write_executable(path: Path, text: str) -> Path:
 
 @pytest.fixture
 def fake_blursim(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> FakeBlursim:
-    exe = write_executable(tmp_path / "blursim",
-                           FAKE_SCRIPT.format(python=sys.executable))
+    exe = write_executable(tmp_path / "blursim", FAKE_SCRIPT.format(python=sys.executable))
     log = tmp_path / "calls.jsonl"
     monkeypatch.setenv("BLURSIM_BIN", str(exe))
     monkeypatch.setenv("FAKE_BLURSIM_LOG", str(log))

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import os
 import subprocess
 import sys
@@ -15,10 +14,17 @@ from conftest import FakeBlursim
 from test_runner import INFO
 
 
-def python_m_blursim(*args: str, env: dict[str, str] | None = None
-                     ) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "blursim", *args], capture_output=True,
-                          text=True, env=env, timeout=60, check=False)
+def python_m_blursim(
+    *args: str, env: dict[str, str] | None = None
+) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "blursim", *args],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=60,
+        check=False,
+    )
 
 
 def test_help_exits_zero_and_lists_the_subcommands() -> None:
@@ -41,46 +47,53 @@ def test_no_subcommand_is_a_usage_error() -> None:
     assert "COMMAND" in proc.stderr
 
 
-def test_info_prints_both_tables(fake_blursim: FakeBlursim,
-                                 capsys: pytest.CaptureFixture[str]) -> None:
+def test_info_prints_both_tables(
+    fake_blursim: FakeBlursim, capsys: pytest.CaptureFixture[str]
+) -> None:
     fake_blursim.respond_json(INFO)
     assert main(["info"]) == 0
     out = capsys.readouterr().out
     assert "Config keys (1)" in out and "Statistics (1)" in out
     row = next(line for line in out.splitlines() if line.startswith("cache.ways"))
     assert row.split() == ["cache.ways", "int", "4", "[1,", "64]", "ways", "associativity"]
-    assert any(line.split()[:3] == ["cache.hits", "counter", "lookups"]
-               for line in out.splitlines())
+    assert any(
+        line.split()[:3] == ["cache.hits", "counter", "lookups"] for line in out.splitlines()
+    )
 
 
-def test_check_prints_resolved_yaml(fake_blursim: FakeBlursim,
-                                    capsys: pytest.CaptureFixture[str]) -> None:
+def test_check_prints_resolved_yaml(
+    fake_blursim: FakeBlursim, capsys: pytest.CaptureFixture[str]
+) -> None:
     fake_blursim.respond_json({"resolved": {"cache": {"ways": 2}}, "yaml": "cache:\n  ways: 2"})
     assert main(["check", "cfg.yaml", "--set", "cache.ways=2"]) == 0
     assert capsys.readouterr().out == "cache:\n  ways: 2\n"
-    assert fake_blursim.calls() == [["config", "check", "cfg.yaml", "--set", "cache.ways=2",
-                                     "--json"]]
+    assert fake_blursim.calls() == [
+        ["config", "check", "cfg.yaml", "--set", "cache.ways=2", "--json"]
+    ]
 
 
-def test_run_passes_sets_and_out(fake_blursim: FakeBlursim, tmp_path: Path,
-                                 capsys: pytest.CaptureFixture[str]) -> None:
+def test_run_passes_sets_and_out(
+    fake_blursim: FakeBlursim, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     assert main(["run", "cfg.yaml", "--set", "a=1", "--set", "b=x", "--out", str(tmp_path)]) == 0
-    assert fake_blursim.calls() == [["run", "cfg.yaml", "--set", "a=1", "--set", "b=x",
-                                     "--out", str(tmp_path)]]
+    assert fake_blursim.calls() == [
+        ["run", "cfg.yaml", "--set", "a=1", "--set", "b=x", "--out", str(tmp_path)]
+    ]
     assert str(tmp_path) in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("code", [1, 2, 3])
-def test_simulator_exit_code_is_passed_on(fake_blursim: FakeBlursim, code: int,
-                                          capsys: pytest.CaptureFixture[str]) -> None:
+def test_simulator_exit_code_is_passed_on(
+    fake_blursim: FakeBlursim, code: int, capsys: pytest.CaptureFixture[str]
+) -> None:
     fake_blursim.respond(stderr="blursim: error: the cause\n", exit_code=code)
     assert main(["run", "cfg.yaml"]) == code
     assert "the cause" in capsys.readouterr().err
 
 
-def test_malformed_set_is_a_usage_error_before_running(fake_blursim: FakeBlursim,
-                                                       capsys: pytest.CaptureFixture[str]
-                                                       ) -> None:
+def test_malformed_set_is_a_usage_error_before_running(
+    fake_blursim: FakeBlursim, capsys: pytest.CaptureFixture[str]
+) -> None:
     with pytest.raises(SystemExit) as exc:
         main(["run", "cfg.yaml", "--set", "novalue"])
     assert exc.value.code == 2
@@ -96,8 +109,9 @@ def test_missing_binary_says_how_to_build_it(tmp_path: Path) -> None:
     assert "Traceback" not in proc.stderr
 
 
-def test_protocol_error_exits_1(fake_blursim: FakeBlursim,
-                                capsys: pytest.CaptureFixture[str]) -> None:
+def test_protocol_error_exits_1(
+    fake_blursim: FakeBlursim, capsys: pytest.CaptureFixture[str]
+) -> None:
     fake_blursim.respond(stdout="this is not json")
     assert main(["info"]) == 1
     assert "not JSON" in capsys.readouterr().err

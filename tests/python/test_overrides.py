@@ -7,18 +7,33 @@ import pytest
 from blursim.overrides import parse_assignment, set_arguments, yaml_scalar
 
 
-@pytest.mark.parametrize(("value", "text"), [
-    (True, "true"), (False, "false"), (None, "null"), (4, "4"), (0.25, "0.25"),
-    ("lru", "lru"), ([1, 2], "[1, 2]"), ({"a": 1}, '{"a": 1}'),
-])
+@pytest.mark.parametrize(
+    ("value", "text"),
+    [
+        (True, "true"),
+        (False, "false"),
+        (None, "null"),
+        (4, "4"),
+        (0.25, "0.25"),
+        ("lru", "lru"),
+        ([1, 2], "[1, 2]"),
+        ({"a": 1}, '{"a": 1}'),
+    ],
+)
 def test_yaml_scalar(value: object, text: str) -> None:
     assert yaml_scalar(value) == text
 
 
 def test_mapping_keeps_order_and_formats_values() -> None:
     args = set_arguments({"cache.ways": 4, "aas.enabled": True, "cache.policy": "lru"})
-    assert args == ["--set", "cache.ways=4", "--set", "aas.enabled=true",
-                    "--set", "cache.policy=lru"]
+    assert args == [
+        "--set",
+        "cache.ways=4",
+        "--set",
+        "aas.enabled=true",
+        "--set",
+        "cache.policy=lru",
+    ]
 
 
 def test_strings_pass_through_and_value_may_contain_equals() -> None:

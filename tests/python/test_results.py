@@ -10,14 +10,30 @@ import pytest
 
 from blursim import results
 
-
 ROWS = [
-    {"point.index": 0, "point.hash": "aa", "scene": "s", "seed": 1, "config.cache.ways": 4,
-     "shading.rate": 1.5, "image.rmse": math.nan, "provenance.host": "a",
-     "sim.wall_seconds": 0.1},
-    {"point.index": 1, "point.hash": "bb", "scene": "s", "seed": 2, "config.cache.ways": 8,
-     "shading.rate": 2.5, "image.rmse": math.nan, "provenance.host": "b",
-     "sim.wall_seconds": 0.3, "extra.stat": 7},
+    {
+        "point.index": 0,
+        "point.hash": "aa",
+        "scene": "s",
+        "seed": 1,
+        "config.cache.ways": 4,
+        "shading.rate": 1.5,
+        "image.rmse": math.nan,
+        "provenance.host": "a",
+        "sim.wall_seconds": 0.1,
+    },
+    {
+        "point.index": 1,
+        "point.hash": "bb",
+        "scene": "s",
+        "seed": 2,
+        "config.cache.ways": 8,
+        "shading.rate": 2.5,
+        "image.rmse": math.nan,
+        "provenance.host": "b",
+        "sim.wall_seconds": 0.3,
+        "extra.stat": 7,
+    },
 ]
 
 

@@ -23,8 +23,13 @@ def quick_run(tmp_path_factory: pytest.TempPathFactory, real_blursim: Path) -> P
 
 
 def test_run_writes_every_output(quick_run: Path) -> None:
-    for name in ("config.resolved.yaml", "stats.json", "stats.csv", "image.exr",
-                 "shading_heatmap.exr"):
+    for name in (
+        "config.resolved.yaml",
+        "stats.json",
+        "stats.csv",
+        "image.exr",
+        "shading_heatmap.exr",
+    ):
         assert (quick_run / name).is_file(), name
 
 
@@ -44,7 +49,9 @@ def test_statistics_hold_the_model_invariants(quick_run: Path) -> None:
 
 
 def test_heatmap_sums_to_the_invocations(quick_run: Path) -> None:
-    heat = np.asarray(OpenEXR.File(str(quick_run / "shading_heatmap.exr")).channels()["invocations"].pixels)
+    heat = np.asarray(
+        OpenEXR.File(str(quick_run / "shading_heatmap.exr")).channels()["invocations"].pixels
+    )
     assert heat.shape == (90, 160)
     assert heat.sum() == stats.load(quick_run)["shading.invocations"]
 

@@ -12,18 +12,43 @@ from blursim.errors import BlursimError, BlursimTimeoutError, ProtocolError
 from conftest import FakeBlursim
 
 INFO = {
-    "config_keys": [{"path": "cache.ways", "type": "int", "default": 4, "range": [1, 64],
-                     "allowed": None, "unit": "ways", "doc": "associativity"}],
-    "statistics": [{"name": "cache.hits", "kind": "counter", "unit": "lookups",
-                    "description": "lookups that hit"}],
+    "config_keys": [
+        {
+            "path": "cache.ways",
+            "type": "int",
+            "default": 4,
+            "range": [1, 64],
+            "allowed": None,
+            "unit": "ways",
+            "doc": "associativity",
+        }
+    ],
+    "statistics": [
+        {
+            "name": "cache.hits",
+            "kind": "counter",
+            "unit": "lookups",
+            "description": "lookups that hit",
+        }
+    ],
 }
 
 
 def test_run_builds_the_command_line(fake_blursim: FakeBlursim, tmp_path: Path) -> None:
     out = tmp_path / "out"
     result = runner.run("cfg.yaml", {"cache.ways": 8, "aas.enabled": False}, out=out)
-    assert fake_blursim.calls() == [["run", "cfg.yaml", "--set", "cache.ways=8",
-                                     "--set", "aas.enabled=false", "--out", str(out)]]
+    assert fake_blursim.calls() == [
+        [
+            "run",
+            "cfg.yaml",
+            "--set",
+            "cache.ways=8",
+            "--set",
+            "aas.enabled=false",
+            "--out",
+            str(out),
+        ]
+    ]
     assert result.exit_code == 0
     assert result.out_dir == out
     assert result.command[0] == str(fake_blursim.path)
@@ -48,19 +73,26 @@ def test_run_captures_stdout_and_stderr(fake_blursim: FakeBlursim) -> None:
 def test_run_result_loads_its_stats(fake_blursim: FakeBlursim, tmp_path: Path) -> None:
     out = tmp_path / "out"
     out.mkdir()
-    (out / "stats.json").write_text(json.dumps(
-        {"provenance": {"seed": 7}, "stats": {"cache": {"hits": 3}}}))
+    (out / "stats.json").write_text(
+        json.dumps({"provenance": {"seed": 7}, "stats": {"cache": {"hits": 3}}})
+    )
     stats = runner.run("cfg.yaml", out=out).stats()
     assert stats["cache.hits"] == 3
     assert stats.provenance.seed == 7
 
 
-@pytest.mark.parametrize(("code", "meaning"), [
-    (1, "internal error"), (2, "usage or configuration error"), (3, "bad input data"),
-    (7, "unknown exit code"),
-])
-def test_non_zero_exit_raises_with_code_and_meaning(fake_blursim: FakeBlursim, code: int,
-                                                     meaning: str) -> None:
+@pytest.mark.parametrize(
+    ("code", "meaning"),
+    [
+        (1, "internal error"),
+        (2, "usage or configuration error"),
+        (3, "bad input data"),
+        (7, "unknown exit code"),
+    ],
+)
+def test_non_zero_exit_raises_with_code_and_meaning(
+    fake_blursim: FakeBlursim, code: int, meaning: str
+) -> None:
     fake_blursim.respond(stderr="blursim: error: something specific\n", exit_code=code)
     with pytest.raises(BlursimError) as err:
         runner.run("cfg.yaml")
@@ -94,8 +126,9 @@ def test_timeout(fake_blursim: FakeBlursim) -> None:
 def test_check_config_returns_the_resolved_tree(fake_blursim: FakeBlursim) -> None:
     fake_blursim.respond_json({"resolved": {"cache": {"ways": 8}}, "yaml": "cache:\n  ways: 8\n"})
     assert runner.check_config("cfg.yaml", ["cache.ways=8"]) == {"cache": {"ways": 8}}
-    assert fake_blursim.calls() == [["config", "check", "cfg.yaml", "--set", "cache.ways=8",
-                                     "--json"]]
+    assert fake_blursim.calls() == [
+        ["config", "check", "cfg.yaml", "--set", "cache.ways=8", "--json"]
+    ]
 
 
 def test_resolve_config_keeps_the_yaml_text(fake_blursim: FakeBlursim) -> None:
@@ -106,16 +139,18 @@ def test_resolve_config_keeps_the_yaml_text(fake_blursim: FakeBlursim) -> None:
 
 
 def test_check_config_error(fake_blursim: FakeBlursim) -> None:
-    fake_blursim.respond(stderr="blursim: error: cfg.yaml:3: unknown key 'cache.wayz'\n",
-                         exit_code=2)
+    fake_blursim.respond(
+        stderr="blursim: error: cfg.yaml:3: unknown key 'cache.wayz'\n", exit_code=2
+    )
     with pytest.raises(BlursimError) as err:
         runner.check_config("cfg.yaml")
     assert err.value.exit_code == 2
     assert "cache.wayz" in str(err.value)
 
 
-@pytest.mark.parametrize("stdout", ["not json", "[1, 2]", '{"resolved": {}}',
-                                    '{"resolved": [], "yaml": ""}'])
+@pytest.mark.parametrize(
+    "stdout", ["not json", "[1, 2]", '{"resolved": {}}', '{"resolved": [], "yaml": ""}']
+)
 def test_check_config_protocol_errors(fake_blursim: FakeBlursim, stdout: str) -> None:
     fake_blursim.respond(stdout=stdout)
     with pytest.raises(ProtocolError) as err:
@@ -135,8 +170,9 @@ def test_info_without_statistics_is_a_protocol_error(fake_blursim: FakeBlursim) 
         runner.info()
 
 
-def test_explicit_binary_overrides_lookup(fake_blursim: FakeBlursim,
-                                          monkeypatch: pytest.MonkeyPatch) -> None:
+def test_explicit_binary_overrides_lookup(
+    fake_blursim: FakeBlursim, monkeypatch: pytest.MonkeyPatch
+) -> None:
     monkeypatch.setenv("BLURSIM_BIN", "/nonexistent/blursim")
     fake_blursim.respond_json(INFO)
     assert runner.info(binary=fake_blursim.path) == INFO

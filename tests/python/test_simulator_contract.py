@@ -3,11 +3,13 @@ C++ side (`blursim info --json`, `blursim config check FILE --json`)."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
 
 from blursim import runner
+from blursim.dataset import UNBOUNDED_QUADS
 from blursim.errors import BlursimError
 
 STAT_KINDS = {"counter", "value", "distribution", "histogram"}
@@ -21,10 +23,10 @@ def test_info_declares_config_keys_and_statistics(real_env: Path) -> None:
     assert keys, "blursim info declares no config keys"
     assert stats, "blursim info declares no statistics"
     for key in keys:
-        assert CONFIG_KEY_FIELDS <= set(key), f"config key entry lacks fields: {key}"
+        assert set(key) >= CONFIG_KEY_FIELDS, f"config key entry lacks fields: {key}"
         assert isinstance(key["path"], str) and key["path"]
     for stat in stats:
-        assert STATISTIC_FIELDS <= set(stat), f"statistic entry lacks fields: {stat}"
+        assert set(stat) >= STATISTIC_FIELDS, f"statistic entry lacks fields: {stat}"
         assert stat["kind"] in STAT_KINDS, stat
     paths = [k["path"] for k in keys]
     names = [s["name"] for s in stats]
@@ -45,3 +47,11 @@ def test_explicit_binary_path(real_blursim: Path) -> None:
     with pytest.raises(BlursimError) as err:
         runner.check_config("/nonexistent.yaml", binary=real_blursim)
     assert err.value.exit_code == 2
+
+
+def test_unbounded_cache_is_the_largest_the_simulator_accepts(real_env: Path) -> None:
+    # The analysis side keeps a copy of the top of cache.capacity_quads' range (a report is
+    # made without running the simulator); this is what keeps the copy from drifting.
+    key = next(k for k in runner.info()["config_keys"] if k["path"] == "cache.capacity_quads")
+    bounds = json.loads(key["range"]) if isinstance(key["range"], str) else key["range"]
+    assert bounds[-1] == UNBOUNDED_QUADS, key

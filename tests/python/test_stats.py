@@ -13,8 +13,13 @@ import pytest
 from blursim.stats import Distribution, Histogram, Stats, StatsError, load, load_csv
 
 PROVENANCE = {
-    "blursim_version": "0.1.0", "git_revision": "80ee5a8", "config_hash": "ab12cd34",
-    "seed": 42, "host": "node-1", "wall_seconds": 1.5, "peak_rss_bytes": 123456789,
+    "blursim_version": "0.1.0",
+    "git_revision": "80ee5a8",
+    "config_hash": "ab12cd34",
+    "seed": 42,
+    "host": "node-1",
+    "wall_seconds": 1.5,
+    "peak_rss_bytes": 123456789,
     "started_utc": "2024-01-02T03:04:05Z",
 }
 
@@ -22,18 +27,43 @@ STATS = {
     "frame": {"pixels": 64, "spp": 16, "samples": 1024},
     "cache": {"hits": 700, "hits_pending": 50, "misses": 250, "evictions": 10, "hit_rate": 0.75},
     "raster": {"ste": 0.5, "triangles_culled": {"backface": 3, "offscreen": 1}},
-    "shading": {"quads_per_tile": {"count": 4, "sum": 10.0, "mean": 2.5, "min": 1.0,
-                                   "max": 4.0, "stddev": 1.118}},
-    "aas": {"spacing_par": {"lo": 0.0, "hi": 4.0, "buckets": [1, 2, 3, 4], "underflow": 0,
-                            "overflow": 2, "count": 12, "mean": 2.1, "min": 0.25, "max": 5.5}},
+    "shading": {
+        "quads_per_tile": {
+            "count": 4,
+            "sum": 10.0,
+            "mean": 2.5,
+            "min": 1.0,
+            "max": 4.0,
+            "stddev": 1.118,
+        }
+    },
+    "aas": {
+        "spacing_par": {
+            "lo": 0.0,
+            "hi": 4.0,
+            "buckets": [1, 2, 3, 4],
+            "underflow": 0,
+            "overflow": 2,
+            "count": 12,
+            "mean": 2.1,
+            "min": 0.25,
+            "max": 5.5,
+        }
+    },
 }
 
 
 def write_stats(folder: Path, stats: Any = None, provenance: Any = None) -> Path:
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / "stats.json"
-    path.write_text(json.dumps({"provenance": PROVENANCE if provenance is None else provenance,
-                                "stats": STATS if stats is None else stats}))
+    path.write_text(
+        json.dumps(
+            {
+                "provenance": PROVENANCE if provenance is None else provenance,
+                "stats": STATS if stats is None else stats,
+            }
+        )
+    )
     return path
 
 
@@ -74,10 +104,20 @@ def test_histogram(stats: Stats) -> None:
 
 def test_names_are_the_leaf_statistics(stats: Stats) -> None:
     assert set(stats) == {
-        "frame.pixels", "frame.spp", "frame.samples", "cache.hits", "cache.hits_pending",
-        "cache.misses", "cache.evictions", "cache.hit_rate", "raster.ste",
-        "raster.triangles_culled.backface", "raster.triangles_culled.offscreen",
-        "shading.quads_per_tile", "aas.spacing_par"}
+        "frame.pixels",
+        "frame.spp",
+        "frame.samples",
+        "cache.hits",
+        "cache.hits_pending",
+        "cache.misses",
+        "cache.evictions",
+        "cache.hit_rate",
+        "raster.ste",
+        "raster.triangles_culled.backface",
+        "raster.triangles_culled.offscreen",
+        "shading.quads_per_tile",
+        "aas.spacing_par",
+    }
     assert len(stats) == 13
     assert "cache.hits" in stats and "cache" not in stats
 
@@ -102,8 +142,7 @@ def test_flattened_field_lookup(stats: Stats) -> None:
 
 def test_group(stats: Stats) -> None:
     assert stats.group("raster.triangles_culled") == {"backface": 3, "offscreen": 1}
-    assert set(stats.group("cache")) == {"hits", "hits_pending", "misses", "evictions",
-                                         "hit_rate"}
+    assert set(stats.group("cache")) == {"hits", "hits_pending", "misses", "evictions", "hit_rate"}
 
 
 def test_unknown_name_suggests_close_ones(stats: Stats) -> None:
@@ -187,20 +226,33 @@ def test_malformed_json_names_the_file(tmp_path: Path) -> None:
     assert "not valid JSON" in str(err.value)
 
 
-@pytest.mark.parametrize(("document", "complaint"), [
-    ([1, 2], "JSON object"),
-    ({"stats": {}}, "'provenance'"),
-    ({"provenance": {}}, "'stats'"),
-    ({"provenance": {}, "stats": {"cache": {"hits": "many"}}}, "'cache.hits'"),
-    ({"provenance": {}, "stats": {"cache": {"on": True}}}, "'cache.on' is a boolean"),
-    ({"provenance": {}, "stats": {"cache": {}}}, "group 'cache' is empty"),
-    ({"provenance": {}, "stats": {"h": {"lo": 0, "hi": 1, "buckets": [1]}}},
-     "histogram 'h' lacks"),
-    ({"provenance": {}, "stats": {"d": {"count": 1.5, "sum": 1, "mean": 1, "min": 1, "max": 1,
-                                        "stddev": 0}}}, "d.count"),
-])
-def test_malformed_content_names_the_file_and_the_statistic(tmp_path: Path, document: Any,
-                                                             complaint: str) -> None:
+@pytest.mark.parametrize(
+    ("document", "complaint"),
+    [
+        ([1, 2], "JSON object"),
+        ({"stats": {}}, "'provenance'"),
+        ({"provenance": {}}, "'stats'"),
+        ({"provenance": {}, "stats": {"cache": {"hits": "many"}}}, "'cache.hits'"),
+        ({"provenance": {}, "stats": {"cache": {"on": True}}}, "'cache.on' is a boolean"),
+        ({"provenance": {}, "stats": {"cache": {}}}, "group 'cache' is empty"),
+        (
+            {"provenance": {}, "stats": {"h": {"lo": 0, "hi": 1, "buckets": [1]}}},
+            "histogram 'h' lacks",
+        ),
+        (
+            {
+                "provenance": {},
+                "stats": {
+                    "d": {"count": 1.5, "sum": 1, "mean": 1, "min": 1, "max": 1, "stddev": 0}
+                },
+            },
+            "d.count",
+        ),
+    ],
+)
+def test_malformed_content_names_the_file_and_the_statistic(
+    tmp_path: Path, document: Any, complaint: str
+) -> None:
     path = tmp_path / "stats.json"
     path.write_text(json.dumps(document))
     with pytest.raises(StatsError) as err:
@@ -222,18 +274,22 @@ def test_load_csv(tmp_path: Path) -> None:
 def test_csv_and_json_of_one_run_agree(tmp_path: Path) -> None:
     s = load(write_stats(tmp_path))
     flat = s.flat()
-    (tmp_path / "stats.csv").write_text(",".join(flat) + "\n"
-                                        + ",".join(repr(v) for v in flat.values()) + "\n")
+    (tmp_path / "stats.csv").write_text(
+        ",".join(flat) + "\n" + ",".join(repr(v) for v in flat.values()) + "\n"
+    )
     frame = load_csv(tmp_path)
     assert frame.iloc[0].to_dict() == pytest.approx(flat)
 
 
-@pytest.mark.parametrize(("text", "complaint"), [
-    ("a,b\n", "one row"),
-    ("a,b\n1,2\n3,4\n", "one row"),
-    ("a,b\n1\n", "header has 2 columns"),
-    ("a,a\n1,2\n", "duplicate"),
-])
+@pytest.mark.parametrize(
+    ("text", "complaint"),
+    [
+        ("a,b\n", "one row"),
+        ("a,b\n1,2\n3,4\n", "one row"),
+        ("a,b\n1\n", "header has 2 columns"),
+        ("a,a\n1,2\n", "duplicate"),
+    ],
+)
 def test_malformed_csv_names_the_file(tmp_path: Path, text: str, complaint: str) -> None:
     path = tmp_path / "stats.csv"
     path.write_text(text)

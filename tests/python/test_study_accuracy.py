@@ -27,8 +27,8 @@ name: cost
 base: {BASE}
 set: {{frame.width: 48, frame.height: 27}}
 scenes:
-  - {SCENES / 'motion_only.yaml'}
-  - {{name: defocus, path: {SCENES / 'defocus_only.yaml'}}}
+  - {SCENES / "motion_only.yaml"}
+  - {{name: defocus, path: {SCENES / "defocus_only.yaml"}}}
 axes:
   frame.spp: [1, 4]
   timing.mode: [functional, cycle]
@@ -41,8 +41,8 @@ name: pinned
 base: {BASE}
 set: {{frame.width: 48, frame.height: 27, frame.spp: 1}}
 scenes:
-  - {SCENES / 'motion_only.yaml'}
-  - {{name: defocus, path: {SCENES / 'defocus_only.yaml'}}}
+  - {SCENES / "motion_only.yaml"}
+  - {{name: defocus, path: {SCENES / "defocus_only.yaml"}}}
 points:
   supersample: {{shading.mode: supersample, cache.capacity_quads: 1024}}
   DS 1k: {{shading.mode: ds, cache.capacity_quads: 1024}}
@@ -60,9 +60,25 @@ def study_dir(tmp_path_factory: pytest.TempPathFactory, real_blursim: Path) -> P
     (folder / "pinned.yaml").write_text(STUDY)
     out = folder / "out"
     env = {**os.environ, "BLURSIM_BIN": str(real_blursim)}
-    proc = subprocess.run([sys.executable, "-m", "blursim", "study", str(folder / "pinned.yaml"),
-                           "--jobs", "2", "--out", str(out), "--no-progress"],
-                          capture_output=True, text=True, env=env, timeout=600, check=False)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "blursim",
+            "study",
+            str(folder / "pinned.yaml"),
+            "--jobs",
+            "2",
+            "--out",
+            str(out),
+            "--no-progress",
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=600,
+        check=False,
+    )
     assert proc.returncode == 0, proc.stderr
     return out
 
@@ -74,13 +90,18 @@ def ds(study_dir: Path) -> dataset.Dataset:
 
 def ground_truth(ds: dataset.Dataset) -> dict[str, str]:
     f = ds.frame
-    truth = f[(f["part"] == "cost") & (f["config.shading.mode"] == "supersample")
-              & (f["frame.spp"] == 4) & (f["config.timing.mode"] == "functional")]
+    truth = f[
+        (f["part"] == "cost")
+        & (f["config.shading.mode"] == "supersample")
+        & (f["frame.spp"] == 4)
+        & (f["config.timing.mode"] == "functional")
+    ]
     return dict(zip(truth["scene"], truth["point.hash"], strict=True))
 
 
-def test_the_part_is_compared_with_its_own_reference(ds: dataset.Dataset,
-                                                     real_blursim: Path) -> None:
+def test_the_part_is_compared_with_its_own_reference(
+    ds: dataset.Dataset, real_blursim: Path
+) -> None:
     truth = ground_truth(ds)
     assert sorted(truth) == ["defocus", "motion_only"]
     cost = ds.frame[ds.frame["part"] == "cost"]
@@ -94,16 +115,27 @@ def test_the_part_is_compared_with_its_own_reference(ds: dataset.Dataset,
     ref1 = head[head["point.is_reference"]]
     assert sorted(ref1["scene"]) == ["defocus", "motion_only"] and (ref1["frame.spp"] == 1).all()
     ds1k = head[~head["point.is_reference"]]
-    assert (ds1k["error.reference"] == ds1k["scene"].map(
-        dict(zip(ref1["scene"], ref1["point.hash"], strict=True)))).all()
+    assert (
+        ds1k["error.reference"]
+        == ds1k["scene"].map(dict(zip(ref1["scene"], ref1["point.hash"], strict=True)))
+    ).all()
     shared = cost[cost["point.hash"].isin(ref1["point.hash"])]
     assert len(shared) == 2 and (shared["error.reference"] == shared["scene"].map(truth)).all()
     # one error recomputed by the simulator itself
     row = others.iloc[0]
-    out = subprocess.run([str(real_blursim), "image", "compare",
-                          str(ds.root / row["point.dir"] / "image.exr"),
-                          str(ds.root / "points" / truth[row["scene"]] / "image.exr"), "--json"],
-                         capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        [
+            str(real_blursim),
+            "image",
+            "compare",
+            str(ds.root / row["point.dir"] / "image.exr"),
+            str(ds.root / "points" / truth[row["scene"]] / "image.exr"),
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     assert json.loads(out.stdout)["rmse"] == pytest.approx(row["error.rmse"], rel=1e-9)
 
 
@@ -135,13 +167,16 @@ def test_accuracy_data_and_figure(study_dir: Path, ds: dataset.Dataset) -> None:
         assert r["label"].endswith(f", {int(row['frame.spp'])} spp")
         cycle = row["config.timing.mode"] == "cycle"
         assert bool(r[accuracy.SIMULATED]) == cycle
-        want = row["frame_time_ms"] if cycle else \
-            row["cycles.estimate"] / (row["config.timing.clock_mhz"] * 1e3)
+        want = (
+            row["frame_time_ms"]
+            if cycle
+            else row["cycles.estimate"] / (row["config.timing.clock_mhz"] * 1e3)
+        )
         assert r["frame_time_ms"] == pytest.approx(want, rel=1e-12)
         if cycle:  # the analytic bound ignores stalls: never above the simulated time
             assert row["cycles.estimate"] <= row["cycles.total"]
     # the fronts by brute force: frame time over the simulated points, wall time over all
-    for (xcol, only_simulated) in (("frame_time_ms", True), ("sim.wall_seconds", False)):
+    for xcol, only_simulated in (("frame_time_ms", True), ("sim.wall_seconds", False)):
         flag = f"pareto.{xcol}.error.rmse"
         for _, g in data.groupby("scene"):
             pool = g[g[accuracy.SIMULATED]] if only_simulated else g
@@ -149,8 +184,11 @@ def test_accuracy_data_and_figure(study_dir: Path, ds: dataset.Dataset) -> None:
                 if i not in pool.index:
                     assert not r[flag]
                     continue
-                beaten = ((pool[xcol] <= r[xcol]) & (pool["error.rmse"] <= r["error.rmse"])
-                          & ((pool[xcol] < r[xcol]) | (pool["error.rmse"] < r["error.rmse"])))
+                beaten = (
+                    (pool[xcol] <= r[xcol])
+                    & (pool["error.rmse"] <= r["error.rmse"])
+                    & ((pool[xcol] < r[xcol]) | (pool["error.rmse"] < r["error.rmse"]))
+                )
                 assert bool(r[flag]) == (not beaten.any()), (xcol, i)
     with style.context():
         fig = plots.module("accuracy").draw(ds, data)
@@ -158,7 +196,11 @@ def test_accuracy_data_and_figure(study_dir: Path, ds: dataset.Dataset) -> None:
     assert sorted(ax.get_title().split(":")[0] for ax in panels) == ["defocus", "motion_only"]
     xs = sorted(x for ax in panels for c in ax.collections for x, _ in c.get_offsets())
     assert xs == pytest.approx(sorted(data["frame_time_ms"]))
-    hollow = sum(len(c.get_offsets()) for ax in panels for c in ax.collections
-                 if len(c.get_facecolors()) == 0 or c.get_facecolors()[0][3] == 0)
+    hollow = sum(
+        len(c.get_offsets())
+        for ax in panels
+        for c in ax.collections
+        if len(c.get_facecolors()) == 0 or c.get_facecolors()[0][3] == 0
+    )
     assert hollow == int((~data[accuracy.SIMULATED]).sum())
     assert (study_dir / "figures" / "accuracy_cost.png").stat().st_size > 5000

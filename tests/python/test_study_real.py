@@ -33,8 +33,8 @@ name: curves
 base: {BASE}
 set: {{frame.width: 64, frame.height: 36, frame.spp: 1, output.heatmap: true}}
 scenes:
-  - {SCENES / 'motion_only.yaml'}
-  - {{name: defocus, path: {SCENES / 'defocus_only.yaml'}}}
+  - {SCENES / "motion_only.yaml"}
+  - {{name: defocus, path: {SCENES / "defocus_only.yaml"}}}
 axes:
   shading.mode: [ds, aas]
   cache.capacity_quads: [16, 64, 1024]
@@ -46,8 +46,8 @@ description: the study tests' tiny study
 base: {BASE}
 set: {{frame.width: 96, frame.height: 54, frame.spp: 4, output.heatmap: true}}
 scenes:
-  - {SCENES / 'motion_only.yaml'}
-  - {{name: defocus, path: {SCENES / 'defocus_only.yaml'}}}
+  - {SCENES / "motion_only.yaml"}
+  - {{name: defocus, path: {SCENES / "defocus_only.yaml"}}}
 points:
   supersample: {{shading.mode: supersample}}
   DS 1k: {{shading.mode: ds, cache.capacity_quads: 1024}}
@@ -65,10 +65,17 @@ variants:
 """
 
 
-def cli(*args: str | os.PathLike[str], env: dict[str, str], timeout: float = 300
-        ) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "blursim", *map(str, args)],
-                          capture_output=True, text=True, env=env, timeout=timeout, check=False)
+def cli(
+    *args: str | os.PathLike[str], env: dict[str, str], timeout: float = 300
+) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "blursim", *map(str, args)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=timeout,
+        check=False,
+    )
 
 
 @pytest.fixture(scope="module")
@@ -84,8 +91,20 @@ def study_dir(tmp_path_factory: pytest.TempPathFactory, env: dict[str, str]) -> 
     (folder / "curves.yaml").write_text(CURVES)
     (folder / "tiny.yaml").write_text(STUDY)
     out = folder / "out"
-    proc = cli("study", folder / "tiny.yaml", "--variant", "tiny", "--set", "frame.spp=1",
-               "--jobs", "2", "--out", out, "--no-progress", env=env)
+    proc = cli(
+        "study",
+        folder / "tiny.yaml",
+        "--variant",
+        "tiny",
+        "--set",
+        "frame.spp=1",
+        "--jobs",
+        "2",
+        "--out",
+        out,
+        "--no-progress",
+        env=env,
+    )
     assert proc.returncode == 0, proc.stderr
     assert "report:" in proc.stderr
     return out
@@ -102,14 +121,26 @@ def point_stats(ds: dataset.Dataset) -> dict[str, stats.Stats]:
 
 
 def test_study_folder(study_dir: Path, ds: dataset.Dataset) -> None:
-    for name in ("table.parquet", "table.csv", "study.json", "study.yaml", "headline.csv",
-                 "headline_ratios.csv", "headline.md", "report.html", "report.md"):
+    for name in (
+        "table.parquet",
+        "table.csv",
+        "study.json",
+        "study.yaml",
+        "headline.csv",
+        "headline_ratios.csv",
+        "headline.md",
+        "report.html",
+        "report.md",
+    ):
         assert (study_dir / name).is_file(), name
     assert (study_dir / "parts" / "curves" / "points").is_symlink()
     # the variant and --set reached every point of both parts
     for _, row in ds.frame.iterrows():
-        assert (row["config.frame.width"], row["config.frame.height"], row["frame.spp"]) \
-            == (64, 36, 1)
+        assert (row["config.frame.width"], row["config.frame.height"], row["frame.spp"]) == (
+            64,
+            36,
+            1,
+        )
     assert set(ds.frame["part"]) == {"headline", "curves"}
     # points the parts share ran once: DS 64, DS 1k and AAS 64 of each scene
     curves = json.loads((study_dir / "parts" / "curves" / "sweep.json").read_text())
@@ -126,16 +157,15 @@ def test_study_folder(study_dir: Path, ds: dataset.Dataset) -> None:
 
 
 def test_headline_numbers_are_the_points_statistics(
-        study_dir: Path, ds: dataset.Dataset, point_stats: dict[str, stats.Stats],
-        real_blursim: Path) -> None:
+    study_dir: Path, ds: dataset.Dataset, point_stats: dict[str, stats.Stats], real_blursim: Path
+) -> None:
     rows = pandas.read_csv(study_dir / "headline.csv")
     assert list(rows["configuration"]) == NAMES * 2
     assert list(rows["scene"]) == ["motion_only"] * 5 + ["defocus"] * 5
     reference = {r["scene"]: r["point.hash"] for _, r in rows.iterrows() if r["reference"]}
     for _, r in rows.iterrows():
         s = point_stats[r["point.hash"]]
-        for col in ("shading.quads_shaded", "shading.rate", "cache.evictions",
-                    "sim.wall_seconds"):
+        for col in ("shading.quads_shaded", "shading.rate", "cache.evictions", "sim.wall_seconds"):
             assert r[col] == pytest.approx(s[col], rel=1e-12), col
         mode = s_mode(ds, r["point.hash"])
         assert mode == r["shading.mode"]
@@ -144,14 +174,21 @@ def test_headline_numbers_are_the_points_statistics(
             assert math.isnan(r["error.rmse"])
             continue
         assert r["cache.hit_rate"] == pytest.approx(s["cache.hit_rate"], rel=1e-12)
-        assert r["shading.reshade_factor"] == pytest.approx(s["shading.reshade_factor"],
-                                                            rel=1e-12)
+        assert r["shading.reshade_factor"] == pytest.approx(s["shading.reshade_factor"], rel=1e-12)
         # the image error is exactly what `blursim image compare` says
         proc = subprocess.run(
-            [str(real_blursim), "image", "compare",
-             str(study_dir / "points" / r["point.hash"] / "image.exr"),
-             str(study_dir / "points" / reference[r["scene"]] / "image.exr"), "--json"],
-            capture_output=True, text=True, check=True)
+            [
+                str(real_blursim),
+                "image",
+                "compare",
+                str(study_dir / "points" / r["point.hash"] / "image.exr"),
+                str(study_dir / "points" / reference[r["scene"]] / "image.exr"),
+                "--json",
+            ],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
         compare = json.loads(proc.stdout)
         assert r["error.rmse"] == pytest.approx(compare["rmse"], rel=1e-12)
         if compare["psnr"] is None:
@@ -220,14 +257,16 @@ def test_miss_curves(study_dir: Path, ds: dataset.Dataset) -> None:
     pandas.testing.assert_frame_equal(saved, data, check_dtype=False)
     table = ds.unique()
     for _, r in data.iterrows():
-        t = table[(table["scene"] == r["scene"]) & (table["config.shading.mode"] == r["mode"])
-                  & (table["config.cache.capacity_quads"] == r["capacity_quads"])]
+        t = table[
+            (table["scene"] == r["scene"])
+            & (table["config.shading.mode"] == r["mode"])
+            & (table["config.cache.capacity_quads"] == r["capacity_quads"])
+        ]
         assert len(t) == 1
         t = t.iloc[0]
         assert r["miss_rate"] == pytest.approx(t["cache.misses"] / t["shading.lookups"])
         assert r["miss_rate"] == pytest.approx(1 - t["cache.hit_rate"])
-        assert r["quads_per_pixel"] == pytest.approx(t["shading.quads_shaded"]
-                                                     / t["frame.pixels"])
+        assert r["quads_per_pixel"] == pytest.approx(t["shading.quads_shaded"] / t["frame.pixels"])
     curve = data[data["kind"] == "curve"]
     assert sorted(set(curve["capacity_quads"])) == [16, 64, 1024]
     assert set(data[data["kind"] == "floor"]["capacity_quads"]) == {1048576}
@@ -238,14 +277,14 @@ def test_miss_curves(study_dir: Path, ds: dataset.Dataset) -> None:
         metric = "miss_rate" if what == "miss rate" else "quads_per_pixel"
         assert ax.get_xscale() == "log"
         for line in ax.get_lines():
-            if line.get_label().startswith(("DS", "AAS")) and "unbounded" not in \
-                    line.get_label():
+            if line.get_label().startswith(("DS", "AAS")) and "unbounded" not in line.get_label():
                 plotted[(scene, line.get_label(), metric)] = list(line.get_ydata())
     for (scene, mode), g in curve.groupby(["scene", "mode"]):
         name = dataset.mode_name(mode)
         assert plotted[(scene, name, "miss_rate")] == pytest.approx(list(g["miss_rate"]))
-        assert plotted[(scene, name, "quads_per_pixel")] == \
-            pytest.approx(list(g["quads_per_pixel"]))
+        assert plotted[(scene, name, "quads_per_pixel")] == pytest.approx(
+            list(g["quads_per_pixel"])
+        )
 
 
 def test_shading_rate(study_dir: Path, ds: dataset.Dataset) -> None:
@@ -278,8 +317,9 @@ def test_heatmaps(study_dir: Path, ds: dataset.Dataset) -> None:
     for _, r in data.iterrows():
         # every shader invocation is attributed to one pixel of the map
         assert r["sum"] == table.loc[r["point.hash"], "shading.invocations"]
-        assert r["mean"] == pytest.approx(r["sum"] / table.loc[r["point.hash"],
-                                                               "frame.pixels"], rel=1e-6)
+        assert r["mean"] == pytest.approx(
+            r["sum"] / table.loc[r["point.hash"], "frame.pixels"], rel=1e-6
+        )
     fig = draw("heatmaps", ds, data)
     images = [im for ax in fig.axes for im in ax.get_images()]
     assert len(images) == len(data)
@@ -296,7 +336,7 @@ def test_images(study_dir: Path, ds: dataset.Dataset) -> None:
     assert list(data["role"]) == ["reference", "DS", "AAS"] * 2
     assert list(data["label"]) == ["supersample", "DS 1k", "AAS 64"] * 2
     table = table_unique(ds)
-    for scene, g in data.groupby("scene"):
+    for _, g in data.groupby("scene"):
         ref = g[g["role"] == "reference"].iloc[0]
         assert bool(table.loc[ref["point.hash"], "point.is_reference"])
         for _, r in g[g["role"] != "reference"].iterrows():
@@ -304,8 +344,9 @@ def test_images(study_dir: Path, ds: dataset.Dataset) -> None:
             assert r["error.rmse"] == table.loc[r["point.hash"], "error.rmse"]
             err = exr.read_channel(r["error_map"], "error")
             # the error map's RMS over pixels is the RMSE image compare reported
-            assert math.sqrt(float(np.mean(err.astype(np.float64) ** 2))) == \
-                pytest.approx(r["error.rmse"], rel=1e-4)
+            assert math.sqrt(float(np.mean(err.astype(np.float64) ** 2))) == pytest.approx(
+                r["error.rmse"], rel=1e-4
+            )
     fig = draw("images", ds, data)
     first = fig.axes[0].get_images()[0].get_array()
     np.testing.assert_array_equal(first, exr.srgb(exr.read_rgb(data.iloc[0]["image"])))
@@ -320,16 +361,16 @@ def test_srgb_display_curve() -> None:
     assert y[5] == pytest.approx(1.0) and y[6] == pytest.approx(1.0)
 
 
-def test_spacing(study_dir: Path, ds: dataset.Dataset, point_stats: dict[str, stats.Stats]
-                 ) -> None:
+def test_spacing(study_dir: Path, ds: dataset.Dataset, point_stats: dict[str, stats.Stats]) -> None:
     check_files(study_dir, "spacing")
     data = plots.module("spacing").data(ds)
     assert set(data["label"]) == {"AAS 64"}
     table = table_unique(ds)
     for (hash_, name), g in data.groupby(["point.hash", "histogram"]):
         t = table.loc[hash_]
-        assert g["count"].sum() + t[f"{name}.underflow"] + t[f"{name}.overflow"] \
-            == t[f"{name}.count"]
+        assert (
+            g["count"].sum() + t[f"{name}.underflow"] + t[f"{name}.overflow"] == t[f"{name}.count"]
+        )
         assert g["mean"].iloc[0] == t[f"{name}.mean"]
         assert g["lo"].iloc[0] == t[f"{name}.lo"] and g["hi"].iloc[-1] == t[f"{name}.hi"]
         assert list(g["count"]) == list(point_stats[hash_][name].buckets)
@@ -356,10 +397,14 @@ def test_accuracy(study_dir: Path, ds: dataset.Dataset) -> None:
     # the Pareto front, by brute force over each scene's points
     for _, g in data.groupby("scene"):
         for i, r in g.iterrows():
-            beaten = ((g["sim.wall_seconds"] <= r["sim.wall_seconds"])
-                      & (g["error.rmse"] <= r["error.rmse"])
-                      & ((g["sim.wall_seconds"] < r["sim.wall_seconds"])
-                         | (g["error.rmse"] < r["error.rmse"]))).any()
+            beaten = (
+                (g["sim.wall_seconds"] <= r["sim.wall_seconds"])
+                & (g["error.rmse"] <= r["error.rmse"])
+                & (
+                    (g["sim.wall_seconds"] < r["sim.wall_seconds"])
+                    | (g["error.rmse"] < r["error.rmse"])
+                )
+            ).any()
             assert bool(r["pareto.sim.wall_seconds.error.rmse"]) == (not beaten), i
     # functional runs only: each point sits at its analytic frame time, cycles.estimate at
     # the clock (test_study_accuracy.py covers cycle-mode points)
@@ -371,12 +416,20 @@ def test_accuracy(study_dir: Path, ds: dataset.Dataset) -> None:
     fig = draw("accuracy", ds, data)
     titles = [ax.get_title() for ax in fig.axes if ax.get_title()]
     assert any("frame time" in t for t in titles) and any("wall time" in t for t in titles)
-    xs = sorted(x for ax in fig.axes if ax.get_title().endswith(": RMSE against frame time")
-                for c in ax.collections for x, _ in c.get_offsets())
+    xs = sorted(
+        x
+        for ax in fig.axes
+        if ax.get_title().endswith(": RMSE against frame time")
+        for c in ax.collections
+        for x, _ in c.get_offsets()
+    )
     assert xs == pytest.approx(sorted(data["frame_time_ms"]))
     # without any frame time (results older than the timing model) that column is left out
-    old = ds.frame.drop(columns=[c for c in ds.frame.columns
-                                 if c == "cycles.estimate" or c.endswith("frame_time_ms")])
+    old = ds.frame.drop(
+        columns=[
+            c for c in ds.frame.columns if c == "cycles.estimate" or c.endswith("frame_time_ms")
+        ]
+    )
     ds2 = dataset.Dataset(old, ds.root, ds.title, ds.kind, ds.names, ds.ratios)
     data2 = accuracy.data(ds2)
     assert accuracy.FRAME_TIME_NOTE in data2.attrs["notes"]
@@ -390,7 +443,7 @@ name: timed
 base: {BASE}
 set: {{frame.width: 64, frame.height: 36, frame.spp: 1}}
 scenes:
-  - {SCENES / 'motion_only.yaml'}
+  - {SCENES / "motion_only.yaml"}
 axes:
   timing.mode: [cycle]
   cache.raster_units: [1, 2]
@@ -407,8 +460,9 @@ def timed_dir(tmp_path_factory: pytest.TempPathFactory, env: dict[str, str]) -> 
     folder = tmp_path_factory.mktemp("timed")
     (folder / "timed.yaml").write_text(TIMED)
     out = folder / "out"
-    proc = cli("sweep", folder / "timed.yaml", "--jobs", "2", "--out", out, "--no-progress",
-               env=env)
+    proc = cli(
+        "sweep", folder / "timed.yaml", "--jobs", "2", "--out", out, "--no-progress", env=env
+    )
     assert proc.returncode == 0, proc.stderr
     proc = cli("plot", "timing", out, env=env)
     assert proc.returncode == 0, proc.stderr
@@ -437,13 +491,17 @@ def test_timing_against_the_table(timed_dir: Path) -> None:
     for _, r in data.iterrows():
         t = table.loc[r["point.hash"]]
         units = int(t["config.cache.raster_units"])
-        names = ([f"{r['stage']}_{u}" for u in range(units)]
-                 if r["stage"] in timing.PER_RASTER_UNIT and units > 1 else [r["stage"]])
+        names = (
+            [f"{r['stage']}_{u}" for u in range(units)]
+            if r["stage"] in timing.PER_RASTER_UNIT and units > 1
+            else [r["stage"]]
+        )
         assert r["units"] == len(names)
         util = [t[f"units.{n}.utilization"] for n in names]
         assert r["busy_fraction"] == pytest.approx(sum(util) / len(util))
         assert (r["busy_fraction_min"], r["busy_fraction_max"]) == pytest.approx(
-            (min(util), max(util)))
+            (min(util), max(util))
+        )
         for state in timing.STATES:
             assert r[state] == sum(t[f"units.{n}.{state}"] for n in names)
         share = [t[f"units.{n}.{s}"] / t["cycles.total"] for n in names for s in timing.STATES]
@@ -493,8 +551,9 @@ def test_report_links_every_figure(study_dir: Path) -> None:
         assert text.count("resolved config: ") >= 10
 
 
-def test_plot_and_report_commands(study_dir: Path, env: dict[str, str], tmp_path: Path,
-                                  capsys: pytest.CaptureFixture[str]) -> None:
+def test_plot_and_report_commands(
+    study_dir: Path, env: dict[str, str], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     curves = study_dir / "parts" / "curves"  # a plain sweep folder: the study's curves part
     # the real command: a kind the data cannot make is skipped with the reason, exit 0
     proc = cli("plot", "accuracy", curves, "--out", tmp_path / "figs", env=env)
@@ -513,13 +572,28 @@ def test_plot_and_report_commands(study_dir: Path, env: dict[str, str], tmp_path
     assert "not a study folder" in capsys.readouterr().err
 
 
-def test_dry_run_and_report_of_a_sweep(study_dir: Path, tmp_path: Path,
-                                       capsys: pytest.CaptureFixture[str]) -> None:
+def test_dry_run_and_report_of_a_sweep(
+    study_dir: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     from blursim.cli import main
 
     study_file = study_dir.parent / "tiny.yaml"
-    assert main(["study", str(study_file), "--variant", "tiny", "--set", "frame.spp=1",
-                 "--out", str(study_dir), "--dry-run"]) == 0
+    assert (
+        main(
+            [
+                "study",
+                str(study_file),
+                "--variant",
+                "tiny",
+                "--set",
+                "frame.spp=1",
+                "--out",
+                str(study_dir),
+                "--dry-run",
+            ]
+        )
+        == 0
+    )
     listing = capsys.readouterr().out
     assert "part `headline`" in listing and "part `curves`" in listing
     assert "to run" not in listing and listing.count(" done ") == 22  # all finished already

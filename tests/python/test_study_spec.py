@@ -10,8 +10,18 @@ from blursim.study_spec import HEADLINE, StudySpecError, load_study
 from blursim.sweep_spec import SweepSpecError, load_spec
 
 REPO = Path(__file__).resolve().parents[2]
-KEYS = ["scene", "seed", "frame.width", "frame.height", "frame.spp", "shading.mode",
-        "cache.capacity_quads", "cache.policy", "output.heatmap", "aas.epsilon"]
+KEYS = [
+    "scene",
+    "seed",
+    "frame.width",
+    "frame.height",
+    "frame.spp",
+    "shading.mode",
+    "cache.capacity_quads",
+    "cache.policy",
+    "output.heatmap",
+    "aas.epsilon",
+]
 
 PART = """\
 base: {base}
@@ -47,8 +57,10 @@ def folder(tmp_path: Path) -> Path:
 
 
 def filled(template: str) -> str:
-    return template.format(base=REPO / "configs" / "base.yaml",
-                           scene=REPO / "traces" / "scenes" / "tests" / "motion_only.yaml")
+    return template.format(
+        base=REPO / "configs" / "base.yaml",
+        scene=REPO / "traces" / "scenes" / "tests" / "motion_only.yaml",
+    )
 
 
 def write(folder: Path, text: str, name: str = "study.yaml") -> Path:
@@ -78,20 +90,36 @@ def test_variant_and_set_apply_to_every_part(folder: Path) -> None:
     assert study.default_out() == Path("out/studies/mini-small")
 
 
-@pytest.mark.parametrize(("edit", "where", "message"), [
-    (("ratios:\n  - [AAS 64, DS 1k]", "ratios:\n  - [AAS 46, DS 1k]"), ":10:6",
-     "`AAS 46` is not a named point of the study; did you mean `AAS 64`?"),
-    (("parts:\n  curves:", "parts:\n  headline:"), ":12:3", "`headline` is the study's own"),
-    (("variants:", "variant:"), ":14:1", ("unknown key `variant` in the study file; did you "
-                                          "mean `variants`?")),
-    (("set: {frame.spp: 2}", "set: {frame.spq: 2}"), ":3:7",
-     "unknown config key `frame.spq` in `set`; did you mean `frame.spp`?"),
-    (("  curves: part.yaml", "  curves: nowhere.yaml"), ":12:11", "does not exist"),
-    (("set: {frame.width: 128, frame.height: 72}", "set: {shading.mode: ds}"), ":13:8",
-     "parts.big.set sets `shading.mode`, which part `big`"),
-])
-def test_errors_name_file_line_and_fix(folder: Path, edit: tuple[str, str], where: str,
-                                       message: str) -> None:
+@pytest.mark.parametrize(
+    ("edit", "where", "message"),
+    [
+        (
+            ("ratios:\n  - [AAS 64, DS 1k]", "ratios:\n  - [AAS 46, DS 1k]"),
+            ":10:6",
+            "`AAS 46` is not a named point of the study; did you mean `AAS 64`?",
+        ),
+        (("parts:\n  curves:", "parts:\n  headline:"), ":12:3", "`headline` is the study's own"),
+        (
+            ("variants:", "variant:"),
+            ":14:1",
+            ("unknown key `variant` in the study file; did you mean `variants`?"),
+        ),
+        (
+            ("set: {frame.spp: 2}", "set: {frame.spq: 2}"),
+            ":3:7",
+            "unknown config key `frame.spq` in `set`; did you mean `frame.spp`?",
+        ),
+        (("  curves: part.yaml", "  curves: nowhere.yaml"), ":12:11", "does not exist"),
+        (
+            ("set: {frame.width: 128, frame.height: 72}", "set: {shading.mode: ds}"),
+            ":13:8",
+            "parts.big.set sets `shading.mode`, which part `big`",
+        ),
+    ],
+)
+def test_errors_name_file_line_and_fix(
+    folder: Path, edit: tuple[str, str], where: str, message: str
+) -> None:
     text = filled(STUDY).replace(*edit)
     assert text != filled(STUDY)
     with pytest.raises(StudySpecError) as err:
@@ -103,16 +131,20 @@ def test_errors_name_file_line_and_fix(folder: Path, edit: tuple[str, str], wher
 def test_a_part_may_name_its_own_reference(folder: Path) -> None:
     text = filled(STUDY).replace(
         "  curves: part.yaml",
-        "  curves: {sweep: part.yaml, reference: {shading.mode: ds, frame.spp: 2}}")
+        "  curves: {sweep: part.yaml, reference: {shading.mode: ds, frame.spp: 2}}",
+    )
     study = load_study(write(folder, text), KEYS)
     assert study.part("curves").reference == {"shading.mode": "ds", "frame.spp": 2}
     assert study.part("big").reference is None
     assert study.reference == {"shading.mode": "supersample"}
-    for bad, message in (("reference: {shading.mode: ds, frame.spq: 2}",
-                          "unknown config key `frame.spq` in `parts.curves.reference`; did you "
-                          "mean `frame.spp`?"),
-                         ("reference: {}", "part `curves`'s `reference` must give at least one"),
-                         ("referense: {shading.mode: ds}", "did you mean `reference`?")):
+    for bad, message in (
+        (
+            "reference: {shading.mode: ds, frame.spq: 2}",
+            "unknown config key `frame.spq` in `parts.curves.reference`; did you mean `frame.spp`?",
+        ),
+        ("reference: {}", "part `curves`'s `reference` must give at least one"),
+        ("referense: {shading.mode: ds}", "did you mean `reference`?"),
+    ):
         wrong = text.replace("reference: {shading.mode: ds, frame.spp: 2}", bad)
         with pytest.raises(StudySpecError, match=r":12:") as err:
             load_study(write(folder, wrong), KEYS)
@@ -132,19 +164,25 @@ def test_set_and_variant_errors(folder: Path) -> None:
 
 
 def test_a_sweep_file_with_study_keys_points_at_study(folder: Path) -> None:
-    with pytest.raises(SweepSpecError, match=r":9:1: `ratios` is a key of study files.*"
-                                             r"python -m blursim study"):
+    with pytest.raises(
+        SweepSpecError,
+        match=r":9:1: `ratios` is a key of study files.*"
+        r"python -m blursim study",
+    ):
         load_spec(write(folder, filled(STUDY)), KEYS)
 
 
 def test_named_points_in_a_plain_sweep(folder: Path) -> None:
-    text = filled(PART).replace("axes:\n  shading.mode: [ds, aas]\n  cache.capacity_quads: [16, 64]\n",
-                        "points:\n  small: {cache.capacity_quads: 16}\n"
-                        "  large: {cache.capacity_quads: 4096}\n")
+    text = filled(PART).replace(
+        "axes:\n  shading.mode: [ds, aas]\n  cache.capacity_quads: [16, 64]\n",
+        "points:\n  small: {cache.capacity_quads: 16}\n  large: {cache.capacity_quads: 4096}\n",
+    )
     spec = load_spec(write(folder, text, "named.yaml"), KEYS)
     assert spec.point_names == ("small", "large")
     assert [(p.name, p.values) for p in spec.expand()] == [
-        ("small", {"cache.capacity_quads": 16}), ("large", {"cache.capacity_quads": 4096})]
+        ("small", {"cache.capacity_quads": 16}),
+        ("large", {"cache.capacity_quads": 4096}),
+    ]
     with pytest.raises(SweepSpecError, match="repeats the one at"):
         load_spec(write(folder, text.replace("4096", "16"), "dup.yaml"), KEYS)
 
@@ -152,8 +190,11 @@ def test_named_points_in_a_plain_sweep(folder: Path) -> None:
 def test_the_bundled_study_and_sweep_are_valid() -> None:
     study = load_study(REPO / "configs" / "studies" / "paper.yaml", variant="quick")
     assert [p.name for p in study.parts] == [HEADLINE, "miss_curves", "accuracy"]
-    assert study.part("accuracy").reference == {"shading.mode": "supersample", "frame.spp": 64,
-                                                "timing.mode": "functional"}
+    assert study.part("accuracy").reference == {
+        "shading.mode": "supersample",
+        "frame.spp": 64,
+        "timing.mode": "functional",
+    }
     assert study.part("miss_curves").reference is None
     assert len(study.part("accuracy").spec.expand()) == 96
     assert study.point_names == ("supersample", "DS 1k", "DS 64", "AAS 64", "AAS unbounded")
@@ -161,9 +202,14 @@ def test_the_bundled_study_and_sweep_are_valid() -> None:
     curves = study.part("miss_curves").spec
     assert len(curves.expand()) == 66
     for part in study.parts[:2]:  # the same size, so the curves share the headline's points
-        assert {k: part.spec.fixed[k] for k in ("frame.width", "frame.height", "frame.spp")} \
-            == {"frame.width": 640, "frame.height": 360, "frame.spp": 16}
-    assert {k: study.part("accuracy").spec.fixed[k] for k in ("frame.width", "frame.height")} \
-        == {"frame.width": 640, "frame.height": 360}
+        assert {k: part.spec.fixed[k] for k in ("frame.width", "frame.height", "frame.spp")} == {
+            "frame.width": 640,
+            "frame.height": 360,
+            "frame.spp": 16,
+        }
+    assert {k: study.part("accuracy").spec.fixed[k] for k in ("frame.width", "frame.height")} == {
+        "frame.width": 640,
+        "frame.height": 360,
+    }
     small = load_spec(REPO / "configs" / "sweeps" / "miss_curves.yaml")
     assert small.fixed["frame.width"] == 320

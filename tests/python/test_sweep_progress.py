@@ -36,15 +36,18 @@ def test_counts_and_eta_from_points_run_in_this_invocation() -> None:
     assert bar.remaining == 4
     assert bar.eta_seconds() == 16.0
     lines = out.getvalue().splitlines()
-    assert lines == ["s: 4/10 done, 1 failed, 5 remaining, ETA 20 s  (point 0 ok, 2.00 s)",
-                     "s: 5/10 done, 1 failed, 4 remaining, ETA 16 s  (point 1 ok, 2.00 s)"]
+    assert lines == [
+        "s: 4/10 done, 1 failed, 5 remaining, ETA 20 s  (point 0 ok, 2.00 s)",
+        "s: 5/10 done, 1 failed, 4 remaining, ETA 16 s  (point 1 ok, 2.00 s)",
+    ]
 
 
 def test_a_failure_is_shown_with_its_last_stderr_line() -> None:
     out = io.StringIO()
     bar = Progress(2, name="s", stream=out, tty=False, clock=Clock())
-    bar.finished(Outcome(1, "h", FAILED, 3, "some context\nblursim: error: bad magic"),
-                 "scene=broken")
+    bar.finished(
+        Outcome(1, "h", FAILED, 3, "some context\nblursim: error: bad magic"), "scene=broken"
+    )
     text = out.getvalue()
     assert "point 1 failed (bad input data): scene=broken\n    blursim: error: bad magic\n" in text
     assert "0/2 done, 1 failed, 1 remaining" in text

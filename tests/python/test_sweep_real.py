@@ -30,9 +30,9 @@ name: multi
 base: {QUICK}
 set: {{frame.width: 320, frame.height: 180, frame.spp: 4}}
 scenes:
-  - {TEST_SCENES / 'static_in_focus.yaml'}
-  - {TEST_SCENES / 'motion_only.yaml'}
-  - {{name: defocus, path: {TEST_SCENES / 'defocus_only.yaml'}}}
+  - {TEST_SCENES / "static_in_focus.yaml"}
+  - {TEST_SCENES / "motion_only.yaml"}
+  - {{name: defocus, path: {TEST_SCENES / "defocus_only.yaml"}}}
 axes:
   cache.capacity_quads: [16, 256]
 seeds: 2
@@ -42,10 +42,17 @@ MULTI_POINTS = 12
 TINY_SET = "set: {frame.width: 64, frame.height: 36, frame.spp: 1}"
 
 
-def sweep(*args: str | os.PathLike[str], env: dict[str, str], timeout: float = 180
-          ) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "blursim", "sweep", *map(str, args)],
-                          capture_output=True, text=True, env=env, timeout=timeout, check=False)
+def sweep(
+    *args: str | os.PathLike[str], env: dict[str, str], timeout: float = 180
+) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "blursim", "sweep", *map(str, args)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=timeout,
+        check=False,
+    )
 
 
 def manifest(out: Path) -> dict:
@@ -73,8 +80,9 @@ def multi_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 @pytest.fixture(scope="module")
-def reference(tmp_path_factory: pytest.TempPathFactory, multi_file: Path,
-              env: dict[str, str]) -> Path:
+def reference(
+    tmp_path_factory: pytest.TempPathFactory, multi_file: Path, env: dict[str, str]
+) -> Path:
     """The multi sweep run once, uninterrupted, on the local pool."""
     out = tmp_path_factory.mktemp("reference")
     proc = sweep(multi_file, "--jobs", "2", "--out", out, env=env)
@@ -94,11 +102,20 @@ def test_one_complete_folder_and_one_row_per_point(reference: Path) -> None:
     # Scene outermost, then the product, then the seed.
     first = table.iloc[:5][["scene", "config.cache.capacity_quads", "seed"]]
     assert first.values.tolist() == [
-        ["static_in_focus", 16, 1], ["static_in_focus", 16, 2], ["static_in_focus", 256, 1],
-        ["static_in_focus", 256, 2], ["motion_only", 16, 1]]
+        ["static_in_focus", 16, 1],
+        ["static_in_focus", 16, 2],
+        ["static_in_focus", 256, 1],
+        ["static_in_focus", 256, 2],
+        ["motion_only", 16, 1],
+    ]
     assert table["scene"].iloc[-1] == "defocus"
-    for column in ("shading.rate", "cache.hit_rate", "frame.samples", "provenance.host",
-                   "sim.wall_seconds"):
+    for column in (
+        "shading.rate",
+        "cache.hit_rate",
+        "frame.samples",
+        "provenance.host",
+        "sim.wall_seconds",
+    ):
         assert column in table.columns
     assert (table["frame.samples"] == 320 * 180 * 4).all()
     point = json.loads((reference / "points" / table["point.hash"][3] / "point.json").read_text())
@@ -110,8 +127,7 @@ def test_one_complete_folder_and_one_row_per_point(reference: Path) -> None:
     assert counts == {"points": 12, "ran": 12, "already_done": 0, "failed": 0}
 
 
-def test_running_again_runs_nothing(reference: Path, multi_file: Path,
-                                    env: dict[str, str]) -> None:
+def test_running_again_runs_nothing(reference: Path, multi_file: Path, env: dict[str, str]) -> None:
     before = {p.name: (p / "stats.json").stat().st_mtime_ns for p in point_dirs(reference)}
     table = results.load(reference)
     proc = sweep(multi_file, "--out", reference, env=env)
@@ -121,17 +137,32 @@ def test_running_again_runs_nothing(reference: Path, multi_file: Path,
     pandas.testing.assert_frame_equal(results.load(reference), table)
 
 
-def test_resume_after_sigkill_runs_each_point_once(reference: Path, multi_file: Path,
-                                                   env: dict[str, str], tmp_path: Path) -> None:
+def test_resume_after_sigkill_runs_each_point_once(
+    reference: Path, multi_file: Path, env: dict[str, str], tmp_path: Path
+) -> None:
     out = tmp_path / "killed"
     with (tmp_path / "log").open("w") as log:
-        proc = subprocess.Popen([sys.executable, "-m", "blursim", "sweep", str(multi_file),
-                                 "--jobs", "2", "--out", str(out)], stdout=log, stderr=log,
-                                env=env)
+        proc = subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "blursim",
+                "sweep",
+                str(multi_file),
+                "--jobs",
+                "2",
+                "--out",
+                str(out),
+            ],
+            stdout=log,
+            stderr=log,
+            env=env,
+        )
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline and proc.poll() is None:
             if (out / "points").is_dir() and len(
-                    [p for p in point_dirs(out) if is_complete(p)]) >= 2:
+                [p for p in point_dirs(out) if is_complete(p)]
+            ) >= 2:
                 break
             time.sleep(0.01)
         os.kill(proc.pid, signal.SIGKILL)
@@ -160,31 +191,48 @@ def test_resume_after_sigkill_runs_each_point_once(reference: Path, multi_file: 
     pandas.testing.assert_frame_equal(comparable(table), comparable(results.load(reference)))
 
 
-def test_dask_local_cluster_gives_the_local_pools_table(reference: Path, multi_file: Path,
-                                                       env: dict[str, str],
-                                                       tmp_path: Path) -> None:
+def test_dask_local_cluster_gives_the_local_pools_table(
+    reference: Path, multi_file: Path, env: dict[str, str], tmp_path: Path
+) -> None:
     out = tmp_path / "dask"
-    proc = subprocess.Popen([sys.executable, "-m", "blursim", "sweep", str(multi_file),
-                             "--dask-local", "2", "--out", str(out)], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, env=env)
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "blursim",
+            "sweep",
+            str(multi_file),
+            "--dask-local",
+            "2",
+            "--out",
+            str(out),
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
     _, err = proc.communicate(timeout=180)
     assert proc.returncode == 0, err
     assert "Dask LocalCluster of 2 workers" in err
     workers = {p["worker"].rsplit(":", 1)[1] for p in manifest(out)["points"]}
     assert str(proc.pid) not in workers and 1 <= len(workers) <= 2
-    pandas.testing.assert_frame_equal(comparable(results.load(out)),
-                                      comparable(results.load(reference)))
+    pandas.testing.assert_frame_equal(
+        comparable(results.load(out)), comparable(results.load(reference))
+    )
 
 
-def test_an_invalid_override_fails_its_point_and_the_rest_complete(tmp_path: Path,
-                                                                   env: dict[str, str]) -> None:
+def test_an_invalid_override_fails_its_point_and_the_rest_complete(
+    tmp_path: Path, env: dict[str, str]
+) -> None:
     spec = tmp_path / "bad_value.yaml"
     spec.write_text(f"base: {QUICK}\n{TINY_SET}\naxes:\n  cache.capacity_quads: [16, 0, 64]\n")
     out = tmp_path / "out"
     proc = sweep(spec, "--jobs", "2", "--out", out, env=env)
     assert proc.returncode == 2, proc.stderr  # the failed point's code: a configuration error
     assert "point 1 (cache.capacity_quads=0): exit code 2 (usage or configuration error)" in (
-        proc.stderr)
+        proc.stderr
+    )
     failed = manifest(out)["points"][1]
     assert failed["status"] == "failed" and failed["exit_code"] == 2 and failed["hash"] is None
     assert "cache.capacity_quads" in failed["stderr_tail"]
@@ -193,15 +241,17 @@ def test_an_invalid_override_fails_its_point_and_the_rest_complete(tmp_path: Pat
     assert len(point_dirs(out)) == 2
 
 
-def test_a_run_that_fails_is_recorded_and_retried_on_resume(tmp_path: Path,
-                                                            env: dict[str, str],
-                                                            real_blursim: Path) -> None:
+def test_a_run_that_fails_is_recorded_and_retried_on_resume(
+    tmp_path: Path, env: dict[str, str], real_blursim: Path
+) -> None:
     broken = tmp_path / "broken.btrace"
     broken.write_bytes(b"not a trace" * 10)
     spec = tmp_path / "bad_trace.yaml"
-    spec.write_text(f"base: {QUICK}\n{TINY_SET}\n"
-                    f"scenes: [{TEST_SCENES / 'static_in_focus.yaml'}, broken.btrace]\n"
-                    f"seeds: [1, 2]\n")
+    spec.write_text(
+        f"base: {QUICK}\n{TINY_SET}\n"
+        f"scenes: [{TEST_SCENES / 'static_in_focus.yaml'}, broken.btrace]\n"
+        f"seeds: [1, 2]\n"
+    )
     out = tmp_path / "out"
     proc = sweep(spec, "--jobs", "2", "--out", out, env=env)
     assert proc.returncode == 3, proc.stderr  # bad input data
@@ -212,8 +262,18 @@ def test_a_run_that_fails_is_recorded_and_retried_on_resume(tmp_path: Path,
     assert sorted(os.listdir(out / "points")) == sorted([points[0]["hash"], points[1]["hash"]])
     assert len(results.load(out)) == 2
 
-    subprocess.run([str(real_blursim), "trace", "build", str(TEST_SCENES / "static_in_focus.yaml"),
-                    "--out", str(broken)], check=True, capture_output=True)
+    subprocess.run(
+        [
+            str(real_blursim),
+            "trace",
+            "build",
+            str(TEST_SCENES / "static_in_focus.yaml"),
+            "--out",
+            str(broken),
+        ],
+        check=True,
+        capture_output=True,
+    )
     again = sweep(spec, "--jobs", "2", "--out", out, env=env)
     assert again.returncode == 0, again.stderr
     assert [p["status"] for p in manifest(out)["points"]] == ["done", "done", "ok", "ok"]
@@ -240,7 +300,7 @@ def test_the_example_sweep_is_valid(env: dict[str, str]) -> None:
     assert proc.stdout.count("to run") + proc.stdout.count(" done ") == 11
     rows = [line.split() for line in proc.stdout.splitlines() if " courtyard " in line]
     capacities = [row[row.index("courtyard") + 2] for row in rows]
-    assert capacities == [str(2 ** k) for k in range(4, 15)]
+    assert capacities == [str(2**k) for k in range(4, 15)]
 
 
 def test_usage_and_sweep_file_errors_exit_2(tmp_path: Path, env: dict[str, str]) -> None:
@@ -256,8 +316,7 @@ def test_usage_and_sweep_file_errors_exit_2(tmp_path: Path, env: dict[str, str])
     assert proc.returncode == 2 and "not allowed with" in proc.stderr
 
 
-def test_a_second_sweep_into_a_busy_folder_is_refused(tmp_path: Path,
-                                                      env: dict[str, str]) -> None:
+def test_a_second_sweep_into_a_busy_folder_is_refused(tmp_path: Path, env: dict[str, str]) -> None:
     spec = tmp_path / "s.yaml"
     spec.write_text(f"base: {QUICK}\n{TINY_SET}\n")
     out = tmp_path / "out"

@@ -34,8 +34,9 @@ def test_the_readme_describes_every_sweep() -> None:
 def test_sweep_file_validates_and_expands(path: Path, real_blursim: Path) -> None:
     text = path.read_text(encoding="utf-8")
     assert text.startswith("#"), f"{path.name} has no header comment"
-    assert f"blursim sweep configs/sweeps/{path.name}" in text, \
+    assert f"blursim sweep configs/sweeps/{path.name}" in text, (
         f"{path.name}'s header does not say how to run it"
+    )
     keys = [k["path"] for k in runner.info(binary=real_blursim)["config_keys"]]
     spec = load_spec(path, keys)
     assert spec.name == path.stem  # the default output folder is out/sweeps/<file stem>
@@ -49,9 +50,14 @@ def test_sweep_file_validates_and_expands(path: Path, real_blursim: Path) -> Non
 
 @pytest.mark.parametrize("path", SWEEPS, ids=[p.stem for p in SWEEPS])
 def test_dry_run(path: Path, real_blursim: Path) -> None:
-    proc = subprocess.run([sys.executable, "-m", "blursim", "sweep", str(path), "--dry-run",
-                           "--no-progress"], capture_output=True, text=True, timeout=300,
-                          env={**os.environ, "BLURSIM_BIN": str(real_blursim)}, check=False)
+    proc = subprocess.run(
+        [sys.executable, "-m", "blursim", "sweep", str(path), "--dry-run", "--no-progress"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env={**os.environ, "BLURSIM_BIN": str(real_blursim)},
+        check=False,
+    )
     assert proc.returncode == 0, proc.stderr
     n = len(load_spec(path).expand())
     assert f": {n} points from " in proc.stdout

@@ -30,34 +30,48 @@ class Kind:
 
 CATALOG: dict[str, Kind] = {
     "miss-curves": Kind(
-        "miss_curves", "Cache miss curves",
+        "miss_curves",
+        "Cache miss curves",
         "Miss rate (cache.misses / shading.lookups) and shaded quads per pixel "
         "(shading.quads_shaded / frame.pixels) against the cache capacity in quads (log2 "
-        "axis), DS and AAS per scene; 64 and 1,024 quads marked."),
+        "axis), DS and AAS per scene; 64 and 1,024 quads marked.",
+    ),
     "shading-rate": Kind(
-        "shading_rate", "Shading rate per scene and mode",
+        "shading_rate",
+        "Shading rate per scene and mode",
         "Shader invocations per pixel (shading.rate) per scene and configuration, with the "
-        "AAS/DS ratios printed."),
+        "AAS/DS ratios printed.",
+    ),
     "heatmaps": Kind(
-        "heatmaps", "Per-pixel shading heat maps",
+        "heatmaps",
+        "Per-pixel shading heat maps",
         "Shader invocations per pixel (shading_heatmap.exr) for DS and AAS side by side, log "
-        "colour scale 1–64."),
+        "colour scale 1–64.",
+    ),
     "images": Kind(
-        "images", "Images side by side",
+        "images",
+        "Images side by side",
         "Supersampled reference, DS and AAS images (clipped sRGB), with the per-pixel RMS "
-        "error maps of DS and AAS against the reference."),
+        "error maps of DS and AAS against the reference.",
+    ),
     "spacing": Kind(
-        "spacing", "AAS grid spacing histograms",
+        "spacing",
+        "AAS grid spacing histograms",
         "Histograms of the AAS cell spacing along (aas.spacing_par) and across "
-        "(aas.spacing_perp) the motion, per triangle, one AAS point per scene."),
+        "(aas.spacing_perp) the motion, per triangle, one AAS point per scene.",
+    ),
     "accuracy": Kind(
-        "accuracy", "What accuracy costs in time",
+        "accuracy",
+        "What accuracy costs in time",
         "Image error (RMSE/PSNR, FLIP) against simulated frame time (frame_time_ms, timing "
-        "model) and simulator wall time, one point per configuration, Pareto front per scene."),
+        "model) and simulator wall time, one point per configuration, Pareto front per scene.",
+    ),
     "timing": Kind(
-        "timing", "Timing breakdown per unit",
+        "timing",
+        "Timing breakdown per unit",
         "Fraction of cycles each unit spends busy, starved and blocked "
-        "(units.<unit>.{busy,starved,blocked}), per point of a what-if sweep."),
+        "(units.<unit>.{busy,starved,blocked}), per point of a what-if sweep.",
+    ),
 }
 KINDS = tuple(CATALOG)
 

@@ -24,8 +24,14 @@ import numpy as np
 import pandas
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from matplotlib.ticker import (FormatStrFormatter, FuncFormatter, LogLocator, MaxNLocator,
-                               NullFormatter, NullLocator)
+from matplotlib.ticker import (
+    FormatStrFormatter,
+    FuncFormatter,
+    LogLocator,
+    MaxNLocator,
+    NullFormatter,
+    NullLocator,
+)
 
 from blursim.dataset import CAPACITY, MODE, Dataset, derived_label, mode_name
 from blursim.plots import style
@@ -36,9 +42,11 @@ STEM = "accuracy_cost"
 WALL = "sim.wall_seconds"
 FRAME = "frame_time_ms"
 SIMULATED = "frame_time.simulated"  # True: the timing model's frame time; False: the estimate
-FRAME_TIME_NOTE = ("frame time: no point has `frame_time_ms` or `cycles.estimate` (runs older "
-                   "than the timing model); that panel is left out and error is plotted "
-                   "against wall time only")
+FRAME_TIME_NOTE = (
+    "frame time: no point has `frame_time_ms` or `cycles.estimate` (runs older "
+    "than the timing model); that panel is left out and error is plotted "
+    "against wall time only"
+)
 
 
 def frame_time_column(frame: pandas.DataFrame) -> str | None:
@@ -53,8 +61,11 @@ def pareto(x: list[float], y: list[float]) -> list[bool]:
     with one of them strictly smaller."""
     out = []
     for i, (xi, yi) in enumerate(zip(x, y, strict=True)):
-        dominated = any((xj <= xi and yj <= yi and (xj < xi or yj < yi))
-                        for j, (xj, yj) in enumerate(zip(x, y, strict=True)) if j != i)
+        dominated = any(
+            (xj <= xi and yj <= yi and (xj < xi or yj < yi))
+            for j, (xj, yj) in enumerate(zip(x, y, strict=True))
+            if j != i
+        )
         out.append(not dominated and not (math.isnan(xi) or math.isnan(yi)))
     return out
 
@@ -62,8 +73,11 @@ def pareto(x: list[float], y: list[float]) -> list[bool]:
 def _points(ds: Dataset) -> pandas.DataFrame:
     own = [p["name"] for p in ds.meta.get("parts", []) if p.get("reference")]
     if own and "part" in ds.frame.columns and ds.frame["part"].isin(own).any():
-        return ds.frame[ds.frame["part"].isin(own)].drop_duplicates("point.hash") \
+        return (
+            ds.frame[ds.frame["part"].isin(own)]
+            .drop_duplicates("point.hash")
             .reset_index(drop=True)
+        )
     return ds.unique()
 
 
@@ -92,8 +106,11 @@ def data(ds: Dataset) -> pandas.DataFrame:
         raise Skip("no point was compared with a reference")
     # A point whose image is its reference's (the ground truth run in cycle mode) has no error
     # to plot; it would also force a linear error axis.
-    same = frame["error.identical"].fillna(False).astype(bool) if "error.identical" in \
-        frame.columns else pandas.Series(False, index=frame.index)
+    same = (
+        frame["error.identical"].fillna(False).astype(bool)
+        if "error.identical" in frame.columns
+        else pandas.Series(False, index=frame.index)
+    )
     dropped = int(same.sum())
     frame = frame[~same]
     if frame.empty:
@@ -102,20 +119,36 @@ def data(ds: Dataset) -> pandas.DataFrame:
     spp = _column(frame, "frame.spp")
     # Short names for the front's points: the point's name, or its mode and cache, and its spp
     # (the marker's fill already says the timing mode).
-    names = frame["point.name"] if "point.name" in frame.columns else \
-        pandas.Series(None, index=frame.index)
-    labels = [n if isinstance(n, str) and n else derived_label(m, c)
-              for n, m, c in zip(names, frame[MODE], frame[CAPACITY], strict=True)]
+    names = (
+        frame["point.name"]
+        if "point.name" in frame.columns
+        else pandas.Series(None, index=frame.index)
+    )
+    labels = [
+        n if isinstance(n, str) and n else derived_label(m, c)
+        for n, m, c in zip(names, frame[MODE], frame[CAPACITY], strict=True)
+    ]
     if spp.nunique() > 1:
-        labels = [f"{lab}, {int(s)} spp" if not math.isnan(s) else lab
-                  for lab, s in zip(labels, spp, strict=True)]
-    cols = {"scene": frame["scene"], "label": labels, "mode": frame[MODE],
-            "capacity_quads": frame[CAPACITY], "spp": spp,
-            "timing.mode": frame.get("config.timing.mode", "functional"),
-            "part": frame.get("part", ""), "point.hash": frame["point.hash"],
-            "error.rmse": frame["error.rmse"], "error.psnr": frame["error.psnr"],
-            "error.flip": frame["error.flip"], WALL: frame[WALL],
-            FRAME: frame_ms, SIMULATED: simulated}
+        labels = [
+            f"{lab}, {int(s)} spp" if not math.isnan(s) else lab
+            for lab, s in zip(labels, spp, strict=True)
+        ]
+    cols = {
+        "scene": frame["scene"],
+        "label": labels,
+        "mode": frame[MODE],
+        "capacity_quads": frame[CAPACITY],
+        "spp": spp,
+        "timing.mode": frame.get("config.timing.mode", "functional"),
+        "part": frame.get("part", ""),
+        "point.hash": frame["point.hash"],
+        "error.rmse": frame["error.rmse"],
+        "error.psnr": frame["error.psnr"],
+        "error.flip": frame["error.flip"],
+        WALL: frame[WALL],
+        FRAME: frame_ms,
+        SIMULATED: simulated,
+    }
     out = pandas.DataFrame(cols).reset_index(drop=True)
     has_frame = bool(out[FRAME].notna().any())
     xs = [FRAME, WALL] if has_frame else [WALL]
@@ -130,9 +163,11 @@ def data(ds: Dataset) -> pandas.DataFrame:
             out[f"pareto.{xcol}.{ycol}"] = flags
     notes = [] if has_frame else [FRAME_TIME_NOTE]
     if dropped:
-        notes.append(f"identical to its reference, so not shown: {dropped} point"
-                     f"{'s' if dropped != 1 else ''} (e.g. the reference's own config with "
-                     f"timing.mode: cycle)")
+        notes.append(
+            f"identical to its reference, so not shown: {dropped} point"
+            f"{'s' if dropped != 1 else ''} (e.g. the reference's own config with "
+            f"timing.mode: cycle)"
+        )
     if out["error.flip"].isna().all():
         notes.append("FLIP: not available (flip-evaluator not installed)")
     out.attrs["notes"] = notes
@@ -141,21 +176,48 @@ def data(ds: Dataset) -> pandas.DataFrame:
 
 
 XLABEL = {FRAME: "frame time (ms)", WALL: "simulator wall time (s)"}
-YLABEL = {"error.rmse": "RMSE vs reference (linear RGB)",
-          "error.flip": "FLIP vs reference (LDR-FLIP)"}
+YLABEL = {
+    "error.rmse": "RMSE vs reference (linear RGB)",
+    "error.flip": "FLIP vs reference (LDR-FLIP)",
+}
 NAME = {"error.rmse": "RMSE", "error.flip": "FLIP", FRAME: "frame time", WALL: "wall time"}
 
 
 def _legend(ax, modes: list[str], filled_and_hollow: bool) -> None:
-    handles = [Line2D([], [], ls="", marker=style.mode_marker(m), color=style.mode_color(m),
-                      label=mode_name(m)) for m in modes]
+    handles = [
+        Line2D(
+            [],
+            [],
+            ls="",
+            marker=style.mode_marker(m),
+            color=style.mode_color(m),
+            label=mode_name(m),
+        )
+        for m in modes
+    ]
     if filled_and_hollow:
-        handles += [Line2D([], [], ls="", marker="o", color="#555555",
-                           label="timing.mode cycle\n(frame time: simulated)"),
-                    Line2D([], [], ls="", marker="o", color="#555555", mfc="none",
-                           label="timing.mode functional\n(frame time: cycles.estimate)")]
-    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.25, 1.0), fontsize=7.5,
-              frameon=False)
+        handles += [
+            Line2D(
+                [],
+                [],
+                ls="",
+                marker="o",
+                color="#555555",
+                label="timing.mode cycle\n(frame time: simulated)",
+            ),
+            Line2D(
+                [],
+                [],
+                ls="",
+                marker="o",
+                color="#555555",
+                mfc="none",
+                label="timing.mode functional\n(frame time: cycles.estimate)",
+            ),
+        ]
+    ax.legend(
+        handles=handles, loc="upper left", bbox_to_anchor=(1.25, 1.0), fontsize=7.5, frameon=False
+    )
 
 
 def _log_if_wide(values: pandas.Series) -> bool:
@@ -185,16 +247,36 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
             g = data[data["scene"] == scene]
             for (mode, sim), gm in g.groupby(["mode", SIMULATED], sort=False):
                 color = style.mode_color(mode)
-                ax.scatter(gm[xcol], gm[ycol], s=26, marker=style.mode_marker(mode),
-                           facecolors=color if sim else "none", edgecolors=color,
-                           linewidths=0.9, alpha=0.85)
+                ax.scatter(
+                    gm[xcol],
+                    gm[ycol],
+                    s=26,
+                    marker=style.mode_marker(mode),
+                    facecolors=color if sim else "none",
+                    edgecolors=color,
+                    linewidths=0.9,
+                    alpha=0.85,
+                )
             front = g[g[f"pareto.{xcol}.{ycol}"]].sort_values(xcol)
             if len(front):
-                ax.step(front[xcol], front[ycol], where="post", color="#333333", lw=0.9,
-                        alpha=0.7, zorder=0)
+                ax.step(
+                    front[xcol],
+                    front[ycol],
+                    where="post",
+                    color="#333333",
+                    lw=0.9,
+                    alpha=0.7,
+                    zorder=0,
+                )
                 for _, p in front.iterrows():
-                    ax.annotate(p["label"], (p[xcol], p[ycol]), fontsize=6, xytext=(4, 2),
-                                textcoords="offset points", color=style.mode_color(p["mode"]))
+                    ax.annotate(
+                        p["label"],
+                        (p[xcol], p[ycol]),
+                        fontsize=6,
+                        xytext=(4, 2),
+                        textcoords="offset points",
+                        color=style.mode_color(p["mode"]),
+                    )
             if _log_if_wide(data[xcol]):
                 ax.set_xscale("log")
                 _plain_log(ax.xaxis)
@@ -207,17 +289,23 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
                 ax.set_ylabel(YLABEL[ycol])
             ax.set_title(f"{scene}: {NAME[ycol]} against {NAME[xcol]}")
             if ycol == "error.rmse" and positive and c == len(scenes) - 1:
-                sec = ax.secondary_yaxis("right", functions=(
-                    lambda v: -20.0 * np.log10(np.clip(v, 1e-12, None)),
-                    lambda p: np.power(10.0, -np.asarray(p) / 20.0)))
+                sec = ax.secondary_yaxis(
+                    "right",
+                    functions=(
+                        lambda v: -20.0 * np.log10(np.clip(v, 1e-12, None)),
+                        lambda p: np.power(10.0, -np.asarray(p) / 20.0),
+                    ),
+                )
                 sec.set_ylabel("PSNR (dB)")
                 sec.yaxis.set_major_locator(MaxNLocator(6))
                 sec.yaxis.set_minor_locator(NullLocator())
                 sec.yaxis.set_major_formatter(FormatStrFormatter("%.1f"))
             if r == 0 and c == len(scenes) - 1:
                 _legend(ax, modes, both)
-    fig.suptitle("What accuracy costs in time: one marker per configuration; the step line is "
-                 "the Pareto front (lower left is better), its points named")
+    fig.suptitle(
+        "What accuracy costs in time: one marker per configuration; the step line is "
+        "the Pareto front (lower left is better), its points named"
+    )
     fig.tight_layout()
     if FRAME not in xs:
         style.note(fig, "Note: " + FRAME_TIME_NOTE + ".")

@@ -8,11 +8,15 @@ from typing import Any
 import pandas
 
 from blursim.dataset import CAPACITY, MODE, Dataset
+from blursim.errors import AnalysisError
 from blursim.study_spec import HEADLINE
 
 
-class Skip(Exception):
-    """The data cannot make this figure (a statistic or an image is missing); says why."""
+class Skip(AnalysisError):
+    """The data cannot make this figure (a statistic or an image is missing); says why.
+
+    plots.make turns it into a skipped figure; it is an AnalysisError only so that one raised
+    elsewhere still reaches the user as its reason rather than as a traceback."""
 
 
 def number(value: Any) -> float:
@@ -38,13 +42,14 @@ def label_order(ds: Dataset, frame: pandas.DataFrame) -> list[str]:
         return [n for n in ds.names if n in labels] + [x for x in labels if x not in ds.names]
     rank = {"supersample": 0, "ds": 1, "aas": 2}
     first = frame.drop_duplicates("point.label")
-    key = {r["point.label"]: (rank.get(str(r[MODE]), 3), number(r[CAPACITY]))
-           for _, r in first.iterrows()}
+    key = {
+        r["point.label"]: (rank.get(str(r[MODE]), 3), number(r[CAPACITY]))
+        for _, r in first.iterrows()
+    }
     return sorted(labels, key=lambda x: key[x])
 
 
-def shown_points(ds: Dataset, modes: tuple[str, ...] = ("ds", "aas"), limit: int = 4
-                 ) -> list[str]:
+def shown_points(ds: Dataset, modes: tuple[str, ...] = ("ds", "aas"), limit: int = 4) -> list[str]:
     """The labels of the DS and AAS points a per-point figure shows, in order.
 
     A study: its named points of these modes. A sweep: per mode, the points at 1,024 and 64
@@ -86,8 +91,9 @@ def size_labels(frame: pandas.DataFrame) -> list[str]:
     """'640x360, 16 spp' per row (frame size from the config, spp from the statistics; a size
     of 0 is the scene's own)."""
     out = []
-    for w, h, s in zip(frame["config.frame.width"], frame["config.frame.height"],
-                       frame["frame.spp"], strict=True):
+    for w, h, s in zip(
+        frame["config.frame.width"], frame["config.frame.height"], frame["frame.spp"], strict=True
+    ):
         size = "scene size" if not number(w) or not number(h) else f"{int(w)}x{int(h)}"
         out.append(f"{size}, {int(s)} spp")
     return out

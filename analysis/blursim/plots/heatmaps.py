@@ -41,13 +41,22 @@ def data(ds: Dataset) -> pandas.DataFrame:
                 missing.append(f"{scene} {label}")
                 continue
             m = exr.read_channel(path, "invocations")
-            rows.append({"scene": scene, "label": label, "mode": r[MODE],
-                         "point.hash": r["point.hash"], "heatmap": str(path),
-                         "sum": float(m.sum(dtype=np.float64)), "mean": float(m.mean()),
-                         "max": float(m.max()), "zero_fraction": float((m == 0).mean()),
-                         "above_64_fraction": float((m > VMAX).mean()),
-                         "shading.invocations": int(r["shading.invocations"]),
-                         "frame.pixels": int(r["frame.pixels"])})
+            rows.append(
+                {
+                    "scene": scene,
+                    "label": label,
+                    "mode": r[MODE],
+                    "point.hash": r["point.hash"],
+                    "heatmap": str(path),
+                    "sum": float(m.sum(dtype=np.float64)),
+                    "mean": float(m.mean()),
+                    "max": float(m.max()),
+                    "zero_fraction": float((m == 0).mean()),
+                    "above_64_fraction": float((m > VMAX).mean()),
+                    "shading.invocations": int(r["shading.invocations"]),
+                    "frame.pixels": int(r["frame.pixels"]),
+                }
+            )
     if not rows:
         raise Skip(f"no {HEATMAP} in the points (set output.heatmap: true)")
     out = pandas.DataFrame(rows)
@@ -77,12 +86,12 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
                 continue
             r = hit.iloc[0]
             m = exr.read_channel(r["heatmap"], "invocations")
-            image = ax.imshow(np.ma.masked_less(m, VMIN), cmap=cmap, norm=norm,
-                              interpolation="nearest")
+            image = ax.imshow(
+                np.ma.masked_less(m, VMIN), cmap=cmap, norm=norm, interpolation="nearest"
+            )
             ax.set_title(f"{scene}: {label}\nmean {r['mean']:.2f} invocations/px")
     if image is not None:
-        bar = fig.colorbar(image, ax=axes.ravel().tolist(), shrink=0.85, extend="max",
-                           pad=0.015)
+        bar = fig.colorbar(image, ax=axes.ravel().tolist(), shrink=0.85, extend="max", pad=0.015)
         bar.set_label("shader invocations per pixel (log scale; white: none)")
         ticks = [1, 2, 4, 8, 16, 32, 64]
         bar.set_ticks(ticks, labels=[str(t) for t in ticks])

@@ -25,8 +25,9 @@ STEM = "images"
 
 def data(ds: Dataset) -> pandas.DataFrame:
     if "error.map" not in ds.frame.columns:
-        raise Skip("no image errors (no reference point: a supersampled point of the same "
-                   "scene and size)")
+        raise Skip(
+            "no image errors (no reference point: a supersampled point of the same scene and size)"
+        )
     labels = pair(ds)
     if labels is None:
         raise Skip("needs a DS and an AAS point")
@@ -34,29 +35,42 @@ def data(ds: Dataset) -> pandas.DataFrame:
     every = ds.unique()
     rows = []
     for scene in ds.scenes:
-        picked = [frame[(frame["scene"] == scene) & (frame["point.label"] == label)]
-                  for label in labels]
-        if any(p.empty for p in picked) or any(pandas.isna(p.iloc[0]["error.map"])
-                                               for p in picked):
+        picked = [
+            frame[(frame["scene"] == scene) & (frame["point.label"] == label)] for label in labels
+        ]
+        if any(p.empty for p in picked) or any(pandas.isna(p.iloc[0]["error.map"]) for p in picked):
             continue
         ref_hash = picked[0].iloc[0]["error.reference"]
         ref = every[every["point.hash"] == ref_hash]
         if ref.empty:
             continue
-        for role, r in [("reference", ref.iloc[0]), ("DS", picked[0].iloc[0]),
-                        ("AAS", picked[1].iloc[0])]:
+        for role, r in [
+            ("reference", ref.iloc[0]),
+            ("DS", picked[0].iloc[0]),
+            ("AAS", picked[1].iloc[0]),
+        ]:
             image = ds.point_dir(r) / "image.exr"
             shown = exr.srgb(exr.read_rgb(image))
             error_map = None if role == "reference" else str(ds.root / r["error.map"])
-            rows.append({"scene": scene, "role": role, "label": r["point.label"],
-                         "mode": r[MODE], "point.hash": r["point.hash"], "image": str(image),
-                         "error_map": error_map, "display_mean": float(shown.mean()),
-                         "error.rmse": float(r.get("error.rmse", math.nan)),
-                         "error.psnr": float(r.get("error.psnr", math.nan)),
-                         "error.flip": float(r.get("error.flip", math.nan))})
+            rows.append(
+                {
+                    "scene": scene,
+                    "role": role,
+                    "label": r["point.label"],
+                    "mode": r[MODE],
+                    "point.hash": r["point.hash"],
+                    "image": str(image),
+                    "error_map": error_map,
+                    "display_mean": float(shown.mean()),
+                    "error.rmse": float(r.get("error.rmse", math.nan)),
+                    "error.psnr": float(r.get("error.psnr", math.nan)),
+                    "error.flip": float(r.get("error.flip", math.nan)),
+                }
+            )
     if not rows:
-        raise Skip(f"no scene has a reference and the points {labels[0]} and {labels[1]} with "
-                   f"image errors")
+        raise Skip(
+            f"no scene has a reference and the points {labels[0]} and {labels[1]} with image errors"
+        )
     return pandas.DataFrame(rows)
 
 
@@ -80,18 +94,22 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
             r = rows[role]
             ax = axes[i][j]
             ax.imshow(exr.srgb(exr.read_rgb(r["image"])), interpolation="nearest")
-            title = (f"{scene}: {r['label']}\n(reference)\n" if role == "reference"
-                     else f"{scene}: {r['label']}\n{_error_title(r)}")
+            title = (
+                f"{scene}: {r['label']}\n(reference)\n"
+                if role == "reference"
+                else f"{scene}: {r['label']}\n{_error_title(r)}"
+            )
             ax.set_title(title, fontsize=8)
         maps = [exr.read_channel(rows[role]["error_map"], "error") for role in ("DS", "AAS")]
         vmax = max(float(np.percentile(m, 99.5)) for m in maps) or 1e-6
         for k, (role, m) in enumerate(zip(("DS", "AAS"), maps, strict=True)):
             ax = axes[i][3 + k]
             shown = ax.imshow(m, cmap=cmap, vmin=0.0, vmax=vmax, interpolation="nearest")
-            ax.set_title(f"{scene}: {rows[role]['label']} error\n(per-pixel RMS over R, G, B,"
-                         f"\nlinear)", fontsize=8)
-        bar = fig.colorbar(shown, ax=[axes[i][3], axes[i][4]], shrink=0.9, pad=0.02,
-                           extend="max")
+            ax.set_title(
+                f"{scene}: {rows[role]['label']} error\n(per-pixel RMS over R, G, B,\nlinear)",
+                fontsize=8,
+            )
+        bar = fig.colorbar(shown, ax=[axes[i][3], axes[i][4]], shrink=0.9, pad=0.02, extend="max")
         bar.set_label("RMS error")
         for ax in axes[i]:
             ax.grid(False)

@@ -47,14 +47,29 @@ def data(ds: Dataset) -> pandas.DataFrame:
             if hit.empty:
                 continue
             r = hit.iloc[0]
-            rows.append({"scene": scene, "kind": "bar", "label": label, "mode": r[MODE],
-                         "value": float(r["shading.rate"]), "point.hash": r["point.hash"]})
+            rows.append(
+                {
+                    "scene": scene,
+                    "kind": "bar",
+                    "label": label,
+                    "mode": r[MODE],
+                    "value": float(r["shading.rate"]),
+                    "point.hash": r["point.hash"],
+                }
+            )
         values = {x["label"]: x["value"] for x in rows if x["scene"] == scene}
         for num, den in _pairs(ds, sub):
             if num in values and den in values and values[den]:
-                rows.append({"scene": scene, "kind": "ratio", "label": f"{num} / {den}",
-                             "mode": "", "value": values[num] / values[den],
-                             "point.hash": ""})
+                rows.append(
+                    {
+                        "scene": scene,
+                        "kind": "ratio",
+                        "label": f"{num} / {den}",
+                        "mode": "",
+                        "value": values[num] / values[den],
+                        "point.hash": "",
+                    }
+                )
     return pandas.DataFrame(rows)
 
 
@@ -75,8 +90,7 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
     horizontal = most > MAX_COLUMN_BARS
     if horizontal:
         longest = int(bars["label"].str.len().max())
-        fig, axes = style.figure(len(scenes), 1, panel=(4.0 + 0.055 * longest,
-                                                        0.2 * most + 1.2))
+        fig, axes = style.figure(len(scenes), 1, panel=(4.0 + 0.055 * longest, 0.2 * most + 1.2))
     else:
         fig, axes = style.figure(1, len(scenes), panel=(max(2.6, 0.62 * most + 1.0), 3.4))
     for i, scene in enumerate(scenes):
@@ -107,20 +121,31 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
         ax.set_title(f"{scene}")
         ratios = data[(data["scene"] == scene) & (data["kind"] == "ratio")]
         if not ratios.empty:
-            ax.text(0.98, 0.97 if not horizontal else 0.03, _ratio_text(ratios),
-                    transform=ax.transAxes, ha="right", va="top" if not horizontal else "bottom",
-                    fontsize=7, bbox={"boxstyle": "round", "fc": "white", "ec": "#bbbbbb",
-                                      "alpha": 0.9})
-    handles = [style.plt.Rectangle((0, 0), 1, 1, color=style.mode_color(m))
-               for m in dict.fromkeys(bars["mode"])]
+            ax.text(
+                0.98,
+                0.97 if not horizontal else 0.03,
+                _ratio_text(ratios),
+                transform=ax.transAxes,
+                ha="right",
+                va="top" if not horizontal else "bottom",
+                fontsize=7,
+                bbox={"boxstyle": "round", "fc": "white", "ec": "#bbbbbb", "alpha": 0.9},
+            )
+    handles = [
+        style.plt.Rectangle((0, 0), 1, 1, color=style.mode_color(m))
+        for m in dict.fromkeys(bars["mode"])
+    ]
     has_ratios = bool((data["kind"] == "ratio").any())
-    fig.suptitle("Shading rate per scene and configuration"
-                 + (" (ratios of shading rate printed)" if has_ratios else ""))
+    fig.suptitle(
+        "Shading rate per scene and configuration"
+        + (" (ratios of shading rate printed)" if has_ratios else "")
+    )
     names = [mode_name(m) for m in dict.fromkeys(bars["mode"])]
     if horizontal:  # a tall figure: the title needs room of its own above the first panel
         fig.tight_layout(rect=(0, 0, 1, 1 - 0.45 / fig.get_figheight()))
-        fig.legend(handles, names, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=3,
-                   frameon=False)
+        fig.legend(
+            handles, names, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=3, frameon=False
+        )
     else:
         fig.legend(handles, names, loc="upper right", ncol=3, frameon=False)
         fig.tight_layout()

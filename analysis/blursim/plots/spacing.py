@@ -33,19 +33,31 @@ def data(ds: Dataset) -> pandas.DataFrame:
         sub = frame[frame["scene"] == scene]
         if sub.empty:
             continue
-        r = sub[sub["point.label"] == next(x for x in order if x in set(sub["point.label"]))
-                ].iloc[0]
+        r = sub[sub["point.label"] == next(x for x in order if x in set(sub["point.label"]))].iloc[
+            0
+        ]
         s = stats.load(ds.point_dir(r))
         for name, _ in AXES:
             h = s[name]
             assert isinstance(h, stats.Histogram)
             edges = h.edges
             for k, count in enumerate(h.buckets):
-                rows.append({"scene": scene, "label": r["point.label"],
-                             "point.hash": r["point.hash"], "histogram": name,
-                             "lo": edges[k], "hi": edges[k + 1], "count": int(count),
-                             "underflow": h.underflow, "overflow": h.overflow,
-                             "total": h.count, "mean": h.mean, "max": h.max})
+                rows.append(
+                    {
+                        "scene": scene,
+                        "label": r["point.label"],
+                        "point.hash": r["point.hash"],
+                        "histogram": name,
+                        "lo": edges[k],
+                        "hi": edges[k + 1],
+                        "count": int(count),
+                        "underflow": h.underflow,
+                        "overflow": h.overflow,
+                        "total": h.count,
+                        "mean": h.mean,
+                        "max": h.max,
+                    }
+                )
     if not rows:
         raise Skip("no AAS point has spacing histograms")
     return pandas.DataFrame(rows)
@@ -62,8 +74,13 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
         for (name, title), color in zip(AXES, colors, strict=True):
             h = sub[sub["histogram"] == name]
             edges = [*h["lo"], float(h["hi"].iloc[-1])]
-            ax.stairs(h["count"], edges, color=color, lw=1.5,
-                      label=f"{title}: mean {h['mean'].iloc[0]:.2f} px")
+            ax.stairs(
+                h["count"],
+                edges,
+                color=color,
+                lw=1.5,
+                label=f"{title}: mean {h['mean'].iloc[0]:.2f} px",
+            )
         ax.set_yscale("log")
         lo = float(sub["lo"].min())
         ax.set_xlim(lo, max(lo + 2.0, top + 1.0))

@@ -61,18 +61,19 @@ def scene_color(index: int) -> str:
     return SCENE_COLORS[index % len(SCENE_COLORS)]
 
 
-def figure(rows: int, cols: int, panel: tuple[float, float] = (3.6, 2.8), **kw: Any
-           ) -> tuple[Figure, Any]:
+def figure(
+    rows: int, cols: int, panel: tuple[float, float] = (3.6, 2.8), **kw: Any
+) -> tuple[Figure, Any]:
     """A figure of rows × cols panels of ``panel`` inches; axes always a 2-D array."""
-    fig, axes = plt.subplots(rows, cols, figsize=(panel[0] * cols, panel[1] * rows),
-                             squeeze=False, **kw)
+    fig, axes = plt.subplots(
+        rows, cols, figsize=(panel[0] * cols, panel[1] * rows), squeeze=False, **kw
+    )
     return fig, axes
 
 
 def note(fig: Figure, text: str) -> None:
     """A line of small text under the figure (what was left out, and why)."""
-    fig.text(0.5, -0.01, text, ha="center", va="top", fontsize=7.5, color="#444444",
-             wrap=True)
+    fig.text(0.5, -0.01, text, ha="center", va="top", fontsize=7.5, color="#444444", wrap=True)
 
 
 def save(fig: Figure, out_dir: Path, stem: str) -> list[Path]:

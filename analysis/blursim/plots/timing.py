@@ -36,7 +36,9 @@ KIND = "timing"
 STEM = "timing_units"
 STATES = ("busy", "starved", "blocked")
 COLORS = {"busy": "#2b8a3e", "starved": "#f2b134", "blocked": "#c92a2a"}
-PATTERN = re.compile(r"^(?:(?P<group>.+)\.)?units\.(?P<unit>[^.]+)\.(?P<state>busy|starved|blocked)$")
+PATTERN = re.compile(
+    r"^(?:(?P<group>.+)\.)?units\.(?P<unit>[^.]+)\.(?P<state>busy|starved|blocked)$"
+)
 # The stages in pipeline order, numbered as cycles.bottleneck encodes them.
 STAGES = ("input_assembler", "setup", "rasterizer", "depth", "mapper", "shader_array", "rop")
 PER_RASTER_UNIT = ("rasterizer", "depth", "mapper")
@@ -76,9 +78,13 @@ def _group_column(frame: pandas.DataFrame, name: str) -> str | None:
 def row_labels(frame: pandas.DataFrame) -> list[str]:
     """Each point's configuration, by the values the sweep varies: 'DS 1k, cores=4,
     simd_lanes=32' (a named point: its name), with the seed when seeds vary."""
-    varying = [c for c in frame.columns if c.startswith("config.")
-               and not c.startswith(UNLABELLED)
-               and frame[c].astype(str).nunique(dropna=False) > 1]
+    varying = [
+        c
+        for c in frame.columns
+        if c.startswith("config.")
+        and not c.startswith(UNLABELLED)
+        and frame[c].astype(str).nunique(dropna=False) > 1
+    ]
     derived = any(c in varying for c in (MODE, CAPACITY))
     others = [c for c in varying if c not in (MODE, CAPACITY)]
     short = short_names(others)
@@ -110,11 +116,14 @@ def data(ds: Dataset) -> pandas.DataFrame:
     frame = ds.unique()
     cols = columns(frame)
     if not cols:
-        raise Skip("no per-unit timing statistics (expected columns named "
-                   "units.<unit>.busy / .starved / .blocked, from a run with timing.mode: "
-                   "cycle); nothing to plot")
-    timed = frame[[any(not math.isnan(number(r[c])) for c in cols.values())
-                   for _, r in frame.iterrows()]].reset_index(drop=True)
+        raise Skip(
+            "no per-unit timing statistics (expected columns named "
+            "units.<unit>.busy / .starved / .blocked, from a run with timing.mode: "
+            "cycle); nothing to plot"
+        )
+    timed = frame[
+        [any(not math.isnan(number(r[c])) for c in cols.values()) for _, r in frame.iterrows()]
+    ].reset_index(drop=True)
     units = list(dict.fromkeys(u for u, _ in cols))
     stages = [s for s in STAGES if any(stage_of(u) == s for u in units)]
     stages += [s for s in dict.fromkeys(stage_of(u) for u in units) if s not in stages]
@@ -129,40 +138,49 @@ def data(ds: Dataset) -> pandas.DataFrame:
         for stage in stages:
             per_unit = []
             for unit in (u for u in units if stage_of(u) == stage):
-                values = {s: number(r[cols[(unit, s)]]) if (unit, s) in cols else 0.0
-                          for s in STATES}
+                values = {
+                    s: number(r[cols[(unit, s)]]) if (unit, s) in cols else 0.0 for s in STATES
+                }
                 if any(math.isnan(v) for v in values.values()):
                     continue  # this point has fewer raster units
                 per_unit.append(values)
             if not per_unit:
                 continue
             totals = [sum(v.values()) for v in per_unit]
-            fractions = {s: [v[s] / t if t else 0.0 for v, t in zip(per_unit, totals,
-                                                                  strict=True)]
-                         for s in STATES}
-            rows.append({
-                "scene": r["scene"], "point.hash": r["point.hash"], "point": label,
-                "stage": stage, "units": len(per_unit),
-                **{s: sum(v[s] for v in per_unit) for s in STATES},
-                **{f"{s}_fraction": sum(fractions[s]) / len(per_unit) for s in STATES},
-                "busy_fraction_min": min(fractions["busy"]),
-                "busy_fraction_max": max(fractions["busy"]),
-                "core_utilization": (number(r[cores_col]) if cores_col and
-                                     stage == "shader_array" else math.nan),
-                "cycles.total": number(r[total_col]) if total_col else math.nan,
-                "bottleneck": _stage_name(r[neck_col]) if neck_col else "",
-                "bottleneck_share": number(r[share_col]) if share_col else math.nan,
-            })
+            fractions = {
+                s: [v[s] / t if t else 0.0 for v, t in zip(per_unit, totals, strict=True)]
+                for s in STATES
+            }
+            rows.append(
+                {
+                    "scene": r["scene"],
+                    "point.hash": r["point.hash"],
+                    "point": label,
+                    "stage": stage,
+                    "units": len(per_unit),
+                    **{s: sum(v[s] for v in per_unit) for s in STATES},
+                    **{f"{s}_fraction": sum(fractions[s]) / len(per_unit) for s in STATES},
+                    "busy_fraction_min": min(fractions["busy"]),
+                    "busy_fraction_max": max(fractions["busy"]),
+                    "core_utilization": (
+                        number(r[cores_col]) if cores_col and stage == "shader_array" else math.nan
+                    ),
+                    "cycles.total": number(r[total_col]) if total_col else math.nan,
+                    "bottleneck": _stage_name(r[neck_col]) if neck_col else "",
+                    "bottleneck_share": number(r[share_col]) if share_col else math.nan,
+                }
+            )
     out = pandas.DataFrame(rows)
     if len(timed) < len(frame):
-        notes.append(f"{len(frame) - len(timed)} of {len(frame)} points have no timing "
-                     f"statistics (timing.mode: functional) and are left out")
+        notes.append(
+            f"{len(frame) - len(timed)} of {len(frame)} points have no timing "
+            f"statistics (timing.mode: functional) and are left out"
+        )
     kept = []
     for scene in dict.fromkeys(out["scene"]):
         points = list(dict.fromkeys(out[out["scene"] == scene]["point.hash"]))
         if len(points) > MAX_ROWS:
-            notes.append(f"{scene}: the first {MAX_ROWS} of {len(points)} configurations "
-                         f"shown")
+            notes.append(f"{scene}: the first {MAX_ROWS} of {len(points)} configurations shown")
         kept += points[:MAX_ROWS]
     out = out[out["point.hash"].isin(kept)].reset_index(drop=True)
     if notes:
@@ -192,35 +210,69 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
     for i, scene in enumerate(scenes):
         ax = axes[0][i]
         sub = data[data["scene"] == scene]
-        ax.barh([labels.index(p) for p in dict.fromkeys(sub["point"]) for _ in range(n)],
-                [CELL] * (n * sub["point"].nunique()),
-                left=[j for _ in dict.fromkeys(sub["point"]) for j in range(n)],
-                height=0.72, color="#eeeeee", label="_background")
+        ax.barh(
+            [labels.index(p) for p in dict.fromkeys(sub["point"]) for _ in range(n)],
+            [CELL] * (n * sub["point"].nunique()),
+            left=[j for _ in dict.fromkeys(sub["point"]) for j in range(n)],
+            height=0.72,
+            color="#eeeeee",
+            label="_background",
+        )
         for state in STATES:
             left = sub["stage"].map(stages.index).astype(float)
-            for before in STATES[:STATES.index(state)]:
+            for before in STATES[: STATES.index(state)]:
                 left = left + sub[f"{before}_fraction"] * CELL
-            ax.barh(sub["point"].map(labels.index), sub[f"{state}_fraction"] * CELL,
-                    left=left, height=0.72, color=COLORS[state], label=state)
+            ax.barh(
+                sub["point"].map(labels.index),
+                sub[f"{state}_fraction"] * CELL,
+                left=left,
+                height=0.72,
+                color=COLORS[state],
+                label=state,
+            )
         for _, r in sub.iterrows():
             y = labels.index(r["point"])
             x0 = stages.index(r["stage"])
             if r["units"] > 1:
-                ax.hlines(y, x0 + r["busy_fraction_min"] * CELL,
-                          x0 + r["busy_fraction_max"] * CELL, color="black", lw=1.0)
+                ax.hlines(
+                    y,
+                    x0 + r["busy_fraction_min"] * CELL,
+                    x0 + r["busy_fraction_max"] * CELL,
+                    color="black",
+                    lw=1.0,
+                )
             if not math.isnan(r["core_utilization"]):
-                ax.plot([x0 + r["core_utilization"] * CELL], [y], marker="D", ms=2.8,
-                        color="black", ls="none")
+                ax.plot(
+                    [x0 + r["core_utilization"] * CELL],
+                    [y],
+                    marker="D",
+                    ms=2.8,
+                    color="black",
+                    ls="none",
+                )
             if r["stage"] == r["bottleneck"]:
-                ax.add_patch(Rectangle((x0 - 0.03, y - 0.45), CELL + 0.06, 0.9, fill=False,
-                                       ec="black", lw=1.2))
+                ax.add_patch(
+                    Rectangle(
+                        (x0 - 0.03, y - 0.45), CELL + 0.06, 0.9, fill=False, ec="black", lw=1.2
+                    )
+                )
         for _, r in sub.drop_duplicates("point.hash").iterrows():
-            ax.text(n + 0.05, labels.index(r["point"]), _cycles_text(r["cycles.total"]),
-                    va="center", ha="left", fontsize=7)
+            ax.text(
+                n + 0.05,
+                labels.index(r["point"]),
+                _cycles_text(r["cycles.total"]),
+                va="center",
+                ha="left",
+                fontsize=7,
+            )
         ax.set_xlim(-0.1, n + 0.95)
-        ax.set_xticks([j + CELL / 2 for j in range(n)] + [n + 0.45],
-                      [s.replace("_", " ") for s in stages] + ["cycles.total"], rotation=40,
-                      ha="left", fontsize=7.5)
+        ax.set_xticks(
+            [j + CELL / 2 for j in range(n)] + [n + 0.45],
+            [s.replace("_", " ") for s in stages] + ["cycles.total"],
+            rotation=40,
+            ha="left",
+            fontsize=7.5,
+        )
         ax.xaxis.tick_top()
         ax.tick_params(axis="x", length=0, pad=2)
         ax.set_ylim(len(labels) - 0.5, -0.5)
@@ -240,15 +292,32 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
     if several:
         handles.append(Line2D([], [], color="black", lw=1.0))
         names.append("range over the raster units (bar: their mean)")
-    fig.suptitle("Fraction of each unit's cycles busy, starved and blocked, per configuration "
-                 "(timing.mode: cycle)")
+    fig.suptitle(
+        "Fraction of each unit's cycles busy, starved and blocked, per configuration "
+        "(timing.mode: cycle)"
+    )
     fig.tight_layout()
-    legend = fig.legend(handles, names, loc="upper center", ncol=min(len(names), 3),
-                        frameon=False, fontsize=7.5, bbox_to_anchor=(0.5, 0.0))
+    legend = fig.legend(
+        handles,
+        names,
+        loc="upper center",
+        ncol=min(len(names), 3),
+        frameon=False,
+        fontsize=7.5,
+        bbox_to_anchor=(0.5, 0.0),
+    )
     notes = data.attrs.get("notes", [])
     if notes:  # under the legend
         box = legend.get_window_extent(fig.canvas.get_renderer())
         bottom = fig.transFigure.inverted().transform((0, box.y0))[1]
-        fig.text(0.5, bottom - 0.01, "; ".join(notes), ha="center", va="top", fontsize=7.5,
-                 color="#444444", wrap=True)
+        fig.text(
+            0.5,
+            bottom - 0.01,
+            "; ".join(notes),
+            ha="center",
+            va="top",
+            fontsize=7.5,
+            color="#444444",
+            wrap=True,
+        )
     return fig
