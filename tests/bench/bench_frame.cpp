@@ -98,10 +98,10 @@ void BM_FunctionalFrame(benchmark::State& state) {
     auto images = pipeline::render_frame(c, frame, st, nullptr, {});
     pipeline::finish_statistics(c, st);
     benchmark::DoNotOptimize(images);
-    samples += st.samples.value();
-    shaded = st.quads_shaded.value();
-    lookups = st.lookups.value();
-    hits = st.cache_hits.value();
+    samples += st.frame.samples.value();
+    shaded = st.shading.quads_shaded.value();
+    lookups = st.shading.lookups.value();
+    hits = st.shading.cache_hits.value();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(samples));
   state.counters["quads_shaded"] = static_cast<double>(shaded);

@@ -29,7 +29,6 @@ namespace {
 using blursim::FilterQuality;
 using blursim::Framebuffer;
 using blursim::MipTexture;
-using blursim::PixelFilterKind;
 using blursim::PixelFilterSpec;
 using blursim::ShadeContext;
 using blursim::ShadeInput;
@@ -170,15 +169,15 @@ void register_all() {
                                FilterQuality::bilinear_mip, false);
 
   benchmark::RegisterBenchmark("Resolve/box_r0.5/fast_path", resolve_samples_per_s,
-                               PixelFilterSpec{PixelFilterKind::box, 0.5f}, false, true);
+                               PixelFilterSpec{"box", 0.5f}, false, true);
   benchmark::RegisterBenchmark("Resolve/box_r0.5/general_path", resolve_samples_per_s,
-                               PixelFilterSpec{PixelFilterKind::box, 0.5f}, true, false);
+                               PixelFilterSpec{"box", 0.5f}, true, false);
   benchmark::RegisterBenchmark("Resolve/tent_r1", resolve_samples_per_s,
-                               PixelFilterSpec{PixelFilterKind::tent, 1.0f}, false, false);
+                               PixelFilterSpec{"tent", 1.0f}, false, false);
   benchmark::RegisterBenchmark("Resolve/gaussian_r1.5", resolve_samples_per_s,
-                               PixelFilterSpec{PixelFilterKind::gaussian, 1.5f}, false, false);
+                               PixelFilterSpec{"gaussian", 1.5f}, false, false);
   benchmark::RegisterBenchmark("Resolve/blackman_harris_r2", resolve_samples_per_s,
-                               PixelFilterSpec{PixelFilterKind::blackman_harris, 2.0f}, false,
+                               PixelFilterSpec{"blackman_harris", 2.0f}, false,
                                false);
 }
 

@@ -24,6 +24,7 @@
 #include "models/raster/bounds.hpp"
 #include "models/raster/sample_pattern.hpp"
 #include "models/shading/filter_spectrum.hpp"
+#include "sim/pipeline/model_settings.hpp"
 
 namespace blursim::hard {
 
@@ -39,17 +40,13 @@ inline const config::RunConfig& aas_config() {
   return c;
 }
 
-// The f_S, f_A the pipeline's aas_params derives from the config's shapes and ε.
-inline AasParams pipeline_params(const config::RunConfig& c) {
-  const auto shutter = c.sampling.shutter_shape == config::ShutterShapeKind::box
-                           ? models::ShutterShape::box
-                           : models::ShutterShape::tapered_box;
-  const auto aperture = c.sampling.aperture_shape == config::ApertureShapeKind::disk
-                            ? models::ApertureShape::disk
-                            : models::ApertureShape::tapered_disk;
+// The f_S, f_A the pipeline's aas_params derives from the shapes (the config's, or the frame's)
+// and ε.
+inline AasParams pipeline_params(const config::RunConfig& c, const traces::Frame& f) {
+  const models::PatternSettings shapes = pipeline::pattern_settings(c, f, 1);
   const models::FilterBounds b =
-      models::filter_bounds(shutter, static_cast<float>(c.sampling.shutter_taper), aperture,
-                            static_cast<float>(c.sampling.aperture_taper), c.aas.epsilon);
+      models::filter_bounds(shapes.shutter, shapes.shutter_taper, shapes.aperture,
+                            shapes.aperture_taper, c.aas.epsilon);
   AasParams p;
   p.f_shutter = static_cast<float>(b.f_shutter);
   p.f_aperture = static_cast<float>(b.f_aperture);
@@ -206,7 +203,7 @@ inline void render_and_check(const traces::Frame& f, FrameResult& r, Findings& F
   finite_image(r.run.images.sample_counts, "sample counts");
 
   // The spacing histograms: within the clamps, and exactly the grid-level setups'.
-  const AasParams params = pipeline_params(c);
+  const AasParams params = pipeline_params(c, f);
   r.set_up = primitives_set_up(f, c, params);
   const double d_max = params.max_spacing;
   stats::Histogram par(1.0, 65.0, 128), perp(1.0, 65.0, 128);

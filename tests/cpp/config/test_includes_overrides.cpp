@@ -11,7 +11,7 @@ TEST_F(ConfigTest, IncludedBaseIsOverriddenKeyByKey) {
   write("base.yaml", "scene: scene.yaml\ncache: {capacity_quads: 64, policy: fifo}\nseed: 5\n");
   const auto c = load("include: base.yaml\ncache: {capacity_quads: 128}\n");
   EXPECT_EQ(c.cache.capacity_quads, 128);              // overridden
-  EXPECT_EQ(c.cache.policy, config::CachePolicy::fifo);  // kept from the base
+  EXPECT_EQ(c.cache.policy, "fifo");  // kept from the base
   EXPECT_EQ(c.seed, 5u);
 }
 
@@ -59,7 +59,7 @@ TEST_F(ConfigTest, SetOverridesWithTheSameValidation) {
   const auto c = load("scene: scene.yaml\ncache: {capacity_quads: 64}\n",
                       {"cache.capacity_quads=4096", "shading.mode=supersample", "seed=11"});
   EXPECT_EQ(c.cache.capacity_quads, 4096);
-  EXPECT_EQ(c.shading.mode, config::ShadingMode::supersample);
+  EXPECT_EQ(c.shading.mode, "supersample");
   EXPECT_EQ(c.seed, 11u);
 }
 

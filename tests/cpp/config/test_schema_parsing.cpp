@@ -3,9 +3,7 @@
 namespace blursim::test {
 namespace {
 
-using config::CachePolicy;
 using config::EffectMode;
-using config::ShadingMode;
 
 TEST_F(ConfigTest, DefaultsFillEveryKeyNotGiven) {
   const auto c = load("scene: scene.yaml\n");
@@ -13,8 +11,8 @@ TEST_F(ConfigTest, DefaultsFillEveryKeyNotGiven) {
   EXPECT_EQ(c.seed, 1u);
   EXPECT_EQ(c.cache.capacity_quads, 1024);
   EXPECT_EQ(c.cache.ways, 0);
-  EXPECT_EQ(c.cache.policy, CachePolicy::lru);
-  EXPECT_EQ(c.shading.mode, ShadingMode::ds);
+  EXPECT_EQ(c.cache.policy, "lru");
+  EXPECT_EQ(c.shading.mode, "ds");
   EXPECT_DOUBLE_EQ(c.shading.t_ref, 0.5);
   EXPECT_EQ(c.effects.motion, EffectMode::automatic);
   EXPECT_EQ(c.raster.tile_size, 8);
@@ -38,14 +36,14 @@ TEST_F(ConfigTest, GivenValuesOfEveryTypeAreParsed) {
   EXPECT_EQ(c.frame.spp, 4);
   EXPECT_EQ(c.effects.motion, EffectMode::on);
   EXPECT_EQ(c.effects.defocus, EffectMode::off);
-  EXPECT_EQ(c.shading.mode, ShadingMode::supersample);
+  EXPECT_EQ(c.shading.mode, "supersample");
   EXPECT_DOUBLE_EQ(c.shading.t_ref, 0.25);
   EXPECT_EQ(c.cache.capacity_quads, 64);
   EXPECT_EQ(c.cache.ways, 16);
-  EXPECT_EQ(c.cache.policy, CachePolicy::plru);
+  EXPECT_EQ(c.cache.policy, "plru");
   EXPECT_TRUE(c.raster.backface_cull);
   EXPECT_EQ(c.raster.tile_size, 16);
-  EXPECT_EQ(c.resolve.filter, config::PixelFilter::gaussian);
+  EXPECT_EQ(c.resolve.filter, "gaussian");
   EXPECT_DOUBLE_EQ(c.resolve.radius, 1.5);
 }
 
