@@ -30,6 +30,7 @@ const char* const kStats[] = {
 struct GoldenCase {
   const char* name;
   std::vector<std::string> sets;  // on top of configs/quick.yaml
+  std::vector<const char*> extra_stats = {};  // pinned on top of kStats
   friend void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
 };
 
@@ -40,12 +41,24 @@ std::string scene_set(const char* name) {
 std::vector<GoldenCase> cases() {
   return {{"quick", {}},
           {"motion_only", {scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4"}},
-          {"defocus_only", {scene_set("defocus_only"), "frame.width=96", "frame.height=64", "frame.spp=4"}}};
+          {"defocus_only", {scene_set("defocus_only"), "frame.width=96", "frame.height=64", "frame.spp=4"}},
+          // An AAS run with a small cache: the grid setup, its counted cost and the spacings.
+          {"aas_motion",
+           {scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4",
+            "shading.mode=aas", "cache.capacity_quads=64"},
+           {"aas.primitives", "aas.anisotropic", "aas.setup_ops", "aas.motion_fallbacks",
+            "aas.isotropic_fallbacks"}},
+          // A cycle-level run: the timed model's total.
+          {"cycle_motion",
+           {scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4",
+            "timing.mode=cycle"},
+           {"cycles.total"}}};
 }
 
-std::string stats_text(const nlohmann::json& j) {
+std::string stats_text(const nlohmann::json& j, const GoldenCase& c) {
   std::ostringstream s;
   for (const char* k : kStats) s << k << ' ' << count(j, k) << '\n';
+  for (const char* k : c.extra_stats) s << k << ' ' << count(j, k) << '\n';
   return s.str();
 }
 
@@ -94,7 +107,7 @@ TEST_P(Golden, MatchesTheStoredResults) {
   TempDir dir;
   ASSERT_TRUE(run_command("configs/quick.yaml", c.sets, dir.path()));
   const auto j = read_json(dir / "stats.json");
-  const std::string stats = stats_text(j);
+  const std::string stats = stats_text(j, c);
   const std::string image = image_text(io::read_exr(dir / "image.exr"));
   const auto folder = source_path("tests/golden") / c.name;
   if (updating()) {
