@@ -10,7 +10,8 @@
 #include "sim/kernel/errors.hpp"
 #include "traces/format/trace_error.hpp"
 
-int main(int argc, char** argv) {
+// A function-try-block: even building the command line may throw (std::bad_alloc).
+int main(int argc, char** argv) try {
   using blursim::ExitCode;
   CLI::App app{"blursim: a cycle-level simulator of a GPU raster pipeline with stochastic motion "
                "and defocus blur.\nExit codes: 0 success, 1 internal error, 2 usage or "
@@ -44,4 +45,7 @@ int main(int argc, char** argv) {
   }
   std::fflush(stdout);
   return static_cast<int>(ExitCode::ok);
+} catch (...) {
+  std::fputs("blursim: internal error while starting\n", stderr);
+  return static_cast<int>(blursim::ExitCode::internal);
 }

@@ -29,12 +29,12 @@
     [[maybe_unused]] auto blursim_group_ = group;                              \
     LIST(BLURSIM_DECLARE_KEY)                                                  \
   } while (false)
-#define BLURSIM_ROOT [](auto& root) -> auto& { return root; }
+#define BLURSIM_ROOT ([](auto& root) -> auto& { return root; })
 
 #define BLURSIM_DECLARE_KEY(kind, Type, field, key_path, ...) \
   BLURSIM_DECLARE_KEY_##kind(Type, field, key_path, __VA_ARGS__)
 #define BLURSIM_KEY_ACCESSOR(field) \
-  [blursim_group_](auto& root) -> auto& { return blursim_group_(root).field; }
+  ([blursim_group_](auto& root) -> auto& { return blursim_group_(root).field; })
 #define BLURSIM_DECLARE_KEY_integer(Type, field, key_path, ...) \
   blursim_schema_.integer(key_path, BLURSIM_KEY_ACCESSOR(field), {__VA_ARGS__});
 #define BLURSIM_DECLARE_KEY_real(Type, field, key_path, ...) \

@@ -26,7 +26,7 @@
 #include "sim/config/suggest.hpp"
 
 // An accessor lambda for a field of the root struct, written with the same dotted path as the key.
-#define BLURSIM_FIELD(member) [](auto& root) -> auto& { return root.member; }
+#define BLURSIM_FIELD(member) ([](auto& root) -> auto& { return root.member; })
 
 namespace blursim::config {
 
@@ -409,12 +409,13 @@ class Schema {
     bool accepts_null = false;  // an optional value: null means "not given"
   };
 
-  static Key base(std::string path, ValueType type, std::string unit, std::string doc) {
+  static Key base(const std::string& path, ValueType type, const std::string& unit,
+                  const std::string& doc) {
     Key k;
-    k.info.path = std::move(path);
+    k.info.path = path;
     k.info.type = type;
-    k.info.unit = std::move(unit);
-    k.info.doc = std::move(doc);
+    k.info.unit = unit;
+    k.info.doc = doc;
     return k;
   }
   void add(Key k) {
