@@ -262,7 +262,6 @@ class FrameRenderer {
     // The cache counters are the caches' own; copy them once per frame.
     const MemoCacheCounters cc = caches_.total_counters();
     st_.cache_hits.add(cc.hits);
-    st_.cache_hits_pending.add(cc.hits_pending);
     st_.cache_misses.add(cc.misses);
     st_.cache_evictions.add(cc.evictions);
     if (observer_) observer_->frame_done();
@@ -702,8 +701,7 @@ void finish_statistics(const RunConfig& config, PipelineStats& s) {
   s.rate.set(ratio(s.invocations.value(), s.pixels.value()));
   s.reshade_factor.set(ratio(s.quads_shaded.value(), s.unique_quads.value()));
   s.aas_setup_ops_per_triangle.set(ratio(s.aas_setup_ops.value(), s.aas_primitives.value()));
-  s.cache_hit_rate.set(
-      ratio(s.cache_hits.value() + s.cache_hits_pending.value(), s.lookups.value()));
+  s.cache_hit_rate.set(ratio(s.cache_hits.value(), s.lookups.value()));
   s.image_rmse.set(std::numeric_limits<double>::quiet_NaN());
   s.image_psnr.set(std::numeric_limits<double>::quiet_NaN());
 
@@ -717,9 +715,8 @@ void finish_statistics(const RunConfig& config, PipelineStats& s) {
   require(s.sample_tests.value() + s.samples_skipped.value() >= s.samples_covered.value(),
           "covered samples were tested");
   if (config.shading.mode != config::ShadingMode::supersample) {
-    require(s.cache_hits.value() + s.cache_hits_pending.value() + s.cache_misses.value() ==
-                s.lookups.value(),
-            "cache.hits + cache.hits_pending + cache.misses = shading.lookups");
+    require(s.cache_hits.value() + s.cache_misses.value() == s.lookups.value(),
+            "cache.hits + cache.misses = shading.lookups");
     require(s.quads_shaded.value() == s.cache_misses.value(), "quads_shaded = cache.misses");
     require(s.unique_quads.value() <= s.quads_shaded.value(), "unique_quads <= quads_shaded");
     require(s.invocations.value() == 4 * s.quads_shaded.value(), "invocations = 4·quads_shaded");

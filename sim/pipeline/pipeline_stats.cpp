@@ -52,11 +52,9 @@ PipelineStats::PipelineStats(stats::Registry& r)
                                "triangles whose reference time moved from t_ref to a shutter end "
                                "because a vertex was behind the near plane at t_ref")),
       cache_hits(r.counter("cache.hits", "lookups", "lookups that found a valid entry")),
-      cache_hits_pending(r.counter("cache.hits_pending", "lookups",
-                                   "lookups that found the quad being shaded (no new shading)")),
       cache_misses(r.counter("cache.misses", "lookups", "lookups that allocated and shaded a quad")),
       cache_evictions(r.counter("cache.evictions", "entries", "valid entries replaced")),
-      cache_hit_rate(r.value("cache.hit_rate", "1", "(hits + hits_pending) / lookups")),
+      cache_hit_rate(r.value("cache.hit_rate", "1", "hits / lookups")),
       aas_primitives(r.counter("aas.primitives", "triangles",
                                "triangles given an AAS grid (aas mode; not culled before shading)")),
       aas_anisotropic(r.counter("aas.anisotropic", "triangles",

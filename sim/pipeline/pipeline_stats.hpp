@@ -45,7 +45,6 @@ struct PipelineStats {
   stats::Counter& ref_time_moved;
 
   stats::Counter& cache_hits;
-  stats::Counter& cache_hits_pending;
   stats::Counter& cache_misses;
   stats::Counter& cache_evictions;
   stats::Value& cache_hit_rate;

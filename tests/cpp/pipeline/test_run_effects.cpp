@@ -184,7 +184,7 @@ TEST(RunDeterminism, TwoRunsAreByteIdentical) {
 
 void expect_invariants(const nlohmann::json& j, const std::string& what) {
   const auto lookups = count(j, "shading.lookups");
-  EXPECT_EQ(count(j, "cache.hits") + count(j, "cache.hits_pending") + count(j, "cache.misses"), lookups) << what;
+  EXPECT_EQ(count(j, "cache.hits") + count(j, "cache.misses"), lookups) << what;
   EXPECT_EQ(count(j, "shading.quads_shaded"), count(j, "cache.misses")) << what;
   EXPECT_LE(count(j, "shading.unique_quads"), count(j, "shading.quads_shaded")) << what;
   EXPECT_EQ(count(j, "shading.invocations"), 4 * count(j, "shading.quads_shaded")) << what;
