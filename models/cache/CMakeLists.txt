@@ -1,6 +1,5 @@
 # The memoization cache of shaded quads (MODEL.md §6) and its replacement policies.
 blursim_library(blursim_cache SOURCES
-  evictable_tree.cpp
   fifo_policy.cpp
   key_index.cpp
   lru_policy.cpp

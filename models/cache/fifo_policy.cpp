@@ -1,5 +1,4 @@
-// First in, first out: hits do not reorder; the victim is the oldest-allocated valid way. Pending
-// ways are skipped, so the walk from the back costs the number of older pending ways.
+// First in, first out: hits do not reorder; the victim is the oldest-allocated way.
 #include <memory>
 
 #include "models/cache/replacement_policy.hpp"
@@ -12,18 +11,10 @@ class FifoPolicy final : public ReplacementPolicy {
  public:
   explicit FifoPolicy(const PolicyGeometry& g) : order_(g.sets, g.ways) {}
 
-  void on_insert(std::uint32_t set, std::uint32_t way, EntryState) override {
-    order_.push_front(set, way);
-  }
+  void on_insert(std::uint32_t set, std::uint32_t way) override { order_.push_front(set, way); }
   void on_hit(std::uint32_t, std::uint32_t) override {}
-  void on_fill(std::uint32_t, std::uint32_t) override {}
   void on_evict(std::uint32_t set, std::uint32_t way) override { order_.unlink(set, way); }
-
-  std::uint32_t victim(std::uint32_t set, std::span<const EntryState> states) override {
-    std::uint32_t way = order_.back(set);
-    while (way != WayList::none && states[way] != EntryState::valid) way = order_.prev(set, way);
-    return way;
-  }
+  std::uint32_t victim(std::uint32_t set) override { return order_.back(set); }
 
  private:
   WayList order_;  // front = newest allocation

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -36,11 +35,8 @@ const MemoCacheConfig& validated(const MemoCacheConfig& c) {
 MemoCacheCounters& MemoCacheCounters::operator+=(const MemoCacheCounters& o) {
   lookups += o.lookups;
   hits += o.hits;
-  hits_pending += o.hits_pending;
   misses += o.misses;
   evictions += o.evictions;
-  stalls += o.stalls;
-  fills += o.fills;
   return *this;
 }
 
@@ -50,9 +46,7 @@ MemoCache::MemoCache(const MemoCacheConfig& config)
       ways_(config.ways == 0 ? config.capacity : config.ways),
       pow2_sets_(std::has_single_bit(sets_)),
       keys_(config.capacity),
-      states_(config.capacity, EntryState::empty),
       used_(sets_, 0),
-      pending_in_set_(sets_, 0),
       index_(config.capacity),
       policy_(make_replacement_policy(config.policy, {sets_, ways_, config.seed})) {}
 
@@ -60,15 +54,11 @@ Outcome MemoCache::lookup(const QuadKey& key) {
   const std::uint64_t hash = quad_key_hash(key);
   const std::uint32_t set = set_of_hash(hash);
   const std::size_t base = std::size_t{set} * ways_;
+  ++counters_.lookups;
 
   const std::uint32_t found = index_.find(key, hash, keys_);
   if (found != KeyIndex::none) {
     policy_->on_hit(set, static_cast<std::uint32_t>(found - base));
-    ++counters_.lookups;
-    if (states_[found] == EntryState::pending) {
-      ++counters_.hits_pending;
-      return Outcome::hit_pending;
-    }
     ++counters_.hits;
     return Outcome::hit;
   }
@@ -78,14 +68,11 @@ Outcome MemoCache::lookup(const QuadKey& key) {
     way = used_[set]++;
     ++occupied_;
   } else {
-    if (pending_in_set_[set] == ways_) {
-      ++counters_.stalls;
-      return Outcome::stall;
-    }
-    way = policy_->victim(set, std::span<const EntryState>(states_).subspan(base, ways_));
-    if (way >= ways_ || states_[base + way] != EntryState::valid) {
+    way = policy_->victim(set);
+    if (way >= ways_) {
       throw std::logic_error("memo cache: replacement policy " +
-                             std::string(to_string(config_.policy)) + " chose a non-valid way");
+                             std::string(to_string(config_.policy)) + " chose way " +
+                             std::to_string(way) + " of " + std::to_string(ways_));
     }
     const auto victim = static_cast<std::uint32_t>(base + way);
     index_.erase(quad_key_hash(keys_[victim]), victim);
@@ -94,48 +81,21 @@ Outcome MemoCache::lookup(const QuadKey& key) {
   }
 
   const auto entry = static_cast<std::uint32_t>(base + way);
-  const EntryState state = config_.functional ? EntryState::valid : EntryState::pending;
   keys_[entry] = key;
-  states_[entry] = state;
-  if (state == EntryState::pending) {
-    ++pending_in_set_[set];
-    ++pending_;
-  }
   index_.insert(hash, entry);
-  policy_->on_insert(set, way, state);
-  ++counters_.lookups;
+  policy_->on_insert(set, way);
   ++counters_.misses;
   return Outcome::miss;
 }
 
-void MemoCache::fill(const QuadKey& key) {
-  const std::uint64_t hash = quad_key_hash(key);
-  const std::uint32_t entry = index_.find(key, hash, keys_);
-  if (entry == KeyIndex::none || states_[entry] != EntryState::pending) {
-    throw std::logic_error("memo cache: fill of a quad that is not pending (draw " +
-                           std::to_string(key.draw) + ", triangle " + std::to_string(key.triangle) +
-                           ", quad " + std::to_string(key.qx) + "," + std::to_string(key.qy) + ")");
-  }
-  const std::uint32_t set = set_of_hash(hash);
-  states_[entry] = EntryState::valid;
-  --pending_in_set_[set];
-  --pending_;
-  policy_->on_fill(set, static_cast<std::uint32_t>(entry - std::size_t{set} * ways_));
-  ++counters_.fills;
-}
-
-EntryState MemoCache::state(const QuadKey& key) const {
-  const std::uint32_t entry = index_.find(key, quad_key_hash(key), keys_);
-  return entry == KeyIndex::none ? EntryState::empty : states_[entry];
+bool MemoCache::contains(const QuadKey& key) const {
+  return index_.find(key, quad_key_hash(key), keys_) != KeyIndex::none;
 }
 
 void MemoCache::clear() {
-  std::fill(states_.begin(), states_.end(), EntryState::empty);
   std::fill(used_.begin(), used_.end(), 0);
-  std::fill(pending_in_set_.begin(), pending_in_set_.end(), 0);
   index_.clear();
   policy_ = make_replacement_policy(config_.policy, {sets_, ways_, config_.seed});
-  pending_ = 0;
   occupied_ = 0;
 }
 

@@ -1,19 +1,15 @@
 // The one interface behind every replacement policy of the memoization cache (MODEL.md §6).
 //
-// The cache owns the tags and states; a policy only orders the ways of each set and names a
-// victim. The cache fills empty ways first, lowest way first, and asks the policy for a victim
-// only when the set is full and holds at least one valid way; the policy must return a valid
-// (never a pending) way. Each policy lives in its own file (<name>_policy.cpp); adding one means
-// that file, one enumerator below and one case in replacement_policy.cpp. (Self-registration
-// from a static library would be dropped by the linker, as nothing references the object file.)
+// The cache owns the tags; a policy only orders the ways of each set and names a victim. The
+// cache fills empty ways first, lowest way first, and asks the policy for a victim only when the
+// set is full. Each policy lives in its own file (<name>_policy.cpp); adding one means that file,
+// one enumerator below and one case in replacement_policy.cpp. (Self-registration from a static
+// library would be dropped by the linker, as nothing references the object file.)
 #pragma once
 
 #include <cstdint>
 #include <memory>
-#include <span>
 #include <string_view>
-
-#include "models/cache/entry_state.hpp"
 
 namespace blursim {
 
@@ -34,16 +30,14 @@ class ReplacementPolicy {
  public:
   virtual ~ReplacementPolicy() = default;
 
-  // A miss placed a key in `way` (empty before, or the victim just evicted), as pending or valid.
-  virtual void on_insert(std::uint32_t set, std::uint32_t way, EntryState state) = 0;
-  // A lookup found the key in `way` (valid or pending).
+  // A miss placed a key in `way` (empty before, or the victim just evicted).
+  virtual void on_insert(std::uint32_t set, std::uint32_t way) = 0;
+  // A lookup found the key in `way`.
   virtual void on_hit(std::uint32_t set, std::uint32_t way) = 0;
-  // The pending entry in `way` became valid: it may now be evicted.
-  virtual void on_fill(std::uint32_t set, std::uint32_t way) = 0;
-  // The valid entry in `way` is being replaced; on_insert for the same way follows.
+  // The entry in `way` is being replaced; on_insert for the same way follows.
   virtual void on_evict(std::uint32_t set, std::uint32_t way) = 0;
-  // The way to evict from a full set with at least one valid way. `states` are the set's ways.
-  virtual std::uint32_t victim(std::uint32_t set, std::span<const EntryState> states) = 0;
+  // The way to evict from a full set, below the set's way count.
+  virtual std::uint32_t victim(std::uint32_t set) = 0;
 };
 
 std::unique_ptr<ReplacementPolicy> make_replacement_policy(ReplacementPolicyKind kind,

@@ -36,8 +36,6 @@ class SortLastCaches {
   Outcome lookup(std::uint32_t px, std::uint32_t py, const QuadKey& key) {
     return caches_[unit_of(px, py)].lookup(key);
   }
-  // Fill in the unit that missed (the unit_of of the sample that missed).
-  void fill(std::uint32_t unit, const QuadKey& key) { caches_.at(unit).fill(key); }
 
   std::uint32_t units() const { return config_.units; }
   MemoCache& unit_cache(std::uint32_t unit) { return caches_.at(unit); }

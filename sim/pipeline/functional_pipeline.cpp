@@ -103,16 +103,13 @@ SortLastConfig cache_config(const RunConfig& c) {
                        ? ReplacementPolicyKind::random
                        : ReplacementPolicyKind::tree_plru;
   s.cache.seed = c.seed;
-  s.cache.functional = true;  // each quad is shaded at once: no pending entries without timing
   return s;
 }
 
 const char* outcome_name(Outcome o) {
   switch (o) {
     case Outcome::hit: return "hit";
-    case Outcome::hit_pending: return "hit_pending";
     case Outcome::miss: return "miss";
-    case Outcome::stall: return "stall";
   }
   return "?";
 }

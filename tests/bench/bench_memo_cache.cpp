@@ -6,7 +6,7 @@
 //
 // Stream: 75% repeats of one of the last 64 new keys (neighbouring samples revisiting quads), 25%
 // uniform draws from a pool of 2·capacity keys, so each capacity sees a similar mix of hits and
-// evicting misses. Functional mode: the functional driver's path. Rates are per CPU second.
+// evicting misses. Rates are per CPU second.
 #include <benchmark/benchmark.h>
 
 #include "tests/bench/bench_main.hpp"
@@ -115,7 +115,6 @@ void register_all() {
         config.ways = ways;
         config.policy = policy;
         config.seed = 1;
-        config.functional = true;
         const std::string name = "MemoCacheLookup/" + std::string(blursim::to_string(policy)) +
                                  (ways == 0 ? "/fully_assoc" : "/16way") + "/C" +
                                  std::to_string(capacity);

@@ -333,7 +333,7 @@ class Mapper final : public TimedUnit {
         break;
       }
       const LookupRecord& l = lookups_.front();
-      if (l.outcome != Outcome::miss) {
+      if (l.outcome == Outcome::hit) {
         if (!rop_ok) {
           why = Why::output;
           break;

@@ -1,7 +1,7 @@
 blursim_test(test_cache
   SOURCES
     test_memo_cache_config.cpp
-    test_memo_cache_pending.cpp
+    test_memo_cache_lookup.cpp
     test_memo_cache_tags.cpp
     test_quad_key.cpp
     test_reference_equivalence.cpp

@@ -3,13 +3,14 @@
 // code with models/cache except the key hash that defines the set index and the SplitMix64
 // sequence that defines the random choices.
 //
-// The rules they spell out: a miss takes the lowest empty way of its set; a full set whose ways
-// are all pending stalls; otherwise the policy picks a valid victim:
-//   lru        least recently looked-up valid key (hits on pending entries count as uses)
-//   fifo       earliest-allocated valid key
-//   random     the k-th valid way in way order, k = next() mod (number of valid ways)
+// The rules they spell out: a miss takes the lowest empty way of its set; in a full set the policy
+// picks the victim:
+//   lru        least recently looked-up key
+//   fifo       earliest-allocated key
+//   random     the k-th way in way order, k = next() mod (number of ways)
 //   tree_plru  follow the bits (0 left, 1 right), taking the other child where the pointed
-//              subtree holds no valid way; an access points the bits on its path away from it
+//              subtree holds no way of the set (a fully associative cache's tree is padded to a
+//              power of two); an access points the bits on its path away from it
 #pragma once
 
 #include <algorithm>
@@ -29,11 +30,10 @@ class ReferenceCache {
  public:
   explicit ReferenceCache(const MemoCacheConfig& c)
       : policy_(c.policy),
-        functional_(c.functional),
         sets_(c.ways == 0 ? 1 : c.capacity / c.ways),
         ways_(c.ways == 0 ? c.capacity : c.ways),
         leaves_(std::bit_ceil(ways_)),
-        slots_(sets_, std::vector<std::optional<Slot>>(ways_)),
+        slots_(sets_, std::vector<std::optional<QuadKey>>(ways_)),
         recency_(sets_),
         arrivals_(sets_),
         plru_bits_(sets_, std::vector<bool>(leaves_, false)),
@@ -43,13 +43,9 @@ class ReferenceCache {
     const std::uint32_t set = static_cast<std::uint32_t>(quad_key_hash(key) % sets_);
     auto& ways = slots_[set];
     for (std::uint32_t w = 0; w < ways_; ++w) {
-      if (ways[w] && ways[w]->key == key) {
+      if (ways[w] == key) {
         touch(set, w, key);
         ++counters.lookups;
-        if (ways[w]->pending) {
-          ++counters.hits_pending;
-          return Outcome::hit_pending;
-        }
         ++counters.hits;
         return Outcome::hit;
       }
@@ -59,15 +55,11 @@ class ReferenceCache {
       if (!ways[w]) way = w;
     }
     if (!way) {
-      if (std::all_of(ways.begin(), ways.end(), [](const auto& s) { return s->pending; })) {
-        ++counters.stalls;
-        return Outcome::stall;
-      }
       way = victim(set);
-      forget(set, ways[*way]->key);
+      forget(set, *ways[*way]);
       ++counters.evictions;
     }
-    ways[*way] = Slot{key, !functional_};
+    ways[*way] = key;
     recency_[set].push_front(key);
     arrivals_[set].push_back(key);
     point_away(set, *way);
@@ -76,27 +68,15 @@ class ReferenceCache {
     return Outcome::miss;
   }
 
-  void fill(const QuadKey& key) {
-    const std::uint32_t set = static_cast<std::uint32_t>(quad_key_hash(key) % sets_);
-    for (auto& s : slots_[set]) {
-      if (s && s->key == key) s->pending = false;
-    }
-  }
-
   MemoCacheCounters counters;
 
  private:
-  struct Slot {
-    QuadKey key;
-    bool pending;
-  };
-
   bool valid(std::uint32_t set, std::uint32_t way) const {
-    return way < ways_ && slots_[set][way] && !slots_[set][way]->pending;
+    return way < ways_ && slots_[set][way].has_value();
   }
   std::uint32_t way_of(std::uint32_t set, const QuadKey& key) const {
     for (std::uint32_t w = 0; w < ways_; ++w) {
-      if (slots_[set][w] && slots_[set][w]->key == key) return w;
+      if (slots_[set][w] == key) return w;
     }
     return ways_;
   }
@@ -166,9 +146,8 @@ class ReferenceCache {
   }
 
   ReplacementPolicyKind policy_;
-  bool functional_;
   std::uint32_t sets_, ways_, leaves_;
-  std::vector<std::vector<std::optional<Slot>>> slots_;
+  std::vector<std::vector<std::optional<QuadKey>>> slots_;
   std::vector<std::list<QuadKey>> recency_;    // front = most recent
   std::vector<std::deque<QuadKey>> arrivals_;  // front = oldest
   std::vector<std::vector<bool>> plru_bits_;

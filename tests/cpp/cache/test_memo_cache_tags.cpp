@@ -16,7 +16,6 @@ TEST(MemoCacheTags, KeysSharingASetNeverAlias) {
   MemoCacheConfig cfg;
   cfg.capacity = 64;
   cfg.ways = 1;
-  cfg.functional = true;
   MemoCache cache(cfg);
   // Collect keys differing in one field each that land in one set.
   const QuadKey first{3, 5, 7, 9};
@@ -52,7 +51,6 @@ TEST(MemoCacheTags, KeysWithEqualHashTagsNeverAlias) {
   ASSERT_NE(first, second);
   MemoCacheConfig cfg;
   cfg.capacity = 8;
-  cfg.functional = true;
   MemoCache cache(cfg);
   EXPECT_EQ(cache.lookup(first), Outcome::miss);
   EXPECT_EQ(cache.lookup(second), Outcome::miss);
@@ -60,14 +58,13 @@ TEST(MemoCacheTags, KeysWithEqualHashTagsNeverAlias) {
   EXPECT_EQ(cache.lookup(second), Outcome::hit);
   // Evicting one leaves the other findable (backward shift over equal tags).
   for (std::int32_t i = 0; i < 7; ++i) cache.lookup(QuadKey{9, 9, i, 0});
-  EXPECT_EQ(cache.state(first), EntryState::empty);
-  EXPECT_EQ(cache.state(second), EntryState::valid);
+  EXPECT_FALSE(cache.contains(first));
+  EXPECT_TRUE(cache.contains(second));
 }
 
 TEST(MemoCacheTags, FullyAssociativeHoldsDistinctKeysApart) {
   MemoCacheConfig cfg;
   cfg.capacity = 5;
-  cfg.functional = true;
   MemoCache cache(cfg);
   const std::vector<QuadKey> keys = {{0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
   for (const QuadKey& k : keys) EXPECT_EQ(cache.lookup(k), Outcome::miss);
@@ -83,7 +80,7 @@ TEST(MemoCacheDeterminism, RandomPolicyDependsOnlyOnSeedAndStream) {
     cfg.policy = ReplacementPolicyKind::random;
     cfg.seed = seed;
     MemoCache cache(cfg);
-    return test::drive(cache, stream, false, 4);
+    return test::drive(cache, stream);
   };
   EXPECT_EQ(run(1), run(1));
   EXPECT_NE(run(1), run(2));
@@ -92,7 +89,6 @@ TEST(MemoCacheDeterminism, RandomPolicyDependsOnlyOnSeedAndStream) {
 TEST(MemoCacheCapacity, MillionQuadsFullyAssociative) {
   MemoCacheConfig cfg;
   cfg.capacity = 1u << 20;
-  cfg.functional = true;
   MemoCache cache(cfg);
   const std::uint32_t extra = 1000;
   for (std::uint32_t i = 0; i < cfg.capacity + extra; ++i) {
@@ -103,10 +99,9 @@ TEST(MemoCacheCapacity, MillionQuadsFullyAssociative) {
   EXPECT_EQ(cache.counters().evictions, extra);
   EXPECT_EQ(cache.occupied(), cfg.capacity);
   // LRU: the oldest `extra` keys left, the next one is still there.
-  EXPECT_EQ(cache.state(QuadKey{0, 0, 0, 0}), EntryState::empty);
-  EXPECT_EQ(cache.state(QuadKey{0, extra / 256, static_cast<std::int32_t>(extra % 16),
-                                static_cast<std::int32_t>((extra / 16) % 16)}),
-            EntryState::valid);
+  EXPECT_FALSE(cache.contains(QuadKey{0, 0, 0, 0}));
+  EXPECT_TRUE(cache.contains(QuadKey{0, extra / 256, static_cast<std::int32_t>(extra % 16),
+                                     static_cast<std::int32_t>((extra / 16) % 16)}));
 }
 
 // The key index on its own, at a table size where probe runs wrap around the end.

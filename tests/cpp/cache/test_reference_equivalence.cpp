@@ -1,6 +1,5 @@
 // The model against the brute-force references: identical outcome sequences and counters for
-// every policy, several associativities and capacities, functional and pending (timed-like)
-// drivers, and streams from uniform to raster order.
+// every policy, several associativities and capacities, and streams from uniform to raster order.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -42,26 +41,23 @@ std::string stream_name(Stream s) {
   return "?";
 }
 
-using Param = std::tuple<ReplacementPolicyKind, Geometry, Stream, bool>;
+using Param = std::tuple<ReplacementPolicyKind, Geometry, Stream>;
 
 class ReferenceEquivalence : public ::testing::TestWithParam<Param> {};
 
 TEST_P(ReferenceEquivalence, SameOutcomesAndCounters) {
-  const auto [policy, geometry, stream_kind, functional] = GetParam();
+  const auto [policy, geometry, stream_kind] = GetParam();
   MemoCacheConfig config;
   config.capacity = geometry.capacity;
   config.ways = geometry.ways;
   config.policy = policy;
   config.seed = 0x5eed;
-  config.functional = functional;
   const std::vector<QuadKey> stream = make_stream(stream_kind, geometry.capacity);
-  // Enough quads in flight that tiny caches stall, few enough that large ones still evict.
-  const std::uint32_t in_flight = 3;
 
   MemoCache model(config);
   test::ReferenceCache reference(config);
-  const std::vector<Outcome> got = test::drive(model, stream, functional, in_flight);
-  const std::vector<Outcome> want = test::drive(reference, stream, functional, in_flight);
+  const std::vector<Outcome> got = test::drive(model, stream);
+  const std::vector<Outcome> want = test::drive(reference, stream);
 
   ASSERT_EQ(got.size(), want.size());
   for (std::size_t i = 0; i < got.size(); ++i) {
@@ -70,16 +66,10 @@ TEST_P(ReferenceEquivalence, SameOutcomesAndCounters) {
   const MemoCacheCounters& c = model.counters();
   EXPECT_EQ(c.lookups, reference.counters.lookups);
   EXPECT_EQ(c.hits, reference.counters.hits);
-  EXPECT_EQ(c.hits_pending, reference.counters.hits_pending);
   EXPECT_EQ(c.misses, reference.counters.misses);
   EXPECT_EQ(c.evictions, reference.counters.evictions);
-  EXPECT_EQ(c.stalls, reference.counters.stalls);
-  EXPECT_EQ(c.lookups, c.hits + c.hits_pending + c.misses);
+  EXPECT_EQ(c.lookups, c.hits + c.misses);
   EXPECT_EQ(c.lookups, stream.size());
-  if (functional) {
-    EXPECT_EQ(c.stalls, 0u);
-    EXPECT_EQ(c.hits_pending, 0u);
-  }
   // These streams are chosen to exercise replacement, not just cold misses.
   if (stream_kind == Stream::uniform_large || stream_kind == Stream::recency ||
       (stream_kind == Stream::raster && geometry.capacity <= 64)) {
@@ -93,9 +83,9 @@ const Geometry geometries[] = {
 };
 
 std::string param_name(const ::testing::TestParamInfo<Param>& param) {
-  const auto& [policy, g, s, functional] = param.param;
+  const auto& [policy, g, s] = param.param;
   return std::string(to_string(policy)) + "_C" + std::to_string(g.capacity) + "_W" +
-         std::to_string(g.ways) + "_" + stream_name(s) + (functional ? "_Functional" : "_Pending");
+         std::to_string(g.ways) + "_" + stream_name(s);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -105,8 +95,7 @@ INSTANTIATE_TEST_SUITE_P(
                                          ReplacementPolicyKind::tree_plru),
                        ::testing::ValuesIn(geometries),
                        ::testing::Values(Stream::uniform_small, Stream::uniform_large,
-                                         Stream::recency, Stream::raster),
-                       ::testing::Bool()),
+                                         Stream::recency, Stream::raster)),
     param_name);
 
 }  // namespace

@@ -58,21 +58,17 @@ TEST(SortLastCaches, EachUnitHasItsOwnCache) {
   ASSERT_NE(b.unit_of(7, 0), b.unit_of(8, 0));
   EXPECT_EQ(b.lookup(7, 0, key), Outcome::miss);
   EXPECT_EQ(b.lookup(8, 0, key), Outcome::miss);
-  EXPECT_EQ(b.lookup(6, 1, key), Outcome::hit_pending);
-  b.fill(b.unit_of(7, 0), key);
   EXPECT_EQ(b.lookup(6, 1, key), Outcome::hit);
-  EXPECT_EQ(b.lookup(9, 1, key), Outcome::hit_pending);
+  EXPECT_EQ(b.lookup(9, 1, key), Outcome::hit);
   const MemoCacheCounters total = b.total_counters();
   EXPECT_EQ(total.misses, 2u);
-  EXPECT_EQ(total.hits, 1u);
-  EXPECT_EQ(total.hits_pending, 2u);
-  EXPECT_EQ(total.lookups, 5u);
+  EXPECT_EQ(total.hits, 2u);
+  EXPECT_EQ(total.lookups, 4u);
   EXPECT_EQ(b.unit_cache(0).counters().misses + b.unit_cache(1).counters().misses, 2u);
 }
 
 TEST(SortLastCaches, OneUnitIsOneCache) {
   SortLastConfig cfg = bank(1, 8);
-  cfg.cache.functional = true;
   SortLastCaches b(cfg);
   MemoCacheConfig plain = cfg.cache;
   plain.seed = b.unit_cache(0).config().seed;
