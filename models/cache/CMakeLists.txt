@@ -1,11 +1,12 @@
-# The memoization cache of shaded quads (MODEL.md §6) and its replacement policies.
-blursim_library(blursim_cache SOURCES
+# The memoization cache of shaded quads (MODEL.md §6) and its replacement policies, which register
+# themselves by name (PLUGINS: linked whole).
+blursim_library(blursim_cache PLUGINS SOURCES
   fifo_policy.cpp
   key_index.cpp
   lru_policy.cpp
   memo_cache.cpp
+  plru_policy.cpp
   random_policy.cpp
-  replacement_policy.cpp
   sort_last_caches.cpp
-  tree_plru_policy.cpp
-  way_list.cpp)
+  way_list.cpp
+  DEPS)

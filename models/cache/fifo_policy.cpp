@@ -20,10 +20,11 @@ class FifoPolicy final : public ReplacementPolicy {
   WayList order_;  // front = newest allocation
 };
 
-}  // namespace
-
-std::unique_ptr<ReplacementPolicy> make_fifo_policy(const PolicyGeometry& geometry) {
+std::unique_ptr<ReplacementPolicy> make(const PolicyGeometry& geometry) {
   return std::make_unique<FifoPolicy>(geometry);
 }
 
+BLURSIM_REGISTER(ReplacementPolicyRegistry, "fifo", 1, &make);
+
+}  // namespace
 }  // namespace blursim

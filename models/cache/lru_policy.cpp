@@ -21,10 +21,11 @@ class LruPolicy final : public ReplacementPolicy {
   WayList order_;  // front = most recently used
 };
 
-}  // namespace
-
-std::unique_ptr<ReplacementPolicy> make_lru_policy(const PolicyGeometry& geometry) {
+std::unique_ptr<ReplacementPolicy> make(const PolicyGeometry& geometry) {
   return std::make_unique<LruPolicy>(geometry);
 }
 
+BLURSIM_REGISTER(ReplacementPolicyRegistry, "lru", 0, &make);
+
+}  // namespace
 }  // namespace blursim

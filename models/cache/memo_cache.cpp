@@ -5,29 +5,40 @@
 #include <stdexcept>
 #include <string>
 
+#include "models/common/errors.hpp"
+
 namespace blursim {
 namespace {
 
+// The prefix of every configuration error: which cache.
+std::string where(const MemoCacheConfig& c) {
+  return "memo cache (capacity " + std::to_string(c.capacity) + ", ways " +
+         std::to_string(c.ways) + "): ";
+}
+
 const MemoCacheConfig& validated(const MemoCacheConfig& c) {
-  const std::string where = "memo cache (capacity " + std::to_string(c.capacity) + ", ways " +
-                            std::to_string(c.ways) + "): ";
   if (c.capacity < 1 || c.capacity > MemoCacheConfig::max_capacity) {
-    throw std::invalid_argument(where + "capacity must be between 1 and " +
+    throw std::invalid_argument(where(c) + "capacity must be between 1 and " +
                                 std::to_string(MemoCacheConfig::max_capacity) + " quads");
   }
   if (c.ways > c.capacity) {
-    throw std::invalid_argument(where + "ways must not exceed the capacity; use ways 0 for a "
+    throw std::invalid_argument(where(c) + "ways must not exceed the capacity; use ways 0 for a "
                                         "fully associative cache");
   }
   if (c.ways != 0 && c.capacity % c.ways != 0) {
-    throw std::invalid_argument(where + "capacity must be a multiple of ways (sets = capacity / "
+    throw std::invalid_argument(where(c) + "capacity must be a multiple of ways (sets = capacity / "
                                         "ways); pick ways dividing the capacity, or 0");
   }
-  if (c.policy == ReplacementPolicyKind::tree_plru && c.ways != 0 && !std::has_single_bit(c.ways)) {
-    throw std::invalid_argument(where + "tree_plru needs a power-of-two number of ways");
-  }
-  to_string(c.policy);  // rejects a kind outside the enumeration
   return c;
+}
+
+ReplacementPolicyFactory policy_factory(const MemoCacheConfig& c) {
+  if (const auto* entry = ReplacementPolicyRegistry::find(c.policy)) return entry->factory;
+  std::string accepted;
+  for (const std::string& n : ReplacementPolicyRegistry::names())
+    accepted += (accepted.empty() ? "" : ", ") + n;
+  throw UsageError(where(c) + "unknown replacement policy '" + c.policy + "': use one of " +
+                   accepted);
 }
 
 }  // namespace
@@ -42,13 +53,22 @@ MemoCacheCounters& MemoCacheCounters::operator+=(const MemoCacheCounters& o) {
 
 MemoCache::MemoCache(const MemoCacheConfig& config)
     : config_(validated(config)),
+      factory_(policy_factory(config)),
       sets_(config.ways == 0 ? 1 : config.capacity / config.ways),
       ways_(config.ways == 0 ? config.capacity : config.ways),
       pow2_sets_(std::has_single_bit(sets_)),
       keys_(config.capacity),
       used_(sets_, 0),
       index_(config.capacity),
-      policy_(make_replacement_policy(config.policy, {sets_, ways_, config.seed})) {}
+      policy_(make_policy()) {}
+
+std::unique_ptr<ReplacementPolicy> MemoCache::make_policy() const {
+  try {
+    return factory_({sets_, ways_, config_.seed, config_.ways == 0});
+  } catch (const UsageError& e) {
+    throw UsageError(where(config_) + e.what());
+  }
+}
 
 Outcome MemoCache::lookup(const QuadKey& key) {
   const std::uint64_t hash = quad_key_hash(key);
@@ -70,9 +90,8 @@ Outcome MemoCache::lookup(const QuadKey& key) {
   } else {
     way = policy_->victim(set);
     if (way >= ways_) {
-      throw std::logic_error("memo cache: replacement policy " +
-                             std::string(to_string(config_.policy)) + " chose way " +
-                             std::to_string(way) + " of " + std::to_string(ways_));
+      throw InternalError("memo cache: replacement policy " + config_.policy + " chose way " +
+                          std::to_string(way) + " of " + std::to_string(ways_));
     }
     const auto victim = static_cast<std::uint32_t>(base + way);
     index_.erase(quad_key_hash(keys_[victim]), victim);
@@ -95,7 +114,7 @@ bool MemoCache::contains(const QuadKey& key) const {
 void MemoCache::clear() {
   std::fill(used_.begin(), used_.end(), 0);
   index_.clear();
-  policy_ = make_replacement_policy(config_.policy, {sets_, ways_, config_.seed});
+  policy_ = make_policy();
   occupied_ = 0;
 }
 

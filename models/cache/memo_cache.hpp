@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "models/cache/key_index.hpp"
@@ -30,8 +31,8 @@ struct MemoCacheConfig {
 
   std::uint32_t capacity = 1024;  // quads, 1 .. max_capacity
   std::uint32_t ways = 0;         // 0 = fully associative; else divides capacity
-  ReplacementPolicyKind policy = ReplacementPolicyKind::lru;
-  std::uint64_t seed = 0;  // random policy only
+  std::string policy = "lru";     // a name in ReplacementPolicyRegistry
+  std::uint64_t seed = 0;         // random policy only
 };
 
 // Plain counters (MODEL.md §8 `cache.*`); the simulator registers them. lookups = hits + misses.
@@ -47,7 +48,8 @@ struct MemoCacheCounters {
 
 class MemoCache {
  public:
-  // Throws std::invalid_argument when the geometry is impossible (the message says why and how).
+  // Throws std::invalid_argument when the geometry is impossible, UsageError when no policy has
+  // the configured name or the policy cannot serve the geometry (the message says why and how).
   explicit MemoCache(const MemoCacheConfig& config);
 
   Outcome lookup(const QuadKey& key);
@@ -71,7 +73,9 @@ class MemoCache {
     // A mask when sets is a power of two (the usual geometry), the same value as the modulo.
     return static_cast<std::uint32_t>(pow2_sets_ ? hash & (sets_ - 1) : hash % sets_);
   }
+  std::unique_ptr<ReplacementPolicy> make_policy() const;
   MemoCacheConfig config_;
+  ReplacementPolicyFactory factory_;
   std::uint32_t sets_;
   std::uint32_t ways_;
   bool pow2_sets_;

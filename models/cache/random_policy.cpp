@@ -26,10 +26,11 @@ class RandomPolicy final : public ReplacementPolicy {
   SplitMix64 rng_;
 };
 
-}  // namespace
-
-std::unique_ptr<ReplacementPolicy> make_random_policy(const PolicyGeometry& geometry) {
+std::unique_ptr<ReplacementPolicy> make(const PolicyGeometry& geometry) {
   return std::make_unique<RandomPolicy>(geometry);
 }
 
+BLURSIM_REGISTER(ReplacementPolicyRegistry, "random", 2, &make);
+
+}  // namespace
 }  // namespace blursim

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include "sim/config/schema.hpp"
 
@@ -16,7 +17,6 @@ enum class ShutterShapeKind { box, tapered_box };
 enum class ApertureShapeKind { disk, tapered_disk };
 enum class Traversal { row_major, morton };
 enum class ShadingMode { supersample, ds, aas };
-enum class CachePolicy { lru, fifo, random, plru };
 enum class PixelFilter { box, tent, gaussian, blackman_harris };
 enum class TimingMode { functional, cycle };
 
@@ -54,7 +54,7 @@ struct RunConfig {
   } aas;
   struct {
     std::int64_t capacity_quads, ways;
-    CachePolicy policy;
+    std::string policy;  // a name in ReplacementPolicyRegistry (models/cache)
     std::int64_t raster_units, unit_tile_px;
   } cache;
   struct {

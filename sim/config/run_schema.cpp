@@ -2,6 +2,7 @@
 // the papers are silent; the doc strings say why.
 #include <cstdio>
 
+#include "models/cache/replacement_policy.hpp"
 #include "sim/config/config_loader.hpp"
 #include "sim/config/run_config.hpp"
 
@@ -9,6 +10,14 @@ namespace blursim::config {
 namespace {
 
 using S = Schema<RunConfig>;
+
+// A choice whose values are the names themselves: the implementations registered by name.
+std::vector<std::pair<std::string, std::string>> named_choices(
+    const std::vector<std::string>& names) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const std::string& n : names) out.emplace_back(n, n);
+  return out;
+}
 
 Schema<RunConfig> build() {
   S s;
@@ -138,9 +147,8 @@ Schema<RunConfig> build() {
              .doc = "associativity; 0 = fully associative; otherwise capacity_quads must be a "
                     "multiple of it"});
   s.choice("cache.policy", BLURSIM_FIELD(cache.policy),
-           S::ChoiceOptions<CachePolicy>{
-               .names = {{"lru", CachePolicy::lru}, {"fifo", CachePolicy::fifo},
-                         {"random", CachePolicy::random}, {"plru", CachePolicy::plru}},
+           S::ChoiceOptions<std::string>{
+               .names = named_choices(ReplacementPolicyRegistry::names()),
                .def = "lru",
                .doc = "replacement policy per set: LRU, FIFO, seeded random, or tree pseudo-LRU "
                       "(power-of-two ways)"});
@@ -290,7 +298,7 @@ Schema<RunConfig> build() {
                         "cache.capacity_quads (" + std::to_string(c.cache.capacity_quads) +
                             ") must be a multiple of cache.ways (" + std::to_string(c.cache.ways) +
                             "); use 0 for fully associative");
-    if (c.cache.policy == CachePolicy::plru) {
+    if (c.cache.policy == "plru") {
       const std::int64_t ways = c.cache.ways == 0 ? c.cache.capacity_quads : c.cache.ways;
       if ((ways & (ways - 1)) != 0)
         throw ConfigError(code, where("cache.policy"), "cache.policy",

@@ -97,11 +97,7 @@ SortLastConfig cache_config(const RunConfig& c) {
   s.tile_px = static_cast<std::uint32_t>(c.cache.unit_tile_px);
   s.cache.capacity = static_cast<std::uint32_t>(c.cache.capacity_quads);
   s.cache.ways = static_cast<std::uint32_t>(c.cache.ways);
-  s.cache.policy = c.cache.policy == config::CachePolicy::lru    ? ReplacementPolicyKind::lru
-                   : c.cache.policy == config::CachePolicy::fifo ? ReplacementPolicyKind::fifo
-                   : c.cache.policy == config::CachePolicy::random
-                       ? ReplacementPolicyKind::random
-                       : ReplacementPolicyKind::tree_plru;
+  s.cache.policy = c.cache.policy;
   s.cache.seed = c.seed;
   return s;
 }

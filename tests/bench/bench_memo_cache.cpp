@@ -26,7 +26,6 @@ using blursim::MemoCache;
 using blursim::MemoCacheConfig;
 using blursim::Outcome;
 using blursim::QuadKey;
-using blursim::ReplacementPolicyKind;
 
 // Generated as it is consumed, so the stream is long enough to cycle a 2^20-quad cache; the
 // generator's cost is the same at every capacity.
@@ -81,8 +80,8 @@ double thread_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-std::map<std::pair<ReplacementPolicyKind, std::uint32_t>, double>& baseline_rates() {
-  static std::map<std::pair<ReplacementPolicyKind, std::uint32_t>, double> rates;
+std::map<std::pair<std::string, std::uint32_t>, double>& baseline_rates() {
+  static std::map<std::pair<std::string, std::uint32_t>, double> rates;
   return rates;
 }
 
@@ -106,8 +105,7 @@ void lookups(benchmark::State& state, std::string name, MemoCacheConfig config) 
 }
 
 void register_all() {
-  for (const auto policy : {ReplacementPolicyKind::lru, ReplacementPolicyKind::fifo,
-                            ReplacementPolicyKind::random, ReplacementPolicyKind::tree_plru}) {
+  for (const std::string& policy : blursim::ReplacementPolicyRegistry::names()) {
     for (const std::uint32_t ways : {0u, 16u}) {
       for (const std::uint32_t capacity : {64u, 1024u, 16384u, 1u << 20}) {
         MemoCacheConfig config;
@@ -115,7 +113,7 @@ void register_all() {
         config.ways = ways;
         config.policy = policy;
         config.seed = 1;
-        const std::string name = "MemoCacheLookup/" + std::string(blursim::to_string(policy)) +
+        const std::string name = "MemoCacheLookup/" + policy +
                                  (ways == 0 ? "/fully_assoc" : "/16way") + "/C" +
                                  std::to_string(capacity);
         benchmark::RegisterBenchmark(name.c_str(), lookups, name, config);

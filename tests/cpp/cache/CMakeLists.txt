@@ -5,5 +5,6 @@ blursim_test(test_cache
     test_memo_cache_tags.cpp
     test_quad_key.cpp
     test_reference_equivalence.cpp
+    test_replacement_registry.cpp
     test_sort_last_caches.cpp
   DEPS blursim_cache)

@@ -8,7 +8,7 @@
 //   lru        least recently looked-up key
 //   fifo       earliest-allocated key
 //   random     the k-th way in way order, k = next() mod (number of ways)
-//   tree_plru  follow the bits (0 left, 1 right), taking the other child where the pointed
+//   plru       follow the bits (0 left, 1 right), taking the other child where the pointed
 //              subtree holds no way of the set (a fully associative cache's tree is padded to a
 //              power of two); an access points the bits on its path away from it
 #pragma once
@@ -19,6 +19,7 @@
 #include <deque>
 #include <list>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "models/cache/memo_cache.hpp"
@@ -110,42 +111,37 @@ class ReferenceCache {
   }
 
   std::uint32_t victim(std::uint32_t set) {
-    switch (policy_) {
-      case ReplacementPolicyKind::lru:
-        for (auto it = recency_[set].rbegin(); it != recency_[set].rend(); ++it) {
-          const std::uint32_t w = way_of(set, *it);
-          if (valid(set, w)) return w;
-        }
-        break;
-      case ReplacementPolicyKind::fifo:
-        for (const QuadKey& k : arrivals_[set]) {
-          const std::uint32_t w = way_of(set, k);
-          if (valid(set, w)) return w;
-        }
-        break;
-      case ReplacementPolicyKind::random: {
-        std::vector<std::uint32_t> candidates;
-        for (std::uint32_t w = 0; w < ways_; ++w) {
-          if (valid(set, w)) candidates.push_back(w);
-        }
-        return candidates[rng_.next() % candidates.size()];
+    if (policy_ == "lru") {
+      for (auto it = recency_[set].rbegin(); it != recency_[set].rend(); ++it) {
+        const std::uint32_t w = way_of(set, *it);
+        if (valid(set, w)) return w;
       }
-      case ReplacementPolicyKind::tree_plru: {
-        std::uint32_t node = 1, lo = 0, hi = leaves_;
-        while (hi - lo > 1) {
-          const std::uint32_t mid = (lo + hi) / 2;
-          bool right = plru_bits_[set][node];
-          if (right ? !any_valid(set, mid, hi) : !any_valid(set, lo, mid)) right = !right;
-          node = 2 * node + (right ? 1 : 0);
-          (right ? lo : hi) = mid;
-        }
-        return lo;
+    } else if (policy_ == "fifo") {
+      for (const QuadKey& k : arrivals_[set]) {
+        const std::uint32_t w = way_of(set, k);
+        if (valid(set, w)) return w;
       }
+    } else if (policy_ == "random") {
+      std::vector<std::uint32_t> candidates;
+      for (std::uint32_t w = 0; w < ways_; ++w) {
+        if (valid(set, w)) candidates.push_back(w);
+      }
+      return candidates[rng_.next() % candidates.size()];
+    } else if (policy_ == "plru") {
+      std::uint32_t node = 1, lo = 0, hi = leaves_;
+      while (hi - lo > 1) {
+        const std::uint32_t mid = (lo + hi) / 2;
+        bool right = plru_bits_[set][node];
+        if (right ? !any_valid(set, mid, hi) : !any_valid(set, lo, mid)) right = !right;
+        node = 2 * node + (right ? 1 : 0);
+        (right ? lo : hi) = mid;
+      }
+      return lo;
     }
     return ways_;
   }
 
-  ReplacementPolicyKind policy_;
+  std::string policy_;
   std::uint32_t sets_, ways_, leaves_;
   std::vector<std::vector<std::optional<QuadKey>>> slots_;
   std::vector<std::list<QuadKey>> recency_;    // front = most recent

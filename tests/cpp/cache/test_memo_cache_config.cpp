@@ -13,14 +13,14 @@ namespace {
 using ::testing::HasSubstr;
 
 std::string construction_error(std::uint32_t capacity, std::uint32_t ways,
-                               ReplacementPolicyKind policy = ReplacementPolicyKind::lru) {
+                               const std::string& policy = "lru") {
   MemoCacheConfig c;
   c.capacity = capacity;
   c.ways = ways;
   c.policy = policy;
   try {
     MemoCache cache(c);
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::exception& e) {
     return e.what();
   }
   return "";
@@ -38,17 +38,17 @@ TEST(MemoCacheConfig, RejectsWaysNotDividingCapacity) {
 }
 
 TEST(MemoCacheConfig, TreePlruNeedsPowerOfTwoWays) {
-  EXPECT_THAT(construction_error(48, 12, ReplacementPolicyKind::tree_plru),
-              HasSubstr("tree_plru needs a power-of-two number of ways"));
-  EXPECT_EQ(construction_error(48, 12, ReplacementPolicyKind::lru), "");
+  EXPECT_THAT(construction_error(48, 12, "plru"),
+              HasSubstr("memo cache (capacity 48, ways 12): plru (tree pseudo-LRU) needs a "
+                        "power-of-two number of ways, not 12"));
+  EXPECT_EQ(construction_error(48, 12, "lru"), "");
   // Fully associative with a capacity that is not a power of two: a padded tree (documented).
-  EXPECT_EQ(construction_error(7, 0, ReplacementPolicyKind::tree_plru), "");
-  EXPECT_THAT(construction_error(7, 7, ReplacementPolicyKind::tree_plru), HasSubstr("power-of-two"));
+  EXPECT_EQ(construction_error(7, 0, "plru"), "");
+  EXPECT_THAT(construction_error(7, 7, "plru"), HasSubstr("power-of-two"));
 }
 
 TEST(MemoCacheConfig, AcceptsExtremeGeometries) {
-  for (const auto policy : {ReplacementPolicyKind::lru, ReplacementPolicyKind::fifo,
-                            ReplacementPolicyKind::random, ReplacementPolicyKind::tree_plru}) {
+  for (const char* policy : {"lru", "fifo", "random", "plru"}) {
     EXPECT_EQ(construction_error(1, 0, policy), "");
     EXPECT_EQ(construction_error(1, 1, policy), "");
     EXPECT_EQ(construction_error(1u << 20, 0, policy), "");
@@ -73,18 +73,11 @@ TEST(MemoCacheConfig, DerivedSetsAndWays) {
   for (std::int32_t q = 0; q < 100; ++q) EXPECT_LT(odd.set_of(QuadKey{0, 0, q, 0}), 3u);
 }
 
-TEST(ReplacementPolicyNames, RoundTripAndStrictParsing) {
-  for (const auto policy : {ReplacementPolicyKind::lru, ReplacementPolicyKind::fifo,
-                            ReplacementPolicyKind::random, ReplacementPolicyKind::tree_plru}) {
-    EXPECT_EQ(parse_replacement_policy(to_string(policy)), policy);
-  }
-  try {
-    parse_replacement_policy("LRU");
-    FAIL() << "parsing is case-sensitive";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("'LRU'"));
-    EXPECT_THAT(e.what(), HasSubstr("lru, fifo, random, tree_plru"));
-  }
+TEST(MemoCacheConfig, UnknownPolicyNamesTheAcceptedOnes) {
+  // Names are case-sensitive, as in configs.
+  const std::string e = construction_error(64, 4, "LRU");
+  EXPECT_THAT(e, HasSubstr("unknown replacement policy 'LRU'"));
+  EXPECT_THAT(e, HasSubstr("use one of lru, fifo, random, plru"));
 }
 
 }  // namespace

@@ -2,13 +2,15 @@
 // has one, else in place of the policy's victim; clear() empties the cache but keeps the counters.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "models/cache/memo_cache.hpp"
 
 namespace blursim {
 namespace {
 
 MemoCacheConfig config(std::uint32_t capacity, std::uint32_t ways,
-                       ReplacementPolicyKind policy = ReplacementPolicyKind::lru) {
+                       const std::string& policy = "lru") {
   MemoCacheConfig c;
   c.capacity = capacity;
   c.ways = ways;
@@ -63,7 +65,7 @@ TEST(MemoCacheLookup, EvictionIsPerSet) {
 }
 
 TEST(MemoCacheLookup, ClearEmptiesEntriesAndKeepsCounters) {
-  MemoCache cache(config(4, 2, ReplacementPolicyKind::tree_plru));
+  MemoCache cache(config(4, 2, "plru"));
   cache.lookup(a);
   cache.lookup(b);
   cache.clear();

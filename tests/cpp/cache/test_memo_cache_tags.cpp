@@ -77,7 +77,7 @@ TEST(MemoCacheDeterminism, RandomPolicyDependsOnlyOnSeedAndStream) {
     MemoCacheConfig cfg;
     cfg.capacity = 128;
     cfg.ways = 16;
-    cfg.policy = ReplacementPolicyKind::random;
+    cfg.policy = "random";
     cfg.seed = seed;
     MemoCache cache(cfg);
     return test::drive(cache, stream);

@@ -41,7 +41,7 @@ std::string stream_name(Stream s) {
   return "?";
 }
 
-using Param = std::tuple<ReplacementPolicyKind, Geometry, Stream>;
+using Param = std::tuple<std::string, Geometry, Stream>;
 
 class ReferenceEquivalence : public ::testing::TestWithParam<Param> {};
 
@@ -84,15 +84,13 @@ const Geometry geometries[] = {
 
 std::string param_name(const ::testing::TestParamInfo<Param>& param) {
   const auto& [policy, g, s] = param.param;
-  return std::string(to_string(policy)) + "_C" + std::to_string(g.capacity) + "_W" +
+  return policy + "_C" + std::to_string(g.capacity) + "_W" +
          std::to_string(g.ways) + "_" + stream_name(s);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     AllPolicies, ReferenceEquivalence,
-    ::testing::Combine(::testing::Values(ReplacementPolicyKind::lru, ReplacementPolicyKind::fifo,
-                                         ReplacementPolicyKind::random,
-                                         ReplacementPolicyKind::tree_plru),
+    ::testing::Combine(::testing::Values("lru", "fifo", "random", "plru"),
                        ::testing::ValuesIn(geometries),
                        ::testing::Values(Stream::uniform_small, Stream::uniform_large,
                                          Stream::recency, Stream::raster)),

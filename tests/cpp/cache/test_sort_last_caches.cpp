@@ -83,7 +83,7 @@ TEST(SortLastCaches, OneUnitIsOneCache) {
 
 TEST(SortLastCaches, UnitsDrawDifferentRandomSequences) {
   SortLastConfig cfg = bank(2, 8);
-  cfg.cache.policy = ReplacementPolicyKind::random;
+  cfg.cache.policy = "random";
   const SortLastCaches b(cfg);
   EXPECT_NE(b.unit_cache(0).config().seed, b.unit_cache(1).config().seed);
 }

@@ -11,7 +11,7 @@ TEST_F(ConfigTest, IncludedBaseIsOverriddenKeyByKey) {
   write("base.yaml", "scene: scene.yaml\ncache: {capacity_quads: 64, policy: fifo}\nseed: 5\n");
   const auto c = load("include: base.yaml\ncache: {capacity_quads: 128}\n");
   EXPECT_EQ(c.cache.capacity_quads, 128);              // overridden
-  EXPECT_EQ(c.cache.policy, config::CachePolicy::fifo);  // kept from the base
+  EXPECT_EQ(c.cache.policy, "fifo");  // kept from the base
   EXPECT_EQ(c.seed, 5u);
 }
 

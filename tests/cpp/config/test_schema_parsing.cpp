@@ -3,7 +3,6 @@
 namespace blursim::test {
 namespace {
 
-using config::CachePolicy;
 using config::EffectMode;
 using config::ShadingMode;
 
@@ -13,7 +12,7 @@ TEST_F(ConfigTest, DefaultsFillEveryKeyNotGiven) {
   EXPECT_EQ(c.seed, 1u);
   EXPECT_EQ(c.cache.capacity_quads, 1024);
   EXPECT_EQ(c.cache.ways, 0);
-  EXPECT_EQ(c.cache.policy, CachePolicy::lru);
+  EXPECT_EQ(c.cache.policy, "lru");
   EXPECT_EQ(c.shading.mode, ShadingMode::ds);
   EXPECT_DOUBLE_EQ(c.shading.t_ref, 0.5);
   EXPECT_EQ(c.effects.motion, EffectMode::automatic);
@@ -42,7 +41,7 @@ TEST_F(ConfigTest, GivenValuesOfEveryTypeAreParsed) {
   EXPECT_DOUBLE_EQ(c.shading.t_ref, 0.25);
   EXPECT_EQ(c.cache.capacity_quads, 64);
   EXPECT_EQ(c.cache.ways, 16);
-  EXPECT_EQ(c.cache.policy, CachePolicy::plru);
+  EXPECT_EQ(c.cache.policy, "plru");
   EXPECT_TRUE(c.raster.backface_cull);
   EXPECT_EQ(c.raster.tile_size, 16);
   EXPECT_EQ(c.resolve.filter, config::PixelFilter::gaussian);

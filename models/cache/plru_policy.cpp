@@ -2,14 +2,16 @@
 // search left, bit 1 right. An access (hit or allocation) sets the bits on its path to point away
 // from it.
 //
-// The cache accepts explicit ways only as powers of two. A fully associative cache whose capacity
+// Explicit ways must be a power of two, as in hardware. A fully associative cache whose capacity
 // is not one gets a tree padded to the next power of two; the search never enters a subtree of
 // padding leaves alone (the cache still uses every real way).
 #include <bit>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "models/cache/replacement_policy.hpp"
+#include "models/common/errors.hpp"
 
 namespace blursim {
 namespace {
@@ -54,10 +56,15 @@ class TreePlruPolicy final : public ReplacementPolicy {
   std::vector<std::uint8_t> bits_;
 };
 
-}  // namespace
-
-std::unique_ptr<ReplacementPolicy> make_tree_plru_policy(const PolicyGeometry& geometry) {
+std::unique_ptr<ReplacementPolicy> make(const PolicyGeometry& geometry) {
+  if (!geometry.fully_associative && !std::has_single_bit(geometry.ways)) {
+    throw UsageError("plru (tree pseudo-LRU) needs a power-of-two number of ways, not " +
+                     std::to_string(geometry.ways));
+  }
   return std::make_unique<TreePlruPolicy>(geometry);
 }
 
+BLURSIM_REGISTER(ReplacementPolicyRegistry, "plru", 3, &make);
+
+}  // namespace
 }  // namespace blursim

@@ -1,0 +1,61 @@
+// Replacement policies register themselves by name: a policy defined here, in a file no list
+// mentions, is found by name and used by the cache.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "models/cache/memo_cache.hpp"
+#include "models/cache/replacement_policy.hpp"
+#include "models/cache/way_list.hpp"
+
+namespace blursim {
+namespace {
+
+// Most recently used: the victim is the way looked up last.
+class MruPolicy final : public ReplacementPolicy {
+ public:
+  explicit MruPolicy(const PolicyGeometry& g) : order_(g.sets, g.ways) {}
+  void on_insert(std::uint32_t set, std::uint32_t way) override { order_.push_front(set, way); }
+  void on_hit(std::uint32_t set, std::uint32_t way) override { order_.move_to_front(set, way); }
+  void on_evict(std::uint32_t set, std::uint32_t way) override { order_.unlink(set, way); }
+  std::uint32_t victim(std::uint32_t set) override { return front_of(set); }
+
+ private:
+  // WayList exposes the back; walk to the front (sets here have a few ways).
+  std::uint32_t front_of(std::uint32_t set) const {
+    std::uint32_t way = order_.back(set);
+    while (order_.prev(set, way) != WayList::none) way = order_.prev(set, way);
+    return way;
+  }
+  WayList order_;
+};
+
+std::unique_ptr<ReplacementPolicy> make_mru(const PolicyGeometry& g) {
+  return std::make_unique<MruPolicy>(g);
+}
+BLURSIM_REGISTER(ReplacementPolicyRegistry, "mru", 100, &make_mru);
+
+TEST(ReplacementRegistry, BuiltInPoliciesInTheirOrderThenOthers) {
+  const std::vector<std::string> want = {"lru", "fifo", "random", "plru", "mru"};
+  EXPECT_EQ(ReplacementPolicyRegistry::names(), want);
+}
+
+TEST(ReplacementRegistry, APolicyRegisteredElsewhereIsFoundByName) {
+  ASSERT_NE(ReplacementPolicyRegistry::find("mru"), nullptr);
+  MemoCacheConfig c;
+  c.capacity = 2;
+  c.policy = "mru";
+  MemoCache cache(c);
+  const QuadKey a{0, 0, 0, 0}, b{0, 0, 1, 0}, d{0, 0, 2, 0};
+  cache.lookup(a);
+  cache.lookup(b);
+  EXPECT_EQ(cache.lookup(a), Outcome::hit);  // a is now the most recent
+  EXPECT_EQ(cache.lookup(d), Outcome::miss);
+  EXPECT_FALSE(cache.contains(a));
+  EXPECT_TRUE(cache.contains(b));
+}
+
+}  // namespace
+}  // namespace blursim
