@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <bit>
-#include <stdexcept>
+
+#include "models/common/errors.hpp"
 
 namespace blursim {
 
@@ -10,7 +11,7 @@ KeyIndex::KeyIndex(std::uint32_t max_entries) {
   // At least twice the entries keeps linear probes short (expected < 2.5 slots on a miss).
   const std::uint64_t size =
       std::max<std::uint64_t>(2, std::bit_ceil(2 * std::uint64_t{max_entries}));
-  if (size > (std::uint64_t{1} << 32)) throw std::invalid_argument("KeyIndex: too many entries");
+  if (size > (std::uint64_t{1} << 32)) throw InternalError("KeyIndex: too many entries");
   slots_.assign(static_cast<std::size_t>(size), empty);
   mask_ = static_cast<std::size_t>(size - 1);
   shift_ = static_cast<unsigned>(32 - std::countr_zero(size));
@@ -26,7 +27,7 @@ void KeyIndex::insert(std::uint64_t hash, std::uint32_t entry) {
 void KeyIndex::erase(std::uint64_t hash, std::uint32_t entry) {
   std::size_t hole = home(static_cast<std::uint32_t>(hash >> 32));
   while (static_cast<std::uint32_t>(slots_[hole]) != entry) {
-    if (slots_[hole] == empty) throw std::logic_error("KeyIndex::erase: entry not in the index");
+    if (slots_[hole] == empty) throw InternalError("KeyIndex::erase: entry not in the index");
     hole = (hole + 1) & mask_;
   }
   // Backward shift: pull later members of the probe run into the hole unless that would put

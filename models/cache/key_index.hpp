@@ -18,7 +18,8 @@ class KeyIndex {
  public:
   static constexpr std::uint32_t none = 0xFFFFFFFFu;
 
-  // max_entries <= 2^31, so the table (<= 2^32 slots) is addressed by the top 32 bits of a hash.
+  // max_entries <= 2^31, so the table (<= 2^32 slots) is addressed by the top 32 bits of a hash
+  // (InternalError otherwise: the cache's capacity is far below).
   explicit KeyIndex(std::uint32_t max_entries);
 
   // The entry whose key equals `key`, or none. `keys` maps entry numbers to their keys.

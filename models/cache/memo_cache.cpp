@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <stdexcept>
 #include <string>
 
 #include "models/common/errors.hpp"
@@ -18,16 +17,16 @@ std::string where(const MemoCacheConfig& c) {
 
 const MemoCacheConfig& validated(const MemoCacheConfig& c) {
   if (c.capacity < 1 || c.capacity > MemoCacheConfig::max_capacity) {
-    throw std::invalid_argument(where(c) + "capacity must be between 1 and " +
-                                std::to_string(MemoCacheConfig::max_capacity) + " quads");
+    throw UsageError(where(c) + "capacity must be between 1 and " +
+                     std::to_string(MemoCacheConfig::max_capacity) + " quads");
   }
   if (c.ways > c.capacity) {
-    throw std::invalid_argument(where(c) + "ways must not exceed the capacity; use ways 0 for a "
-                                        "fully associative cache");
+    throw UsageError(where(c) + "ways must not exceed the capacity; use ways 0 for a fully "
+                                "associative cache");
   }
   if (c.ways != 0 && c.capacity % c.ways != 0) {
-    throw std::invalid_argument(where(c) + "capacity must be a multiple of ways (sets = capacity / "
-                                        "ways); pick ways dividing the capacity, or 0");
+    throw UsageError(where(c) + "capacity must be a multiple of ways (sets = capacity / ways); "
+                                "pick ways dividing the capacity, or 0");
   }
   return c;
 }

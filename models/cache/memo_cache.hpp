@@ -48,8 +48,8 @@ struct MemoCacheCounters {
 
 class MemoCache {
  public:
-  // Throws std::invalid_argument when the geometry is impossible, UsageError when no policy has
-  // the configured name or the policy cannot serve the geometry (the message says why and how).
+  // Throws UsageError (a configuration mistake) when the geometry is impossible, no policy has
+  // the configured name, or the policy cannot serve the geometry; the message says why and how.
   explicit MemoCache(const MemoCacheConfig& config);
 
   Outcome lookup(const QuadKey& key);

@@ -1,20 +1,19 @@
 #include "models/cache/sort_last_caches.hpp"
 
-#include <stdexcept>
 #include <string>
 
 #include "models/cache/split_mix64.hpp"
+#include "models/common/errors.hpp"
 
 namespace blursim {
 
 SortLastCaches::SortLastCaches(const SortLastConfig& config) : config_(config) {
   if (config.units < 1 || config.units > SortLastConfig::max_units) {
-    throw std::invalid_argument("sort-last caches: units " + std::to_string(config.units) +
-                                " must be between 1 and " +
-                                std::to_string(SortLastConfig::max_units));
+    throw UsageError("sort-last caches: units " + std::to_string(config.units) +
+                     " must be between 1 and " + std::to_string(SortLastConfig::max_units));
   }
   if (config.tile_px < 1) {
-    throw std::invalid_argument("sort-last caches: tile_px must be at least 1 pixel");
+    throw UsageError("sort-last caches: tile_px must be at least 1 pixel");
   }
   caches_.reserve(config.units);
   for (std::uint32_t u = 0; u < config.units; ++u) {

@@ -24,7 +24,7 @@ struct SortLastConfig {
 
 class SortLastCaches {
  public:
-  // Throws std::invalid_argument for a bad unit count, tile size or cache geometry.
+  // Throws UsageError for a bad unit count, tile size or cache geometry.
   explicit SortLastCaches(const SortLastConfig& config);
 
   std::uint32_t unit_of(std::uint32_t px, std::uint32_t py) const {

@@ -1,11 +1,12 @@
-// Impossible geometries fail at construction with a message that says what and how to fix it.
+// Impossible geometries and unknown policies fail at construction with a UsageError (exit code 2)
+// whose message says what and how to fix it.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <stdexcept>
 #include <string>
 
 #include "models/cache/memo_cache.hpp"
+#include "models/common/errors.hpp"
 
 namespace blursim {
 namespace {
@@ -20,7 +21,7 @@ std::string construction_error(std::uint32_t capacity, std::uint32_t ways,
   c.policy = policy;
   try {
     MemoCache cache(c);
-  } catch (const std::exception& e) {
+  } catch (const UsageError& e) {
     return e.what();
   }
   return "";

@@ -2,9 +2,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <stdexcept>
-
 #include "models/cache/sort_last_caches.hpp"
+#include "models/common/errors.hpp"
 #include "tests/cpp/cache/access_streams.hpp"
 
 namespace blursim {
@@ -89,12 +88,12 @@ TEST(SortLastCaches, UnitsDrawDifferentRandomSequences) {
 }
 
 TEST(SortLastCaches, RejectsBadBanks) {
-  EXPECT_THROW(SortLastCaches(bank(0, 8)), std::invalid_argument);
-  EXPECT_THROW(SortLastCaches(bank(SortLastConfig::max_units + 1, 8)), std::invalid_argument);
-  EXPECT_THROW(SortLastCaches(bank(2, 0)), std::invalid_argument);
+  EXPECT_THROW(SortLastCaches(bank(0, 8)), UsageError);
+  EXPECT_THROW(SortLastCaches(bank(SortLastConfig::max_units + 1, 8)), UsageError);
+  EXPECT_THROW(SortLastCaches(bank(2, 0)), UsageError);
   SortLastConfig bad = bank(2, 8);
   bad.cache.ways = 5;
-  EXPECT_THROW(SortLastCaches{bad}, std::invalid_argument);
+  EXPECT_THROW(SortLastCaches{bad}, UsageError);
 }
 
 }  // namespace
