@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <functional>
 
-#include "models/cache/split_mix64.hpp"
+#include "models/common/split_mix64.hpp"
 
 namespace blursim {
 

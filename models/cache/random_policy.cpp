@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "models/cache/replacement_policy.hpp"
-#include "models/cache/split_mix64.hpp"
+#include "models/common/split_mix64.hpp"
 
 namespace blursim {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "models/cache/split_mix64.hpp"
+#include "models/common/split_mix64.hpp"
 #include "models/common/errors.hpp"
 
 namespace blursim {

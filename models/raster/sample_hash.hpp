@@ -6,21 +6,15 @@
 
 #include <cstdint>
 
+#include "models/common/split_mix64.hpp"
+
 namespace blursim::models {
 
-// Stafford's "Mix13" 64-bit finaliser (the SplitMix64 output function): a bijection in which
-// every input bit flips each output bit with probability about 1/2.
-constexpr std::uint64_t sample_mix64(std::uint64_t x) {
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ULL;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebULL;
-  x ^= x >> 31;
-  return x;
-}
+// The SplitMix64 output function (models/common/split_mix64.hpp).
+constexpr std::uint64_t sample_mix64(std::uint64_t x) { return splitmix64_mix(x); }
 
 // 2^64 / golden ratio: an odd constant that separates consecutive counters before mixing.
-inline constexpr std::uint64_t sample_golden_gamma = 0x9e3779b97f4a7c15ULL;
+inline constexpr std::uint64_t sample_golden_gamma = SplitMix64::golden_gamma;
 
 // The key of one pixel of a frame: a hash of (px, py, seed).
 constexpr std::uint64_t sample_pixel_key(std::uint32_t px, std::uint32_t py, std::uint64_t seed) {

@@ -10,7 +10,7 @@
 #include <span>
 
 #include "models/cache/sort_last_caches.hpp"
-#include "models/cache/split_mix64.hpp"
+#include "models/common/split_mix64.hpp"
 #include "models/geometry/triangle5d.hpp"
 #include "models/raster/bounds.hpp"
 #include "models/raster/coverage.hpp"

@@ -18,7 +18,7 @@
 #include <utility>
 
 #include "models/cache/memo_cache.hpp"
-#include "models/cache/split_mix64.hpp"
+#include "models/common/split_mix64.hpp"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "models/cache/quad_key.hpp"
-#include "models/cache/split_mix64.hpp"
+#include "models/common/split_mix64.hpp"
 
 namespace blursim::test {
 

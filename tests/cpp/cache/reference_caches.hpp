@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "models/cache/memo_cache.hpp"
-#include "models/cache/split_mix64.hpp"
+#include "models/common/split_mix64.hpp"
 
 namespace blursim::test {
 

@@ -1,6 +1,7 @@
-// SplitMix64 (Steele, Lea, Flood 2014): the bit mixer behind the quad-key hash and the seeded
-// generator of the random replacement policy. Our own code, so the sequence for a seed is the same
-// on every compiler and standard library (std:: engines' distributions are not).
+// SplitMix64 (Steele, Lea, Flood 2014): the bit mixer behind the quad-key hash, the sample
+// patterns' counter-based hashing and the seeded generator of the random replacement policy. Our
+// own code, so the sequence for a seed is the same on every compiler and standard library (std::
+// engines' distributions are not).
 #pragma once
 
 #include <cstdint>
