@@ -2,6 +2,8 @@
 # models/, wired from the config.
 blursim_library(blursim_pipeline
   SOURCES run_statistics.cpp pipeline_stats.cpp functional_pipeline.cpp blur_scale.cpp
-          timed/timing_params.cpp timed/timeline.cpp timed/timed_pipeline.cpp
+          timed/timing_params.cpp timed/timeline.cpp timed/input_assembler.cpp
+          timed/setup_unit.cpp timed/rasterizer_unit.cpp timed/depth_unit.cpp timed/mapper.cpp
+          timed/shader_array.cpp timed/rop.cpp timed/timed_pipeline.cpp
   DEPS blursim_kernel blursim_config blursim_io blursim_geometry blursim_raster blursim_shading
        blursim_cache blursim_shaders blursim_resolve)
