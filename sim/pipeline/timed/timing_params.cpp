@@ -81,7 +81,6 @@ std::vector<double> WorkTotals::stage_cycles() const {
   auto most = [](const std::vector<std::uint64_t>& v) {
     return static_cast<double>(v.empty() ? 0 : *std::max_element(v.begin(), v.end()));
   };
-  std::vector<double> mapper(p_.raster_units);
   double mapper_max = 0.0;
   for (std::size_t u = 0; u < mapper_.size(); ++u)
     mapper_max = std::max(mapper_max,
