@@ -11,8 +11,8 @@ namespace {
 
 // The prefix of every configuration error: which cache.
 std::string where(const MemoCacheConfig& c) {
-  return "memo cache (capacity " + std::to_string(c.capacity) + ", ways " +
-         std::to_string(c.ways) + "): ";
+  return "memo cache (capacity " + std::to_string(c.capacity) + ", ways " + std::to_string(c.ways) +
+         "): ";
 }
 
 const MemoCacheConfig& validated(const MemoCacheConfig& c) {
@@ -21,12 +21,14 @@ const MemoCacheConfig& validated(const MemoCacheConfig& c) {
                      std::to_string(MemoCacheConfig::max_capacity) + " quads");
   }
   if (c.ways > c.capacity) {
-    throw UsageError(where(c) + "ways must not exceed the capacity; use ways 0 for a fully "
-                                "associative cache");
+    throw UsageError(where(c) +
+                     "ways must not exceed the capacity; use ways 0 for a fully "
+                     "associative cache");
   }
   if (c.ways != 0 && c.capacity % c.ways != 0) {
-    throw UsageError(where(c) + "capacity must be a multiple of ways (sets = capacity / ways); "
-                                "pick ways dividing the capacity, or 0");
+    throw UsageError(where(c) +
+                     "capacity must be a multiple of ways (sets = capacity / ways); "
+                     "pick ways dividing the capacity, or 0");
   }
   return c;
 }

@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "models/common/split_mix64.hpp"
 #include "models/common/errors.hpp"
+#include "models/common/split_mix64.hpp"
 
 namespace blursim {
 

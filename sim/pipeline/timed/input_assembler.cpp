@@ -22,8 +22,7 @@ kernel::Next InputAssembler::work(kernel::Cycle /*now*/) {
     ++moved;
   }
   // Out of triangles: the trace has run dry (the driver never lets that happen mid-frame).
-  if (moved == 0)
-    return feed_.triangles.empty() ? starved() : kernel::wait_for_output(*this, out_);
+  if (moved == 0) return feed_.triangles.empty() ? starved() : kernel::wait_for_output(*this, out_);
   if (feed_.triangles.empty()) return busy_then(1, starved());
   if (out_.full()) return busy_then(1, blocked());
   return busy_for(1);

@@ -10,9 +10,9 @@ using kernel::Next;
 using kernel::State;
 
 Mapper::Mapper(kernel::Engine& e, const kernel::ClockDomain& c, Timeline* t, std::uint32_t units,
-               std::uint32_t unit, const TimingParams& p, Feed& feed,
-               kernel::Fifo<LookupBatch>& in, kernel::Fifo<Completion>& done,
-               kernel::Fifo<QuadItem>& to_shader, kernel::Fifo<Samples>& to_rop)
+               std::uint32_t unit, const TimingParams& p, Feed& feed, kernel::Fifo<LookupBatch>& in,
+               kernel::Fifo<Completion>& done, kernel::Fifo<QuadItem>& to_shader,
+               kernel::Fifo<Samples>& to_rop)
     : TimedUnit(e, unit_name(Stage::mapper, unit, units), c, t, Stage::mapper),
       p_(p),
       unit_(unit),

@@ -22,7 +22,7 @@ class Setup final : public TimedUnit {
   Feed& feed_;
   kernel::Fifo<TriItem>& in_;
   std::vector<kernel::Fifo<TileBatch>*> out_;  // per raster unit
-  std::vector<UnitSpan> todo_;  // the set-up triangle's tiles not yet handed on
+  std::vector<UnitSpan> todo_;                 // the set-up triangle's tiles not yet handed on
 };
 
 }  // namespace blursim::pipeline::timed
