@@ -49,7 +49,7 @@ S::ChoiceOptions<std::string>::Names shading_mode_names() {
   return names_of(names);
 }
 S::ChoiceOptions<std::string>::Names replacement_policy_names() {
-  return names_of(std::vector<std::string>{"lru", "fifo", "random", "plru"});
+  return names_of(ReplacementPolicyRegistry::names());
 }
 S::ChoiceOptions<std::string>::Names pixel_filter_names() {
   return names_of(PixelFilterRegistry::names());

@@ -102,9 +102,8 @@ void finish_statistics(const config::RunConfig& config, PipelineStats& stats) {
   require(r.sample_tests.value() + r.samples_skipped.value() >= r.samples_covered.value(),
           "covered samples were tested");
   if (config.shading.mode != models::kSupersampleMode) {
-    require(s.cache_hits.value() + s.cache_hits_pending.value() + s.cache_misses.value() ==
-                s.lookups.value(),
-            "cache.hits + cache.hits_pending + cache.misses = shading.lookups");
+    require(s.cache_hits.value() + s.cache_misses.value() == s.lookups.value(),
+            "cache.hits + cache.misses = shading.lookups");
     require(s.quads_shaded.value() == s.cache_misses.value(), "quads_shaded = cache.misses");
     require(s.unique_quads.value() <= s.quads_shaded.value(), "unique_quads <= quads_shaded");
     require(s.invocations.value() == 4 * s.quads_shaded.value(), "invocations = 4·quads_shaded");

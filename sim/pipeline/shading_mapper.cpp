@@ -5,7 +5,7 @@
 #include <ostream>
 #include <string>
 
-#include "models/cache/split_mix64.hpp"
+#include "models/common/split_mix64.hpp"
 #include "models/shading/filter_spectrum.hpp"
 #include "sim/kernel/errors.hpp"
 #include "sim/pipeline/model_settings.hpp"
@@ -33,11 +33,9 @@ ShadingStats::ShadingStats(stats::Registry& r)
                                "triangles whose reference time moved from t_ref to a shutter end "
                                "because a vertex was behind the near plane at t_ref")),
       cache_hits(r.counter("cache.hits", "lookups", "lookups that found a valid entry")),
-      cache_hits_pending(r.counter("cache.hits_pending", "lookups",
-                                   "lookups that found the quad being shaded (no new shading)")),
       cache_misses(r.counter("cache.misses", "lookups", "lookups that allocated and shaded a quad")),
       cache_evictions(r.counter("cache.evictions", "entries", "valid entries replaced")),
-      cache_hit_rate(r.value("cache.hit_rate", "1", "(hits + hits_pending) / lookups")),
+      cache_hit_rate(r.value("cache.hit_rate", "1", "hits / lookups")),
       aas_primitives(r.counter("aas.primitives", "triangles",
                                "triangles given an AAS grid (aas mode; not culled before shading)")),
       aas_anisotropic(r.counter("aas.anisotropic", "triangles",
@@ -76,7 +74,7 @@ void ShadingStats::finish() {
   rate.set(ratio(invocations.value(), pixels ? pixels->value() : 0));
   reshade_factor.set(ratio(quads_shaded.value(), unique_quads.value()));
   aas_setup_ops_per_triangle.set(ratio(aas_setup_ops.value(), aas_primitives.value()));
-  cache_hit_rate.set(ratio(cache_hits.value() + cache_hits_pending.value(), lookups.value()));
+  cache_hit_rate.set(ratio(cache_hits.value(), lookups.value()));
 }
 
 // The shaded colours of recently shaded quads, so that a cache hit can return the colour the
@@ -149,9 +147,7 @@ namespace {
 const char* outcome_name(Outcome o) {
   switch (o) {
     case Outcome::hit: return "hit";
-    case Outcome::hit_pending: return "hit_pending";
     case Outcome::miss: return "miss";
-    case Outcome::stall: return "stall";
   }
   return "?";
 }
@@ -162,10 +158,8 @@ SortLastConfig cache_config(const config::RunConfig& c) {
   s.tile_px = static_cast<std::uint32_t>(c.cache.unit_tile_px);
   s.cache.capacity = static_cast<std::uint32_t>(c.cache.capacity_quads);
   s.cache.ways = static_cast<std::uint32_t>(c.cache.ways);
-  s.cache.policy = c.cache.policy == "plru" ? ReplacementPolicyKind::tree_plru
-                                            : parse_replacement_policy(c.cache.policy);
+  s.cache.policy = c.cache.policy;
   s.cache.seed = c.seed;
-  s.cache.functional = true;  // each quad is shaded at once: no pending entries without timing
   return s;
 }
 
@@ -282,7 +276,6 @@ void ShadingMapper::end_frame() {
   // The cache counters are the caches' own; copy them once per frame.
   const MemoCacheCounters cc = caches_.total_counters();
   st_.cache_hits.add(cc.hits);
-  st_.cache_hits_pending.add(cc.hits_pending);
   st_.cache_misses.add(cc.misses);
   st_.cache_evictions.add(cc.evictions);
 }

@@ -39,7 +39,7 @@ def test_statistics_hold_the_model_invariants(quick_run: Path) -> None:
     assert s["frame.samples"] == 160 * 90 * 4
     lookups = s["shading.lookups"]
     assert lookups == s["depth.passed"] > 0
-    assert s["cache.hits"] + s["cache.hits_pending"] + s["cache.misses"] == lookups
+    assert s["cache.hits"] + s["cache.misses"] == lookups
     assert s["shading.quads_shaded"] == s["cache.misses"]
     assert s["shading.invocations"] == 4 * s["shading.quads_shaded"]
     assert s["shading.rate"] == pytest.approx(s["shading.invocations"] / s["frame.pixels"])

@@ -25,7 +25,7 @@ PROVENANCE = {
 
 STATS = {
     "frame": {"pixels": 64, "spp": 16, "samples": 1024},
-    "cache": {"hits": 700, "hits_pending": 50, "misses": 250, "evictions": 10, "hit_rate": 0.75},
+    "cache": {"hits": 750, "misses": 250, "evictions": 10, "hit_rate": 0.75},
     "raster": {"ste": 0.5, "triangles_culled": {"backface": 3, "offscreen": 1}},
     "shading": {
         "quads_per_tile": {
@@ -81,9 +81,9 @@ def test_counters_and_values_by_dotted_name(stats: Stats) -> None:
 
 
 def test_invariant_from_model_holds_on_loaded_numbers(stats: Stats) -> None:
-    lookups = stats["cache.hits"] + stats["cache.hits_pending"] + stats["cache.misses"]
+    lookups = stats["cache.hits"] + stats["cache.misses"]
     assert lookups == 1000
-    assert (stats["cache.hits"] + stats["cache.hits_pending"]) / lookups == stats["cache.hit_rate"]
+    assert stats["cache.hits"] / lookups == stats["cache.hit_rate"]
 
 
 def test_distribution(stats: Stats) -> None:
@@ -108,7 +108,6 @@ def test_names_are_the_leaf_statistics(stats: Stats) -> None:
         "frame.spp",
         "frame.samples",
         "cache.hits",
-        "cache.hits_pending",
         "cache.misses",
         "cache.evictions",
         "cache.hit_rate",
@@ -142,7 +141,7 @@ def test_flattened_field_lookup(stats: Stats) -> None:
 
 def test_group(stats: Stats) -> None:
     assert stats.group("raster.triangles_culled") == {"backface": 3, "offscreen": 1}
-    assert set(stats.group("cache")) == {"hits", "hits_pending", "misses", "evictions", "hit_rate"}
+    assert set(stats.group("cache")) == {"hits", "misses", "evictions", "hit_rate"}
 
 
 def test_unknown_name_suggests_close_ones(stats: Stats) -> None:
