@@ -8,9 +8,9 @@ timeline.json byte for byte. A refactoring or an optimisation must print no diff
                                                                 # benchmark scenes in every mode
     scripts/compare_builds.py OLD NEW --size 1280x720 --spp 16 --keep out/compare
 
-The matrix: the golden cases of tests/golden (quick, motion_only, defocus_only) and courtyard,
-subd and arena in supersample, DS 1k, DS 64 and AAS 64, each functional and cycle-level
-(cycle-level runs also write a timeline), with every output file switched on.
+The matrix: the golden cases of tests/golden (quick, motion_only, defocus_only, aas_motion,
+cycle_motion) and courtyard, subd and arena in supersample, DS 1k, DS 64 and AAS 64, each
+functional and cycle-level (cycle-level runs also write a timeline), with every output file on.
 Exit 0 when everything matches, 1 when something differs (each difference is printed).
 """
 
@@ -32,7 +32,6 @@ VOLATILE_STATS = {
     "sim.peak_rss_bytes",
     "sim.samples_per_second",
     "sim.cycles_per_second",
-    "sim.events_per_second",
 }
 OUTPUT_FILES = [
     "image.exr",
@@ -54,19 +53,16 @@ def matrix(size: str, spp: int) -> list[tuple[str, str, list[str]]]:
     """(name, config, --set values) of every run."""
     width, height = size.split("x")
     runs = [("golden-quick", "configs/quick.yaml", [])]
-    for case in ("motion_only", "defocus_only"):
-        runs.append(
-            (
-                f"golden-{case}",
-                "configs/quick.yaml",
-                [
-                    f"scene={ROOT / 'traces/scenes/tests' / (case + '.yaml')}",
-                    "frame.width=96",
-                    "frame.height=64",
-                    "frame.spp=4",
-                ],
-            )
-        )
+    small = ["frame.width=96", "frame.height=64", "frame.spp=4"]
+    golden = {
+        "motion_only": ("motion_only", []),
+        "defocus_only": ("defocus_only", []),
+        "aas_motion": ("motion_only", ["shading.mode=aas", "cache.capacity_quads=64"]),
+        "cycle_motion": ("motion_only", ["timing.mode=cycle"]),
+    }
+    for case, (scene, sets) in golden.items():
+        scene_set = f"scene={ROOT / 'traces/scenes/tests' / (scene + '.yaml')}"
+        runs.append((f"golden-{case}", "configs/quick.yaml", [scene_set, *small, *sets]))
     for scene in ("courtyard", "subd", "arena"):
         for mode, sets in MODES.items():
             for timing in ("functional", "cycle"):
@@ -114,11 +110,11 @@ def flat_stats(path: Path) -> dict[str, object]:
     return out
 
 
-def compare(old: Path, new: Path) -> list[str]:
+def compare(old: Path, new: Path, ignored: set[str]) -> list[str]:
     problems = []
     a, b = flat_stats(old / "stats.json"), flat_stats(new / "stats.json")
     for key in sorted(set(a) | set(b)):
-        if key in VOLATILE_STATS:
+        if key in VOLATILE_STATS or key in ignored:
             continue
         if key not in a or key not in b:
             problems.append(f"{key}: only in the {'new' if key in b else 'old'} build")
@@ -141,6 +137,13 @@ def main() -> int:
     parser.add_argument("--spp", type=int, default=16)
     parser.add_argument("--keep", type=Path, help="keep the run folders here")
     parser.add_argument("--only", help="run only the cases whose name contains this")
+    parser.add_argument(
+        "--ignore-stat",
+        action="append",
+        default=[],
+        metavar="KEY",
+        help="a statistic the change removes or adds on purpose (may be repeated)",
+    )
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         root = args.keep or Path(tmp)
@@ -149,7 +152,7 @@ def main() -> int:
         for i, (name, config, sets) in enumerate(runs, 1):
             run(args.old.resolve(), config, sets, root / "old" / name)
             run(args.new.resolve(), config, sets, root / "new" / name)
-            problems = compare(root / "old" / name, root / "new" / name)
+            problems = compare(root / "old" / name, root / "new" / name, set(args.ignore_stat))
             print(
                 f"[{i}/{len(runs)}] {name}: {'identical' if not problems else 'DIFFERENT'}",
                 flush=True,

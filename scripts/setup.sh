@@ -17,7 +17,7 @@ while [ $# -gt 0 ]; do
 done
 
 apt_packages=(
-  build-essential cmake ninja-build pkg-config git ccache
+  build-essential cmake ninja-build pkg-config git ccache clang-format clang-tidy
   libglm-dev libopenexr-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libyaml-cpp-dev
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libzstd-dev zlib1g-dev
   python3 python3-venv python3-pip

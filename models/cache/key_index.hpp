@@ -23,8 +23,7 @@ class KeyIndex {
   explicit KeyIndex(std::uint32_t max_entries);
 
   // The entry whose key equals `key`, or none. `keys` maps entry numbers to their keys.
-  std::uint32_t find(const QuadKey& key, std::uint64_t hash,
-                     std::span<const QuadKey> keys) const {
+  std::uint32_t find(const QuadKey& key, std::uint64_t hash, std::span<const QuadKey> keys) const {
     const auto tag = static_cast<std::uint32_t>(hash >> 32);
     for (std::size_t slot = home(tag);; slot = (slot + 1) & mask_) {
       const std::uint64_t s = slots_[slot];

@@ -60,6 +60,6 @@ class Registry {
 
 #define BLURSIM_REGISTRY_CONCAT_INNER(a, b) a##b
 #define BLURSIM_REGISTRY_CONCAT(a, b) BLURSIM_REGISTRY_CONCAT_INNER(a, b)
-#define BLURSIM_REGISTER(RegistryType, name, order, factory)                                 \
+#define BLURSIM_REGISTER(RegistryType, name, order, factory)                                  \
   [[maybe_unused]] static const bool BLURSIM_REGISTRY_CONCAT(blursim_registered_, __LINE__) = \
       RegistryType::add(name, order, factory)

@@ -16,7 +16,8 @@ struct LensShear {
 };
 
 inline LensShear make_lens_shear(float proj_x, float proj_y, float lens_radius, float focus) {
-  if (!(lens_radius > 0.0f) || !(focus > 0.0f)) return LensShear{0.0f, 0.0f, focus > 0 ? focus : 1.0f};
+  if (!(lens_radius > 0.0f) || !(focus > 0.0f))
+    return LensShear{0.0f, 0.0f, focus > 0 ? focus : 1.0f};
   return LensShear{proj_x * lens_radius / focus, proj_y * lens_radius / focus, focus};
 }
 
@@ -44,9 +45,17 @@ inline glm::vec3 sheared_xyw(const glm::vec4& p, float u, float v, const LensShe
 }
 
 // Pixel coordinates of NDC and back (y down in pixels, up in NDC).
-inline float ndc_to_px_x(float x_ndc, float width) { return (x_ndc * 0.5f + 0.5f) * width; }
-inline float ndc_to_px_y(float y_ndc, float height) { return (0.5f - y_ndc * 0.5f) * height; }
-inline float px_to_ndc_x(float x_px, float width) { return x_px / width * 2.0f - 1.0f; }
-inline float px_to_ndc_y(float y_px, float height) { return 1.0f - y_px / height * 2.0f; }
+inline float ndc_to_px_x(float x_ndc, float width) {
+  return (x_ndc * 0.5f + 0.5f) * width;
+}
+inline float ndc_to_px_y(float y_ndc, float height) {
+  return (0.5f - y_ndc * 0.5f) * height;
+}
+inline float px_to_ndc_x(float x_px, float width) {
+  return x_px / width * 2.0f - 1.0f;
+}
+inline float px_to_ndc_y(float y_px, float height) {
+  return 1.0f - y_px / height * 2.0f;
+}
 
 }  // namespace blursim::models

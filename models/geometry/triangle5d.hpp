@@ -27,21 +27,20 @@ struct Triangle5D {
   bool defocused = false;  // simulate the lens
   float t_fixed = 0.5f;    // the time used when `moves` is false
 
-  TestPath path() const {
-    return static_cast<TestPath>((moves ? 1 : 0) | (defocused ? 2 : 0));
-  }
+  TestPath path() const { return static_cast<TestPath>((moves ? 1 : 0) | (defocused ? 2 : 0)); }
   // Clip position of vertex i at time t, or at t_fixed when the triangle does not move.
   glm::vec4 vertex_at(int i, float t) const {
     return moves ? clip_at(open[static_cast<std::size_t>(i)], close[static_cast<std::size_t>(i)], t)
-                 : clip_at(open[static_cast<std::size_t>(i)], close[static_cast<std::size_t>(i)], t_fixed);
+                 : clip_at(open[static_cast<std::size_t>(i)], close[static_cast<std::size_t>(i)],
+                           t_fixed);
   }
 };
 
 // Effects requested for a frame after applying the config's auto|on|off (MODEL.md §10).
 struct EffectSwitches {
-  bool motion = false;          // time is simulated for this frame (samples draw t)
-  bool defocus = false;         // the lens is simulated (samples draw u, v)
-  bool force_general = false;   // "on": every triangle takes the general path of its effects
+  bool motion = false;         // time is simulated for this frame (samples draw t)
+  bool defocus = false;        // the lens is simulated (samples draw u, v)
+  bool force_general = false;  // "on": every triangle takes the general path of its effects
 };
 
 // Builds the triangle and decides its path: it moves iff time is simulated and some vertex's

@@ -7,7 +7,9 @@ namespace blursim::models {
 namespace {
 
 // Float rounding of the projection: widen every box by this much (pixels, relative).
-float margin(float v) { return 1e-3f + 1e-5f * std::fabs(v); }
+float margin(float v) {
+  return 1e-3f + 1e-5f * std::fabs(v);
+}
 
 }  // namespace
 
@@ -19,7 +21,8 @@ TriangleBounds::TriangleBounds(const Triangle5D& tri, float near, Viewport viewp
     const float wa = tri.vertex_at(i, 0.0f).w, wb = tri.vertex_at(i, 1.0f).w;
     if (!(wa > near) || !(wb > near)) finite_ = false;
   }
-  const ScreenBox all = finite_ ? box(0.0f, 1.0f, -1.0f, 1.0f, -1.0f, 1.0f) : near_clipped_box(near);
+  const ScreenBox all =
+      finite_ ? box(0.0f, 1.0f, -1.0f, 1.0f, -1.0f, 1.0f) : near_clipped_box(near);
   pixels_ = snap(all, vw, vh);
   if (!std::isfinite(all.x0) || !std::isfinite(all.x1) || !std::isfinite(all.y0) ||
       !std::isfinite(all.y1))

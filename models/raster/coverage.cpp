@@ -2,11 +2,12 @@
 
 #include <cstring>
 
-
 namespace blursim::models {
 namespace {
 
-bool owner(const glm::vec3& n) { return n.x > 0.0f || (n.x == 0.0f && n.y > 0.0f); }
+bool owner(const glm::vec3& n) {
+  return n.x > 0.0f || (n.x == 0.0f && n.y > 0.0f);
+}
 
 }  // namespace
 
@@ -63,10 +64,18 @@ void CoverageTester::test_batch(SampleBatch& batch) const {
 
 void CoverageTester::test_batch_sse2(SampleBatch& batch) const {
   switch (tri_.path()) {
-    case TestPath::static2d: test_batch_of<4, false, false>(batch); break;
-    case TestPath::time_only: test_batch_of<4, true, false>(batch); break;
-    case TestPath::lens_only: test_batch_of<4, false, true>(batch); break;
-    case TestPath::full5d: test_batch_of<4, true, true>(batch); break;
+    case TestPath::static2d:
+      test_batch_of<4, false, false>(batch);
+      break;
+    case TestPath::time_only:
+      test_batch_of<4, true, false>(batch);
+      break;
+    case TestPath::lens_only:
+      test_batch_of<4, false, true>(batch);
+      break;
+    case TestPath::full5d:
+      test_batch_of<4, true, true>(batch);
+      break;
   }
 }
 
@@ -74,10 +83,18 @@ void CoverageTester::test_batch_sse2(SampleBatch& batch) const {
 // fused multiply-add (that is FMA, not enabled here), so every lane's result is unchanged.
 __attribute__((target("avx"))) void CoverageTester::test_batch_avx(SampleBatch& batch) const {
   switch (tri_.path()) {
-    case TestPath::static2d: test_batch_of<8, false, false>(batch); break;
-    case TestPath::time_only: test_batch_of<8, true, false>(batch); break;
-    case TestPath::lens_only: test_batch_of<8, false, true>(batch); break;
-    case TestPath::full5d: test_batch_of<8, true, true>(batch); break;
+    case TestPath::static2d:
+      test_batch_of<8, false, false>(batch);
+      break;
+    case TestPath::time_only:
+      test_batch_of<8, true, false>(batch);
+      break;
+    case TestPath::lens_only:
+      test_batch_of<8, false, true>(batch);
+      break;
+    case TestPath::full5d:
+      test_batch_of<8, true, true>(batch);
+      break;
   }
 }
 

@@ -39,8 +39,8 @@ enum class TestResult : std::uint8_t { covered, outside, back_facing, degenerate
 struct SampleBatch {
   void resize(std::size_t capacity);
   std::size_t size = 0;
-  std::vector<float> x, y, u, v, t;               // in: NDC position, lens point, time
-  std::vector<float> b0, b1, b2, depth;           // out: SampleHit::b and depth where covered
+  std::vector<float> x, y, u, v, t;                 // in: NDC position, lens point, time
+  std::vector<float> b0, b1, b2, depth;             // out: SampleHit::b and depth where covered
   std::vector<std::uint32_t> covered, back_facing;  // out: the TestResult, where it matters
 };
 

@@ -11,7 +11,9 @@
 namespace blursim::models {
 
 // The SplitMix64 output function (models/common/split_mix64.hpp).
-constexpr std::uint64_t sample_mix64(std::uint64_t x) { return splitmix64_mix(x); }
+constexpr std::uint64_t sample_mix64(std::uint64_t x) {
+  return splitmix64_mix(x);
+}
 
 // 2^64 / golden ratio: an odd constant that separates consecutive counters before mixing.
 inline constexpr std::uint64_t sample_golden_gamma = SplitMix64::golden_gamma;

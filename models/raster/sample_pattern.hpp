@@ -24,11 +24,11 @@
 //   is stratified on the m×n grid and on N columns and N rows.
 #pragma once
 
-#include <cstdint>
-#include <utility>
-#include <string_view>
 #include <array>
+#include <cstdint>
 #include <span>
+#include <string_view>
+#include <utility>
 
 #include "models/raster/sample_sobol.hpp"
 #include "models/raster/shape_warp.hpp"
@@ -50,7 +50,8 @@ struct SampleDims {
 
 enum class PatternKind : std::uint32_t { sobol, random, jittered };
 inline constexpr std::array<std::pair<std::string_view, PatternKind>, 3> pattern_kind_names{
-    {{"sobol", PatternKind::sobol}, {"random", PatternKind::random},
+    {{"sobol", PatternKind::sobol},
+     {"random", PatternKind::random},
      {"jittered", PatternKind::jittered}}};
 
 struct PatternSettings {

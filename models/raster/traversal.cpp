@@ -22,7 +22,8 @@ std::uint64_t morton_code(std::uint32_t x, std::uint32_t y) {
   return spread_bits(x) | (spread_bits(y) << 1);
 }
 
-void tiles_in_order(const PixelRect& bounds, int tile_size, TileOrder order, std::vector<Tile>& out) {
+void tiles_in_order(const PixelRect& bounds, int tile_size, TileOrder order,
+                    std::vector<Tile>& out) {
   out.clear();
   if (bounds.empty()) return;
   const int tx0 = bounds.x0 / tile_size, ty0 = bounds.y0 / tile_size;

@@ -22,7 +22,8 @@ struct Tile {
 
 // The tiles of `tile_size` px (aligned to the screen origin) that overlap `bounds`, in `order`.
 // Appends to `out` (cleared first) to reuse its storage across triangles.
-void tiles_in_order(const PixelRect& bounds, int tile_size, TileOrder order, std::vector<Tile>& out);
+void tiles_in_order(const PixelRect& bounds, int tile_size, TileOrder order,
+                    std::vector<Tile>& out);
 
 // Interleaves the bits of x and y (x in the even bits): the Z-order index.
 std::uint64_t morton_code(std::uint32_t x, std::uint32_t y);

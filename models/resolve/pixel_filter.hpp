@@ -44,7 +44,7 @@ class PixelFilter {
  public:
   virtual ~PixelFilter() = default;
 
-  virtual std::string_view name() const = 0;  // its registered name
+  virtual std::string_view name() const = 0;   // its registered name
   virtual float weight_1d(float d) const = 0;  // d in px, centre − sample
 
   float weight(float dx, float dy) const { return weight_1d(dx) * weight_1d(dy); }

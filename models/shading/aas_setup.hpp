@@ -29,10 +29,10 @@ struct AasCamera {
 
 // The bounds and clamps of §5, fixed for a run.
 struct AasParams {
-  float f_shutter = 1.0f;     // f_S, cycles per shutter, beyond which |Ŝ| < ε
-  float f_aperture = 1.0f;    // f_A, cycles per unit CoC radius, beyond which |Â| < ε
-  float pixel_bound = 0.5f;   // ω_R, cycles per px: the pixel filter's isotropic bound
-  float max_spacing = 8.0f;   // d_max, px
+  float f_shutter = 1.0f;    // f_S, cycles per shutter, beyond which |Ŝ| < ε
+  float f_aperture = 1.0f;   // f_A, cycles per unit CoC radius, beyond which |Â| < ε
+  float pixel_bound = 0.5f;  // ω_R, cycles per px: the pixel filter's isotropic bound
+  float max_spacing = 8.0f;  // d_max, px
 };
 
 // A triangle as the setup sees it: clip positions at the shutter ends (lens centre), which
@@ -53,11 +53,11 @@ struct AasSetupT {
   T d_par = T(1.0f), d_perp = T(1.0f);
   T origin_par = T(0.0f), origin_perp = T(0.0f);
   // The intermediate quantities of §5, for statistics and tests.
-  T s_min = T(0.0f);      // px per shutter: distance from 0 to the hull of vertex motions
-  T cos_delta = T(1.0f);  // cosine of the half-angle of the motion cone around e∥
-  T phi_min = T(0.0f);    // px: the smallest |CoC| over the primitive
-  T rho = T(0.5f);        // cycles per px: min(ω_R, f_A/φ_min)
-  T omega_par = T(0.5f);  // cycles per px along e∥
+  T s_min = T(0.0f);                // px per shutter: distance from 0 to the hull of vertex motions
+  T cos_delta = T(1.0f);            // cosine of the half-angle of the motion cone around e∥
+  T phi_min = T(0.0f);              // px: the smallest |CoC| over the primitive
+  T rho = T(0.5f);                  // cycles per px: min(ω_R, f_A/φ_min)
+  T omega_par = T(0.5f);            // cycles per px along e∥
   bool motion_fallback = false;     // a vertex at or behind the near plane at t = 0 or 1
   bool isotropic_fallback = false;  // moving, but the hull of motions contains 0 (rotation, zoom)
   bool anisotropic = false;         // d∥ ≠ d⊥: the frame follows the motion

@@ -36,18 +36,42 @@ inline bool cmp(bool r) {
 }
 }  // namespace counted_detail
 
-inline CountedFloat operator+(CountedFloat a, CountedFloat b) { return counted_detail::op(a.v + b.v); }
-inline CountedFloat operator-(CountedFloat a, CountedFloat b) { return counted_detail::op(a.v - b.v); }
-inline CountedFloat operator*(CountedFloat a, CountedFloat b) { return counted_detail::op(a.v * b.v); }
-inline CountedFloat operator/(CountedFloat a, CountedFloat b) { return counted_detail::op(a.v / b.v); }
-inline CountedFloat operator-(CountedFloat a) { return CountedFloat(-a.v); }
-inline bool operator<(CountedFloat a, CountedFloat b) { return counted_detail::cmp(a.v < b.v); }
-inline bool operator>(CountedFloat a, CountedFloat b) { return counted_detail::cmp(a.v > b.v); }
-inline bool operator<=(CountedFloat a, CountedFloat b) { return counted_detail::cmp(a.v <= b.v); }
-inline bool operator>=(CountedFloat a, CountedFloat b) { return counted_detail::cmp(a.v >= b.v); }
-inline bool operator==(CountedFloat a, CountedFloat b) { return counted_detail::cmp(a.v == b.v); }
-inline CountedFloat sqrt(CountedFloat a) { return counted_detail::op(std::sqrt(a.v)); }
-inline CountedFloat abs(CountedFloat a) { return counted_detail::op(std::fabs(a.v)); }
+inline CountedFloat operator+(CountedFloat a, CountedFloat b) {
+  return counted_detail::op(a.v + b.v);
+}
+inline CountedFloat operator-(CountedFloat a, CountedFloat b) {
+  return counted_detail::op(a.v - b.v);
+}
+inline CountedFloat operator*(CountedFloat a, CountedFloat b) {
+  return counted_detail::op(a.v * b.v);
+}
+inline CountedFloat operator/(CountedFloat a, CountedFloat b) {
+  return counted_detail::op(a.v / b.v);
+}
+inline CountedFloat operator-(CountedFloat a) {
+  return CountedFloat(-a.v);
+}
+inline bool operator<(CountedFloat a, CountedFloat b) {
+  return counted_detail::cmp(a.v < b.v);
+}
+inline bool operator>(CountedFloat a, CountedFloat b) {
+  return counted_detail::cmp(a.v > b.v);
+}
+inline bool operator<=(CountedFloat a, CountedFloat b) {
+  return counted_detail::cmp(a.v <= b.v);
+}
+inline bool operator>=(CountedFloat a, CountedFloat b) {
+  return counted_detail::cmp(a.v >= b.v);
+}
+inline bool operator==(CountedFloat a, CountedFloat b) {
+  return counted_detail::cmp(a.v == b.v);
+}
+inline CountedFloat sqrt(CountedFloat a) {
+  return counted_detail::op(std::sqrt(a.v));
+}
+inline CountedFloat abs(CountedFloat a) {
+  return counted_detail::op(std::fabs(a.v));
+}
 inline CountedFloat min(CountedFloat a, CountedFloat b) {
   return counted_detail::op(b.v < a.v ? b.v : a.v);
 }
@@ -55,6 +79,8 @@ inline CountedFloat max(CountedFloat a, CountedFloat b) {
   return counted_detail::op(a.v < b.v ? b.v : a.v);
 }
 // Finiteness checks are range checks a hardware unit gets from its exponent bits: free.
-inline bool isfinite(CountedFloat a) { return std::isfinite(a.v); }
+inline bool isfinite(CountedFloat a) {
+  return std::isfinite(a.v);
+}
 
 }  // namespace blursim::models

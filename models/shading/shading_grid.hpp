@@ -19,10 +19,14 @@ struct Cell {
 };
 
 // floor(v / 2) for negative v too.
-inline std::int32_t floor_half(std::int32_t v) { return v >= 0 ? v / 2 : -((1 - v) / 2); }
+inline std::int32_t floor_half(std::int32_t v) {
+  return v >= 0 ? v / 2 : -((1 - v) / 2);
+}
 
 // Lane 0..3 of a cell inside its quad: (x & 1) + 2·(y & 1).
-inline int lane_of(Cell c) { return (c.x & 1) + 2 * (c.y & 1); }
+inline int lane_of(Cell c) {
+  return (c.x & 1) + 2 * (c.y & 1);
+}
 
 inline QuadKey quad_key(std::uint32_t draw, std::uint32_t triangle, Cell c) {
   return QuadKey{draw, triangle, floor_half(c.x), floor_half(c.y)};
@@ -49,7 +53,8 @@ class DsGrid final : public ShadingGrid {
     return Cell{to_cell(x0.x * inv_), to_cell(x0.y * inv_)};
   }
   glm::vec2 cell_center(Cell c) const override {
-    return {(static_cast<float>(c.x) + 0.5f) * spacing_, (static_cast<float>(c.y) + 0.5f) * spacing_};
+    return {(static_cast<float>(c.x) + 0.5f) * spacing_,
+            (static_cast<float>(c.y) + 0.5f) * spacing_};
   }
 
  private:

@@ -27,8 +27,8 @@ struct GridFrameSettings {
 
 // What a grid's per-primitive setup did, for the aas.* statistics and the timed setup unit.
 struct GridSetupReport {
-  bool ran = false;        // a counted per-primitive setup ran (AAS)
-  std::uint64_t ops = 0;   // its arithmetic operations
+  bool ran = false;       // a counted per-primitive setup ran (AAS)
+  std::uint64_t ops = 0;  // its arithmetic operations
   float d_par = 1.0f, d_perp = 1.0f;
   bool anisotropic = false, motion_fallback = false, isotropic_fallback = false;
 };

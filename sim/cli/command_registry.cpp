@@ -20,6 +20,8 @@ bool register_command(std::string name, int order, CommandInstaller install) {
   return true;
 }
 
-const std::vector<CommandEntry>& registered_commands() { return entries(); }
+const std::vector<CommandEntry>& registered_commands() {
+  return entries();
+}
 
 }  // namespace blursim::cli

@@ -29,6 +29,6 @@ const std::vector<CommandEntry>& registered_commands();
 
 #define BLURSIM_CONCAT_INNER(a, b) a##b
 #define BLURSIM_CONCAT(a, b) BLURSIM_CONCAT_INNER(a, b)
-#define BLURSIM_REGISTER_COMMAND(name, order, installer)                   \
+#define BLURSIM_REGISTER_COMMAND(name, order, installer)                          \
   [[maybe_unused]] static const bool BLURSIM_CONCAT(blursim_command_, __LINE__) = \
       ::blursim::cli::register_command(name, order, installer)

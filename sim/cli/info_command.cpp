@@ -49,8 +49,9 @@ void print_keys(const std::string& title, const std::vector<config::KeyInfo>& ke
 
 void install(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "info", "List every configuration key and every statistic (type, default, range, unit, "
-              "meaning)");
+      "info",
+      "List every configuration key and every statistic (type, default, range, unit, "
+      "meaning)");
   auto json = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json, "Print as JSON for machines");
   cmd->callback([json] {

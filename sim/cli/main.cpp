@@ -13,10 +13,11 @@
 // A function-try-block: even building the command line may throw (std::bad_alloc).
 int main(int argc, char** argv) try {
   using blursim::ExitCode;
-  CLI::App app{"blursim: a cycle-level simulator of a GPU raster pipeline with stochastic motion "
-               "and defocus blur.\nExit codes: 0 success, 1 internal error, 2 usage or "
-               "configuration error, 3 bad input data (trace, scene, image).",
-               "blursim"};
+  CLI::App app{
+      "blursim: a cycle-level simulator of a GPU raster pipeline with stochastic motion "
+      "and defocus blur.\nExit codes: 0 success, 1 internal error, 2 usage or "
+      "configuration error, 3 bad input data (trace, scene, image).",
+      "blursim"};
   app.require_subcommand(1);
   app.fallthrough(false);
   for (const auto& entry : blursim::cli::registered_commands()) entry.install(app);
@@ -39,8 +40,9 @@ int main(int argc, char** argv) try {
     std::cerr << "blursim: error: " << e.what() << '\n';
     return static_cast<int>(ExitCode::bad_input);
   } catch (const std::exception& e) {
-    std::cerr << "blursim: internal error: " << e.what()
-              << "\n(this is a bug in blursim; please report it with the command line and config)\n";
+    std::cerr
+        << "blursim: internal error: " << e.what()
+        << "\n(this is a bug in blursim; please report it with the command line and config)\n";
     return static_cast<int>(ExitCode::internal);
   }
   std::fflush(stdout);

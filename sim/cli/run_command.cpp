@@ -148,19 +148,22 @@ void run(const RunArgs& args) {
     std::fprintf(stderr,
                  "blursim: %s done in %.2f s: shading rate %.3f, cache hit rate %.3f, %llu cycles "
                  "(%.4f ms at %.0f MHz), bottleneck %s (%.0f%% busy)\n",
-                 out.string().c_str(), seconds, st.shading.rate.value(), st.shading.cache_hit_rate.value(),
+                 out.string().c_str(), seconds, st.shading.rate.value(),
+                 st.shading.cache_hit_rate.value(),
                  static_cast<unsigned long long>(timed->cycles()), timed->frame_time_ms(),
                  c.timing.clock_mhz, pipeline::timed::stage_name(timed->bottleneck()),
                  100.0 * timed->bottleneck_share());
   } else if (!args.quiet) {
     std::fprintf(stderr, "blursim: %s done in %.2f s: shading rate %.3f, cache hit rate %.3f\n",
-                 out.string().c_str(), seconds, st.shading.rate.value(), st.shading.cache_hit_rate.value());
+                 out.string().c_str(), seconds, st.shading.rate.value(),
+                 st.shading.cache_hit_rate.value());
   }
 }
 
 void install(CLI::App& app) {
-  auto* cmd = app.add_subcommand("run", "Simulate a config: render every frame, write statistics "
-                                        "and images");
+  auto* cmd = app.add_subcommand("run",
+                                 "Simulate a config: render every frame, write statistics "
+                                 "and images");
   auto args = std::make_shared<RunArgs>();
   cmd->add_option("CONFIG", args->config, "The run config YAML (see configs/)")->required();
   cmd->add_option("--set", args->sets, "Override a key: --set key.path=value (repeatable)");

@@ -28,8 +28,7 @@ void install(CLI::App& app) {
   auto args = std::make_shared<BuildArgs>();
   cmd->add_option("SCENE", args->scene, "The scene YAML (traces/scenes/*.yaml)")->required();
   cmd->add_option("--out,-o", args->out, "The trace file to write (.btrace)")->required();
-  cmd->add_option("--set", args->sets,
-                  "Override a scene key: --set camera.width=320 (repeatable)");
+  cmd->add_option("--set", args->sets, "Override a scene key: --set camera.width=320 (repeatable)");
   cmd->add_flag("--no-compress", args->no_compress, "Store chunks uncompressed (no zstd)");
   cmd->callback([args] {
     const auto start = std::chrono::steady_clock::now();

@@ -22,12 +22,12 @@
 
 // `group` is an accessor of the group's struct in the root (BLURSIM_FIELD(timing), or
 // BLURSIM_ROOT for keys of the root itself).
-#define BLURSIM_DECLARE_KEYS(schema, group, LIST)                              \
-  do {                                                                         \
-    auto& blursim_schema_ = (schema);                                          \
+#define BLURSIM_DECLARE_KEYS(schema, group, LIST)                                               \
+  do {                                                                                          \
+    auto& blursim_schema_ = (schema);                                                           \
     using BlursimSchema_ [[maybe_unused]] = std::remove_reference_t<decltype(blursim_schema_)>; \
-    [[maybe_unused]] auto blursim_group_ = group;                              \
-    LIST(BLURSIM_DECLARE_KEY)                                                  \
+    [[maybe_unused]] auto blursim_group_ = group;                                               \
+    LIST(BLURSIM_DECLARE_KEY)                                                                   \
   } while (false)
 #define BLURSIM_ROOT ([](auto& root) -> auto& { return root; })
 
@@ -43,7 +43,6 @@
   blursim_schema_.boolean(key_path, BLURSIM_KEY_ACCESSOR(field), {__VA_ARGS__});
 #define BLURSIM_DECLARE_KEY_path(Type, field, key_path, ...) \
   blursim_schema_.path(key_path, BLURSIM_KEY_ACCESSOR(field), {__VA_ARGS__});
-#define BLURSIM_DECLARE_KEY_choice(Type, field, key_path, ...) \
-  blursim_schema_.choice(key_path, BLURSIM_KEY_ACCESSOR(field),  \
+#define BLURSIM_DECLARE_KEY_choice(Type, field, key_path, ...)  \
+  blursim_schema_.choice(key_path, BLURSIM_KEY_ACCESSOR(field), \
                          typename BlursimSchema_::template ChoiceOptions<Type>{__VA_ARGS__});
-

@@ -19,8 +19,8 @@ namespace blursim::config {
 std::pair<std::string, LocatedNode> parse_override(const std::string& assignment);
 
 // The files named by `include:` in `map` (removed from the map's view by the caller), resolved.
-std::vector<std::pair<std::filesystem::path, SourceLocation>> included_files(
-    const LocatedNode& map, ExitCode code);
+std::vector<std::pair<std::filesystem::path, SourceLocation>> included_files(const LocatedNode& map,
+                                                                             ExitCode code);
 
 // A copy of `map` without its top-level `include` key.
 LocatedNode without_include(const LocatedNode& map);
@@ -59,11 +59,12 @@ Root load_config(const Schema<Root>& schema, const std::filesystem::path& file,
   for (const auto& assignment : overrides) {
     auto [key, value] = parse_override(assignment);
     if (!schema.find(key)) {
-      std::string msg = schema.is_group(key) ? "is a group of keys, not a key"
-                                             : std::string("unknown key");
+      std::string msg =
+          schema.is_group(key) ? "is a group of keys, not a key" : std::string("unknown key");
       if (auto near = closest_key(key, schema.key_paths()))
         msg += "; did you mean `" + *near + "`?";
-      throw ConfigError(ExitCode::usage, value.where, key, msg + " (`blursim info` lists every key)");
+      throw ConfigError(ExitCode::usage, value.where, key,
+                        msg + " (`blursim info` lists every key)");
     }
     flat[key] = value;
   }

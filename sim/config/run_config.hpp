@@ -25,259 +25,274 @@ namespace blursim::config {
 enum class EffectMode { automatic, on, off };
 enum class TimingMode { functional, cycle };
 
-#define BLURSIM_ROOT_KEYS(KEY)                                                                \
-  KEY(path, std::filesystem::path, scene, "scene",                                            \
-      .required = true, .must_exist = true,                                                   \
-      .doc = "the scene to render: a scene YAML (built into a trace on the fly) or a trace "  \
-      "file (.btrace); relative to this config file")                                         \
-  KEY(integer, std::uint64_t, seed, "seed",                                                   \
-      .def = 1, .min = 0, .max = std::numeric_limits<std::int64_t>::max(), .unit = "",        \
-      .doc = "seed of every random choice (sample scrambling, random replacement): the same " \
-      "config and seed give bit-identical results")
+#define BLURSIM_ROOT_KEYS(KEY)                                                             \
+  KEY(path, std::filesystem::path, scene, "scene", .required = true, .must_exist = true,   \
+      .doc =                                                                               \
+          "the scene to render: a scene YAML (built into a trace on the fly) or a trace "  \
+          "file (.btrace); relative to this config file")                                  \
+  KEY(integer, std::uint64_t, seed, "seed", .def = 1, .min = 0,                            \
+      .max = std::numeric_limits<std::int64_t>::max(), .unit = "",                         \
+      .doc =                                                                               \
+          "seed of every random choice (sample scrambling, random replacement): the same " \
+          "config and seed give bit-identical results")
 
-#define BLURSIM_FRAME_KEYS(KEY)                                                            \
-  KEY(integer, std::int64_t, width, "frame.width",                                         \
-      .def = 0, .min = 0, .max = 16384, .unit = "px",                                      \
-      .doc = "viewport width; 0 keeps the scene's (1280 for the bundled scenes). A scene " \
-      "YAML is built at this size; a trace file's viewport is resized (stretched if "      \
-      "the aspect ratio changes)")                                                         \
-  KEY(integer, std::int64_t, height, "frame.height",                                       \
-      .def = 0, .min = 0, .max = 16384, .unit = "px",                                      \
-      .doc = "viewport height; 0 keeps the scene's (720 for the bundled scenes)")          \
-  KEY(integer, std::int64_t, spp, "frame.spp",                                             \
-      .def = 0, .min = 0, .max = 64, .unit = "samples",                                    \
+#define BLURSIM_FRAME_KEYS(KEY)                                                                    \
+  KEY(integer, std::int64_t, width, "frame.width", .def = 0, .min = 0, .max = 16384, .unit = "px", \
+      .doc =                                                                                       \
+          "viewport width; 0 keeps the scene's (1280 for the bundled scenes). A scene "            \
+          "YAML is built at this size; a trace file's viewport is resized (stretched if "          \
+          "the aspect ratio changes)")                                                             \
+  KEY(integer, std::int64_t, height, "frame.height", .def = 0, .min = 0, .max = 16384,             \
+      .unit = "px", .doc = "viewport height; 0 keeps the scene's (720 for the bundled scenes)")    \
+  KEY(integer, std::int64_t, spp, "frame.spp", .def = 0, .min = 0, .max = 64, .unit = "samples",   \
       .doc = "visibility samples per pixel, 1 to 64; 0 keeps the scene's")
 
-#define BLURSIM_EFFECTS_KEYS(KEY)                                                            \
-  KEY(choice, EffectMode, motion, "effects.motion",                                          \
-      .names = effect_mode_names(), .def = "auto",                                           \
-      .doc = "motion blur: auto simulates it only where vertices move (MODEL.md §10), on "   \
-      "forces the general time-dependent path everywhere (for equivalence tests), off "      \
-      "renders every sample at shading.t_ref")                                               \
-  KEY(choice, EffectMode, defocus, "effects.defocus",                                        \
-      .names = effect_mode_names(), .def = "auto",                                           \
-      .doc = "defocus blur: auto simulates it only where the lens radius is > 0, on forces " \
-      "the general lens path, off renders through the lens centre")                          \
-  KEY(real, double, aperture_scale, "effects.aperture_scale",                                \
-      .def = 1.0, .min = 0.0, .max = 16.0, .unit = "1",                                      \
-      .doc = "what-if: multiplies the trace's lens radius, so every circle of confusion "    \
-      "scales with it (0: a pinhole, no defocus is simulated; the focus distance is "        \
-      "kept)")                                                                               \
-  KEY(real, double, shutter_scale, "effects.shutter_scale",                                  \
-      .def = 1.0, .min = 0.0, .max = 16.0, .unit = "1",                                      \
-      .doc = "what-if: scales the shutter interval about its middle, so every vertex's "     \
-      "motion over the frame scales with it (motion is linear in clip space, "               \
-      "MODEL.md §1; 0: the scene frozen at mid-shutter, no motion is simulated)")
+#define BLURSIM_EFFECTS_KEYS(KEY)                                                                  \
+  KEY(choice, EffectMode, motion, "effects.motion", .names = effect_mode_names(), .def = "auto",   \
+      .doc =                                                                                       \
+          "motion blur: auto simulates it only where vertices move (MODEL.md §10), on "           \
+          "forces the general time-dependent path everywhere (for equivalence tests), off "        \
+          "renders every sample at shading.t_ref")                                                 \
+  KEY(choice, EffectMode, defocus, "effects.defocus", .names = effect_mode_names(), .def = "auto", \
+      .doc =                                                                                       \
+          "defocus blur: auto simulates it only where the lens radius is > 0, on forces "          \
+          "the general lens path, off renders through the lens centre")                            \
+  KEY(real, double, aperture_scale, "effects.aperture_scale", .def = 1.0, .min = 0.0, .max = 16.0, \
+      .unit = "1",                                                                                 \
+      .doc =                                                                                       \
+          "what-if: multiplies the trace's lens radius, so every circle of confusion "             \
+          "scales with it (0: a pinhole, no defocus is simulated; the focus distance is "          \
+          "kept)")                                                                                 \
+  KEY(real, double, shutter_scale, "effects.shutter_scale", .def = 1.0, .min = 0.0, .max = 16.0,   \
+      .unit = "1",                                                                                 \
+      .doc =                                                                                       \
+          "what-if: scales the shutter interval about its middle, so every vertex's "              \
+          "motion over the frame scales with it (motion is linear in clip space, "                 \
+          "MODEL.md §1; 0: the scene frozen at mid-shutter, no motion is simulated)")
 
-#define BLURSIM_SAMPLING_KEYS(KEY)                                                             \
-  KEY(choice, models::PatternKind, pattern, "sampling.pattern",                                \
-      .names = names_of(models::pattern_kind_names), .def = "sobol",                           \
-      .doc = "[choice] visibility sample pattern: Owen-scrambled Sobol (low discrepancy in "   \
-      "5D), uniform random, or jittered strata; decorrelated per pixel")                       \
-  KEY(choice, std::optional<traces::ShutterShape>, shutter_shape, "sampling.shutter_shape",    \
-      .names = scene_or(traces::shutter_shape_names), .def = "scene",                          \
-      .doc = "shutter weight S(t): scene takes the trace's own shape and taper (what the "     \
-      "scene YAML's shutter.shape says); box (instant open and close) or tapered_box "         \
-      "(linear ramps of sampling.shutter_taper at each end) override it")                      \
-  KEY(real, double, shutter_taper, "sampling.shutter_taper",                                   \
-      .def = 0.25, .min = 0.0, .max = 0.5, .unit = "shutter",                                  \
-      .doc = "[choice] length of each ramp of the tapered shutter, as a fraction of the "      \
-      "shutter interval")                                                                      \
-  KEY(choice, std::optional<traces::ApertureShape>, aperture_shape, "sampling.aperture_shape", \
-      .names = scene_or(traces::aperture_shape_names), .def = "scene",                         \
-      .doc = "aperture weight A(u,v): scene takes the trace's own shape and taper (the "       \
-      "scene YAML's lens.aperture_shape); disk (uniform) or tapered_disk (weight "             \
-      "falling linearly to 0 over the outer sampling.aperture_taper of the radius) "           \
-      "override it")                                                                           \
-  KEY(real, double, aperture_taper, "sampling.aperture_taper",                                 \
-      .def = 0.25, .min = 0.0, .max = 1.0, .unit = "radius",                                   \
-      .doc = "[choice] width of the fall-off of the tapered disk, as a fraction of the "       \
-      "radius")
+#define BLURSIM_SAMPLING_KEYS(KEY)                                                                \
+  KEY(choice, models::PatternKind, pattern, "sampling.pattern",                                   \
+      .names = names_of(models::pattern_kind_names), .def = "sobol",                              \
+      .doc =                                                                                      \
+          "[choice] visibility sample pattern: Owen-scrambled Sobol (low discrepancy in "         \
+          "5D), uniform random, or jittered strata; decorrelated per pixel")                      \
+  KEY(choice, std::optional<traces::ShutterShape>, shutter_shape, "sampling.shutter_shape",       \
+      .names = scene_or(traces::shutter_shape_names), .def = "scene",                             \
+      .doc =                                                                                      \
+          "shutter weight S(t): scene takes the trace's own shape and taper (what the "           \
+          "scene YAML's shutter.shape says); box (instant open and close) or tapered_box "        \
+          "(linear ramps of sampling.shutter_taper at each end) override it")                     \
+  KEY(real, double, shutter_taper, "sampling.shutter_taper", .def = 0.25, .min = 0.0, .max = 0.5, \
+      .unit = "shutter",                                                                          \
+      .doc =                                                                                      \
+          "[choice] length of each ramp of the tapered shutter, as a fraction of the "            \
+          "shutter interval")                                                                     \
+  KEY(choice, std::optional<traces::ApertureShape>, aperture_shape, "sampling.aperture_shape",    \
+      .names = scene_or(traces::aperture_shape_names), .def = "scene",                            \
+      .doc =                                                                                      \
+          "aperture weight A(u,v): scene takes the trace's own shape and taper (the "             \
+          "scene YAML's lens.aperture_shape); disk (uniform) or tapered_disk (weight "            \
+          "falling linearly to 0 over the outer sampling.aperture_taper of the radius) "          \
+          "override it")                                                                          \
+  KEY(real, double, aperture_taper, "sampling.aperture_taper", .def = 0.25, .min = 0.0,           \
+      .max = 1.0, .unit = "radius",                                                               \
+      .doc =                                                                                      \
+          "[choice] width of the fall-off of the tapered disk, as a fraction of the "             \
+          "radius")
 
-#define BLURSIM_RASTER_KEYS(KEY)                                                              \
-  KEY(integer, std::int64_t, tile_size, "raster.tile_size",                                   \
-      .def = 8, .min = 1, .max = 256, .unit = "px",                                           \
-      .doc = "[choice] side of the square screen tiles the rasterizer walks (a power of "     \
-      "two); cache reuse depends on it")                                                      \
-  KEY(choice, models::TileOrder, traversal, "raster.traversal",                               \
-      .names = names_of(models::tile_order_names), .def = "row_major",                        \
-      .doc = "order of tiles within a triangle's bounds: row by row, or along a Morton "      \
-      "(Z-order) curve")                                                                      \
-  KEY(boolean, bool, tile_bounds, "raster.tile_bounds",                                       \
-      .def = true,                                                                            \
-      .doc = "use per-tile time and lens intervals to skip samples that cannot be covered "   \
-      "(raises raster.ste; never changes coverage)")                                          \
-  KEY(boolean, bool, backface_cull, "raster.backface_cull",                                   \
-      .def = false,                                                                           \
-      .doc = "cull back-facing samples; decided per sample since orientation changes during " \
-      "the shutter (MODEL.md §3)")
+#define BLURSIM_RASTER_KEYS(KEY)                                                            \
+  KEY(integer, std::int64_t, tile_size, "raster.tile_size", .def = 8, .min = 1, .max = 256, \
+      .unit = "px",                                                                         \
+      .doc =                                                                                \
+          "[choice] side of the square screen tiles the rasterizer walks (a power of "      \
+          "two); cache reuse depends on it")                                                \
+  KEY(choice, models::TileOrder, traversal, "raster.traversal",                             \
+      .names = names_of(models::tile_order_names), .def = "row_major",                      \
+      .doc =                                                                                \
+          "order of tiles within a triangle's bounds: row by row, or along a Morton "       \
+          "(Z-order) curve")                                                                \
+  KEY(boolean, bool, tile_bounds, "raster.tile_bounds", .def = true,                        \
+      .doc =                                                                                \
+          "use per-tile time and lens intervals to skip samples that cannot be covered "    \
+          "(raises raster.ste; never changes coverage)")                                    \
+  KEY(boolean, bool, backface_cull, "raster.backface_cull", .def = false,                   \
+      .doc =                                                                                \
+          "cull back-facing samples; decided per sample since orientation changes during "  \
+          "the shutter (MODEL.md §3)")
 
-#define BLURSIM_SHADING_KEYS(KEY)                                                          \
-  KEY(choice, std::string, mode, "shading.mode",                                           \
-      .names = shading_mode_names(), .def = "ds",                                          \
-      .doc = "shading grid: supersample (every covered sample shaded, the reference), ds " \
-      "(decoupled sampling, Ragan-Kelley et al. 2011: 1-px cells) or aas (adaptive "       \
-      "anisotropic shading, Vaidyanathan et al. 2012: per-primitive motion-aligned cells " \
-      "from the blur's frequency bounds, MODEL.md §5); every registered grid is listed")   \
-  KEY(real, double, t_ref, "shading.t_ref",                                                \
-      .def = 0.5, .min = 0.0, .max = 1.0, .unit = "shutter",                               \
-      .doc = "[choice] reference time of the shading space, as a fraction of the shutter") \
-  KEY(real, double, ds_spacing, "shading.ds_spacing",                                      \
-      .def = 1.0, .min = 0.25, .max = 16.0, .unit = "px",                                  \
-      .doc = "[choice] cell size of the DS shading grid (a quad is 2×2 cells)")
+#define BLURSIM_SHADING_KEYS(KEY)                                                                  \
+  KEY(choice, std::string, mode, "shading.mode", .names = shading_mode_names(), .def = "ds",       \
+      .doc =                                                                                       \
+          "shading grid: supersample (every covered sample shaded, the reference), ds "            \
+          "(decoupled sampling, Ragan-Kelley et al. 2011: 1-px cells) or aas (adaptive "           \
+          "anisotropic shading, Vaidyanathan et al. 2012: per-primitive motion-aligned cells "     \
+          "from the blur's frequency bounds, MODEL.md §5); every registered grid is listed")       \
+  KEY(real, double, t_ref, "shading.t_ref", .def = 0.5, .min = 0.0, .max = 1.0, .unit = "shutter", \
+      .doc = "[choice] reference time of the shading space, as a fraction of the shutter")         \
+  KEY(real, double, ds_spacing, "shading.ds_spacing", .def = 1.0, .min = 0.25, .max = 16.0,        \
+      .unit = "px", .doc = "[choice] cell size of the DS shading grid (a quad is 2×2 cells)")
 
-#define BLURSIM_AAS_KEYS(KEY)                                                               \
-  KEY(real, double, epsilon, "aas.epsilon",                                                 \
-      .def = 0.1, .min = 1.0e-3, .max = 0.5, .unit = "1",                                   \
-      .doc = "[choice] spectrum threshold ε: the shutter and aperture bounds f_S, f_A are " \
-      "the frequencies beyond which |Ŝ| and |Â| stay below ε (smaller: finer grids, "       \
-      "less blur of the shading)")                                                          \
-  KEY(real, double, max_spacing, "aas.max_spacing",                                         \
-      .def = 8.0, .min = 1.0, .max = 64.0, .unit = "px",                                    \
-      .doc = "[choice] d_max: the coarsest AAS cell spacing on either axis (spacings are "  \
-      "clamped to [1, d_max] px)")
+#define BLURSIM_AAS_KEYS(KEY)                                                                   \
+  KEY(real, double, epsilon, "aas.epsilon", .def = 0.1, .min = 1.0e-3, .max = 0.5, .unit = "1", \
+      .doc =                                                                                    \
+          "[choice] spectrum threshold ε: the shutter and aperture bounds f_S, f_A are "       \
+          "the frequencies beyond which |Ŝ| and |Â| stay below ε (smaller: finer grids, "    \
+          "less blur of the shading)")                                                          \
+  KEY(real, double, max_spacing, "aas.max_spacing", .def = 8.0, .min = 1.0, .max = 64.0,        \
+      .unit = "px",                                                                             \
+      .doc =                                                                                    \
+          "[choice] d_max: the coarsest AAS cell spacing on either axis (spacings are "         \
+          "clamped to [1, d_max] px)")
 
-#define BLURSIM_CACHE_KEYS(KEY)                                                          \
-  KEY(integer, std::int64_t, capacity_quads, "cache.capacity_quads",                     \
-      .def = 1024, .min = 1, .max = 1048576, .unit = "quads",                            \
-      .doc = "memoization cache capacity per raster unit, in 2×2 shading quads")         \
-  KEY(integer, std::int64_t, ways, "cache.ways",                                         \
-      .def = 0, .min = 0, .max = 1048576, .unit = "ways",                                \
-      .doc = "associativity; 0 = fully associative; otherwise capacity_quads must be a " \
-      "multiple of it")                                                                  \
-  KEY(choice, std::string, policy, "cache.policy",                                       \
-      .names = replacement_policy_names(), .def = "lru",                                 \
-      .doc = "replacement policy per set: LRU, FIFO, seeded random, or tree pseudo-LRU " \
-      "(power-of-two ways); every registered policy is listed")                          \
-  KEY(integer, std::int64_t, raster_units, "cache.raster_units",                         \
-      .def = 1, .min = 1, .max = 64, .unit = "units",                                    \
-      .doc = "raster units, each with its own cache (sort-last); screen tiles of "       \
-      "cache.unit_tile_px are interleaved across them")                                  \
-  KEY(integer, std::int64_t, unit_tile_px, "cache.unit_tile_px",                         \
-      .def = 64, .min = 8, .max = 1024, .unit = "px",                                    \
-      .doc = "side of the screen tiles distributed over the raster units")
+#define BLURSIM_CACHE_KEYS(KEY)                                                                    \
+  KEY(integer, std::int64_t, capacity_quads, "cache.capacity_quads", .def = 1024, .min = 1,        \
+      .max = 1048576, .unit = "quads",                                                             \
+      .doc = "memoization cache capacity per raster unit, in 2×2 shading quads")                   \
+  KEY(integer, std::int64_t, ways, "cache.ways", .def = 0, .min = 0, .max = 1048576,               \
+      .unit = "ways",                                                                              \
+      .doc =                                                                                       \
+          "associativity; 0 = fully associative; otherwise capacity_quads must be a "              \
+          "multiple of it")                                                                        \
+  KEY(choice, std::string, policy, "cache.policy", .names = replacement_policy_names(),            \
+      .def = "lru",                                                                                \
+      .doc =                                                                                       \
+          "replacement policy per set: LRU, FIFO, seeded random, or tree pseudo-LRU "              \
+          "(power-of-two ways); every registered policy is listed")                                \
+  KEY(integer, std::int64_t, raster_units, "cache.raster_units", .def = 1, .min = 1, .max = 64,    \
+      .unit = "units",                                                                             \
+      .doc =                                                                                       \
+          "raster units, each with its own cache (sort-last); screen tiles of "                    \
+          "cache.unit_tile_px are interleaved across them")                                        \
+  KEY(integer, std::int64_t, unit_tile_px, "cache.unit_tile_px", .def = 64, .min = 8, .max = 1024, \
+      .unit = "px", .doc = "side of the screen tiles distributed over the raster units")
 
-#define BLURSIM_RESOLVE_KEYS(KEY)                                                   \
-  KEY(choice, std::string, filter, "resolve.filter",                                \
-      .names = pixel_filter_names(), .def = "box",                                  \
-      .doc = "[choice] pixel reconstruction filter R of the resolve (MODEL.md §7)") \
-  KEY(real, double, radius, "resolve.radius",                                       \
-      .def = 0.5, .min = 0.5, .max = 4.0, .unit = "px",                             \
+#define BLURSIM_RESOLVE_KEYS(KEY)                                                                 \
+  KEY(choice, std::string, filter, "resolve.filter", .names = pixel_filter_names(), .def = "box", \
+      .doc = "[choice] pixel reconstruction filter R of the resolve (MODEL.md §7)")               \
+  KEY(real, double, radius, "resolve.radius", .def = 0.5, .min = 0.5, .max = 4.0, .unit = "px",   \
       .doc = "filter radius; 0.5 with box is the 1-px box of MODEL.md §7")
 
 #define BLURSIM_TIMING_KEYS(KEY)                                                                  \
   KEY(choice, TimingMode, mode, "timing.mode",                                                    \
       .names = {{"functional", TimingMode::functional}, {"cycle", TimingMode::cycle}},            \
       .def = "functional",                                                                        \
-      .doc = "functional: no timed model is built (MODEL.md §10); cycle: the timed model "        \
-      "attaches cycles to the functional pipeline's work, trace-driven, so every "                \
-      "functional statistic and the image are identical in both modes")                           \
-  KEY(real, double, clock_mhz, "timing.clock_mhz",                                                \
-      .def = 1000.0, .min = 1.0, .max = 100000.0, .unit = "MHz",                                  \
+      .doc =                                                                                      \
+          "functional: no timed model is built (MODEL.md §10); cycle: the timed model "          \
+          "attaches cycles to the functional pipeline's work, trace-driven, so every "            \
+          "functional statistic and the image are identical in both modes")                       \
+  KEY(real, double, clock_mhz, "timing.clock_mhz", .def = 1000.0, .min = 1.0, .max = 100000.0,    \
+      .unit = "MHz",                                                                              \
       .doc = "clock of every timed unit (GK104: 1006 MHz); frame_time_ms is at this clock")       \
-  KEY(integer, std::uint32_t, ia_rate, "timing.input_assembler.triangles_per_cycle",              \
-      .def = 1, .min = 1, .max = 64, .unit = "triangles/cycle",                                   \
-      .doc = "input assembler throughput (a Kepler PolyMorph/raster engine: about one "           \
-      "triangle per clock per GPC)")                                                              \
-  KEY(integer, std::uint32_t, setup_cycles, "timing.setup.cycles_per_triangle",                   \
-      .def = 1, .min = 1, .max = 4096, .unit = "cycles",                                          \
-      .doc = "setup cycles of a triangle (edge equations, 5D bounds); a culled triangle "         \
-      "costs one cycle")                                                                          \
-  KEY(integer, std::uint32_t, setup_alu_width, "timing.setup.alu_width",                          \
-      .def = 16, .min = 1, .max = 4096, .unit = "ops/cycle",                                      \
-      .doc = "arithmetic operations per cycle of the setup unit's ALU: a triangle's AAS "         \
-      "setup adds ceil(aas setup ops / alu_width) cycles (aas.setup_ops_per_triangle "            \
-      "is about 250 on the bundled scenes: +16)")                                                 \
-  KEY(integer, std::uint32_t, raster_rate, "timing.rasterizer.sample_tests_per_cycle",            \
-      .def = 32, .min = 1, .max = 4096, .unit = "tests/cycle",                                    \
-      .doc = "coverage tests per cycle of each raster unit (8 px/clock × 4 samples); a tile "     \
-      "costs max(1, ceil(tests / rate)) cycles")                                                  \
-  KEY(integer, std::uint32_t, depth_rate, "timing.depth.samples_per_cycle",                       \
-      .def = 32, .min = 1, .max = 4096, .unit = "samples/cycle",                                  \
-      .doc = "early depth tests per cycle of each raster unit's depth unit (8 ZROPs × 4 "         \
-      "samples); a tile with covered samples costs max(1, ceil(covered / rate))")                 \
-  KEY(integer, std::uint32_t, mapper_rate, "timing.mapper.lookups_per_cycle",                     \
-      .def = 8, .min = 1, .max = 4096, .unit = "lookups/cycle",                                   \
+  KEY(integer, std::uint32_t, ia_rate, "timing.input_assembler.triangles_per_cycle", .def = 1,    \
+      .min = 1, .max = 64, .unit = "triangles/cycle",                                             \
+      .doc =                                                                                      \
+          "input assembler throughput (a Kepler PolyMorph/raster engine: about one "              \
+          "triangle per clock per GPC)")                                                          \
+  KEY(integer, std::uint32_t, setup_cycles, "timing.setup.cycles_per_triangle", .def = 1,         \
+      .min = 1, .max = 4096, .unit = "cycles",                                                    \
+      .doc =                                                                                      \
+          "setup cycles of a triangle (edge equations, 5D bounds); a culled triangle "            \
+          "costs one cycle")                                                                      \
+  KEY(integer, std::uint32_t, setup_alu_width, "timing.setup.alu_width", .def = 16, .min = 1,     \
+      .max = 4096, .unit = "ops/cycle",                                                           \
+      .doc =                                                                                      \
+          "arithmetic operations per cycle of the setup unit's ALU: a triangle's AAS "            \
+          "setup adds ceil(aas setup ops / alu_width) cycles (aas.setup_ops_per_triangle "        \
+          "is about 250 on the bundled scenes: +16)")                                             \
+  KEY(integer, std::uint32_t, raster_rate, "timing.rasterizer.sample_tests_per_cycle", .def = 32, \
+      .min = 1, .max = 4096, .unit = "tests/cycle",                                               \
+      .doc =                                                                                      \
+          "coverage tests per cycle of each raster unit (8 px/clock × 4 samples); a tile "       \
+          "costs max(1, ceil(tests / rate)) cycles")                                              \
+  KEY(integer, std::uint32_t, depth_rate, "timing.depth.samples_per_cycle", .def = 32, .min = 1,  \
+      .max = 4096, .unit = "samples/cycle",                                                       \
+      .doc =                                                                                      \
+          "early depth tests per cycle of each raster unit's depth unit (8 ZROPs × 4 "           \
+          "samples); a tile with covered samples costs max(1, ceil(covered / rate))")             \
+  KEY(integer, std::uint32_t, mapper_rate, "timing.mapper.lookups_per_cycle", .def = 8, .min = 1, \
+      .max = 4096, .unit = "lookups/cycle",                                                       \
       .doc = "shading mapper (memoization cache) lookups per cycle of each raster unit")          \
-  KEY(integer, std::uint32_t, hit_latency, "timing.mapper.hit_latency",                           \
-      .def = 4, .min = 0, .max = 4096, .unit = "cycles",                                          \
-      .doc = "cycles from a hit's lookup, or a shaded quad's return, to its samples leaving "     \
-      "for the ROP")                                                                              \
-  KEY(integer, std::uint32_t, pending_limit, "timing.mapper.pending_limit",                       \
-      .def = 64, .min = 1, .max = 65536, .unit = "quads",                                         \
-      .doc = "pending entries per raster unit: quads sent to the shaders and not yet "            \
-      "filled; at the limit a miss stalls the mapper")                                            \
-  KEY(integer, std::uint32_t, shader_cores, "timing.shader.cores",                                \
-      .def = 12, .min = 1, .max = 4096, .unit = "cores",                                          \
-      .doc = "SIMD cores of the shader array (2 SMX × 6 SIMD32 groups), each shading one "        \
-      "quad at a time")                                                                           \
-  KEY(integer, std::uint32_t, simd_lanes, "timing.shader.simd_lanes",                             \
-      .def = 32, .min = 1, .max = 4096, .unit = "lanes",                                          \
-      .doc = "lanes per core: a quad of `l` lanes (4; 1 in supersample mode) of a material "      \
-      "of alu_ops_per_quad operations per lane occupies its core for ceil(l · "                   \
-      "alu_ops_per_quad / simd_lanes) cycles")                                                    \
-  KEY(integer, std::uint32_t, shader_latency, "timing.shader.latency",                            \
-      .def = 24, .min = 0, .max = 65536, .unit = "cycles",                                        \
-      .doc = "pipeline latency of a quad beyond its issue cycles (operand fetch, texture "        \
-      "round trip, write-back)")                                                                  \
-  KEY(integer, std::uint32_t, quads_in_flight, "timing.shader.quads_in_flight",                   \
-      .def = 256, .min = 1, .max = 65536, .unit = "quads",                                        \
-      .doc = "quads issued to the shader array and not yet complete; at the limit the array "     \
-      "stops issuing")                                                                            \
-  KEY(integer, std::uint32_t, rop_rate, "timing.rop.samples_per_cycle",                           \
-      .def = 16, .min = 1, .max = 4096, .unit = "samples/cycle",                                  \
-      .doc = "colour samples written per cycle by the ROP shared by the raster units (8 "         \
-      "ROPs, two samples each per clock with 4× MSAA compression)")                               \
-  KEY(integer, std::uint32_t, fifo_ia_setup, "timing.fifo.ia_setup",                              \
-      .def = 16, .min = 1, .max = 65536, .unit = "triangles",                                     \
+  KEY(integer, std::uint32_t, hit_latency, "timing.mapper.hit_latency", .def = 4, .min = 0,       \
+      .max = 4096, .unit = "cycles",                                                              \
+      .doc =                                                                                      \
+          "cycles from a hit's lookup, or a shaded quad's return, to its samples leaving "        \
+          "for the ROP")                                                                          \
+  KEY(integer, std::uint32_t, pending_limit, "timing.mapper.pending_limit", .def = 64, .min = 1,  \
+      .max = 65536, .unit = "quads",                                                              \
+      .doc =                                                                                      \
+          "pending entries per raster unit: quads sent to the shaders and not yet "               \
+          "filled; at the limit a miss stalls the mapper")                                        \
+  KEY(integer, std::uint32_t, shader_cores, "timing.shader.cores", .def = 12, .min = 1,           \
+      .max = 4096, .unit = "cores",                                                               \
+      .doc =                                                                                      \
+          "SIMD cores of the shader array (2 SMX × 6 SIMD32 groups), each shading one "          \
+          "quad at a time")                                                                       \
+  KEY(integer, std::uint32_t, simd_lanes, "timing.shader.simd_lanes", .def = 32, .min = 1,        \
+      .max = 4096, .unit = "lanes",                                                               \
+      .doc =                                                                                      \
+          "lanes per core: a quad of `l` lanes (4; 1 in supersample mode) of a material "         \
+          "of alu_ops_per_quad operations per lane occupies its core for ceil(l · "              \
+          "alu_ops_per_quad / simd_lanes) cycles")                                                \
+  KEY(integer, std::uint32_t, shader_latency, "timing.shader.latency", .def = 24, .min = 0,       \
+      .max = 65536, .unit = "cycles",                                                             \
+      .doc =                                                                                      \
+          "pipeline latency of a quad beyond its issue cycles (operand fetch, texture "           \
+          "round trip, write-back)")                                                              \
+  KEY(integer, std::uint32_t, quads_in_flight, "timing.shader.quads_in_flight", .def = 256,       \
+      .min = 1, .max = 65536, .unit = "quads",                                                    \
+      .doc =                                                                                      \
+          "quads issued to the shader array and not yet complete; at the limit the array "        \
+          "stops issuing")                                                                        \
+  KEY(integer, std::uint32_t, rop_rate, "timing.rop.samples_per_cycle", .def = 16, .min = 1,      \
+      .max = 4096, .unit = "samples/cycle",                                                       \
+      .doc =                                                                                      \
+          "colour samples written per cycle by the ROP shared by the raster units (8 "            \
+          "ROPs, two samples each per clock with 4× MSAA compression)")                           \
+  KEY(integer, std::uint32_t, fifo_ia_setup, "timing.fifo.ia_setup", .def = 16, .min = 1,         \
+      .max = 65536, .unit = "triangles",                                                          \
       .doc = "depth of the FIFO from the input assembler to setup")                               \
-  KEY(integer, std::uint32_t, fifo_setup_raster, "timing.fifo.setup_raster",                      \
-      .def = 16, .min = 1, .max = 65536, .unit = "triangles",                                     \
-      .doc = "depth of each FIFO from setup to a raster unit")                                    \
-  KEY(integer, std::uint32_t, fifo_raster_depth, "timing.fifo.raster_depth",                      \
-      .def = 16, .min = 1, .max = 65536, .unit = "tiles",                                         \
+  KEY(integer, std::uint32_t, fifo_setup_raster, "timing.fifo.setup_raster", .def = 16, .min = 1, \
+      .max = 65536, .unit = "triangles", .doc = "depth of each FIFO from setup to a raster unit") \
+  KEY(integer, std::uint32_t, fifo_raster_depth, "timing.fifo.raster_depth", .def = 16, .min = 1, \
+      .max = 65536, .unit = "tiles",                                                              \
       .doc = "depth of each FIFO from a rasterizer to its depth unit")                            \
-  KEY(integer, std::uint32_t, fifo_depth_mapper, "timing.fifo.depth_mapper",                      \
-      .def = 16, .min = 1, .max = 65536, .unit = "tiles",                                         \
+  KEY(integer, std::uint32_t, fifo_depth_mapper, "timing.fifo.depth_mapper", .def = 16, .min = 1, \
+      .max = 65536, .unit = "tiles",                                                              \
       .doc = "depth of each FIFO from a depth unit to its shading mapper")                        \
-  KEY(integer, std::uint32_t, fifo_mapper_shader, "timing.fifo.mapper_shader",                    \
-      .def = 32, .min = 1, .max = 65536, .unit = "quads",                                         \
+  KEY(integer, std::uint32_t, fifo_mapper_shader, "timing.fifo.mapper_shader", .def = 32,         \
+      .min = 1, .max = 65536, .unit = "quads",                                                    \
       .doc = "depth of each FIFO of missed quads from a mapper to the shader array")              \
-  KEY(integer, std::uint32_t, fifo_mapper_rop, "timing.fifo.mapper_rop",                          \
-      .def = 16, .min = 1, .max = 65536, .unit = "batches",                                       \
-      .doc = "depth of each FIFO of hit samples (one batch per mapper cycle) from a mapper "      \
-      "to the ROP")                                                                               \
-  KEY(integer, std::uint32_t, fifo_latency, "timing.fifo.latency",                                \
-      .def = 1, .min = 1, .max = 4096, .unit = "cycles",                                          \
-      .doc = "latency of every FIFO between units")                                               \
-  KEY(boolean, bool, timeline, "timing.timeline",                                                 \
-      .def = false,                                                                               \
-      .doc = "cycle mode: write timeline.json (Chrome trace events, opens in Perfetto or "        \
-      "chrome://tracing): a track per unit with its busy intervals, counters of FIFO "            \
-      "occupancy and cache hit rate, for cycles [timeline_start, timeline_end) and "              \
-      "at most 1,000,000 events")                                                                 \
-  KEY(integer, std::uint64_t, timeline_start, "timing.timeline_start",                            \
-      .def = 0, .min = 0, .max = std::numeric_limits<std::int64_t>::max(), .unit = "cycles",      \
+  KEY(integer, std::uint32_t, fifo_mapper_rop, "timing.fifo.mapper_rop", .def = 16, .min = 1,     \
+      .max = 65536, .unit = "batches",                                                            \
+      .doc =                                                                                      \
+          "depth of each FIFO of hit samples (one batch per mapper cycle) from a mapper "         \
+          "to the ROP")                                                                           \
+  KEY(integer, std::uint32_t, fifo_latency, "timing.fifo.latency", .def = 1, .min = 1,            \
+      .max = 4096, .unit = "cycles", .doc = "latency of every FIFO between units")                \
+  KEY(boolean, bool, timeline, "timing.timeline", .def = false,                                   \
+      .doc =                                                                                      \
+          "cycle mode: write timeline.json (Chrome trace events, opens in Perfetto or "           \
+          "chrome://tracing): a track per unit with its busy intervals, counters of FIFO "        \
+          "occupancy and cache hit rate, for cycles [timeline_start, timeline_end) and "          \
+          "at most 1,000,000 events")                                                             \
+  KEY(integer, std::uint64_t, timeline_start, "timing.timeline_start", .def = 0, .min = 0,        \
+      .max = std::numeric_limits<std::int64_t>::max(), .unit = "cycles",                          \
       .doc = "first cycle of the timeline window")                                                \
-  KEY(integer, std::uint64_t, timeline_end, "timing.timeline_end",                                \
-      .def = 200000, .min = 1, .max = std::numeric_limits<std::int64_t>::max(), .unit = "cycles", \
+  KEY(integer, std::uint64_t, timeline_end, "timing.timeline_end", .def = 200000, .min = 1,       \
+      .max = std::numeric_limits<std::int64_t>::max(), .unit = "cycles",                          \
       .doc = "end (exclusive) of the timeline window")
 
-#define BLURSIM_OUTPUT_KEYS(KEY)                                                               \
-  KEY(boolean, bool, image, "output.image",                                                    \
-      .def = true,                                                                             \
-      .doc = "write image.exr (resolved linear RGB, 32-bit float)")                            \
-  KEY(boolean, bool, heatmap, "output.heatmap",                                                \
-      .def = false,                                                                            \
-      .doc = "write shading_heatmap.exr: shader invocations per pixel")                        \
-  KEY(boolean, bool, sample_count_map, "output.sample_count_map",                              \
-      .def = false,                                                                            \
-      .doc = "write sample_counts.exr: covered samples per pixel")                             \
-  KEY(boolean, bool, cache_trace, "output.cache_trace",                                        \
-      .def = false,                                                                            \
-      .doc = "write cache_trace.csv: one line per cache access (key, set, outcome), in order") \
-  KEY(path, std::filesystem::path, reference_image, "output.reference_image",                  \
-      .required = false, .must_exist = true,                                                   \
+#define BLURSIM_OUTPUT_KEYS(KEY)                                                                 \
+  KEY(boolean, bool, image, "output.image", .def = true,                                         \
+      .doc = "write image.exr (resolved linear RGB, 32-bit float)")                              \
+  KEY(boolean, bool, heatmap, "output.heatmap", .def = false,                                    \
+      .doc = "write shading_heatmap.exr: shader invocations per pixel")                          \
+  KEY(boolean, bool, sample_count_map, "output.sample_count_map", .def = false,                  \
+      .doc = "write sample_counts.exr: covered samples per pixel")                               \
+  KEY(boolean, bool, cache_trace, "output.cache_trace", .def = false,                            \
+      .doc = "write cache_trace.csv: one line per cache access (key, set, outcome), in order")   \
+  KEY(path, std::filesystem::path, reference_image, "output.reference_image", .required = false, \
+      .must_exist = true,                                                                        \
       .doc = "an image.exr to compare with (image.rmse, image.psnr); empty for none")
 
 // The timed model's defaults describe one slice of a 2012-era GPU: a GPC of an NVIDIA GeForce

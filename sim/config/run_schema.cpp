@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <string_view>
 
-#include "sim/config/config_loader.hpp"
-#include "sim/config/run_config.hpp"
 #include "models/cache/replacement_policy.hpp"
 #include "models/resolve/pixel_filter.hpp"
 #include "models/shading/shading_grid_registry.hpp"
+#include "sim/config/config_loader.hpp"
+#include "sim/config/run_config.hpp"
 
 namespace blursim::config {
 namespace {
@@ -82,9 +82,9 @@ Schema<RunConfig> build() {
     if (c.cache.policy == "plru") {
       const std::int64_t ways = c.cache.ways == 0 ? c.cache.capacity_quads : c.cache.ways;
       if ((ways & (ways - 1)) != 0)
-        throw ConfigError(code, where("cache.policy"), "cache.policy",
-                          "tree pseudo-LRU needs a power-of-two number of ways, found " +
-                              std::to_string(ways));
+        throw ConfigError(
+            code, where("cache.policy"), "cache.policy",
+            "tree pseudo-LRU needs a power-of-two number of ways, found " + std::to_string(ways));
     }
     if (c.timing.timeline_end <= c.timing.timeline_start)
       throw ConfigError(code, where("timing.timeline_end"), "timing.timeline_end",
@@ -120,7 +120,9 @@ RunConfig load_run_config(const std::filesystem::path& file,
   return load_config(run_schema(), file, overrides, "config", ExitCode::usage);
 }
 
-RunConfig default_run_config() { return run_schema().defaults(); }
+RunConfig default_run_config() {
+  return run_schema().defaults();
+}
 
 std::string resolved_yaml(const RunConfig& config) {
   YAML::Emitter out;

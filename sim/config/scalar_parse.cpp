@@ -8,7 +8,9 @@
 namespace blursim::config {
 namespace {
 
-bool is_quoted(const YAML::Node& node) { return node.Tag() == "!"; }
+bool is_quoted(const YAML::Node& node) {
+  return node.Tag() == "!";
+}
 
 [[noreturn]] void fail(const LocatedNode& v, const std::string& key_path, ExitCode code,
                        const std::string& expected) {
@@ -31,10 +33,12 @@ SourceLocation location_of(const YAML::Node& node, const std::string& file) {
 std::string describe_found(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null: return "nothing";
+    case YAML::NodeType::Null:
+      return "nothing";
     case YAML::NodeType::Sequence:
       return "a list of " + std::to_string(node.size()) + (node.size() == 1 ? " item" : " items");
-    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Map:
+      return "a map";
     case YAML::NodeType::Scalar:
       if (is_quoted(node)) return "the string \"" + node.Scalar() + "\"";
       return "`" + node.Scalar() + "`";
@@ -54,10 +58,11 @@ bool parse_bool(const LocatedNode& v, const std::string& key_path, ExitCode code
 std::int64_t parse_integer(const LocatedNode& v, const std::string& key_path, std::int64_t min,
                            std::int64_t max, const std::string& unit, ExitCode code) {
   const std::string expected =
-      "an integer" + (min == std::numeric_limits<std::int64_t>::min() &&
-                              max == std::numeric_limits<std::int64_t>::max()
-                          ? std::string()
-                          : " in " + format_range(static_cast<double>(min), static_cast<double>(max))) +
+      "an integer" +
+      (min == std::numeric_limits<std::int64_t>::min() &&
+               max == std::numeric_limits<std::int64_t>::max()
+           ? std::string()
+           : " in " + format_range(static_cast<double>(min), static_cast<double>(max))) +
       unit_suffix(unit);
   if (!v.node.IsScalar() || is_quoted(v.node)) fail(v, key_path, code, expected);
   const std::string& s = v.node.Scalar();
@@ -92,8 +97,7 @@ std::string parse_text(const LocatedNode& v, const std::string& key_path, ExitCo
 
 std::vector<double> parse_vector(const LocatedNode& v, const std::string& key_path,
                                  std::size_t size, const std::string& unit, ExitCode code) {
-  const std::string expected =
-      "a list of " + std::to_string(size) + " numbers" + unit_suffix(unit);
+  const std::string expected = "a list of " + std::to_string(size) + " numbers" + unit_suffix(unit);
   if (!v.node.IsSequence() || v.node.size() != size) fail(v, key_path, code, expected);
   std::vector<double> out(size);
   const double inf = std::numeric_limits<double>::infinity();
@@ -105,8 +109,8 @@ std::vector<double> parse_vector(const LocatedNode& v, const std::string& key_pa
   return out;
 }
 
-std::filesystem::path parse_path(const LocatedNode& v, const std::string& key_path,
-                                 bool must_exist, ExitCode code) {
+std::filesystem::path parse_path(const LocatedNode& v, const std::string& key_path, bool must_exist,
+                                 ExitCode code) {
   if (!v.node.IsScalar() || v.node.Scalar().empty()) fail(v, key_path, code, "a file path");
   std::filesystem::path p(v.node.Scalar());
   if (p.is_relative()) p = v.base_dir / p;
@@ -116,7 +120,8 @@ std::filesystem::path parse_path(const LocatedNode& v, const std::string& key_pa
     throw ConfigError(code, v.where, key_path,
                       "file not found: " + p.string() +
                           " (relative paths are resolved against the folder of the file that "
-                          "names them: " + v.base_dir.string() + ")");
+                          "names them: " +
+                          v.base_dir.string() + ")");
   return p;
 }
 

@@ -38,8 +38,8 @@ std::string parse_text(const LocatedNode& v, const std::string& key_path, ExitCo
 std::vector<double> parse_vector(const LocatedNode& v, const std::string& key_path,
                                  std::size_t size, const std::string& unit, ExitCode code);
 // Relative paths resolve against v.base_dir; the result is absolute and lexically normal.
-std::filesystem::path parse_path(const LocatedNode& v, const std::string& key_path,
-                                 bool must_exist, ExitCode code);
+std::filesystem::path parse_path(const LocatedNode& v, const std::string& key_path, bool must_exist,
+                                 ExitCode code);
 
 // Shortest text that reads back as the same double, always with a '.' or an exponent so it reads
 // back as a real ("1.0", "0.1", "1e+300").

@@ -78,10 +78,14 @@ Schema<InstanceFile> build_instance_schema() {
   s.text("name", BLURSIM_FIELD(name),
          {.def = "", .doc = "prefix of the draw names; empty: the file stem or the shape kind"});
   s.path("gltf", BLURSIM_FIELD(gltf),
-         {.required = false, .must_exist = true,
+         {.required = false,
+          .must_exist = true,
           .doc = "a .gltf or .glb model, relative to the scene file; give this or shape.kind"});
   s.integer("gltf_scene", BLURSIM_FIELD(gltf_scene),
-            {.def = -1, .min = -1, .max = 1 << 20, .unit = "",
+            {.def = -1,
+             .min = -1,
+             .max = 1 << 20,
+             .unit = "",
              .doc = "glTF scene index; -1: the file's default scene"});
   s.text("animation", BLURSIM_FIELD(animation),
          {.def = "none",
@@ -89,14 +93,19 @@ Schema<InstanceFile> build_instance_schema() {
                  "index, or a name"});
   s.choice("shape.kind", BLURSIM_FIELD(shape.kind),
            Schema<InstanceFile>::ChoiceOptions<ShapeChoice>{
-               .names = {{"none", ShapeChoice::none}, {"plane", ShapeChoice::plane},
-                         {"grid", ShapeChoice::grid}, {"sphere", ShapeChoice::sphere},
+               .names = {{"none", ShapeChoice::none},
+                         {"plane", ShapeChoice::plane},
+                         {"grid", ShapeChoice::grid},
+                         {"sphere", ShapeChoice::sphere},
                          {"torus", ShapeChoice::torus}},
                .def = "none",
                .doc = "procedural shape (instead of gltf): plane, grid (N×N quads), UV sphere or "
                       "torus"});
   s.integer("shape.tessellation", BLURSIM_FIELD(shape.tessellation),
-            {.def = 16, .min = 1, .max = 2048, .unit = "segments",
+            {.def = 16,
+             .min = 1,
+             .max = 2048,
+             .unit = "segments",
              .doc = "segments per side (grid), rings (sphere), tube segments (torus); large "
                     "values give micro-triangles"});
   s.vector("shape.size", BLURSIM_FIELD(shape.size),
@@ -104,42 +113,53 @@ Schema<InstanceFile> build_instance_schema() {
   s.real("shape.radius", BLURSIM_FIELD(shape.radius),
          {.def = 0.5, .min = 1e-6, .max = kBig, .unit = "units", .doc = "sphere radius"});
   s.real("shape.major_radius", BLURSIM_FIELD(shape.major_radius),
-         {.def = 0.5, .min = 1e-6, .max = kBig, .unit = "units",
+         {.def = 0.5,
+          .min = 1e-6,
+          .max = kBig,
+          .unit = "units",
           .doc = "torus: distance from its centre to the centre of the tube"});
   s.real("shape.minor_radius", BLURSIM_FIELD(shape.minor_radius),
          {.def = 0.2, .min = 1e-6, .max = kBig, .unit = "units", .doc = "torus: tube radius"});
   s.vector("transform.translation", BLURSIM_FIELD(transform.translation),
            {.def = {0, 0, 0}, .unit = "units", .doc = "position at shutter open"});
   s.vector("transform.rotation", BLURSIM_FIELD(transform.rotation),
-           {.def = {0, 0, 0}, .unit = "degrees",
+           {.def = {0, 0, 0},
+            .unit = "degrees",
             .doc = "Euler angles about world x, then y, then z, at shutter open"});
   s.vector("transform.quaternion", BLURSIM_FIELD(transform.quaternion),
-           {.def = {0, 0, 0, 1}, .unit = "",
+           {.def = {0, 0, 0, 1},
+            .unit = "",
             .doc = "rotation as a quaternion (x, y, z, w); wins over transform.rotation"});
   s.vector("transform.scale", BLURSIM_FIELD(transform.scale),
            {.def = {1, 1, 1}, .unit = "", .doc = "scale along x, y, z"});
-  s.vector("velocity", BLURSIM_FIELD(velocity),
-           {.def = {0, 0, 0}, .unit = "units/s",
-            .doc = "linear velocity added to any glTF animation"});
-  s.vector("angular_velocity.axis", BLURSIM_FIELD(angular_velocity.axis),
-           {.def = {0, 1, 0}, .unit = "", .doc = "world axis of the spin, through the instance origin"});
+  s.vector(
+      "velocity", BLURSIM_FIELD(velocity),
+      {.def = {0, 0, 0}, .unit = "units/s", .doc = "linear velocity added to any glTF animation"});
+  s.vector(
+      "angular_velocity.axis", BLURSIM_FIELD(angular_velocity.axis),
+      {.def = {0, 1, 0}, .unit = "", .doc = "world axis of the spin, through the instance origin"});
   s.real("angular_velocity.degrees_per_second", BLURSIM_FIELD(angular_velocity.degrees_per_second),
          {.def = 0.0, .min = -kBig, .max = kBig, .unit = "degrees/s", .doc = "spin rate"});
   s.choice("material.shader", BLURSIM_FIELD(material.shader),
            Schema<InstanceFile>::ChoiceOptions<ShaderKind>{
-               .names = {{"unlit", ShaderKind::unlit}, {"lambert", ShaderKind::lambert},
+               .names = {{"unlit", ShaderKind::unlit},
+                         {"lambert", ShaderKind::lambert},
                          {"pattern", ShaderKind::pattern}},
                .def = "lambert",
                .doc = "shader: unlit, lambert (directional light), or pattern (procedural "
                       "high-frequency stripes with a known box-filtered value)"});
   s.vector("material.base_color", BLURSIM_FIELD(material.base_color),
-           {.def = {0.8, 0.8, 0.8, 1.0}, .unit = "linear RGBA",
+           {.def = {0.8, 0.8, 0.8, 1.0},
+            .unit = "linear RGBA",
             .doc = "base colour of procedural shapes and of glTF primitives without a material"});
-  s.real("material.pattern_frequency", BLURSIM_FIELD(material.pattern_frequency),
-         {.def = 8.0, .min = 0.0, .max = 1e6, .unit = "cycles/uv",
-          .doc = "pattern shader frequency"});
+  s.real(
+      "material.pattern_frequency", BLURSIM_FIELD(material.pattern_frequency),
+      {.def = 8.0, .min = 0.0, .max = 1e6, .unit = "cycles/uv", .doc = "pattern shader frequency"});
   s.integer("material.alu_ops_per_quad", BLURSIM_FIELD(material.alu_ops_per_quad),
-            {.def = 64, .min = 1, .max = 1 << 20, .unit = "ops",
+            {.def = 64,
+             .min = 1,
+             .max = 1 << 20,
+             .unit = "ops",
              .doc = "shading cost per quad, for the shader-array timing model"});
   s.boolean("material.override_gltf", BLURSIM_FIELD(material.override_gltf),
             {.def = false, .doc = "give every glTF primitive this material"});
@@ -166,7 +186,8 @@ const Schema<InstanceFile>& instance_schema() {
 
 Schema<SceneFile> build_scene_schema() {
   Schema<SceneFile> s;
-  s.text("description", BLURSIM_FIELD(description), {.def = "", .doc = "free text about the scene"});
+  s.text("description", BLURSIM_FIELD(description),
+         {.def = "", .doc = "free text about the scene"});
   s.records("instances", BLURSIM_FIELD(instances), instance_schema(),
             "the objects of the scene: glTF models or procedural shapes, each with a transform "
             "and motion");
@@ -178,9 +199,11 @@ Schema<SceneFile> build_scene_schema() {
            {.def = {0, 0, 0}, .unit = "units", .doc = "eye position at shutter close"});
   s.vector("camera.target_close", BLURSIM_FIELD(camera.target_close),
            {.def = {0, 0, 0}, .unit = "units", .doc = "point looked at, at shutter close"});
-  s.vector("camera.up", BLURSIM_FIELD(camera.up), {.def = {0, 1, 0}, .unit = "", .doc = "up vector"});
-  s.real("camera.fov_degrees", BLURSIM_FIELD(camera.fov_degrees),
-         {.def = 45.0, .min = 1.0, .max = 170.0, .unit = "degrees", .doc = "vertical field of view"});
+  s.vector("camera.up", BLURSIM_FIELD(camera.up),
+           {.def = {0, 1, 0}, .unit = "", .doc = "up vector"});
+  s.real(
+      "camera.fov_degrees", BLURSIM_FIELD(camera.fov_degrees),
+      {.def = 45.0, .min = 1.0, .max = 170.0, .unit = "degrees", .doc = "vertical field of view"});
   s.real("camera.near", BLURSIM_FIELD(camera.near),
          {.def = 0.1, .min = 1e-6, .max = kBig, .unit = "units", .doc = "near plane (view depth)"});
   s.integer("camera.width", BLURSIM_FIELD(camera.width),
@@ -190,33 +213,52 @@ Schema<SceneFile> build_scene_schema() {
   s.integer("camera.spp", BLURSIM_FIELD(camera.spp),
             {.def = 16, .min = 1, .max = 64, .unit = "samples", .doc = "samples per pixel"});
   s.integer("camera.gltf.instance", BLURSIM_FIELD(camera.gltf.instance),
-            {.def = -1, .min = -1, .max = 1 << 20, .unit = "",
+            {.def = -1,
+             .min = -1,
+             .max = 1 << 20,
+             .unit = "",
              .doc = "use a glTF camera of this instance (index into instances); -1: the camera "
                     "keys above"});
-  s.integer("camera.gltf.camera", BLURSIM_FIELD(camera.gltf.camera),
-            {.def = 0, .min = 0, .max = 1 << 20, .unit = "", .doc = "index into the file's cameras"});
+  s.integer(
+      "camera.gltf.camera", BLURSIM_FIELD(camera.gltf.camera),
+      {.def = 0, .min = 0, .max = 1 << 20, .unit = "", .doc = "index into the file's cameras"});
   s.real("lens.aperture_radius", BLURSIM_FIELD(lens.aperture_radius),
-         {.def = 0.0, .min = 0.0, .max = kBig, .unit = "units",
+         {.def = 0.0,
+          .min = 0.0,
+          .max = kBig,
+          .unit = "units",
           .doc = "thin-lens aperture radius; 0: from focal_length and f_number, or a pinhole"});
   s.real("lens.focal_length", BLURSIM_FIELD(lens.focal_length),
-         {.def = 0.0, .min = 0.0, .max = kBig, .unit = "units",
+         {.def = 0.0,
+          .min = 0.0,
+          .max = kBig,
+          .unit = "units",
           .doc = "focal length (0.05 = 50 mm in metres); radius = focal_length / (2 f_number)"});
   s.real("lens.f_number", BLURSIM_FIELD(lens.f_number),
          {.def = 0.0, .min = 0.0, .max = 1e4, .unit = "", .doc = "f-number N"});
   s.real("lens.focus_distance", BLURSIM_FIELD(lens.focus_distance),
-         {.def = 0.0, .min = 0.0, .max = kBig, .unit = "units",
+         {.def = 0.0,
+          .min = 0.0,
+          .max = kBig,
+          .unit = "units",
           .doc = "view depth in focus; 0: the distance from the camera to its target"});
-  s.choice("lens.aperture_shape", BLURSIM_FIELD(lens.aperture_shape),
-           Schema<SceneFile>::ChoiceOptions<ApertureShape>{
-               .names = {{"disk", ApertureShape::disk}, {"tapered_disk", ApertureShape::tapered_disk}},
-               .def = "disk",
-               .doc = "aperture weight shape recorded in the trace"});
-  s.real("lens.aperture_taper", BLURSIM_FIELD(lens.aperture_taper),
-         {.def = 0.0, .min = 0.0, .max = 1.0, .unit = "radius", .doc = "tapered disk fall-off width"});
-  s.real("shutter.open", BLURSIM_FIELD(shutter.open),
-         {.def = 0.0, .min = -kBig, .max = kBig, .unit = "s", .doc = "shutter open, animation clock"});
+  s.choice(
+      "lens.aperture_shape", BLURSIM_FIELD(lens.aperture_shape),
+      Schema<SceneFile>::ChoiceOptions<ApertureShape>{
+          .names = {{"disk", ApertureShape::disk}, {"tapered_disk", ApertureShape::tapered_disk}},
+          .def = "disk",
+          .doc = "aperture weight shape recorded in the trace"});
+  s.real(
+      "lens.aperture_taper", BLURSIM_FIELD(lens.aperture_taper),
+      {.def = 0.0, .min = 0.0, .max = 1.0, .unit = "radius", .doc = "tapered disk fall-off width"});
+  s.real(
+      "shutter.open", BLURSIM_FIELD(shutter.open),
+      {.def = 0.0, .min = -kBig, .max = kBig, .unit = "s", .doc = "shutter open, animation clock"});
   s.real("shutter.close", BLURSIM_FIELD(shutter.close),
-         {.def = 1.0 / 48.0, .min = -kBig, .max = kBig, .unit = "s",
+         {.def = 1.0 / 48.0,
+          .min = -kBig,
+          .max = kBig,
+          .unit = "s",
           .doc = "shutter close (default: a 180° shutter at 24 frames per second)"});
   s.choice("shutter.shape", BLURSIM_FIELD(shutter.shape),
            Schema<SceneFile>::ChoiceOptions<ShutterShape>{
@@ -242,7 +284,8 @@ Schema<SceneFile> build_scene_schema() {
       throw ConfigError(code, where("shutter.close"), "shutter.close",
                         "the shutter closes before it opens");
     if (f.instances.empty())
-      throw ConfigError(code, where("instances"), "instances", "a scene needs at least one instance");
+      throw ConfigError(code, where("instances"), "instances",
+                        "a scene needs at least one instance");
     if (f.camera.gltf.instance >= static_cast<std::int64_t>(f.instances.size()))
       throw ConfigError(code, where("camera.gltf.instance"), "camera.gltf.instance",
                         "there are only " + std::to_string(f.instances.size()) + " instances");

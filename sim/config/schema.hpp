@@ -14,13 +14,13 @@
 #include <limits>
 #include <map>
 #include <optional>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include "sim/config/scalar_parse.hpp"
 #include "sim/config/suggest.hpp"
@@ -100,7 +100,9 @@ class Schema {
     Key k = base(std::move(path), ValueType::integer, o.unit, o.doc);
     k.info.default_text = std::to_string(o.def);
     k.info.range_text = format_range(static_cast<double>(o.min), static_cast<double>(o.max));
-    k.set_default = [acc, o](Root& r) { acc(r) = static_cast<std::remove_reference_t<decltype(acc(r))>>(o.def); };
+    k.set_default = [acc, o](Root& r) {
+      acc(r) = static_cast<std::remove_reference_t<decltype(acc(r))>>(o.def);
+    };
     k.parse = [acc, o, p = k.info.path](Root& r, const LocatedNode& v, ExitCode code) {
       acc(r) = static_cast<std::remove_reference_t<decltype(acc(r))>>(
           parse_integer(v, p, o.min, o.max, o.unit, code));
@@ -123,9 +125,7 @@ class Schema {
     k.parse = [acc, o, p = k.info.path](Root& r, const LocatedNode& v, ExitCode code) {
       acc(r) = parse_real(v, p, o.min, o.max, o.unit, code);
     };
-    k.emit = [acc](const Root& r, YAML::Emitter& out) {
-      out << format_real(acc(r));
-    };
+    k.emit = [acc](const Root& r, YAML::Emitter& out) { out << format_real(acc(r)); };
     k.json = [acc](const Root& r) { return nlohmann::ordered_json(acc(r)); };
     add(std::move(k));
   }
@@ -139,9 +139,7 @@ class Schema {
     k.parse = [acc, p = k.info.path](Root& r, const LocatedNode& v, ExitCode code) {
       acc(r) = parse_bool(v, p, code);
     };
-    k.emit = [acc](const Root& r, YAML::Emitter& out) {
-      out << (acc(r) ? "true" : "false");
-    };
+    k.emit = [acc](const Root& r, YAML::Emitter& out) { out << (acc(r) ? "true" : "false"); };
     k.json = [acc](const Root& r) { return nlohmann::ordered_json(acc(r)); };
     add(std::move(k));
   }
@@ -154,9 +152,7 @@ class Schema {
     k.parse = [acc, p = k.info.path](Root& r, const LocatedNode& v, ExitCode code) {
       acc(r) = parse_text(v, p, code);
     };
-    k.emit = [acc](const Root& r, YAML::Emitter& out) {
-      out << YAML::DoubleQuoted << acc(r);
-    };
+    k.emit = [acc](const Root& r, YAML::Emitter& out) { out << YAML::DoubleQuoted << acc(r); };
     k.json = [acc](const Root& r) { return nlohmann::ordered_json(acc(r)); };
     add(std::move(k));
   }
@@ -175,9 +171,7 @@ class Schema {
     k.emit = [acc](const Root& r, YAML::Emitter& out) {
       out << YAML::DoubleQuoted << acc(r).string();
     };
-    k.json = [acc](const Root& r) {
-      return nlohmann::ordered_json(acc(r).string());
-    };
+    k.json = [acc](const Root& r) { return nlohmann::ordered_json(acc(r).string()); };
     add(std::move(k));
   }
 
@@ -190,8 +184,10 @@ class Schema {
     if (optional) k.info.doc += " (null: not given)";
     k.accepts_null = optional;
     k.set_default = [acc, o](Root& r) {
-      if constexpr (optional) acc(r).reset();
-      else assign_vector(acc(r), o.def);
+      if constexpr (optional)
+        acc(r).reset();
+      else
+        assign_vector(acc(r), o.def);
     };
     k.parse = [acc, o, p = k.info.path](Root& r, const LocatedNode& v, ExitCode code) {
       if constexpr (optional) {
@@ -236,7 +232,7 @@ class Schema {
     E def_value = lookup_choice(o.names, o.def);
     k.set_default = [acc, def_value](Root& r) { acc(r) = def_value; };
     k.parse = [acc, o, p = k.info.path, allowed = k.info.allowed](Root& r, const LocatedNode& v,
-                                                                   ExitCode code) {
+                                                                  ExitCode code) {
       const std::string s = v.node.IsScalar() ? v.node.Scalar() : std::string();
       for (const auto& [name, value] : o.names)
         if (v.node.IsScalar() && name == s) {
@@ -247,9 +243,7 @@ class Schema {
       if (auto near = closest_key(s, allowed)) msg += "; did you mean `" + *near + "`?";
       throw ConfigError(code, v.where, p, msg);
     };
-    k.emit = [acc, o](const Root& r, YAML::Emitter& out) {
-      out << choice_name(o.names, acc(r));
-    };
+    k.emit = [acc, o](const Root& r, YAML::Emitter& out) { out << choice_name(o.names, acc(r)); };
     k.json = [acc, o](const Root& r) {
       return nlohmann::ordered_json(choice_name(o.names, acc(r)));
     };
@@ -264,7 +258,8 @@ class Schema {
     k.set_default = [acc](Root& r) { acc(r).clear(); };
     k.parse = [acc, &sub, p = k.info.path](Root& r, const LocatedNode& v, ExitCode code) {
       if (!v.node.IsSequence())
-        throw ConfigError(code, v.where, p, "expected a list of maps, found " + describe_found(v.node));
+        throw ConfigError(code, v.where, p,
+                          "expected a list of maps, found " + describe_found(v.node));
       auto& list = acc(r);
       list.clear();
       for (std::size_t i = 0; i < v.node.size(); ++i) {
@@ -347,8 +342,7 @@ class Schema {
                             "no value given; expected " + expected_text(k.info));
         k.parse(r, it->second, code);
       } else if (k.info.required) {
-        throw ConfigError(code, origin, shown + k.info.path,
-                          "missing required key: " + k.info.doc);
+        throw ConfigError(code, origin, shown + k.info.path, "missing required key: " + k.info.doc);
       }
     }
     for (const auto& c : checks_) c(r, flat, code);
@@ -420,7 +414,8 @@ class Schema {
   }
   void add(Key k) {
     if (find(k.info.path) || is_group(k.info.path))
-      throw InternalError("config key `" + k.info.path + "` declared twice or clashes with a group");
+      throw InternalError("config key `" + k.info.path +
+                          "` declared twice or clashes with a group");
     keys_.push_back(std::move(k));
   }
 
@@ -432,13 +427,13 @@ class Schema {
   template <class T>
   static void assign_vector(T& dst, const std::vector<double>& src) {
     using V = std::remove_reference_t<decltype(dst[0])>;
-    for (std::size_t i = 0; i < src.size(); ++i)
-      dst[static_cast<int>(i)] = static_cast<V>(src[i]);
+    for (std::size_t i = 0; i < src.size(); ++i) dst[static_cast<int>(i)] = static_cast<V>(src[i]);
   }
   template <class T>
   static void emit_vector(const T& v, std::size_t n, YAML::Emitter& out) {
     out << YAML::Flow << YAML::BeginSeq;
-    for (std::size_t i = 0; i < n; ++i) out << format_real(static_cast<double>(v[static_cast<int>(i)]));
+    for (std::size_t i = 0; i < n; ++i)
+      out << format_real(static_cast<double>(v[static_cast<int>(i)]));
     out << YAML::EndSeq;
   }
   template <class T>
@@ -453,7 +448,8 @@ class Schema {
     return s + "]";
   }
   template <class E>
-  static E lookup_choice(const std::vector<std::pair<std::string, E>>& names, const std::string& n) {
+  static E lookup_choice(const std::vector<std::pair<std::string, E>>& names,
+                         const std::string& n) {
     for (const auto& [name, value] : names)
       if (name == n) return value;
     throw InternalError("default `" + n + "` is not one of the allowed values");

@@ -10,8 +10,9 @@ LocatedNode read_yaml_map(const std::filesystem::path& file, const char* what, E
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw ConfigError(code, {name}, "",
-                      std::string(what) + " file not found (check the path; relative paths are "
-                                          "relative to the current folder or to the including file)");
+                      std::string(what) +
+                          " file not found (check the path; relative paths are "
+                          "relative to the current folder or to the including file)");
   std::ifstream in(file, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();

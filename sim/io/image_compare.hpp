@@ -13,7 +13,8 @@ struct ImageError {
 };
 
 // Throws InputError (naming `reference_name`) when the sizes differ or a channel is missing.
-ImageError compare_rgb(const Image& image, const Image& reference, const std::string& reference_name);
+ImageError compare_rgb(const Image& image, const Image& reference,
+                       const std::string& reference_name);
 
 // Per-pixel error: one channel "error" = √(mean over R, G, B of the squared difference), so the
 // mean of its squares is the MSE of compare_rgb. Same checks and errors as compare_rgb.

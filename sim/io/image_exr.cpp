@@ -80,10 +80,10 @@ Image read_exr(const std::filesystem::path& file) {
     for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it) {
       auto& plane = image.add_channel(it.name());
       // Slices are addressed by absolute pixel coordinates: offset the base by the window origin.
-      char* base = reinterpret_cast<char*>(plane.data()) -
-                   (static_cast<std::ptrdiff_t>(window.min.x) +
-                    static_cast<std::ptrdiff_t>(window.min.y) * w) *
-                       static_cast<std::ptrdiff_t>(sizeof(float));
+      char* base =
+          reinterpret_cast<char*>(plane.data()) - (static_cast<std::ptrdiff_t>(window.min.x) +
+                                                   static_cast<std::ptrdiff_t>(window.min.y) * w) *
+                                                      static_cast<std::ptrdiff_t>(sizeof(float));
       frame.insert(it.name(), Imf::Slice(Imf::FLOAT, base, sizeof(float),
                                          sizeof(float) * static_cast<std::size_t>(w)));
     }

@@ -14,18 +14,24 @@ nlohmann::ordered_json number(double v) {
   return v;
 }
 
-std::string csv_number(double v) { return std::isfinite(v) ? config::format_real(v) : ""; }
+std::string csv_number(double v) {
+  return std::isfinite(v) ? config::format_real(v) : "";
+}
 
 nlohmann::ordered_json distribution_json(const stats::Distribution& d) {
-  return {{"count", d.count()}, {"sum", number(d.sum())},   {"mean", number(d.mean())},
+  return {{"count", d.count()},     {"sum", number(d.sum())}, {"mean", number(d.mean())},
           {"min", number(d.min())}, {"max", number(d.max())}, {"stddev", number(d.stddev())}};
 }
 
 nlohmann::ordered_json provenance_json(const Provenance& p) {
-  return {{"blursim_version", p.blursim_version}, {"git_revision", p.git_revision},
-          {"config_hash", p.config_hash},         {"seed", p.seed},
-          {"host", p.host},                       {"started_utc", p.started_utc},
-          {"wall_seconds", number(p.wall_seconds)}, {"peak_rss_bytes", p.peak_rss_bytes}};
+  return {{"blursim_version", p.blursim_version},
+          {"git_revision", p.git_revision},
+          {"config_hash", p.config_hash},
+          {"seed", p.seed},
+          {"host", p.host},
+          {"started_utc", p.started_utc},
+          {"wall_seconds", number(p.wall_seconds)},
+          {"peak_rss_bytes", p.peak_rss_bytes}};
 }
 
 // The node of a dotted name inside `root`, creating groups on the way.
@@ -55,17 +61,27 @@ nlohmann::ordered_json stats_json(const stats::Registry& registry, const Provena
   for (const auto& d : registry.descriptors()) {
     auto& node = slot(tree, d.name);
     switch (d.kind) {
-      case stats::Kind::counter: node = registry.get_counter(d.name).value(); break;
-      case stats::Kind::value: node = number(registry.get_value(d.name).value()); break;
+      case stats::Kind::counter:
+        node = registry.get_counter(d.name).value();
+        break;
+      case stats::Kind::value:
+        node = number(registry.get_value(d.name).value());
+        break;
       case stats::Kind::distribution:
         node = distribution_json(registry.get_distribution(d.name));
         break;
       case stats::Kind::histogram: {
         const auto& h = registry.get_histogram(d.name);
         const auto& s = h.summary();
-        node = {{"lo", h.lo()},          {"hi", h.hi()},          {"buckets", h.buckets()},
-                {"underflow", h.underflow()}, {"overflow", h.overflow()}, {"count", s.count()},
-                {"mean", number(s.mean())}, {"min", number(s.min())}, {"max", number(s.max())}};
+        node = {{"lo", h.lo()},
+                {"hi", h.hi()},
+                {"buckets", h.buckets()},
+                {"underflow", h.underflow()},
+                {"overflow", h.overflow()},
+                {"count", s.count()},
+                {"mean", number(s.mean())},
+                {"min", number(s.min())},
+                {"max", number(s.max())}};
         break;
       }
     }
@@ -104,7 +120,9 @@ std::vector<std::pair<std::string, std::string>> stats_columns(const stats::Regi
         cols.emplace_back(d.name + ".stddev", csv_number(dist.stddev()));
         break;
       }
-      case stats::Kind::histogram: summary(d.name, registry.get_histogram(d.name).summary()); break;
+      case stats::Kind::histogram:
+        summary(d.name, registry.get_histogram(d.name).summary());
+        break;
     }
   }
   return cols;
@@ -121,7 +139,9 @@ void write_file_atomically(const std::filesystem::path& file, const std::string&
   }
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
-  if (ec) throw InputError("cannot rename " + tmp.string() + " to " + file.string() + ": " + ec.message());
+  if (ec)
+    throw InputError("cannot rename " + tmp.string() + " to " + file.string() + ": " +
+                     ec.message());
 }
 
 void write_stats_json(const std::filesystem::path& file, const stats::Registry& registry,

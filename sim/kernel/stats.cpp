@@ -9,10 +9,14 @@ namespace blursim::stats {
 
 const char* kind_name(Kind kind) {
   switch (kind) {
-    case Kind::counter: return "counter";
-    case Kind::value: return "value";
-    case Kind::distribution: return "distribution";
-    case Kind::histogram: return "histogram";
+    case Kind::counter:
+      return "counter";
+    case Kind::value:
+      return "value";
+    case Kind::distribution:
+      return "distribution";
+    case Kind::histogram:
+      return "histogram";
   }
   return "unknown";
 }
@@ -74,7 +78,8 @@ void Registry::declare(std::string name, Kind kind, std::string unit, std::strin
 }
 
 Counter& Registry::counter(std::string name, std::string unit, std::string description) {
-  declare(std::move(name), Kind::counter, std::move(unit), std::move(description), counters_.size());
+  declare(std::move(name), Kind::counter, std::move(unit), std::move(description),
+          counters_.size());
   return counters_.emplace_back();
 }
 
@@ -101,8 +106,8 @@ const Registry::Slot& Registry::find(std::string_view name, Kind kind) const {
   auto it = index_.find(name);
   if (it == index_.end()) throw InternalError("no statistic named '" + std::string(name) + "'");
   if (it->second.kind != kind)
-    throw InternalError("statistic '" + std::string(name) + "' is a " +
-                        kind_name(it->second.kind) + ", not a " + kind_name(kind));
+    throw InternalError("statistic '" + std::string(name) + "' is a " + kind_name(it->second.kind) +
+                        ", not a " + kind_name(kind));
   return it->second;
 }
 

@@ -103,7 +103,8 @@ class Registry {
   const std::vector<Descriptor>& descriptors() const { return descriptors_; }
   bool contains(std::string_view name) const { return index_.count(std::string(name)) != 0; }
 
-  // Look-ups by name for readers (tests, writers); throw InternalError if absent or of another kind.
+  // Look-ups by name for readers (tests, writers); throw InternalError if absent or of another
+  // kind.
   const Counter& get_counter(std::string_view name) const;
   const Value& get_value(std::string_view name) const;
   const Distribution& get_distribution(std::string_view name) const;

@@ -79,8 +79,8 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
   mapper.end_frame();
   if (observer) observer->frame_done();
   if (mapper.supersample())  // one invocation per sample
-    stats.shading.quads_shaded.add(
-        (stats.shading.invocations.value() - invocations_before + 3) / 4);
+    stats.shading.quads_shaded.add((stats.shading.invocations.value() - invocations_before + 3) /
+                                   4);
   return resolve(config, frame, buffers);
 }
 

@@ -18,8 +18,8 @@
 namespace blursim::pipeline {
 
 struct FrameImages {
-  io::Image image;        // R, G, B (linear)
-  io::Image heatmap;      // "invocations": shader invocations attributed to the pixel that missed
+  io::Image image;          // R, G, B (linear)
+  io::Image heatmap;        // "invocations": shader invocations attributed to the pixel that missed
   io::Image sample_counts;  // "samples": covered samples per pixel
 };
 

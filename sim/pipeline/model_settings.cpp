@@ -21,8 +21,8 @@ models::PatternSettings pattern_settings(const config::RunConfig& c, const trace
   p.seed = c.seed;
   p.spp = spp;
   p.shutter = c.sampling.shutter_shape.value_or(f.shutter.shape);
-  p.shutter_taper = c.sampling.shutter_shape ? static_cast<float>(c.sampling.shutter_taper)
-                                             : f.shutter.taper;
+  p.shutter_taper =
+      c.sampling.shutter_shape ? static_cast<float>(c.sampling.shutter_taper) : f.shutter.taper;
   p.aperture = c.sampling.aperture_shape.value_or(f.shutter.aperture_shape);
   p.aperture_taper = c.sampling.aperture_shape ? static_cast<float>(c.sampling.aperture_taper)
                                                : f.shutter.aperture_taper;

@@ -17,18 +17,23 @@ RasterStats::RasterStats(stats::Registry& r)
                                   "coincident vertices at both shutter ends (zero area always)")),
       tiles(r.counter("raster.tiles", "tiles", "screen tiles visited by the traversal")),
       sample_tests(r.counter("raster.sample_tests", "tests", "coverage tests of samples")),
-      samples_skipped(r.counter("raster.samples_skipped", "samples",
-                                "samples skipped untested by the per-tile time and lens intervals")),
+      samples_skipped(
+          r.counter("raster.samples_skipped", "samples",
+                    "samples skipped untested by the per-tile time and lens intervals")),
       samples_covered(r.counter("raster.samples_covered", "samples", "coverage tests that hit")),
-      samples_backfacing(r.counter("raster.samples_backfacing", "samples",
-                                   "covered samples culled as back-facing (per-sample orientation)")),
-      tests_2d(r.counter("raster.tests_by_path.2d", "tests", "tests of static, in-focus triangles")),
+      samples_backfacing(
+          r.counter("raster.samples_backfacing", "samples",
+                    "covered samples culled as back-facing (per-sample orientation)")),
+      tests_2d(
+          r.counter("raster.tests_by_path.2d", "tests", "tests of static, in-focus triangles")),
       tests_time(r.counter("raster.tests_by_path.time", "tests", "tests with motion only")),
       tests_lens(r.counter("raster.tests_by_path.lens", "tests", "tests with defocus only")),
       tests_5d(r.counter("raster.tests_by_path.5d", "tests", "tests with motion and defocus")),
       ste(r.value("raster.ste", "1", "sample test efficiency: samples_covered / sample_tests")),
-      depth_passed(r.counter("depth.passed", "samples", "covered samples nearer than the depth buffer")),
-      depth_failed(r.counter("depth.failed", "samples", "covered samples failing the LESS depth test")) {}
+      depth_passed(
+          r.counter("depth.passed", "samples", "covered samples nearer than the depth buffer")),
+      depth_failed(
+          r.counter("depth.failed", "samples", "covered samples failing the LESS depth test")) {}
 
 void RasterStats::finish() {
   ste.set(sample_tests.value() ? static_cast<double>(samples_covered.value()) /
@@ -109,7 +114,13 @@ void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
     TileWork tile_work{observer_ ? mapper_.unit_of(static_cast<std::uint32_t>(tile.x0),
                                                    static_cast<std::uint32_t>(tile.y0))
                                  : 0u,
-                       tile.x0, tile.y0, tile.x1, tile.y1, 0, 0, 0};
+                       tile.x0,
+                       tile.y0,
+                       tile.x1,
+                       tile.y1,
+                       0,
+                       0,
+                       0};
     std::uint32_t tmask = ~0u, umask = ~0u, vmask = ~0u;
     if (c_.raster.tile_bounds) {
       const float x0 = static_cast<float>(tile.x0), y0 = static_cast<float>(tile.y0);
@@ -122,8 +133,7 @@ void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
     std::uint64_t uvmask = 0;
     for (int v = 0; v < models::kLensBins; ++v)
       if ((vmask >> v) & 1u)
-        uvmask |= std::uint64_t{umask & ((1u << models::kLensBins) - 1)}
-                  << (models::kLensBins * v);
+        uvmask |= std::uint64_t{umask & ((1u << models::kLensBins) - 1)} << (models::kLensBins * v);
     // Counted here and added once per tile: the registry's counters are memory the compiler
     // must update on every sample, as the stores to the sample buffers may alias them.
     std::uint32_t backfacing = 0, depth_failed = 0;
@@ -154,10 +164,10 @@ void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
       hit.b = {batch_.b0[j], batch_.b1[j], batch_.b2[j]};
       hit.depth = depth;
       const models::Sample5D& smp = buf_.samples[si];
-      buf_.colour[si] =
-          mapper_.shade(hit, entry.px, entry.py,
-                        {static_cast<float>(entry.px) + smp.sx, static_cast<float>(entry.py) + smp.sy},
-                        pixel, buf_.heat);
+      buf_.colour[si] = mapper_.shade(
+          hit, entry.px, entry.py,
+          {static_cast<float>(entry.px) + smp.sx, static_cast<float>(entry.py) + smp.sy}, pixel,
+          buf_.heat);
     }
     st_.samples_skipped.add(skipped);
     st_.sample_tests.add(tile_work.sample_tests);
@@ -176,8 +186,7 @@ void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
 // row by row, samples in order), and returns how many. Out of line so that its few values stay
 // in registers (inlined, the masks were reloaded from the stack per sample).
 [[gnu::noinline]] std::uint32_t RasterLoop::gather_tile(const models::Tile& tile,
-                                                        std::uint32_t tmask,
-                                                        std::uint64_t uvmask) {
+                                                        std::uint32_t tmask, std::uint64_t uvmask) {
   const SampleBins* const bins = buf_.bins.data();
   const models::Sample5D* const samples = buf_.samples.data();
   BatchEntry* const entries = batch_entries_.data();

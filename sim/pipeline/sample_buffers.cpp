@@ -14,8 +14,9 @@ FrameStats::FrameStats(stats::Registry& r)
       samples(r.counter("frame.samples", "samples", "W·H·spp, summed over frames")),
       effects_motion(r.counter("frame.effects.motion", "frames",
                                "frames in which motion blur is simulated (time is sampled)")),
-      effects_defocus(r.counter("frame.effects.defocus", "frames",
-                                "frames in which defocus blur is simulated (the lens is sampled)")) {}
+      effects_defocus(
+          r.counter("frame.effects.defocus", "frames",
+                    "frames in which defocus blur is simulated (the lens is sampled)")) {}
 
 SampleBuffers::SampleBuffers(std::uint32_t w, std::uint32_t h, std::uint32_t n_spp,
                              const models::PatternSettings& pattern_settings,

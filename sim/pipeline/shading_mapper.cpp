@@ -33,11 +33,13 @@ ShadingStats::ShadingStats(stats::Registry& r)
                                "triangles whose reference time moved from t_ref to a shutter end "
                                "because a vertex was behind the near plane at t_ref")),
       cache_hits(r.counter("cache.hits", "lookups", "lookups that found a valid entry")),
-      cache_misses(r.counter("cache.misses", "lookups", "lookups that allocated and shaded a quad")),
+      cache_misses(
+          r.counter("cache.misses", "lookups", "lookups that allocated and shaded a quad")),
       cache_evictions(r.counter("cache.evictions", "entries", "valid entries replaced")),
       cache_hit_rate(r.value("cache.hit_rate", "1", "hits / lookups")),
-      aas_primitives(r.counter("aas.primitives", "triangles",
-                               "triangles given an AAS grid (aas mode; not culled before shading)")),
+      aas_primitives(
+          r.counter("aas.primitives", "triangles",
+                    "triangles given an AAS grid (aas mode; not culled before shading)")),
       aas_anisotropic(r.counter("aas.anisotropic", "triangles",
                                 "AAS triangles whose spacings differ along and across the motion "
                                 "(their grid follows the motion direction)")),
@@ -45,8 +47,8 @@ ShadingStats::ShadingStats(stats::Registry& r)
                                   "AAS cell spacing d∥ along the motion, per triangle", 1.0, 65.0,
                                   128)),
       aas_spacing_perp(r.histogram("aas.spacing_perp", "px",
-                                   "AAS cell spacing d⊥ across the motion, per triangle", 1.0,
-                                   65.0, 128)),
+                                   "AAS cell spacing d⊥ across the motion, per triangle", 1.0, 65.0,
+                                   128)),
       aas_motion_fallbacks(r.counter("aas.motion_fallbacks", "triangles",
                                      "moving AAS triangles with a vertex at or behind the near "
                                      "plane at t = 0 or 1: no motion reduction")),
@@ -109,8 +111,8 @@ struct ShadingMapper::QuadSet {
     size = 0;
   }
   void insert(std::int32_t qx, std::int32_t qy) {
-    const std::uint64_t key = (std::uint64_t{static_cast<std::uint32_t>(qx)} << 32) |
-                              static_cast<std::uint32_t>(qy);
+    const std::uint64_t key =
+        (std::uint64_t{static_cast<std::uint32_t>(qx)} << 32) | static_cast<std::uint32_t>(qy);
     if (place(key)) ++size;
     if (2 * size > slots.size()) grow();
   }
@@ -146,8 +148,10 @@ namespace {
 
 const char* outcome_name(Outcome o) {
   switch (o) {
-    case Outcome::hit: return "hit";
-    case Outcome::miss: return "miss";
+    case Outcome::hit:
+      return "hit";
+    case Outcome::miss:
+      return "miss";
   }
   return "?";
 }
@@ -189,9 +193,8 @@ models::AasParams aas_params(const config::RunConfig& c, const traces::Frame& f)
   return a;
 }
 
-std::unique_ptr<models::GridBuilder> make_grids(const config::RunConfig& c,
-                                                const traces::Frame& f, models::Viewport vp,
-                                                bool defocus) {
+std::unique_ptr<models::GridBuilder> make_grids(const config::RunConfig& c, const traces::Frame& f,
+                                                models::Viewport vp, bool defocus) {
   if (c.shading.mode == models::kSupersampleMode) return nullptr;
   const auto* entry = models::ShadingGridRegistry::find(c.shading.mode);
   if (!entry)
@@ -367,8 +370,8 @@ std::array<glm::vec4, 4> ShadingMapper::shade_quad_of(const models::SampleHit& h
   for (int l = 0; l < 4; ++l) {
     if (ref_) {
       bool inside = false;
-      const auto b = ref_->barycentrics_at(
-          grid_->cell_center(models::lane_cell(key.qx, key.qy, l)), inside);
+      const auto b =
+          ref_->barycentrics_at(grid_->cell_center(models::lane_cell(key.qx, key.qy, l)), inside);
       lanes[static_cast<std::size_t>(l)] = lane_at(b);
       if (count && !inside) st_.helper_lanes.add(1);
     } else {

@@ -8,7 +8,8 @@
 //   arith_limit_per_s the tests per second this host could reach if it did nothing but those
 //                     operations at its measured scalar float throughput (a calibration loop of
 //                     independent multiplies and adds in this program, per CPU second): the
-//                     arithmetic limit of a scalar implementation (SIMD over samples would raise it);
+//                     arithmetic limit of a scalar implementation (SIMD over samples would raise
+//                     it);
 //   of_arith_limit    items_per_second / arith_limit_per_s;
 //   covered_fraction  share of the tests that cover their sample.
 // ops_per_test counts a test that runs to the end (covered); a sample rejected at its first or
@@ -16,8 +17,8 @@
 // exceed 1: the limit is that of a covered sample, i.e. a lower bound of the true limit.
 #include <benchmark/benchmark.h>
 
-#include <ctime>
 #include <cstdint>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -48,13 +49,16 @@ Work make_work(int path, std::uint64_t seed) {
     const float cx = U(rng) * 1.6f - 0.8f, cy = U(rng) * 1.6f - 0.8f;
     for (int i = 0; i < 3; ++i) {
       const float depth = 1.0f + 3.0f * U(rng);
-      a[i] = glm::vec4((cx + 0.2f * (U(rng) - 0.5f)) * depth, (cy + 0.2f * (U(rng) - 0.5f)) * depth, 0.5f * depth, depth);
-      b[i] = a[i] + glm::vec4(0.3f * (U(rng) - 0.5f), 0.3f * (U(rng) - 0.5f), 0.0f, 0.2f * (U(rng) - 0.5f));
+      a[i] = glm::vec4((cx + 0.2f * (U(rng) - 0.5f)) * depth, (cy + 0.2f * (U(rng) - 0.5f)) * depth,
+                       0.5f * depth, depth);
+      b[i] = a[i] + glm::vec4(0.3f * (U(rng) - 0.5f), 0.3f * (U(rng) - 0.5f), 0.0f,
+                              0.2f * (U(rng) - 0.5f));
     }
     const auto lens = blursim::models::make_lens_shear(1.5f, 1.5f, 0.1f, 2.0f);
     const EffectSwitches fx{(p & 1) != 0, (p & 2) != 0, true};
-    w.testers.emplace_back(blursim::models::make_triangle(a[0], a[1], a[2], b[0], b[1], b[2], lens, fx, 0.5f),
-                           0.05f, false);
+    w.testers.emplace_back(
+        blursim::models::make_triangle(a[0], a[1], a[2], b[0], b[1], b[2], lens, fx, 0.5f), 0.05f,
+        false);
   }
   // Each triangle gets its own samples, uniform over the box its vertices are drawn from (so
   // that a realistic share is covered, as in a tile walk of its bounds).
@@ -67,7 +71,8 @@ Work make_work(int path, std::uint64_t seed) {
         u = 2 * U(rng) - 1;
         v = 2 * U(rng) - 1;
       } while (u * u + v * v > 1);
-      w.samples.insert(w.samples.end(), {cx + 0.3f * (U(rng) - 0.5f), cy + 0.3f * (U(rng) - 0.5f), u, v, U(rng) * 0.999f});
+      w.samples.insert(w.samples.end(), {cx + 0.3f * (U(rng) - 0.5f), cy + 0.3f * (U(rng) - 0.5f),
+                                         u, v, U(rng) * 0.999f});
     }
   }
   return w;
@@ -75,12 +80,12 @@ Work make_work(int path, std::uint64_t seed) {
 
 // Float operations of one test on each path, counted from coverage.cpp's algorithm.
 double ops_per_test(int path) {
-  const double edges = 3 * 4;            // three edge values n·(x, y, 1): 2 mul + 2 add
+  const double edges = 3 * 4;               // three edge values n·(x, y, 1): 2 mul + 2 add
   const double finish = 2 + 1 + 3 + 5 + 6;  // sum, 1/sum, barycentrics, w, depth (z·b, /w)
   if (path == 0) return edges + finish;
-  double setup = 3 * 9 + 5;               // three cross products and the orientation dot
-  if (path & 1) setup += 3 * 4 * 2;       // lerp of three vertices (4 components, sub + mul-add)
-  if (path & 2) setup += 3 * 2 * 3;       // lens shear of x and y: (w − F), ·k·u, +
+  double setup = 3 * 9 + 5;          // three cross products and the orientation dot
+  if (path & 1) setup += 3 * 4 * 2;  // lerp of three vertices (4 components, sub + mul-add)
+  if (path & 2) setup += 3 * 2 * 3;  // lens shear of x and y: (w − F), ·k·u, +
   return edges + finish + setup;
 }
 
@@ -124,7 +129,8 @@ void BM_CoverageTests(benchmark::State& state) {
     benchmark::DoNotOptimize(covered);
     benchmark::DoNotOptimize(hit);
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(w.testers.size()));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(w.testers.size()));
   double ops = 0;
   for (int p = 0; p < 4; ++p) ops += ops_per_test(p) / 4;
   if (path >= 0) ops = ops_per_test(path);
@@ -135,7 +141,8 @@ void BM_CoverageTests(benchmark::State& state) {
       static_cast<double>(state.iterations()) * static_cast<double>(w.testers.size()) / limit,
       benchmark::Counter::kIsRate);
   state.counters["covered_fraction"] =
-      static_cast<double>(covered) / (static_cast<double>(state.iterations()) * static_cast<double>(w.testers.size()));
+      static_cast<double>(covered) /
+      (static_cast<double>(state.iterations()) * static_cast<double>(w.testers.size()));
   state.SetLabel(path < 0 ? "mix" : blursim::models::test_path_name(static_cast<TestPath>(path)));
 }
 

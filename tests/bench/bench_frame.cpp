@@ -5,12 +5,12 @@
 // their rates and of their quads shaded is printed.
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <random>
-#include <unistd.h>
 
 #include "sim/config/run_config.hpp"
 #include "sim/kernel/stats.hpp"
@@ -61,25 +61,31 @@ traces::Frame procedural_frame() {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> U(0, 1);
   for (int q = 0; q < 200; ++q) {
-    const float w = 1.0f + 6.0f * U(rng), cx = (U(rng) * 2 - 1) * w, cy = (U(rng) * 1.4f - 0.4f) * w;
-    const float s = 0.15f * w * (0.5f + U(rng)), dx = (U(rng) - 0.5f) * 0.6f * w, dy = (U(rng) - 0.5f) * 0.2f * w;
+    const float w = 1.0f + 6.0f * U(rng), cx = (U(rng) * 2 - 1) * w,
+                cy = (U(rng) * 1.4f - 0.4f) * w;
+    const float s = 0.15f * w * (0.5f + U(rng)), dx = (U(rng) - 0.5f) * 0.6f * w,
+                dy = (U(rng) - 0.5f) * 0.2f * w;
     const auto base = static_cast<std::uint32_t>(movers.vertices.size());
     for (int c = 0; c < 4; ++c) {
       const glm::vec4 o(cx + ((c & 1) ? s : -s), cy + ((c & 2) ? s : -s), 0.9f * w, w);
-      add(movers, o, o + glm::vec4(dx, dy, 0, 0), {static_cast<float>(c & 1), static_cast<float>(c >> 1)});
+      add(movers, o, o + glm::vec4(dx, dy, 0, 0),
+          {static_cast<float>(c & 1), static_cast<float>(c >> 1)});
     }
-    movers.indices.insert(movers.indices.end(), {base, base + 1, base + 3, base, base + 3, base + 2});
+    movers.indices.insert(movers.indices.end(),
+                          {base, base + 1, base + 3, base, base + 3, base + 2});
   }
   f.draws.push_back(movers);
   return f;
 }
 
 config::RunConfig config_with_capacity(int capacity) {
-  const auto dir = std::filesystem::temp_directory_path() / ("blursim-bench-frame-" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("blursim-bench-frame-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "unused_scene.yaml") << "{}\n";  // render_frame takes the frame directly
-  std::ofstream(dir / "run.yaml") << "scene: unused_scene.yaml\nframe: {spp: 16}\ncache: {capacity_quads: "
-                                  << capacity << "}\n";
+  std::ofstream(dir / "run.yaml")
+      << "scene: unused_scene.yaml\nframe: {spp: 16}\ncache: {capacity_quads: " << capacity
+      << "}\n";
   auto c = config::load_run_config(dir / "run.yaml");
   std::filesystem::remove_all(dir);
   return c;
@@ -105,12 +111,19 @@ void BM_FunctionalFrame(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(samples));
   state.counters["quads_shaded"] = static_cast<double>(shaded);
-  state.counters["hit_rate"] = lookups ? static_cast<double>(hits) / static_cast<double>(lookups) : 0.0;
-  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
+  state.counters["hit_rate"] =
+      lookups ? static_cast<double>(hits) / static_cast<double>(lookups) : 0.0;
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
   results[capacity] = {0.0, shaded};
 }
 
-BENCHMARK(BM_FunctionalFrame)->ArgName("capacity")->Arg(64)->Arg(4096)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FunctionalFrame)
+    ->ArgName("capacity")
+    ->Arg(64)
+    ->Arg(4096)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
@@ -125,9 +138,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void Finalize() override {
     ConsoleReporter::Finalize();
     if (rates_.count(64) && rates_.count(4096) && rates_[64] > 0)
-      std::printf("samples/s ratio capacity 4096 : 64 = %.3f; quads shaded ratio 4096 : 64 = %.3f\n",
-                  rates_[4096] / rates_[64],
-                  results[64].second ? static_cast<double>(results[4096].second) / static_cast<double>(results[64].second) : 0.0);
+      std::printf(
+          "samples/s ratio capacity 4096 : 64 = %.3f; quads shaded ratio 4096 : 64 = %.3f\n",
+          rates_[4096] / rates_[64],
+          results[64].second
+              ? static_cast<double>(results[4096].second) / static_cast<double>(results[64].second)
+              : 0.0);
   }
 
  private:

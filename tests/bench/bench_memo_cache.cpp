@@ -124,4 +124,6 @@ void register_all() {
 
 }  // namespace
 
-int main(int argc, char** argv) { return blursim::bench::run_benchmarks(argc, argv, register_all); }
+int main(int argc, char** argv) {
+  return blursim::bench::run_benchmarks(argc, argv, register_all);
+}

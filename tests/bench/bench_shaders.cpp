@@ -177,10 +177,11 @@ void register_all() {
   benchmark::RegisterBenchmark("Resolve/gaussian_r1.5", resolve_samples_per_s,
                                PixelFilterSpec{"gaussian", 1.5f}, false, false);
   benchmark::RegisterBenchmark("Resolve/blackman_harris_r2", resolve_samples_per_s,
-                               PixelFilterSpec{"blackman_harris", 2.0f}, false,
-                               false);
+                               PixelFilterSpec{"blackman_harris", 2.0f}, false, false);
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return blursim::bench::run_benchmarks(argc, argv, register_all); }
+int main(int argc, char** argv) {
+  return blursim::bench::run_benchmarks(argc, argv, register_all);
+}

@@ -44,9 +44,8 @@ inline const config::RunConfig& aas_config() {
 // and ε.
 inline AasParams pipeline_params(const config::RunConfig& c, const traces::Frame& f) {
   const models::PatternSettings shapes = pipeline::pattern_settings(c, f, 1);
-  const models::FilterBounds b =
-      models::filter_bounds(shapes.shutter, shapes.shutter_taper, shapes.aperture,
-                            shapes.aperture_taper, c.aas.epsilon);
+  const models::FilterBounds b = models::filter_bounds(
+      shapes.shutter, shapes.shutter_taper, shapes.aperture, shapes.aperture_taper, c.aas.epsilon);
   AasParams p;
   p.f_shutter = static_cast<float>(b.f_shutter);
   p.f_aperture = static_cast<float>(b.f_aperture);

@@ -4,9 +4,9 @@
 
 #include <array>
 #include <cstdint>
-#include <utility>
-#include <string_view>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -44,7 +44,8 @@ struct Sampler {
   WrapMode wrap_s = WrapMode::repeat;
   WrapMode wrap_t = WrapMode::repeat;
   FilterMode mag_filter = FilterMode::linear;
-  FilterMode min_filter = FilterMode::linear;  // mipmapping is the pipeline's choice, not the trace's
+  FilterMode min_filter =
+      FilterMode::linear;  // mipmapping is the pipeline's choice, not the trace's
 };
 
 struct Texture {
@@ -52,7 +53,8 @@ struct Texture {
   std::uint32_t width = 0;
   std::uint32_t height = 0;
   TexelFormat format = TexelFormat::rgba8_srgb;
-  std::vector<std::uint8_t> texels;  // row-major, top row first; size = width·height·bytes per texel
+  std::vector<std::uint8_t>
+      texels;  // row-major, top row first; size = width·height·bytes per texel
 };
 
 struct Material {
@@ -61,13 +63,13 @@ struct Material {
   glm::vec4 base_color{1.0f};
   std::int32_t base_color_texture = -1;  // index into Frame::textures, -1 = none
   Sampler sampler;
-  float pattern_frequency = 0.0f;        // pattern shader: cycles per unit of texture coordinate
-  std::uint32_t alu_ops_per_quad = 64;   // shading cost, for the shader-array timing model
+  float pattern_frequency = 0.0f;       // pattern shader: cycles per unit of texture coordinate
+  std::uint32_t alu_ops_per_quad = 64;  // shading cost, for the shader-array timing model
 };
 
 struct Vertex {
-  glm::vec4 clip_open{0.0f};   // clip-space position at shutter open (t = 0)
-  glm::vec4 clip_close{0.0f};  // clip-space position at shutter close (t = 1)
+  glm::vec4 clip_open{0.0f};           // clip-space position at shutter open (t = 0)
+  glm::vec4 clip_close{0.0f};          // clip-space position at shutter close (t = 1)
   glm::vec3 normal{0.0f, 0.0f, 1.0f};  // view-space normal
   glm::vec2 uv{0.0f};
   glm::vec4 color{1.0f};  // linear RGBA
@@ -91,7 +93,7 @@ struct Camera {
 };
 
 struct Shutter {
-  float open_time = 0.0f;   // animation clock, seconds
+  float open_time = 0.0f;  // animation clock, seconds
   float close_time = 0.0f;
   ShutterShape shape = ShutterShape::box;
   float taper = 0.0f;

@@ -35,7 +35,9 @@ std::string instance_name(const InstanceDescription& instance, std::size_t index
   return std::string(kinds[static_cast<int>(instance.shape.kind)]) + "#" + std::to_string(index);
 }
 
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 void validate(const SceneDescription& scene) {
   const std::string where = scene_name(scene);
@@ -67,8 +69,8 @@ void validate(const SceneDescription& scene) {
          " is not a glTF instance of the scene");
   }
   const LensDescription& lens = camera.lens;
-  if (!(lens.aperture_radius >= 0.0f) || !(lens.focal_length >= 0.0f) ||
-      !(lens.f_number >= 0.0f) || !(lens.focus_distance >= 0.0f)) {
+  if (!(lens.aperture_radius >= 0.0f) || !(lens.focal_length >= 0.0f) || !(lens.f_number >= 0.0f) ||
+      !(lens.focus_distance >= 0.0f)) {
     fail("camera.lens values must be non-negative");
   }
   if (lens.aperture_radius == 0.0f && lens.focal_length > 0.0f && lens.f_number == 0.0f) {
@@ -81,8 +83,8 @@ void validate(const SceneDescription& scene) {
   if (!std::isfinite(shutter.open_time) || !std::isfinite(shutter.close_time) ||
       shutter.close_time < shutter.open_time) {
     fail("shutter.close_time (" + std::to_string(shutter.close_time) +
-         ") must be finite and not before shutter.open_time (" +
-         std::to_string(shutter.open_time) + ")");
+         ") must be finite and not before shutter.open_time (" + std::to_string(shutter.open_time) +
+         ")");
   }
   if (!(shutter.taper >= 0.0f && shutter.taper <= 1.0f)) fail("shutter.taper must be in [0, 1]");
   if (!(glm::length(scene.light.direction_to_light) > 0.0f)) {
@@ -90,13 +92,15 @@ void validate(const SceneDescription& scene) {
   }
   for (std::size_t i = 0; i < scene.instances.size(); ++i) {
     const InstanceDescription& instance = scene.instances[i];
-    const std::string name = "instance " + std::to_string(i) + " '" + instance_name(instance, i) + "'";
+    const std::string name =
+        "instance " + std::to_string(i) + " '" + instance_name(instance, i) + "'";
     if (instance.kind == InstanceDescription::Kind::gltf && instance.gltf.path.empty()) {
       fail(name + ": gltf.path is empty");
     }
     if (!finite(instance.transform.translation) || !finite(instance.transform.scale) ||
         !finite(instance.transform.rotation.euler_degrees) || !finite(instance.linear_velocity) ||
-        !finite(instance.angular_velocity_axis) || !std::isfinite(instance.angular_velocity_degrees)) {
+        !finite(instance.angular_velocity_axis) ||
+        !std::isfinite(instance.angular_velocity_degrees)) {
       fail(name + ": transform and velocities must be finite");
     }
     const glm::vec3 s = instance.transform.scale;
@@ -113,8 +117,9 @@ struct Source {
 
 std::string source_key(const std::filesystem::path& path, const GltfSource& gltf) {
   std::ostringstream key;
-  key << path.lexically_normal().string() << '|' << (gltf.scene ? static_cast<long>(*gltf.scene) : -1)
-      << '|' << static_cast<int>(gltf.animation.kind) << '|' << gltf.animation.index << '|'
+  key << path.lexically_normal().string() << '|'
+      << (gltf.scene ? static_cast<long>(*gltf.scene) : -1) << '|'
+      << static_cast<int>(gltf.animation.kind) << '|' << gltf.animation.index << '|'
       << gltf.animation.name;
   return key.str();
 }
@@ -125,7 +130,8 @@ class MaterialTable {
   explicit MaterialTable(std::vector<Material>& materials) : materials_(materials) {}
 
   std::uint32_t add(const std::string& key, Material material) {
-    const auto [it, inserted] = index_.try_emplace(key, static_cast<std::uint32_t>(materials_.size()));
+    const auto [it, inserted] =
+        index_.try_emplace(key, static_cast<std::uint32_t>(materials_.size()));
     if (inserted) materials_.push_back(std::move(material));
     return it->second;
   }
@@ -168,8 +174,9 @@ Views camera_views(const SceneDescription& scene, const std::vector<Source>& sou
   if (camera.gltf_camera) {
     const GltfCameraReference& ref = *camera.gltf_camera;
     const ImportedModel& model = *sources[ref.instance].model;
-    const auto found = std::find_if(model.cameras.begin(), model.cameras.end(),
-                                    [&](const ImportedCamera& c) { return c.camera == ref.camera; });
+    const auto found =
+        std::find_if(model.cameras.begin(), model.cameras.end(),
+                     [&](const ImportedCamera& c) { return c.camera == ref.camera; });
     if (found == model.cameras.end()) {
       throw ImportError(model.file + ": camera " + std::to_string(ref.camera) +
                         " is not carried by any node of the imported scene");
@@ -234,7 +241,8 @@ Trace build_trace(const SceneDescription& scene, const std::filesystem::path& ba
   std::map<std::string, std::size_t> first_use;  // source key → the first instance using it
   for (std::size_t i = 0; i < scene.instances.size(); ++i) {
     const InstanceDescription& instance = scene.instances[i];
-    const std::string name = "instance " + std::to_string(i) + " '" + instance_name(instance, i) + "'";
+    const std::string name =
+        "instance " + std::to_string(i) + " '" + instance_name(instance, i) + "'";
     try {
       if (instance.kind == InstanceDescription::Kind::procedural) {
         sources[i].shape = std::make_shared<const PosedMesh>(make_procedural(instance.shape));
@@ -334,8 +342,10 @@ Trace build_trace(const SceneDescription& scene, const std::filesystem::path& ba
     const glm::mat4 to_clip_open = clip * views.open * model_open;
     const glm::mat4 to_clip_close = clip * views.close * model_close;
     // normals: inverse transpose for the (possibly non-uniform) instance scale, then the rigid view
-    const glm::mat3 normal_open = glm::mat3(views.open) * glm::transpose(glm::inverse(glm::mat3(model_open)));
-    const glm::mat3 normal_close = glm::mat3(views.close) * glm::transpose(glm::inverse(glm::mat3(model_close)));
+    const glm::mat3 normal_open =
+        glm::mat3(views.open) * glm::transpose(glm::inverse(glm::mat3(model_open)));
+    const glm::mat3 normal_close =
+        glm::mat3(views.close) * glm::transpose(glm::inverse(glm::mat3(model_close)));
     const bool mirrored = glm::determinant(glm::mat3(model_open)) < 0.0f;
 
     for (std::size_t m = 0; m < meshes.size(); ++m) {

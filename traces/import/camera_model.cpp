@@ -19,9 +19,9 @@ glm::mat4 clip_matrix(const Projection& projection) {
   glm::mat4 c(0.0f);  // glm is column-major: c[column][row]
   c[0][0] = projection.proj_x;
   c[1][1] = projection.proj_y;
-  c[2][2] = -1.0f;             // z_c = −z_v − near
+  c[2][2] = -1.0f;  // z_c = −z_v − near
   c[3][2] = -projection.near;
-  c[2][3] = -1.0f;             // w_c = −z_v
+  c[2][3] = -1.0f;  // w_c = −z_v
   return c;
 }
 

@@ -15,12 +15,16 @@ constexpr std::uint64_t max_unbacked_elements = std::uint64_t{1} << 26;
 std::uint64_t component_size(int component_type) {
   switch (component_type) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
     case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    default:
+      return 0;
   }
 }
 
@@ -36,10 +40,18 @@ Layout layout_of(int type, int component_type) {
   const std::uint64_t size = component_size(component_type);
   Layout layout;
   switch (type) {
-    case TINYGLTF_TYPE_MAT2: layout.rows = layout.columns = 2; break;
-    case TINYGLTF_TYPE_MAT3: layout.rows = layout.columns = 3; break;
-    case TINYGLTF_TYPE_MAT4: layout.rows = layout.columns = 4; break;
-    default: layout.rows = static_cast<std::uint64_t>(type_components(type)); break;
+    case TINYGLTF_TYPE_MAT2:
+      layout.rows = layout.columns = 2;
+      break;
+    case TINYGLTF_TYPE_MAT3:
+      layout.rows = layout.columns = 3;
+      break;
+    case TINYGLTF_TYPE_MAT4:
+      layout.rows = layout.columns = 4;
+      break;
+    default:
+      layout.rows = static_cast<std::uint64_t>(type_components(type));
+      break;
   }
   layout.column_stride = layout.rows * size;
   if (layout.columns > 1) layout.column_stride = (layout.column_stride + 3) / 4 * 4;
@@ -143,8 +155,7 @@ std::vector<double> read_doubles(const tinygltf::Model& model, int accessor_inde
                       std::to_string(model.accessors.size()) + " accessors)");
   }
   const tinygltf::Accessor& accessor = model.accessors[static_cast<std::size_t>(accessor_index)];
-  if (std::find(allowed_types.begin(), allowed_types.end(), accessor.type) ==
-      allowed_types.end()) {
+  if (std::find(allowed_types.begin(), allowed_types.end(), accessor.type) == allowed_types.end()) {
     throw ImportError(what + " has type " + std::to_string(accessor.type) +
                       ", which is not allowed for this use");
   }
@@ -204,8 +215,8 @@ std::vector<double> read_doubles(const tinygltf::Model& model, int accessor_inde
                              static_cast<std::uint64_t>(std::max(0, sparse.values.byteOffset)), n,
                              layout.element_size, false, sparse_what + " values");
     for (std::uint64_t k = 0; k < n; ++k) {
-      const auto target = static_cast<std::uint64_t>(read_component(iw.base + k * isize,
-                                                                    index_type, false));
+      const auto target =
+          static_cast<std::uint64_t>(read_component(iw.base + k * isize, index_type, false));
       if (target >= count) {
         throw ImportError(sparse_what + ": index " + std::to_string(target) +
                           " is outside the accessor's " + std::to_string(count) + " elements");
@@ -229,14 +240,22 @@ std::vector<double> read_doubles(const tinygltf::Model& model, int accessor_inde
 
 int type_components(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT2: return 4;
-    case TINYGLTF_TYPE_MAT3: return 9;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    case TINYGLTF_TYPE_MAT2:
+      return 4;
+    case TINYGLTF_TYPE_MAT3:
+      return 9;
+    case TINYGLTF_TYPE_MAT4:
+      return 16;
+    default:
+      return 0;
   }
 }
 

@@ -25,7 +25,7 @@ std::vector<int> scene_roots(const tinygltf::Model& model, const std::string& fi
     }
     return roots;
   }
-  const std::size_t index = requested             ? *requested
+  const std::size_t index = requested                 ? *requested
                             : model.defaultScene >= 0 ? static_cast<std::size_t>(model.defaultScene)
                                                       : 0;
   if (index >= model.scenes.size()) {
@@ -70,8 +70,8 @@ ImportedModel import_gltf(const std::filesystem::path& path, const GltfImportOpt
     for (auto child = node.children.rbegin(); child != node.children.rend(); ++child) {
       stack.push_back(*child);
     }
-    const std::string node_where = file + ": node " + std::to_string(n) +
-                                   (node.name.empty() ? "" : " '" + node.name + "'");
+    const std::string node_where =
+        file + ": node " + std::to_string(n) + (node.name.empty() ? "" : " '" + node.name + "'");
     if (node.camera >= 0) {
       if (static_cast<std::size_t>(node.camera) >= model.cameras.size()) {
         throw ImportError(node_where + ": camera " + std::to_string(node.camera) +
@@ -98,10 +98,12 @@ ImportedModel import_gltf(const std::filesystem::path& path, const GltfImportOpt
     if (node.skin >= 0) {
       auto it = skins.find(node.skin);
       if (it == skins.end()) {
-        it = skins.emplace(node.skin,
-                           std::make_pair(gltf::joint_matrices(model, file, node.skin, open.global),
-                                          gltf::joint_matrices(model, file, node.skin, close.global)))
-                 .first;
+        it =
+            skins
+                .emplace(node.skin,
+                         std::make_pair(gltf::joint_matrices(model, file, node.skin, open.global),
+                                        gltf::joint_matrices(model, file, node.skin, close.global)))
+                .first;
       }
       pose_open.joints = &it->second.first;
       pose_close.joints = &it->second.second;

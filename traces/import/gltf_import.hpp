@@ -20,11 +20,11 @@ namespace blursim::traces {
 
 struct ImportedMaterial {
   std::string name;
-  glm::vec4 base_color{1.0f};    // baseColorFactor, linear RGBA
-  std::int32_t texture = -1;     // baseColorTexture: index into ImportedModel::textures
-  std::uint32_t texcoord = 0;    // its TEXCOORD_n set
-  Sampler sampler;               // its sampler (glTF defaults: repeat, linear)
-  bool unlit = false;            // KHR_materials_unlit
+  glm::vec4 base_color{1.0f};  // baseColorFactor, linear RGBA
+  std::int32_t texture = -1;   // baseColorTexture: index into ImportedModel::textures
+  std::uint32_t texcoord = 0;  // its TEXCOORD_n set
+  Sampler sampler;             // its sampler (glTF defaults: repeat, linear)
+  bool unlit = false;          // KHR_materials_unlit
 };
 
 struct ImportedCamera {
@@ -49,7 +49,7 @@ struct ImportedModel {
 struct GltfImportOptions {
   std::optional<std::uint32_t> scene;  // default: the file's `scene`, else 0
   AnimationSelection animation;
-  float time_open = 0.0f;   // animation clock, seconds
+  float time_open = 0.0f;  // animation clock, seconds
   float time_close = 0.0f;
 };
 

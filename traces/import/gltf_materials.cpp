@@ -10,9 +10,12 @@ namespace {
 
 WrapMode wrap_of(int wrap) {
   switch (wrap) {
-    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return WrapMode::clamp_to_edge;
-    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return WrapMode::mirrored_repeat;
-    default: return WrapMode::repeat;
+    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:
+      return WrapMode::clamp_to_edge;
+    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT:
+      return WrapMode::mirrored_repeat;
+    default:
+      return WrapMode::repeat;
   }
 }
 
@@ -20,8 +23,10 @@ FilterMode filter_of(int filter) {
   switch (filter) {
     case TINYGLTF_TEXTURE_FILTER_NEAREST:
     case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
-    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: return FilterMode::nearest;
-    default: return FilterMode::linear;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
+      return FilterMode::nearest;
+    default:
+      return FilterMode::linear;
   }
 }
 
@@ -127,8 +132,9 @@ ImportedMaterials import_materials(const tinygltf::Model& model, const std::stri
         throw ImportError(image_where + " is unusable: " + problem->second);
       }
       if (image.image.empty()) {
-        const bool ktx2 = image.mimeType == "image/ktx2" ||
-                          (image.uri.size() > 5 && image.uri.substr(image.uri.size() - 5) == ".ktx2");
+        const bool ktx2 =
+            image.mimeType == "image/ktx2" ||
+            (image.uri.size() > 5 && image.uri.substr(image.uri.size() - 5) == ".ktx2");
         throw ImportError(image_where + (ktx2 ? " is a KTX2 image (KHR_texture_basisu), which this "
                                                 "importer cannot decode"
                                               : " could not be read"));
@@ -145,7 +151,8 @@ ImportedMaterials import_materials(const tinygltf::Model& model, const std::stri
           throw ImportError(texture_where + ": sampler " + std::to_string(texture.sampler) +
                             " does not exist");
         }
-        imported.sampler = convert_sampler(model.samplers[static_cast<std::size_t>(texture.sampler)]);
+        imported.sampler =
+            convert_sampler(model.samplers[static_cast<std::size_t>(texture.sampler)]);
       }
     }
     out.materials.push_back(std::move(imported));

@@ -17,7 +17,9 @@ std::string node_name(const tinygltf::Model& model, const std::string& file, std
   return s;
 }
 
-glm::quat to_quat(glm::vec4 xyzw) { return glm::quat(xyzw.w, xyzw.x, xyzw.y, xyzw.z); }
+glm::quat to_quat(glm::vec4 xyzw) {
+  return glm::quat(xyzw.w, xyzw.x, xyzw.y, xyzw.z);
+}
 
 // A node given by `matrix` is split into T·R·S so animation channels can replace parts of it
 // (glTF forbids animating such nodes, but a file that does it still gets a sensible pose).
@@ -46,7 +48,8 @@ std::vector<const tinygltf::Animation*> select_animations(const tinygltf::Model&
                                                           const AnimationSelection& selection) {
   std::vector<const tinygltf::Animation*> selected;
   switch (selection.kind) {
-    case AnimationSelection::Kind::none: break;
+    case AnimationSelection::Kind::none:
+      break;
     case AnimationSelection::Kind::index:
       if (selection.index >= model.animations.size()) {
         throw ImportError(file + ": animation " + std::to_string(selection.index) +
@@ -113,7 +116,8 @@ Rig::Rig(const tinygltf::Model& model, const std::string& file,
     }
     // morph weights: the node's own, else the mesh's defaults (§3.7.2.2)
     const std::vector<double>* weights = &node.weights;
-    if (weights->empty() && node.mesh >= 0 && static_cast<std::size_t>(node.mesh) < model.meshes.size()) {
+    if (weights->empty() && node.mesh >= 0 &&
+        static_cast<std::size_t>(node.mesh) < model.meshes.size()) {
       weights = &model.meshes[static_cast<std::size_t>(node.mesh)].weights;
     }
     for (double w : *weights) local.weights.push_back(static_cast<float>(w));
@@ -126,8 +130,8 @@ Rig::Rig(const tinygltf::Model& model, const std::string& file,
       if (parents_[static_cast<std::size_t>(child)] != -1) {
         throw ImportError(node_name(model, file, static_cast<std::size_t>(child)) +
                           " is a child of both node " +
-                          std::to_string(parents_[static_cast<std::size_t>(child)]) +
-                          " and node " + std::to_string(i) + " (glTF node trees are strict)");
+                          std::to_string(parents_[static_cast<std::size_t>(child)]) + " and node " +
+                          std::to_string(i) + " (glTF node trees are strict)");
       }
       parents_[static_cast<std::size_t>(child)] = static_cast<int>(i);
     }
@@ -137,7 +141,8 @@ Rig::Rig(const tinygltf::Model& model, const std::string& file,
     if (parents_[i] == -1) order_.push_back(static_cast<int>(i));
   }
   for (std::size_t k = 0; k < order_.size(); ++k) {
-    for (int child : model.nodes[static_cast<std::size_t>(order_[k])].children) order_.push_back(child);
+    for (int child : model.nodes[static_cast<std::size_t>(order_[k])].children)
+      order_.push_back(child);
   }
   if (order_.size() != n) {
     throw ImportError(file + ": the node hierarchy has a cycle (" +
@@ -145,18 +150,23 @@ Rig::Rig(const tinygltf::Model& model, const std::string& file,
   }
 
   for (const tinygltf::Animation* a : select_animations(model, file, animation)) {
-    const std::string animation_name =
-        file + ": animation " + std::to_string(a - model.animations.data()) +
-        (a->name.empty() ? "" : " '" + a->name + "'");
+    const std::string animation_name = file + ": animation " +
+                                       std::to_string(a - model.animations.data()) +
+                                       (a->name.empty() ? "" : " '" + a->name + "'");
     for (std::size_t c = 0; c < a->channels.size(); ++c) {
       const tinygltf::AnimationChannel& channel = a->channels[c];
       const std::string where = animation_name + " channel " + std::to_string(c);
       ChannelTrack t;
-      if (channel.target_path == "translation") t.path = ChannelPath::translation;
-      else if (channel.target_path == "rotation") t.path = ChannelPath::rotation;
-      else if (channel.target_path == "scale") t.path = ChannelPath::scale;
-      else if (channel.target_path == "weights") t.path = ChannelPath::weights;
-      else continue;  // a path from an extension (e.g. KHR_animation_pointer): not ours to drive
+      if (channel.target_path == "translation")
+        t.path = ChannelPath::translation;
+      else if (channel.target_path == "rotation")
+        t.path = ChannelPath::rotation;
+      else if (channel.target_path == "scale")
+        t.path = ChannelPath::scale;
+      else if (channel.target_path == "weights")
+        t.path = ChannelPath::weights;
+      else
+        continue;  // a path from an extension (e.g. KHR_animation_pointer): not ours to drive
       if (channel.target_node < 0 || static_cast<std::size_t>(channel.target_node) >= n) {
         continue;  // no node: the spec allows an extension to define the target
       }
@@ -164,16 +174,20 @@ Rig::Rig(const tinygltf::Model& model, const std::string& file,
         throw ImportError(where + ": sampler " + std::to_string(channel.sampler) +
                           " does not exist");
       }
-      const tinygltf::AnimationSampler& sampler = a->samplers[static_cast<std::size_t>(channel.sampler)];
+      const tinygltf::AnimationSampler& sampler =
+          a->samplers[static_cast<std::size_t>(channel.sampler)];
       const std::string sampler_where = where + " sampler " + std::to_string(channel.sampler);
       t.node = channel.target_node;
       t.track.interpolation = interpolation_of(sampler.interpolation, sampler_where);
       t.track.rotation = t.path == ChannelPath::rotation;
-      t.track.times = read_floats(model, sampler.input, {TINYGLTF_TYPE_SCALAR}, sampler_where + " input").values;
+      t.track.times =
+          read_floats(model, sampler.input, {TINYGLTF_TYPE_SCALAR}, sampler_where + " input")
+              .values;
       const int output_type = t.path == ChannelPath::rotation  ? TINYGLTF_TYPE_VEC4
                               : t.path == ChannelPath::weights ? TINYGLTF_TYPE_SCALAR
                                                                : TINYGLTF_TYPE_VEC3;
-      t.track.values = read_floats(model, sampler.output, {output_type}, sampler_where + " output").values;
+      t.track.values =
+          read_floats(model, sampler.output, {output_type}, sampler_where + " output").values;
       if (t.path == ChannelPath::weights) {
         // one scalar per morph target per keyframe (× 3 for CUBICSPLINE tangents)
         const std::size_t per_key =
@@ -196,10 +210,18 @@ Rig::Pose Rig::pose_at(float time) const {
     Local& l = local[static_cast<std::size_t>(t.node)];
     if (t.path != ChannelPath::weights) l.use_matrix = false;
     switch (t.path) {
-      case ChannelPath::translation: l.translation = {v[0], v[1], v[2]}; break;
-      case ChannelPath::rotation: l.rotation = {v[0], v[1], v[2], v[3]}; break;
-      case ChannelPath::scale: l.scale = {v[0], v[1], v[2]}; break;
-      case ChannelPath::weights: l.weights = v; break;
+      case ChannelPath::translation:
+        l.translation = {v[0], v[1], v[2]};
+        break;
+      case ChannelPath::rotation:
+        l.rotation = {v[0], v[1], v[2], v[3]};
+        break;
+      case ChannelPath::scale:
+        l.scale = {v[0], v[1], v[2]};
+        break;
+      case ChannelPath::weights:
+        l.weights = v;
+        break;
     }
   }
   Pose pose;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <glm/mat4x4.hpp>
 #include <tiny_gltf.h>
+#include <glm/mat4x4.hpp>
 
 #include "traces/import/keyframes.hpp"
 #include "traces/import/scene_description.hpp"
@@ -30,7 +30,7 @@ class Rig {
   Rig(const tinygltf::Model& model, const std::string& file, const AnimationSelection& animation);
 
   struct Pose {
-    std::vector<glm::mat4> global;             // per node: parent chain · local
+    std::vector<glm::mat4> global;            // per node: parent chain · local
     std::vector<std::vector<float>> weights;  // per node: morph weights (empty = none)
   };
   Pose pose_at(float time) const;

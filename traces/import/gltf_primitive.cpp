@@ -16,14 +16,22 @@ namespace {
 
 const char* mode_name(int mode) {
   switch (mode) {
-    case TINYGLTF_MODE_POINTS: return "POINTS";
-    case TINYGLTF_MODE_LINE: return "LINES";
-    case TINYGLTF_MODE_LINE_LOOP: return "LINE_LOOP";
-    case TINYGLTF_MODE_LINE_STRIP: return "LINE_STRIP";
-    case TINYGLTF_MODE_TRIANGLES: return "TRIANGLES";
-    case TINYGLTF_MODE_TRIANGLE_STRIP: return "TRIANGLE_STRIP";
-    case TINYGLTF_MODE_TRIANGLE_FAN: return "TRIANGLE_FAN";
-    default: return "unknown";
+    case TINYGLTF_MODE_POINTS:
+      return "POINTS";
+    case TINYGLTF_MODE_LINE:
+      return "LINES";
+    case TINYGLTF_MODE_LINE_LOOP:
+      return "LINE_LOOP";
+    case TINYGLTF_MODE_LINE_STRIP:
+      return "LINE_STRIP";
+    case TINYGLTF_MODE_TRIANGLES:
+      return "TRIANGLES";
+    case TINYGLTF_MODE_TRIANGLE_STRIP:
+      return "TRIANGLE_STRIP";
+    case TINYGLTF_MODE_TRIANGLE_FAN:
+      return "TRIANGLE_FAN";
+    default:
+      return "unknown";
   }
 }
 
@@ -86,7 +94,8 @@ void apply_morph(const Morph& morph, const std::vector<float>& weights,
   for (std::size_t k = 0; k < morph.positions.size() && k < weights.size(); ++k) {
     const float w = weights[k];
     if (w == 0.0f) continue;
-    for (std::size_t i = 0; i < morph.positions[k].size(); ++i) positions[i] += w * morph.positions[k][i];
+    for (std::size_t i = 0; i < morph.positions[k].size(); ++i)
+      positions[i] += w * morph.positions[k][i];
     for (std::size_t i = 0; i < morph.normals[k].size() && i < normals.size(); ++i) {
       normals[i] += w * morph.normals[k][i];
     }
@@ -152,7 +161,8 @@ PosedMesh pose_primitive(const tinygltf::Model& model, const std::string& file, 
   if (primitive.extensions.count("KHR_draco_mesh_compression") != 0 &&
       static_cast<std::size_t>(position_accessor) < model.accessors.size() &&
       model.accessors[static_cast<std::size_t>(position_accessor)].bufferView < 0) {
-    throw ImportError(where + ": is compressed with KHR_draco_mesh_compression and has no "
+    throw ImportError(where +
+                      ": is compressed with KHR_draco_mesh_compression and has no "
                       "uncompressed fallback; this importer cannot decode Draco");
   }
   const FloatAccessor position_data =
@@ -198,8 +208,8 @@ PosedMesh pose_primitive(const tinygltf::Model& model, const std::string& file, 
   int uv_accessor = attribute(primitive, "TEXCOORD_" + std::to_string(texcoord_set));
   if (uv_accessor < 0) uv_accessor = attribute(primitive, "TEXCOORD_0");
   if (uv_accessor >= 0) {
-    const std::vector<glm::vec4> uv =
-        read_vec4(model, uv_accessor, vertex_count, {TINYGLTF_TYPE_VEC2}, 0.0f, where + " TEXCOORD");
+    const std::vector<glm::vec4> uv = read_vec4(model, uv_accessor, vertex_count,
+                                                {TINYGLTF_TYPE_VEC2}, 0.0f, where + " TEXCOORD");
     posed.uvs.reserve(vertex_count);
     for (const glm::vec4& v : uv) posed.uvs.emplace_back(v.x, v.y);
   }
@@ -216,7 +226,8 @@ PosedMesh pose_primitive(const tinygltf::Model& model, const std::string& file, 
     morph.positions.emplace_back();
     morph.normals.emplace_back();
     if (const auto it = target.find("POSITION"); it != target.end()) {
-      morph.positions.back() = read_vec3(model, it->second, vertex_count, target_where + " POSITION");
+      morph.positions.back() =
+          read_vec3(model, it->second, vertex_count, target_where + " POSITION");
     }
     if (const auto it = target.find("NORMAL"); it != target.end() && !base_normals.empty()) {
       morph.normals.back() = read_vec3(model, it->second, vertex_count, target_where + " NORMAL");
@@ -237,10 +248,12 @@ PosedMesh pose_primitive(const tinygltf::Model& model, const std::string& file, 
         throw ImportError(set_where + ": has " + std::to_string(joints.size() / 4) +
                           " elements, POSITION has " + std::to_string(vertex_count));
       }
-      const std::vector<glm::vec4> weights = read_vec4(
-          model, w, vertex_count, {TINYGLTF_TYPE_VEC4}, 0.0f, where + " WEIGHTS_" + std::to_string(set));
+      const std::vector<glm::vec4> weights =
+          read_vec4(model, w, vertex_count, {TINYGLTF_TYPE_VEC4}, 0.0f,
+                    where + " WEIGHTS_" + std::to_string(set));
       for (std::size_t i = 0; i < vertex_count; ++i) {
-        const glm::uvec4 joint(joints[4 * i], joints[4 * i + 1], joints[4 * i + 2], joints[4 * i + 3]);
+        const glm::uvec4 joint(joints[4 * i], joints[4 * i + 1], joints[4 * i + 2],
+                               joints[4 * i + 3]);
         for (int c = 0; c < 4; ++c) {
           if (weights[i][c] != 0.0f && joint[c] >= open.joints->size()) {
             throw ImportError(set_where + ": vertex " + std::to_string(i) + " uses joint " +
@@ -290,7 +303,8 @@ PosedMesh pose_primitive(const tinygltf::Model& model, const std::string& file, 
 
   // a mirroring node transform turns the winding over (§3.7.4); skinned meshes follow their joints
   if (!skinned && glm::determinant(glm::mat3(open.node)) < 0.0f) {
-    for (std::size_t i = 0; i + 2 < indices.size(); i += 3) std::swap(indices[i + 1], indices[i + 2]);
+    for (std::size_t i = 0; i + 2 < indices.size(); i += 3)
+      std::swap(indices[i + 1], indices[i + 2]);
   }
   posed.indices = std::move(indices);
   if (base_normals.empty()) {

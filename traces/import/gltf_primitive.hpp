@@ -6,16 +6,16 @@
 #include <string>
 #include <vector>
 
-#include <glm/mat4x4.hpp>
 #include <tiny_gltf.h>
+#include <glm/mat4x4.hpp>
 
 #include "traces/import/posed_mesh.hpp"
 
 namespace blursim::traces::gltf {
 
 struct PrimitivePose {
-  glm::mat4 node{1.0f};         // the node's global transform (ignored when skinned, §3.7.3.3)
-  std::vector<float> weights;   // morph weights
+  glm::mat4 node{1.0f};        // the node's global transform (ignored when skinned, §3.7.3.3)
+  std::vector<float> weights;  // morph weights
   const std::vector<glm::mat4>* joints = nullptr;  // skin joint matrices, or null if not skinned
 };
 

@@ -20,9 +20,9 @@ struct PosedMesh {
   std::vector<glm::vec3> positions_close;  // same size as positions_open
   std::vector<glm::vec3> normals_open;     // same size, unit length
   std::vector<glm::vec3> normals_close;
-  std::vector<glm::vec2> uvs;              // same size, or empty (no texture coordinates)
-  std::vector<glm::vec4> colors;           // same size, or empty (white); linear RGBA
-  std::vector<std::uint32_t> indices;      // triangle list, counter-clockwise front faces
+  std::vector<glm::vec2> uvs;          // same size, or empty (no texture coordinates)
+  std::vector<glm::vec4> colors;       // same size, or empty (white); linear RGBA
+  std::vector<std::uint32_t> indices;  // triangle list, counter-clockwise front faces
 
   std::size_t vertex_count() const { return positions_open.size(); }
   std::size_t triangle_count() const { return indices.size() / 3; }

@@ -13,10 +13,14 @@ constexpr float two_pi = 2.0f * std::numbers::pi_v<float>;
 
 const char* kind_name(ProceduralKind kind) {
   switch (kind) {
-    case ProceduralKind::plane: return "plane";
-    case ProceduralKind::grid: return "grid";
-    case ProceduralKind::sphere: return "sphere";
-    case ProceduralKind::torus: return "torus";
+    case ProceduralKind::plane:
+      return "plane";
+    case ProceduralKind::grid:
+      return "grid";
+    case ProceduralKind::sphere:
+      return "sphere";
+    case ProceduralKind::torus:
+      return "torus";
   }
   return "?";
 }
@@ -45,7 +49,9 @@ void validate(const ProceduralShape& shape) {
       positive(shape.size.x, "size.x");
       positive(shape.size.y, "size.y");
       break;
-    case ProceduralKind::sphere: positive(shape.radius, "radius"); break;
+    case ProceduralKind::sphere:
+      positive(shape.radius, "radius");
+      break;
     case ProceduralKind::torus:
       positive(shape.major_radius, "major_radius");
       positive(shape.minor_radius, "minor_radius");
@@ -91,7 +97,8 @@ void make_grid(PosedMesh& mesh, glm::vec2 size, std::uint32_t n) {
 void make_sphere(PosedMesh& mesh, float radius, std::uint32_t rings) {
   const std::uint32_t segments = 2 * rings;
   for (std::uint32_t j = 0; j <= rings; ++j) {
-    const float theta = std::numbers::pi_v<float> * static_cast<float>(j) / static_cast<float>(rings);
+    const float theta =
+        std::numbers::pi_v<float> * static_cast<float>(j) / static_cast<float>(rings);
     for (std::uint32_t i = 0; i <= segments; ++i) {
       const float phi = two_pi * static_cast<float>(i) / static_cast<float>(segments);
       // j = 0 is the north pole (+y); phi runs from +z towards +x
@@ -146,9 +153,12 @@ std::uint64_t procedural_triangle_count(const ProceduralShape& shape) {
   const std::uint64_t n = tessellation_of(shape);
   switch (shape.kind) {
     case ProceduralKind::plane:
-    case ProceduralKind::grid: return 2 * n * n;
-    case ProceduralKind::sphere: return 2 * n * (2 * n - 2);
-    case ProceduralKind::torus: return 2 * (2 * n) * n;
+    case ProceduralKind::grid:
+      return 2 * n * n;
+    case ProceduralKind::sphere:
+      return 2 * n * (2 * n - 2);
+    case ProceduralKind::torus:
+      return 2 * (2 * n) * n;
   }
   return 0;
 }
@@ -160,9 +170,15 @@ PosedMesh make_procedural(const ProceduralShape& shape) {
   const std::uint32_t n = tessellation_of(shape);
   switch (shape.kind) {
     case ProceduralKind::plane:
-    case ProceduralKind::grid: make_grid(mesh, shape.size, n); break;
-    case ProceduralKind::sphere: make_sphere(mesh, shape.radius, n); break;
-    case ProceduralKind::torus: make_torus(mesh, shape.major_radius, shape.minor_radius, n); break;
+    case ProceduralKind::grid:
+      make_grid(mesh, shape.size, n);
+      break;
+    case ProceduralKind::sphere:
+      make_sphere(mesh, shape.radius, n);
+      break;
+    case ProceduralKind::torus:
+      make_torus(mesh, shape.major_radius, shape.minor_radius, n);
+      break;
   }
   mesh.positions_close = mesh.positions_open;
   mesh.normals_close = mesh.normals_open;

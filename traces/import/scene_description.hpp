@@ -35,7 +35,7 @@ struct AnimationSelection {
 };
 
 struct GltfSource {
-  std::string path;                  // .gltf or .glb, relative to the scene's base directory
+  std::string path;                    // .gltf or .glb, relative to the scene's base directory
   std::optional<std::uint32_t> scene;  // glTF scene index; default: the file's `scene`, else 0
   AnimationSelection animation;
 };
@@ -78,7 +78,7 @@ struct Transform {
 struct MaterialDescription {
   ShaderKind shader = ShaderKind::lambert;
   glm::vec4 base_color{0.8f, 0.8f, 0.8f, 1.0f};  // linear RGBA
-  float pattern_frequency = 8.0f;                 // pattern shader: cycles per unit of uv
+  float pattern_frequency = 8.0f;                // pattern shader: cycles per unit of uv
   std::uint32_t alu_ops_per_quad = 64;
   bool override_gltf = false;
 };
@@ -87,16 +87,16 @@ struct InstanceDescription {
   enum class Kind { gltf, procedural };
   std::string name;  // prefix of the draw names; default: the file stem or the shape kind
   Kind kind = Kind::procedural;
-  GltfSource gltf;         // used when kind == gltf
-  ProceduralShape shape;   // used when kind == procedural
+  GltfSource gltf;        // used when kind == gltf
+  ProceduralShape shape;  // used when kind == procedural
   // The pose at shutter open: world = T · R · S · (glTF scene or shape).
   Transform transform;
   // Rigid motion on top of any glTF animation, measured from shutter open (Δt = t − open_time):
   // translation += linear_velocity·Δt; and a rotation by |angular_velocity_degrees|·Δt about
   // the world axis angular_velocity_axis through the instance origin (its current translation).
-  glm::vec3 linear_velocity{0.0f};         // units per second
+  glm::vec3 linear_velocity{0.0f};                    // units per second
   glm::vec3 angular_velocity_axis{0.0f, 1.0f, 0.0f};  // normalised on use
-  float angular_velocity_degrees = 0.0f;   // degrees per second
+  float angular_velocity_degrees = 0.0f;              // degrees per second
   MaterialDescription material;
 };
 
@@ -109,7 +109,7 @@ struct LensDescription {
   // View depth of the focal plane; 0 = the distance from the camera to its target at shutter open.
   float focus_distance = 0.0f;
   ApertureShape aperture_shape = ApertureShape::disk;
-  float aperture_taper = 0.0f;   // fraction of the radius over which a tapered disk ramps
+  float aperture_taper = 0.0f;  // fraction of the radius over which a tapered disk ramps
 };
 
 // A glTF camera of one of the instances; its node's world pose at open and close (including the
@@ -120,13 +120,13 @@ struct GltfCameraReference {
 };
 
 struct CameraDescription {
-  glm::vec3 position{0.0f, 1.0f, 5.0f};  // at shutter open
-  glm::vec3 target{0.0f, 0.0f, 0.0f};    // at shutter open
+  glm::vec3 position{0.0f, 1.0f, 5.0f};     // at shutter open
+  glm::vec3 target{0.0f, 0.0f, 0.0f};       // at shutter open
   std::optional<glm::vec3> position_close;  // at shutter close; default: position (no motion)
   std::optional<glm::vec3> target_close;    // at shutter close; default: target
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float vertical_fov_degrees = 45.0f;
-  float near = 0.1f;  // view depth of the near plane
+  float near = 0.1f;                               // view depth of the near plane
   std::optional<GltfCameraReference> gltf_camera;  // when set, replaces position/target/fov/near
   std::uint32_t width = 640;
   std::uint32_t height = 360;

@@ -22,8 +22,8 @@ TEST(MemoCacheTags, KeysSharingASetNeverAlias) {
   std::vector<QuadKey> same_set{first};
   for (std::uint32_t i = 1; same_set.size() < 5; ++i) {
     const auto s = static_cast<std::int32_t>(i);
-    for (const QuadKey k : {QuadKey{3 + i, 5, 7, 9}, QuadKey{3, 5 + i, 7, 9}, QuadKey{3, 5, 7 + s, 9},
-                            QuadKey{3, 5, 7, 9 + s}}) {
+    for (const QuadKey k : {QuadKey{3 + i, 5, 7, 9}, QuadKey{3, 5 + i, 7, 9},
+                            QuadKey{3, 5, 7 + s, 9}, QuadKey{3, 5, 7, 9 + s}}) {
       if (cache.set_of(k) == cache.set_of(first) && same_set.size() < 5) same_set.push_back(k);
     }
   }
@@ -66,7 +66,8 @@ TEST(MemoCacheTags, FullyAssociativeHoldsDistinctKeysApart) {
   MemoCacheConfig cfg;
   cfg.capacity = 5;
   MemoCache cache(cfg);
-  const std::vector<QuadKey> keys = {{0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  const std::vector<QuadKey> keys = {
+      {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
   for (const QuadKey& k : keys) EXPECT_EQ(cache.lookup(k), Outcome::miss);
   for (const QuadKey& k : keys) EXPECT_EQ(cache.lookup(k), Outcome::hit);
 }

@@ -22,9 +22,9 @@ TEST(QuadKey, EqualityComparesEveryField) {
 }
 
 TEST(QuadKey, HashSeparatesFieldSwapsAndNegativeCoordinates) {
-  const std::vector<QuadKey> keys = {{0, 0, 0, 0},  {0, 0, 1, 0},  {0, 0, 0, 1}, {0, 1, 0, 0},
-                                     {1, 0, 0, 0},  {0, 0, -1, 0}, {0, 0, 0, -1}, {1, 2, 0, 0},
-                                     {2, 1, 0, 0},  {0, 0, 1, 2},  {0, 0, 2, 1}};
+  const std::vector<QuadKey> keys = {{0, 0, 0, 0}, {0, 0, 1, 0},  {0, 0, 0, 1},  {0, 1, 0, 0},
+                                     {1, 0, 0, 0}, {0, 0, -1, 0}, {0, 0, 0, -1}, {1, 2, 0, 0},
+                                     {2, 1, 0, 0}, {0, 0, 1, 2},  {0, 0, 2, 1}};
   std::unordered_set<std::uint64_t> hashes;
   for (const QuadKey& k : keys) hashes.insert(quad_key_hash(k));
   EXPECT_EQ(hashes.size(), keys.size());

@@ -23,20 +23,28 @@ struct Geometry {
 
 std::vector<QuadKey> make_stream(Stream s, std::uint32_t capacity) {
   switch (s) {
-    case Stream::uniform_small: return test::uniform_stream(6000, capacity / 2 + 2, 11);
-    case Stream::uniform_large: return test::uniform_stream(6000, 4ull * capacity + 5, 12);
-    case Stream::recency: return test::recency_stream(6000, 16ull * capacity + 5, 2 * capacity + 1, 80, 13);
-    case Stream::raster: return test::raster_stream(12, 64, 4, 2, 14);
+    case Stream::uniform_small:
+      return test::uniform_stream(6000, capacity / 2 + 2, 11);
+    case Stream::uniform_large:
+      return test::uniform_stream(6000, 4ull * capacity + 5, 12);
+    case Stream::recency:
+      return test::recency_stream(6000, 16ull * capacity + 5, 2 * capacity + 1, 80, 13);
+    case Stream::raster:
+      return test::raster_stream(12, 64, 4, 2, 14);
   }
   return {};
 }
 
 std::string stream_name(Stream s) {
   switch (s) {
-    case Stream::uniform_small: return "UniformSmall";
-    case Stream::uniform_large: return "UniformLarge";
-    case Stream::recency: return "Recency";
-    case Stream::raster: return "Raster";
+    case Stream::uniform_small:
+      return "UniformSmall";
+    case Stream::uniform_large:
+      return "UniformLarge";
+    case Stream::recency:
+      return "Recency";
+    case Stream::raster:
+      return "Raster";
   }
   return "?";
 }
@@ -78,23 +86,23 @@ TEST_P(ReferenceEquivalence, SameOutcomesAndCounters) {
 }
 
 const Geometry geometries[] = {
-    {1, 0},  {1, 1},  {7, 0},  {7, 1},   {64, 0},   {64, 1},   {64, 2},
+    {1, 0},  {1, 1},   {7, 0},    {7, 1},    {64, 0},   {64, 1},   {64, 2},
     {64, 4}, {64, 16}, {1024, 0}, {1024, 1}, {1024, 2}, {1024, 4}, {1024, 16},
 };
 
 std::string param_name(const ::testing::TestParamInfo<Param>& param) {
   const auto& [policy, g, s] = param.param;
-  return policy + "_C" + std::to_string(g.capacity) + "_W" +
-         std::to_string(g.ways) + "_" + stream_name(s);
+  return policy + "_C" + std::to_string(g.capacity) + "_W" + std::to_string(g.ways) + "_" +
+         stream_name(s);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    AllPolicies, ReferenceEquivalence,
-    ::testing::Combine(::testing::Values("lru", "fifo", "random", "plru"),
-                       ::testing::ValuesIn(geometries),
-                       ::testing::Values(Stream::uniform_small, Stream::uniform_large,
-                                         Stream::recency, Stream::raster)),
-    param_name);
+INSTANTIATE_TEST_SUITE_P(AllPolicies, ReferenceEquivalence,
+                         ::testing::Combine(::testing::Values("lru", "fifo", "random", "plru"),
+                                            ::testing::ValuesIn(geometries),
+                                            ::testing::Values(Stream::uniform_small,
+                                                              Stream::uniform_large,
+                                                              Stream::recency, Stream::raster)),
+                         param_name);
 
 }  // namespace
 }  // namespace blursim

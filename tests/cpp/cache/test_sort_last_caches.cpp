@@ -22,12 +22,12 @@ SortLastConfig bank(std::uint32_t units, std::uint32_t tile_px, std::uint32_t ro
 TEST(SortLastCaches, TilesInterleaveByTheDocumentedFormula) {
   const SortLastCaches four(bank(4, 8));
   EXPECT_EQ(four.unit_of(0, 0), 0u);
-  EXPECT_EQ(four.unit_of(7, 7), 0u);   // same tile
-  EXPECT_EQ(four.unit_of(8, 0), 1u);   // next tile right
-  EXPECT_EQ(four.unit_of(0, 8), 1u);   // next tile row, shifted by one
+  EXPECT_EQ(four.unit_of(7, 7), 0u);  // same tile
+  EXPECT_EQ(four.unit_of(8, 0), 1u);  // next tile right
+  EXPECT_EQ(four.unit_of(0, 8), 1u);  // next tile row, shifted by one
   EXPECT_EQ(four.unit_of(31, 0), 3u);
-  EXPECT_EQ(four.unit_of(32, 0), 0u);  // wraps
-  EXPECT_EQ(four.unit_of(16, 24), 1u); // (2 + 3) mod 4
+  EXPECT_EQ(four.unit_of(32, 0), 0u);           // wraps
+  EXPECT_EQ(four.unit_of(16, 24), 1u);          // (2 + 3) mod 4
   const SortLastCaches blocks(bank(4, 16, 2));  // 2×2 blocks of tiles cover the four units
   EXPECT_EQ(blocks.unit_of(0, 0), 0u);
   EXPECT_EQ(blocks.unit_of(16, 0), 1u);

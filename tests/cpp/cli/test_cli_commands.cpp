@@ -12,8 +12,8 @@ namespace {
 using ::testing::HasSubstr;
 
 TEST(Cli, HelpOnEverySubcommandExitsZero) {
-  for (const char* args : {"--help", "info --help", "version --help", "config --help",
-                           "config check --help"}) {
+  for (const char* args :
+       {"--help", "info --help", "version --help", "config --help", "config check --help"}) {
     const auto r = run_blursim(args);
     EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
     EXPECT_THAT(r.out, HasSubstr("Usage")) << args;
@@ -96,8 +96,8 @@ TEST_F(CliConfig, CheckJsonGivesResolvedTreeYamlAndHash) {
 }
 
 TEST_F(CliConfig, ResolvedOutputChecksAgainToTheSameText) {
-  const auto first = run_blursim("config check --json " +
-                                 file("c.yaml", "scene: scene.yaml\nseed: 99\n"));
+  const auto first =
+      run_blursim("config check --json " + file("c.yaml", "scene: scene.yaml\nseed: 99\n"));
   const std::string yaml = nlohmann::json::parse(first.out)["yaml"];
   const auto second = run_blursim("config check --json " + file("r.yaml", yaml));
   ASSERT_EQ(second.exit_code, 0) << second.err;
@@ -109,12 +109,13 @@ TEST_F(CliConfig, ConfigErrorsExitTwoWithLocation) {
     const char* text;
     const char* expect;
   };
-  for (const Case& c : {Case{"scene: scene.yaml\ncache: {capacity_qads: 64}\n",
-                             "c.yaml:2:9: key `cache.capacity_qads`: unknown key; did you mean "
-                             "`cache.capacity_quads`?"},
-                        Case{"scene: scene.yaml\ncache: {ways: x}\n", "c.yaml:2:15: key `cache.ways`"},
-                        Case{"scene: scene.yaml\nframe: {spp: 100}\n", "found `100`"},
-                        Case{"scene: [unclosed\n", "YAML syntax error"}}) {
+  for (const Case& c :
+       {Case{"scene: scene.yaml\ncache: {capacity_qads: 64}\n",
+             "c.yaml:2:9: key `cache.capacity_qads`: unknown key; did you mean "
+             "`cache.capacity_quads`?"},
+        Case{"scene: scene.yaml\ncache: {ways: x}\n", "c.yaml:2:15: key `cache.ways`"},
+        Case{"scene: scene.yaml\nframe: {spp: 100}\n", "found `100`"},
+        Case{"scene: [unclosed\n", "YAML syntax error"}}) {
     const auto r = run_blursim("config check " + file("c.yaml", c.text));
     EXPECT_EQ(r.exit_code, 2) << c.text;
     EXPECT_THAT(r.err, HasSubstr(c.expect)) << c.text;
@@ -138,7 +139,8 @@ TEST_F(CliConfig, BadSetExitsTwo) {
 TEST(CliBundledConfigs, EveryBundledConfigChecks) {
   namespace fs = std::filesystem;
   int checked = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(fs::path(BLURSIM_SOURCE_DIR) / "configs")) {
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(BLURSIM_SOURCE_DIR) / "configs")) {
     if (entry.path().extension() != ".yaml") continue;
     if (entry.path().parent_path().filename() == "sweeps" ||
         entry.path().parent_path().filename() == "studies")

@@ -125,9 +125,9 @@ TEST_F(ConfigTest, CapacityMustBeAMultipleOfWays) {
 TEST_F(ConfigTest, PseudoLruNeedsPowerOfTwoWays) {
   EXPECT_THAT(error_of("scene: scene.yaml\ncache: {capacity_quads: 96, ways: 12, policy: plru}\n"),
               HasSubstr("power-of-two number of ways, found 12"));
-  EXPECT_EQ(load("scene: scene.yaml\ncache: {capacity_quads: 96, ways: 32, policy: plru}\n")
-                .cache.ways,
-            32);
+  EXPECT_EQ(
+      load("scene: scene.yaml\ncache: {capacity_quads: 96, ways: 32, policy: plru}\n").cache.ways,
+      32);
 }
 
 TEST_F(ConfigTest, RasterTilesMustLieInOneUnitsScreenTile) {

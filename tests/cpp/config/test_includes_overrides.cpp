@@ -10,8 +10,8 @@ using ::testing::HasSubstr;
 TEST_F(ConfigTest, IncludedBaseIsOverriddenKeyByKey) {
   write("base.yaml", "scene: scene.yaml\ncache: {capacity_quads: 64, policy: fifo}\nseed: 5\n");
   const auto c = load("include: base.yaml\ncache: {capacity_quads: 128}\n");
-  EXPECT_EQ(c.cache.capacity_quads, 128);              // overridden
-  EXPECT_EQ(c.cache.policy, "fifo");  // kept from the base
+  EXPECT_EQ(c.cache.capacity_quads, 128);  // overridden
+  EXPECT_EQ(c.cache.policy, "fifo");       // kept from the base
   EXPECT_EQ(c.seed, 5u);
 }
 
@@ -64,8 +64,9 @@ TEST_F(ConfigTest, SetOverridesWithTheSameValidation) {
 }
 
 TEST_F(ConfigTest, SetErrors) {
-  EXPECT_THAT(error_of("scene: scene.yaml\n", {"cache.capacity_quads=0"}),
-              HasSubstr("--set cache.capacity_quads=0: key `cache.capacity_quads`: expected an integer"));
+  EXPECT_THAT(
+      error_of("scene: scene.yaml\n", {"cache.capacity_quads=0"}),
+      HasSubstr("--set cache.capacity_quads=0: key `cache.capacity_quads`: expected an integer"));
   EXPECT_THAT(error_of("scene: scene.yaml\n", {"cache.capacty_quads=5"}),
               HasSubstr("did you mean `cache.capacity_quads`?"));
   EXPECT_THAT(error_of("scene: scene.yaml\n", {"cache=5"}), HasSubstr("is a group of keys"));

@@ -2,10 +2,10 @@
 //
 // The thin lens as a camera: lens point (u, v) sees the sample through the primary ray
 //   X(τ) = O + τ·d,  O = (u·kx·F, v·ky·F, 0),  d = (x_ndc − u·kx, y_ndc − v·ky, 1)
-// in (x, y, w) clip coordinates. (Its lens-sheared image x' = x + u·kx·(w − F) is τ·(x_ndc, y_ndc, 1):
-// the ray is exactly the set of points whose sheared projection is the sample.) The parameter τ is
-// the clip w of the point. The sample sees the triangle iff the ray meets it at barycentrics β ≥ 0
-// with τ > near, which we solve with a Möller–Trumbore style 3×3 system in double precision.
+// in (x, y, w) clip coordinates. (Its lens-sheared image x' = x + u·kx·(w − F) is τ·(x_ndc, y_ndc,
+// 1): the ray is exactly the set of points whose sheared projection is the sample.) The parameter τ
+// is the clip w of the point. The sample sees the triangle iff the ray meets it at barycentrics β ≥
+// 0 with τ > near, which we solve with a Möller–Trumbore style 3×3 system in double precision.
 //
 // Independently, `band` reports how close the sample is to a decision boundary, from the
 // homogeneous edge values det[q_j, q_k, s] of the sheared vertices q, each relative to the float
@@ -24,12 +24,18 @@ namespace blursim::test {
 struct Vec3d {
   double x = 0, y = 0, z = 0;
 };
-inline Vec3d operator-(Vec3d a, Vec3d b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline Vec3d operator-(Vec3d a, Vec3d b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
 inline Vec3d cross(Vec3d a, Vec3d b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline double dot(Vec3d a, Vec3d b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline double norm(Vec3d a) { return std::sqrt(dot(a, a)); }
+inline double dot(Vec3d a, Vec3d b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+inline double norm(Vec3d a) {
+  return std::sqrt(dot(a, a));
+}
 
 struct RefSample {
   double x_ndc, y_ndc, u, v, t;
@@ -53,7 +59,8 @@ inline std::array<double, 4> ref_vertex(const models::Triangle5D& tri, int i, do
   const glm::vec4 a = tri.open[k], b = tri.close[k];
   std::array<double, 4> p{};
   for (int c = 0; c < 4; ++c)
-    p[static_cast<std::size_t>(c)] = static_cast<double>(a[c]) * (1.0 - tt) + static_cast<double>(b[c]) * tt;
+    p[static_cast<std::size_t>(c)] =
+        static_cast<double>(a[c]) * (1.0 - tt) + static_cast<double>(b[c]) * tt;
   return p;
 }
 
@@ -66,9 +73,9 @@ inline RefResult reference_cover(const models::Triangle5D& tri, const RefSample&
   const double F = static_cast<double>(tri.lens.focus);
   const double u = lens ? s.u : 0.0, v = lens ? s.v : 0.0;
 
-  std::array<Vec3d, 3> p;     // unsheared (x, y, w)
-  std::array<Vec3d, 3> q;     // sheared (x', y', w)
-  std::array<double, 3> z{};  // clip z
+  std::array<Vec3d, 3> p;       // unsheared (x, y, w)
+  std::array<Vec3d, 3> q;       // sheared (x', y', w)
+  std::array<double, 3> z{};    // clip z
   std::array<double, 3> mag{};  // float magnitude of each sheared vertex, for the band
   for (int i = 0; i < 3; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -139,7 +146,8 @@ inline bool homogeneous_cover(const models::Triangle5D& tri, const RefSample& s,
   std::array<Vec3d, 3> q;
   for (int i = 0; i < 3; ++i) {
     const auto v4 = ref_vertex(tri, i, s.t);
-    q[static_cast<std::size_t>(i)] = {v4[0] + u * kx * (v4[3] - F), v4[1] + v * ky * (v4[3] - F), v4[3]};
+    q[static_cast<std::size_t>(i)] = {v4[0] + u * kx * (v4[3] - F), v4[1] + v * ky * (v4[3] - F),
+                                      v4[3]};
   }
   const Vec3d sv{s.x_ndc, s.y_ndc, 1.0};
   const double D = dot(q[0], cross(q[1], q[2]));

@@ -18,7 +18,9 @@ namespace blursim::test {
 class GeometryRng {
  public:
   explicit GeometryRng(std::uint64_t seed) : rng_(seed) {}
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
   int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
   bool chance(double p) { return uniform(0, 1) < p; }
   std::mt19937_64& engine() { return rng_; }
@@ -26,7 +28,8 @@ class GeometryRng {
   // A clip position whose projection is roughly on screen, at depth w (which may be ≤ 0).
   glm::vec4 clip(double w) {
     const double s = std::fabs(w) < 0.05 ? 1.0 : std::fabs(w);
-    return glm::vec4(static_cast<float>(uniform(-1.5, 1.5) * s), static_cast<float>(uniform(-1.5, 1.5) * s),
+    return glm::vec4(static_cast<float>(uniform(-1.5, 1.5) * s),
+                     static_cast<float>(uniform(-1.5, 1.5) * s),
                      static_cast<float>(uniform(0.0, 1.0) * w), static_cast<float>(w));
   }
 
@@ -45,12 +48,27 @@ class GeometryRng {
     for (std::size_t i = 0; i < 3; ++i) {
       double w0 = uniform(0.3, 6.0), w1 = w0;
       switch (family) {
-        case 0: break;                                  // in front, static depth
-        case 1: w1 = uniform(0.3, 6.0); break;          // in front, moving in depth
-        case 2: w0 = uniform(-3.0, 6.0); w1 = uniform(-3.0, 6.0); break;  // some behind
-        case 3: w0 = uniform(0.5, 4.0); w1 = uniform(-4.0, -0.2); break;  // crosses w = 0
-        case 4: w0 = uniform(-1.0, 1.0); w1 = w0; break;  // around the camera plane
-        default: w0 = uniform(0.2, 3.0); w1 = w0 * uniform(0.5, 2.0); break;
+        case 0:
+          break;  // in front, static depth
+        case 1:
+          w1 = uniform(0.3, 6.0);
+          break;  // in front, moving in depth
+        case 2:
+          w0 = uniform(-3.0, 6.0);
+          w1 = uniform(-3.0, 6.0);
+          break;  // some behind
+        case 3:
+          w0 = uniform(0.5, 4.0);
+          w1 = uniform(-4.0, -0.2);
+          break;  // crosses w = 0
+        case 4:
+          w0 = uniform(-1.0, 1.0);
+          w1 = w0;
+          break;  // around the camera plane
+        default:
+          w0 = uniform(0.2, 3.0);
+          w1 = w0 * uniform(0.5, 2.0);
+          break;
       }
       a[i] = clip(w0);
       b[i] = chance(0.25) ? a[i] : clip(w1);
@@ -58,8 +76,9 @@ class GeometryRng {
     }
     const double P = uniform(0.5, 3.0), radius = chance(0.3) ? 0.0 : uniform(0.0, 0.5);
     const double focus = uniform(0.3, 6.0);
-    const auto lens = models::make_lens_shear(static_cast<float>(P), static_cast<float>(P * uniform(0.8, 1.2)),
-                                              static_cast<float>(radius), static_cast<float>(focus));
+    const auto lens =
+        models::make_lens_shear(static_cast<float>(P), static_cast<float>(P * uniform(0.8, 1.2)),
+                                static_cast<float>(radius), static_cast<float>(focus));
     models::EffectSwitches fx;
     fx.motion = chance(0.7);
     fx.defocus = chance(0.7);

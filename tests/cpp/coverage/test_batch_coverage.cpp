@@ -13,7 +13,9 @@
 namespace blursim::test {
 namespace {
 
-bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(float a, float b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 TEST(BatchCoverage, EverySampleAsTheScalarTestDecidesIt) {
   GeometryRng rng(2026);

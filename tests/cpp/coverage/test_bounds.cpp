@@ -21,8 +21,12 @@ using models::TriangleBounds;
 // Bins computed here, from the definitions in bounds.hpp: kTimeBins equal time bins on [0, 1),
 // kLensBins equal lens bins on [−1, 1] per axis.
 constexpr int kT = models::kTimeBins, kL = models::kLensBins;
-int time_bin(double t) { return std::clamp(static_cast<int>(std::floor(t * kT)), 0, kT - 1); }
-int lens_bin(double u) { return std::clamp(static_cast<int>(std::floor((u + 1) * 0.5 * kL)), 0, kL - 1); }
+int time_bin(double t) {
+  return std::clamp(static_cast<int>(std::floor(t * kT)), 0, kT - 1);
+}
+int lens_bin(double u) {
+  return std::clamp(static_cast<int>(std::floor((u + 1) * 0.5 * kL)), 0, kL - 1);
+}
 constexpr std::uint32_t kAllTime = (1u << kT) - 1, kAllLens = (1u << kL) - 1;
 
 TEST(Bounds, NoCoveredSampleOutsideTheBoundsOrAMaskedTile) {
@@ -63,7 +67,8 @@ TEST(Bounds, NoCoveredSampleOutsideTheBoundsOrAMaskedTile) {
       std::vector<std::array<int, 4>> rects;
       for (int ts : {1, 2, 4, 8, 16, 32}) {
         const int tx = px / ts * ts, ty = py / ts * ts;
-        rects.push_back({std::max(tx, r.x0), std::max(ty, r.y0), std::min(tx + ts, r.x1), std::min(ty + ts, r.y1)});
+        rects.push_back({std::max(tx, r.x0), std::max(ty, r.y0), std::min(tx + ts, r.x1),
+                         std::min(ty + ts, r.y1)});
       }
       for (int k = 0; k < 3; ++k)
         rects.push_back({px - rng.integer(0, 5), py - rng.integer(0, 5), px + 1 + rng.integer(0, 5),
@@ -86,14 +91,16 @@ TEST(Bounds, NoCoveredSampleOutsideTheBoundsOrAMaskedTile) {
     }
     // The masks do skip something for finite moving triangles (they are not all-ones trivially).
     if (bounds.finite() && tri.moves && !r.empty()) {
-      const std::uint32_t m = bounds.time_mask(static_cast<float>(r.x0), static_cast<float>(r.y0),
-                                               static_cast<float>(r.x0 + 1), static_cast<float>(r.y0 + 1));
+      const std::uint32_t m =
+          bounds.time_mask(static_cast<float>(r.x0), static_cast<float>(r.y0),
+                           static_cast<float>(r.x0 + 1), static_cast<float>(r.y0 + 1));
       if (m != kAllTime) ++skippable;
     }
   }
-  std::printf("bounds: %ld in-viewport samples, %ld covered, %ld tile masks checked, %ld triangles with a "
-              "partial time mask at a corner\n",
-              total, covered, masked_tests, skippable);
+  std::printf(
+      "bounds: %ld in-viewport samples, %ld covered, %ld tile masks checked, %ld triangles with a "
+      "partial time mask at a corner\n",
+      total, covered, masked_tests, skippable);
   EXPECT_GT(covered, 20000);
   EXPECT_GT(skippable, 10);
 }
@@ -103,8 +110,9 @@ TEST(Bounds, BehindTheNearPlaneGivesFullMasksAndStaysInTheViewport) {
   // (their conservativeness is checked by the random test above, whose triangles often cross the
   // near plane).
   const glm::vec4 a(0, 0, 0, 1), b(0.5f, 0, 0, 1), c(0, 0.5f, 0, -1);
-  const auto tri = models::make_triangle(a, b, c, a, b + glm::vec4(0.1f, 0, 0, 0), c,
-                                         models::make_lens_shear(1, 1, 0.2f, 2), {true, true, false}, 0.5f);
+  const auto tri =
+      models::make_triangle(a, b, c, a, b + glm::vec4(0.1f, 0, 0, 0), c,
+                            models::make_lens_shear(1, 1, 0.2f, 2), {true, true, false}, 0.5f);
   const TriangleBounds bounds(tri, 0.05f, {64, 32});
   EXPECT_FALSE(bounds.finite());
   EXPECT_GE(bounds.pixels().x0, 0);
@@ -136,7 +144,8 @@ TEST(Traversal, TilesCoverTheBoundsExactlyOnceInBothOrders) {
           ASSERT_LE(t.x1 - t.x0, ts);
           ASSERT_LE(t.y1 - t.y0, ts);
           for (int y = t.y0; y < t.y1; ++y)
-            for (int x = t.x0; x < t.x1; ++x) ASSERT_TRUE(seen.insert({x, y}).second) << "pixel twice";
+            for (int x = t.x0; x < t.x1; ++x)
+              ASSERT_TRUE(seen.insert({x, y}).second) << "pixel twice";
         }
         ASSERT_EQ(static_cast<long>(seen.size()),
                   r.empty() ? 0L : static_cast<long>(r.x1 - r.x0) * (r.y1 - r.y0));

@@ -21,7 +21,8 @@ using models::TestResult;
 constexpr double kBand = 2e-5;
 
 struct Tally {
-  long tests = 0, covered = 0, disagreements = 0, outside_band = 0, off_edge_tests = 0, off_edge_disagreements = 0;
+  long tests = 0, covered = 0, disagreements = 0, outside_band = 0, off_edge_tests = 0,
+       off_edge_disagreements = 0;
 };
 
 void compare(const models::Triangle5D& tri, float near, bool cull, GeometryRng& rng, int samples,
@@ -50,11 +51,13 @@ void compare(const models::Triangle5D& tri, float near, bool cull, GeometryRng& 
       if (ref.margin > kBand) {
         ++tally.outside_band;
         if (tally.outside_band <= 5)
-          ADD_FAILURE() << "coverage disagrees outside the band: float " << (covered ? "covered" : "not covered")
-                        << " (result " << static_cast<int>(got) << "), reference "
+          ADD_FAILURE() << "coverage disagrees outside the band: float "
+                        << (covered ? "covered" : "not covered") << " (result "
+                        << static_cast<int>(got) << "), reference "
                         << (ref.covered ? "covered" : "not") << ", margin " << ref.margin
-                        << ", path " << models::test_path_name(tri.path()) << ", sample (" << x << ", "
-                        << y << ", u " << u << ", v " << v << ", t " << t << "), tau " << ref.w;
+                        << ", path " << models::test_path_name(tri.path()) << ", sample (" << x
+                        << ", " << y << ", u " << u << ", v " << v << ", t " << t << "), tau "
+                        << ref.w;
       }
       continue;
     }
@@ -80,7 +83,8 @@ TEST(CoverageReference, RayAndHomogeneousReferencesAgreeAwayFromTheBand) {
       const RefResult ray = reference_cover(tri, smp, 0.05, false);
       if (ray.margin < 1e-9) continue;
       ++checked;
-      ASSERT_EQ(ray.covered, homogeneous_cover(tri, smp, 0.05)) << "triangle " << n << " sample " << s;
+      ASSERT_EQ(ray.covered, homogeneous_cover(tri, smp, 0.05))
+          << "triangle " << n << " sample " << s;
     }
   }
   EXPECT_GT(checked, 80000);
@@ -95,13 +99,15 @@ TEST(CoverageReference, RandomTrianglesAgreeWithTheDoubleReference) {
     compare(tri, near, rng.chance(0.3), rng, 100, tally);
     if (HasFatalFailure()) return;
   }
-  std::printf("random triangles: %ld tests, %ld covered, %ld disagreements (%ld outside the band); "
-              "samples not aimed exactly at an edge: %ld tests, %ld disagreements\n",
-              tally.tests, tally.covered, tally.disagreements, tally.outside_band, tally.off_edge_tests,
-              tally.off_edge_disagreements);
+  std::printf(
+      "random triangles: %ld tests, %ld covered, %ld disagreements (%ld outside the band); "
+      "samples not aimed exactly at an edge: %ld tests, %ld disagreements\n",
+      tally.tests, tally.covered, tally.disagreements, tally.outside_band, tally.off_edge_tests,
+      tally.off_edge_disagreements);
   EXPECT_EQ(tally.outside_band, 0);
   EXPECT_GT(tally.covered, tally.tests / 10) << "the samples should hit the triangles often";
-  EXPECT_LE(tally.off_edge_disagreements, tally.off_edge_tests / 1000) << "disagreements should be rare";
+  EXPECT_LE(tally.off_edge_disagreements, tally.off_edge_tests / 1000)
+      << "disagreements should be rare";
 }
 
 TEST(CoverageReference, EveryPathAgreesOnTheSameTriangle) {
@@ -115,7 +121,8 @@ TEST(CoverageReference, EveryPathAgreesOnTheSameTriangle) {
       a[i] = rng.clip(rng.uniform(0.5, 4));
       b[i] = rng.clip(rng.uniform(-1, 4));
     }
-    const auto lens = models::make_lens_shear(1.5f, 1.5f, 0.3f, static_cast<float>(rng.uniform(0.5, 4)));
+    const auto lens =
+        models::make_lens_shear(1.5f, 1.5f, 0.3f, static_cast<float>(rng.uniform(0.5, 4)));
     for (int path = 0; path < 4; ++path) {
       models::EffectSwitches fx{(path & 1) != 0, (path & 2) != 0, false};
       const auto tri = models::make_triangle(a[0], a[1], a[2], b[0], b[1], b[2], lens, fx, 0.5f);
@@ -156,9 +163,9 @@ TEST(CoverageReference, MakeTrianglePicksTheCheapestExactPath) {
   using models::TestPath;
   EXPECT_EQ(path(a, lens, {true, true, false}), TestPath::lens_only);  // static vertices
   EXPECT_EQ(path(d, lens, {true, true, false}), TestPath::full5d);
-  EXPECT_EQ(path(d, none, {true, true, false}), TestPath::time_only);  // no aperture
+  EXPECT_EQ(path(d, none, {true, true, false}), TestPath::time_only);   // no aperture
   EXPECT_EQ(path(d, lens, {false, false, false}), TestPath::static2d);  // effects off
-  EXPECT_EQ(path(a, none, {true, true, true}), TestPath::full5d);      // forced general path
+  EXPECT_EQ(path(a, none, {true, true, true}), TestPath::full5d);       // forced general path
   // Off means: time at t_ref, lens centre.
   const auto off = models::make_triangle(a, b, c, d, b, c, lens, {false, false, false}, 0.25f);
   EXPECT_FLOAT_EQ(off.vertex_at(0, 0.9f).x, 0.025f);

@@ -21,13 +21,13 @@ using models::SampleHit;
 using models::TestResult;
 
 struct Outcome {
-  long tests = 0, covered = 0, ref_covered = 0, disagreements = 0, outside_band = 0, off_edge_tests = 0,
-       off_edge_disagreements = 0;
+  long tests = 0, covered = 0, ref_covered = 0, disagreements = 0, outside_band = 0,
+       off_edge_tests = 0, off_edge_disagreements = 0;
 };
 
 Outcome run_case(const std::string& name, const glm::vec4 (&a)[3], const glm::vec4 (&b)[3],
-                 models::LensShear lens, models::EffectSwitches fx, bool cull = false, int samples = 20000,
-                 float near = 0.05f) {
+                 models::LensShear lens, models::EffectSwitches fx, bool cull = false,
+                 int samples = 20000, float near = 0.05f) {
   const auto tri = models::make_triangle(a[0], a[1], a[2], b[0], b[1], b[2], lens, fx, 0.5f);
   const CoverageTester tester(tri, near, cull);
   const models::TriangleBounds bounds(tri, near, {128, 128});  // must not crash either
@@ -63,9 +63,9 @@ Outcome run_case(const std::string& name, const glm::vec4 (&a)[3], const glm::ve
       if (ref.margin > 2e-5) {
         ++o.outside_band;
         if (o.outside_band < 4)
-          ADD_FAILURE() << name << ": float " << covered << " reference " << ref.covered << " margin "
-                        << ref.margin << " at (" << x << ", " << y << ", " << u << ", " << v << ", " << t
-                        << ") tau " << ref.w;
+          ADD_FAILURE() << name << ": float " << covered << " reference " << ref.covered
+                        << " margin " << ref.margin << " at (" << x << ", " << y << ", " << u
+                        << ", " << v << ", " << t << ") tau " << ref.w;
       }
     }
   }
@@ -106,18 +106,23 @@ TEST(HardCases, VertexExactlyAtWZero) {
 }
 
 TEST(HardCases, ZeroAreaAndSliverTriangles) {
-  const glm::vec4 coincident[3] = {{0.1f, 0.1f, 0.5f, 1}, {0.1f, 0.1f, 0.5f, 1}, {0.1f, 0.1f, 0.5f, 1}};
+  const glm::vec4 coincident[3] = {
+      {0.1f, 0.1f, 0.5f, 1}, {0.1f, 0.1f, 0.5f, 1}, {0.1f, 0.1f, 0.5f, 1}};
   EXPECT_EQ(run_case("coincident", coincident, coincident, {}, {}).covered, 0);
   const glm::vec4 collinear[3] = {{-0.5f, -0.5f, 0.5f, 1}, {0, 0, 0.5f, 1}, {0.5f, 0.5f, 0.5f, 1}};
   EXPECT_EQ(run_case("collinear", collinear, collinear, {}, {}).covered, 0);
-  const glm::vec4 two[3] = {{-0.5f, -0.5f, 0.5f, 1}, {-0.5f, -0.5f, 0.5f, 1}, {0.5f, 0.5f, 0.5f, 2}};
+  const glm::vec4 two[3] = {
+      {-0.5f, -0.5f, 0.5f, 1}, {-0.5f, -0.5f, 0.5f, 1}, {0.5f, 0.5f, 0.5f, 2}};
   EXPECT_EQ(run_case("two_coincident", two, two, {}, {}).covered, 0);
   // Degenerate at one end of the shutter only.
-  const glm::vec4 open_fine[3] = {{-0.5f, -0.5f, 0.5f, 1}, {0.5f, -0.5f, 0.5f, 1}, {0, 0.5f, 0.5f, 1}};
+  const glm::vec4 open_fine[3] = {
+      {-0.5f, -0.5f, 0.5f, 1}, {0.5f, -0.5f, 0.5f, 1}, {0, 0.5f, 0.5f, 1}};
   run_case("collapses_at_close", open_fine, coincident, {}, kMotion);
   // Slivers: a very thin triangle (the torus of hard_cases.yaml), static and blurred.
-  const glm::vec4 sliver[3] = {{-0.9f, 0.0f, 0.5f, 1}, {0.9f, 0.0005f, 0.5f, 1}, {0.9f, 0.0006f, 0.5f, 1.2f}};
-  const glm::vec4 sliver1[3] = {{-0.7f, 0.1f, 0.5f, 1}, {1.1f, 0.1005f, 0.5f, 1}, {1.1f, 0.1006f, 0.5f, 1.3f}};
+  const glm::vec4 sliver[3] = {
+      {-0.9f, 0.0f, 0.5f, 1}, {0.9f, 0.0005f, 0.5f, 1}, {0.9f, 0.0006f, 0.5f, 1.2f}};
+  const glm::vec4 sliver1[3] = {
+      {-0.7f, 0.1f, 0.5f, 1}, {1.1f, 0.1005f, 0.5f, 1}, {1.1f, 0.1006f, 0.5f, 1.3f}};
   run_case("sliver_static", sliver, sliver, {}, {});
   run_case("sliver_5d", sliver, sliver1, models::make_lens_shear(1, 1, 0.1f, 1.1f), k5D);
 }
@@ -149,7 +154,8 @@ TEST(HardCases, MotionFarLongerThanTheScreen) {
 
 TEST(HardCases, CircleOfConfusionLargerThanTheScreen) {
   // An object almost on the lens: |kx·(w − F)/w| ≫ 1 (NDC shift far beyond the screen).
-  const glm::vec4 a[3] = {{-0.02f, -0.02f, 0.05f, 0.1f}, {0.02f, -0.02f, 0.05f, 0.1f}, {0, 0.02f, 0.05f, 0.1f}};
+  const glm::vec4 a[3] = {
+      {-0.02f, -0.02f, 0.05f, 0.1f}, {0.02f, -0.02f, 0.05f, 0.1f}, {0, 0.02f, 0.05f, 0.1f}};
   const auto lens = models::make_lens_shear(1.5f, 1.5f, 0.2f, 4.0f);
   ASSERT_GT(std::fabs(lens.kx * (0.1f - 4.0f) / 0.1f), 2.0f);
   const auto o = run_case("huge_coc", a, a, lens, kLens, false, 20000, 0.05f);
@@ -168,7 +174,8 @@ TEST(HardCases, FocalPlaneExactlyThroughAVertex) {
   const CoverageTester tester(tri, 0.05f, false);
   GeometryRng rng(1);
   for (int s = 0; s < 5000; ++s) {
-    const float x = static_cast<float>(rng.uniform(-1, 1)), y = static_cast<float>(rng.uniform(-1, 1));
+    const float x = static_cast<float>(rng.uniform(-1, 1)),
+                y = static_cast<float>(rng.uniform(-1, 1));
     SampleHit h0, h1;
     const auto r0 = tester.test(x, y, 0, 0, 0.5f, h0);
     const auto r1 = tester.test(x, y, 0.9f, -0.3f, 0.5f, h1);
@@ -179,9 +186,12 @@ TEST(HardCases, FocalPlaneExactlyThroughAVertex) {
 
 TEST(HardCases, HugeAndTinyCoordinatesStayFinite) {
   // Overflowing products and subnormal edge values: never a covered result with NaN.
-  const glm::vec4 a[3] = {{-1e18f, -1e18f, 1e18f, 1e18f}, {1e18f, -1e18f, 1e18f, 1e18f}, {0, 1e18f, 1e18f, 1e18f}};
+  const glm::vec4 a[3] = {
+      {-1e18f, -1e18f, 1e18f, 1e18f}, {1e18f, -1e18f, 1e18f, 1e18f}, {0, 1e18f, 1e18f, 1e18f}};
   run_case("huge", a, a, {}, {});
-  const glm::vec4 b[3] = {{-1e-18f, -1e-18f, 1e-18f, 1e-18f}, {1e-18f, -1e-18f, 1e-18f, 1e-18f}, {0, 1e-18f, 1e-18f, 1e-18f}};
+  const glm::vec4 b[3] = {{-1e-18f, -1e-18f, 1e-18f, 1e-18f},
+                          {1e-18f, -1e-18f, 1e-18f, 1e-18f},
+                          {0, 1e-18f, 1e-18f, 1e-18f}};
   const auto o = run_case("tiny", b, b, {}, {}, false, 4000);
   EXPECT_EQ(o.covered, 0);  // all behind the near plane
 }

@@ -43,8 +43,8 @@ Testers testers(const Mesh& m, const models::LensShear& lens, bool moves, bool d
   for (const auto& tr : m.tris) {
     const auto a = static_cast<std::size_t>(tr[0]), b = static_cast<std::size_t>(tr[1]),
                c = static_cast<std::size_t>(tr[2]);
-    out.t.emplace_back(models::make_triangle(m.open[a], m.open[b], m.open[c], m.close[a], m.close[b],
-                                             m.close[c], lens, fx, 0.5f),
+    out.t.emplace_back(models::make_triangle(m.open[a], m.open[b], m.open[c], m.close[a],
+                                             m.close[b], m.close[c], lens, fx, 0.5f),
                        near, cull);
   }
   return out;
@@ -77,10 +77,10 @@ Mesh grid(int n, F at) {
 
 struct DyadicCase {
   const char* name;
-  glm::vec4 motion;   // added to every vertex at t = 1
-  float kx, focus;    // lens (w = 1 everywhere, so the shear is a translation by u·kx·(1 − F))
+  glm::vec4 motion;  // added to every vertex at t = 1
+  float kx, focus;   // lens (w = 1 everywhere, so the shear is a translation by u·kx·(1 − F))
   bool moves, defocus;
-  float w;            // common clip w (a power of two: projections stay exact)
+  float w;  // common clip w (a power of two: projections stay exact)
 };
 
 class DyadicGrid : public ::testing::TestWithParam<DyadicCase> {};
@@ -108,8 +108,9 @@ TEST_P(DyadicGrid, EverySharedEdgeAndVertexSampleIsCoveredExactlyOnce) {
         const float uu = c.defocus ? u : 0.0f;
         const float shift = uu * c.kx * (c.w - c.focus) / c.w;
         auto pos = [&](int k, float add) {
-          const glm::vec4 p = m.open[static_cast<std::size_t>(k)] +
-                              tt * (m.close[static_cast<std::size_t>(k)] - m.open[static_cast<std::size_t>(k)]);
+          const glm::vec4 p =
+              m.open[static_cast<std::size_t>(k)] +
+              tt * (m.close[static_cast<std::size_t>(k)] - m.open[static_cast<std::size_t>(k)]);
           return glm::vec2(p.x / c.w + shift, p.y / c.w + shift * add);
         };
         // Vertices and edge midpoints, the border excluded.
@@ -121,7 +122,8 @@ TEST_P(DyadicGrid, EverySharedEdgeAndVertexSampleIsCoveredExactlyOnce) {
             const glm::vec2 a = pos(tr[static_cast<std::size_t>(e)], 1.0f);
             const glm::vec2 b = pos(tr[static_cast<std::size_t>((e + 1) % 3)], 1.0f);
             const glm::vec2 mid = 0.5f * (a + b);
-            for (glm::vec2 s : {a, mid, (a + b + pos(tr[static_cast<std::size_t>((e + 2) % 3)], 1.0f)) / 3.0f}) {
+            for (glm::vec2 s :
+                 {a, mid, (a + b + pos(tr[static_cast<std::size_t>((e + 2) % 3)], 1.0f)) / 3.0f}) {
               const bool border = s.x <= lo || s.x >= hi || s.y <= loy || s.y >= hiy;
               samples[{s.x, s.y}] = border;
             }
@@ -133,8 +135,8 @@ TEST_P(DyadicGrid, EverySharedEdgeAndVertexSampleIsCoveredExactlyOnce) {
             EXPECT_LE(k, 1) << c.name << " border sample (" << s.first << ", " << s.second << ")";
           } else {
             ++inner;
-            EXPECT_EQ(k, 1) << c.name << " cull " << cull << " t " << tt << " u " << uu << " sample ("
-                            << s.first << ", " << s.second << ")";
+            EXPECT_EQ(k, 1) << c.name << " cull " << cull << " t " << tt << " u " << uu
+                            << " sample (" << s.first << ", " << s.second << ")";
           }
         }
         EXPECT_GT(inner, 200);
@@ -147,10 +149,11 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, DyadicGrid,
     ::testing::Values(DyadicCase{"static", glm::vec4(0), 0, 1, false, false, 1.0f},
                       DyadicCase{"static_w2", glm::vec4(0), 0, 1, false, false, 2.0f},
-                      DyadicCase{"moving", glm::vec4(0.25f, -0.125f, 0, 0), 0, 1, true, false, 1.0f},
+                      DyadicCase{"moving", glm::vec4(0.25f, -0.125f, 0, 0), 0, 1, true, false,
+                                 1.0f},
                       DyadicCase{"defocused", glm::vec4(0), 0.25f, 2.0f, false, true, 1.0f},
-                      DyadicCase{"moving_defocused", glm::vec4(-0.5f, 0.375f, 0, 0), 0.125f, 3.0f, true,
-                                 true, 1.0f}),
+                      DyadicCase{"moving_defocused", glm::vec4(-0.5f, 0.375f, 0, 0), 0.125f, 3.0f,
+                                 true, true, 1.0f}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
 // ---- Perspective grids in a clip-space plane, moving and defocused: random samples ------------
@@ -179,14 +182,16 @@ TEST(Watertight, PerspectivePlanarGridMovingAndDefocused) {
       const auto k = static_cast<std::size_t>(j * (n + 1) + i);
       const double a = static_cast<double>(i) / n + (border ? 0 : ja[k]);
       const double b = static_cast<double>(j) / n + (border ? 0 : jb[k]);
-      const double x = C.x + a * A.x + b * B.x, y = C.y + a * A.y + b * B.y, w = C.z + a * A.z + b * B.z;
+      const double x = C.x + a * A.x + b * B.x, y = C.y + a * A.y + b * B.y,
+                   w = C.z + a * A.z + b * B.z;
       return glm::vec4(static_cast<float>(x), static_cast<float>(y), static_cast<float>(0.9 * w),
                        static_cast<float>(w));
     });
     // Motion: one rotation + translation of the whole plane (a common linear map keeps the
     // tessellation unfolded at every t).
     const double ang = trial % 3 == 0 ? 0.0 : rng.uniform(-0.8, 0.8);
-    const double dx = rng.uniform(-0.5, 0.5), dy = rng.uniform(-0.5, 0.5), dw = rng.uniform(-0.3, 0.3);
+    const double dx = rng.uniform(-0.5, 0.5), dy = rng.uniform(-0.5, 0.5),
+                 dw = rng.uniform(-0.3, 0.3);
     for (auto& p : m.close) {
       const double x = p.x, y = p.y;
       p.x = static_cast<float>(std::cos(ang) * x - std::sin(ang) * y + dx);
@@ -194,8 +199,9 @@ TEST(Watertight, PerspectivePlanarGridMovingAndDefocused) {
       p.w = static_cast<float>(p.w + dw);
     }
     const bool moves = trial % 2 == 0, defocus = trial % 4 < 2 || trial >= 8;
-    const auto lens = models::make_lens_shear(1.2f, 1.2f, static_cast<float>(rng.uniform(0.05, 0.4)),
-                                              static_cast<float>(rng.uniform(1.0, 3.0)));
+    const auto lens =
+        models::make_lens_shear(1.2f, 1.2f, static_cast<float>(rng.uniform(0.05, 0.4)),
+                                static_cast<float>(rng.uniform(1.0, 3.0)));
     const Testers ts = testers(m, lens, moves, defocus, trial % 3 == 1);
     const auto tri0 = models::make_triangle(m.open[0], m.open[1], m.open[2], m.close[0], m.close[1],
                                             m.close[2], lens, {moves, defocus, false}, 0.5f);
@@ -204,7 +210,8 @@ TEST(Watertight, PerspectivePlanarGridMovingAndDefocused) {
       double u = 0, v = 0;
       rng.disk(u, v);
       const double t = rng.uniform(0, 1);
-      const float fu = static_cast<float>(u), fv = static_cast<float>(v), ft = static_cast<float>(t);
+      const float fu = static_cast<float>(u), fv = static_cast<float>(v),
+                  ft = static_cast<float>(t);
       // The sheared outer corners at (u, v, t), as the reference sees them.
       Vec3d q[4];
       double cx = 0, cy = 0;
@@ -215,7 +222,8 @@ TEST(Watertight, PerspectivePlanarGridMovingAndDefocused) {
         const double x = a.x + tt * (double{b.x} - a.x), y = a.y + tt * (double{b.y} - a.y),
                      w = a.w + tt * (double{b.w} - a.w);
         const double uu = defocus ? double{fu} : 0.0, vv = defocus ? double{fv} : 0.0;
-        q[k] = {x + uu * tri0.lens.kx * (w - tri0.lens.focus), y + vv * tri0.lens.ky * (w - tri0.lens.focus), w};
+        q[k] = {x + uu * tri0.lens.kx * (w - tri0.lens.focus),
+                y + vv * tri0.lens.ky * (w - tri0.lens.focus), w};
         cx += q[k].x / w / 4;
         cy += q[k].y / w / 4;
       }
@@ -231,8 +239,8 @@ TEST(Watertight, PerspectivePlanarGridMovingAndDefocused) {
       const int k = ts.count(x, y, fu, fv, ft);
       if (lo > 1e-5) {
         ++inner_samples;
-        ASSERT_EQ(k, 1) << "trial " << trial << " sample (" << x << ", " << y << ", " << u << ", " << v
-                        << ", " << t << ")";
+        ASSERT_EQ(k, 1) << "trial " << trial << " sample (" << x << ", " << y << ", " << u << ", "
+                        << v << ", " << t << ")";
       } else if (lo < -1e-5) {
         ASSERT_EQ(k, 0) << "trial " << trial << " outside sample covered";
       } else {
@@ -247,12 +255,13 @@ TEST(Watertight, PerspectivePlanarGridMovingAndDefocused) {
 
 Mesh icosphere(int levels, Vec3d centre, double radius) {
   const double g = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Vec3d> v = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                          {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
-  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11},
-                                       {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                       {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9},
-                                       {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  std::vector<Vec3d> v = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},
+                          {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
+                          {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                       {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                       {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                       {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
   auto unit = [](Vec3d p) {
     const double l = norm(p);
     return Vec3d{p.x / l, p.y / l, p.z / l};
@@ -280,9 +289,10 @@ Mesh icosphere(int levels, Vec3d centre, double radius) {
   }
   Mesh m;
   for (const auto& p : v) {
-    const double x = centre.x + radius * p.x, y = centre.y + radius * p.y, w = centre.z + radius * p.z;
-    m.open.push_back(glm::vec4(static_cast<float>(x), static_cast<float>(y), static_cast<float>(w - 0.05),
-                               static_cast<float>(w)));
+    const double x = centre.x + radius * p.x, y = centre.y + radius * p.y,
+                 w = centre.z + radius * p.z;
+    m.open.push_back(glm::vec4(static_cast<float>(x), static_cast<float>(y),
+                               static_cast<float>(w - 0.05), static_cast<float>(w)));
   }
   m.close = m.open;
   m.tris = f;
@@ -321,8 +331,8 @@ TEST(Watertight, IcosphereStaticMovingDefocused) {
   for (const auto& c : cases) {
     Mesh m = base;
     for (auto& p : m.close)
-      p += glm::vec4(static_cast<float>(c.motion.x), static_cast<float>(c.motion.y), static_cast<float>(c.motion.z),
-                     static_cast<float>(c.motion.z));
+      p += glm::vec4(static_cast<float>(c.motion.x), static_cast<float>(c.motion.y),
+                     static_cast<float>(c.motion.z), static_cast<float>(c.motion.z));
     const auto lens = models::make_lens_shear(1.0f, 1.0f, c.radius, 2.0f);
     const bool moves = c.motion.x != 0, defocus = c.radius > 0;
     for (bool cull : {false, true}) {
@@ -333,7 +343,8 @@ TEST(Watertight, IcosphereStaticMovingDefocused) {
         rng.disk(u, v);
         const float fu = static_cast<float>(u), fv = static_cast<float>(v);
         const float ft = moves ? static_cast<float>(rng.uniform(0, 1)) : 0.5f;
-        const Vec3d ctr{centre.x + ft * c.motion.x, centre.y + ft * c.motion.y, centre.z + ft * c.motion.z};
+        const Vec3d ctr{centre.x + ft * c.motion.x, centre.y + ft * c.motion.y,
+                        centre.z + ft * c.motion.z};
         const float x = static_cast<float>(ctr.x / ctr.z + rng.uniform(-0.5, 0.5));
         const float y = static_cast<float>(ctr.y / ctr.z + rng.uniform(-0.5, 0.5));
         // The primary ray from lens point (u, v): origin O, direction d (coverage_reference.hpp).

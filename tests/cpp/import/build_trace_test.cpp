@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include <glm/trigonometric.hpp>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <glm/trigonometric.hpp>
 
 #include "gltf_fixture.hpp"
 #include "traces/format/validate.hpp"
@@ -75,7 +75,8 @@ TEST(BuildTrace, FrontFacesAreCounterClockwiseOnScreen) {
       const glm::vec4 c = draw.vertices[k].clip_open;
       return glm::vec2(c.x / c.w, c.y / c.w);
     };
-    const glm::vec2 a = ndc(draw.indices[i]), b = ndc(draw.indices[i + 1]), c = ndc(draw.indices[i + 2]);
+    const glm::vec2 a = ndc(draw.indices[i]), b = ndc(draw.indices[i + 1]),
+                    c = ndc(draw.indices[i + 2]);
     EXPECT_GT((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x), 0.0f);
   }
 }
@@ -94,7 +95,8 @@ TEST(BuildTrace, LinearVelocityMovesClipPositionsAndSetsMotion) {
   SceneDescription scene = still_scene();
   scene.shutter.open_time = 1.0f;
   scene.shutter.close_time = 1.5f;
-  scene.instances[0].linear_velocity = {0.0f, 0.0f, 2.0f};  // towards the camera, 1 unit per shutter
+  scene.instances[0].linear_velocity = {0.0f, 0.0f,
+                                        2.0f};  // towards the camera, 1 unit per shutter
   const Frame frame = build_trace(scene, ".").frames[0];
   for (const Vertex& v : frame.draws[0].vertices) {
     EXPECT_NEAR(v.clip_open.w, 6.0f, 1e-5f);
@@ -197,7 +199,7 @@ TEST(BuildTrace, MaterialsTexturesAndSharedSources) {
   validate(trace);
   const Frame& frame = trace.frames[0];
   EXPECT_EQ(frame.textures.size(), 1u);  // one fox texture, shared by both instances
-  ASSERT_EQ(frame.draws.size(), 5u);  // fox, fox, the tile's 2 primitives, the grid
+  ASSERT_EQ(frame.draws.size(), 5u);     // fox, fox, the tile's 2 primitives, the grid
   const Material& fox0 = frame.materials[frame.draws[0].material];
   const Material& fox1 = frame.materials[frame.draws[1].material];
   EXPECT_EQ(fox0.shader, ShaderKind::pattern);
@@ -234,7 +236,8 @@ TEST(BuildTrace, MirroredInstanceKeepsFrontFacesCounterClockwise) {
       const glm::vec4 c = draw.vertices[k].clip_open;
       return glm::vec2(c.x / c.w, c.y / c.w);
     };
-    const glm::vec2 a = ndc(draw.indices[i]), b = ndc(draw.indices[i + 1]), c = ndc(draw.indices[i + 2]);
+    const glm::vec2 a = ndc(draw.indices[i]), b = ndc(draw.indices[i + 1]),
+                    c = ndc(draw.indices[i + 2]);
     EXPECT_GT((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x), 0.0f);
   }
 }
@@ -294,8 +297,9 @@ TEST(BuildTrace, UnlitGltfMaterialsGetTheUnlitShader) {
   test::TempDir dir;
   test::GltfBuilder b = test::one_triangle();
   b.json()["meshes"][0]["primitives"][0]["material"] = 0;
-  b.json()["materials"] = {{{"extensions", {{"KHR_materials_unlit", nlohmann::json::object()}}},
-                            {"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}}}}}};
+  b.json()["materials"] = {
+      {{"extensions", {{"KHR_materials_unlit", nlohmann::json::object()}}},
+       {"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}}}}}};
   b.json()["extensionsUsed"] = {"KHR_materials_unlit"};
   b.json()["extensionsRequired"] = {"KHR_materials_unlit"};
   SceneDescription scene = still_scene();

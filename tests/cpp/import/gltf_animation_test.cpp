@@ -36,8 +36,8 @@ TEST(GltfAnimation, AnimatedTriangleRotatesAboutZ) {
   ASSERT_EQ(model.meshes.size(), 1u);
   const PosedMesh& mesh = model.meshes[0];
   const float h = std::sqrt(0.5f);
-  expect_vec3(mesh.positions_open[1], {h, h, 0.0f}, 1e-3f);  // (1,0,0) turned 45°
-  expect_vec3(mesh.positions_close[1], {0.0f, 1.0f, 0.0f}, 1e-3f);  // turned 90°
+  expect_vec3(mesh.positions_open[1], {h, h, 0.0f}, 1e-3f);          // (1,0,0) turned 45°
+  expect_vec3(mesh.positions_close[1], {0.0f, 1.0f, 0.0f}, 1e-3f);   // turned 90°
   expect_vec3(mesh.positions_close[2], {-1.0f, 0.0f, 0.0f}, 1e-3f);  // (0,1,0) turned 90°
   // no animation selected: the rest pose at both times
   const ImportedModel rest = import_gltf(file, {});
@@ -81,7 +81,8 @@ TEST(GltfAnimation, SelectionByNameAndUnknownNames) {
   const ImportedModel walk = import_gltf(file, options);
   bool moved = false;
   for (std::size_t i = 0; i < walk.meshes[0].vertex_count(); ++i) {
-    moved = moved || glm::length(walk.meshes[0].positions_close[i] - walk.meshes[0].positions_open[i]) > 1e-3f;
+    moved = moved || glm::length(walk.meshes[0].positions_close[i] -
+                                 walk.meshes[0].positions_open[i]) > 1e-3f;
   }
   EXPECT_TRUE(moved);
   options.animation.name = "Dance";
@@ -108,7 +109,8 @@ std::filesystem::path write_step_and_cubic(const std::filesystem::path& dir) {
   const int step_values = b.floats({0, 0, 0, 5, 0, 0, 9, 0, 0}, "VEC3");
   const int cubic_times = b.floats({0.0f, 2.0f}, "SCALAR");
   // per key: in-tangent, value, out-tangent (x only)
-  const int cubic_values = b.floats({0, 0, 0, 1, 0, 0, 3, 0, 0, /**/ 5, 0, 0, 4, 0, 0, 0, 0, 0}, "VEC3");
+  const int cubic_values =
+      b.floats({0, 0, 0, 1, 0, 0, 3, 0, 0, /**/ 5, 0, 0, 4, 0, 0, 0, 0, 0}, "VEC3");
   b.json()["animations"] = {{
       {"samplers",
        {{{"input", step_times}, {"output", step_values}, {"interpolation", "STEP"}},

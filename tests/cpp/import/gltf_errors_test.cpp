@@ -27,12 +27,14 @@ std::string import_error(const std::filesystem::path& file) {
 
 TEST(GltfErrors, LinesAndPointsNameFileMeshPrimitiveAndMode) {
   test::TempDir dir;
-  for (const auto& [mode, name] : {std::pair{1, "LINES"}, std::pair{0, "POINTS"}, std::pair{3, "LINE_STRIP"}}) {
+  for (const auto& [mode, name] :
+       {std::pair{1, "LINES"}, std::pair{0, "POINTS"}, std::pair{3, "LINE_STRIP"}}) {
     test::GltfBuilder b;
     const int p = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, "VEC3");
     const int i = b.u16({0, 1, 2}, "SCALAR");
     b.mesh_node(p, i);  // primitive 0 is fine
-    b.json()["meshes"][0]["primitives"].push_back({{"attributes", {{"POSITION", p}}}, {"mode", mode}});
+    b.json()["meshes"][0]["primitives"].push_back(
+        {{"attributes", {{"POSITION", p}}}, {"mode", mode}});
     b.json()["meshes"][0]["name"] = "wire";
     const std::string message = import_error(b.write(dir.path(), "lines"));
     EXPECT_THAT(message, AllOf(HasSubstr("lines.gltf"), HasSubstr("mesh 0 'wire'"),
@@ -76,8 +78,8 @@ TEST(GltfErrors, DracoOnlyPrimitiveIsRefusedEvenWhenNotRequired) {
 
 // A file that starts like a KTX 2.0 texture; its content beyond the identifier does not matter.
 void write_ktx2(const std::filesystem::path& file) {
-  test::write_bytes(file, {0xAB, 0x4B, 0x54, 0x58, 0x20, 0x32, 0x30, 0xBB, 0x0D, 0x0A, 0x1A, 0x0A,
-                           0, 0, 0, 0, 1, 0, 0, 0});
+  test::write_bytes(file, {0xAB, 0x4B, 0x54, 0x58, 0x20, 0x32, 0x30, 0xBB, 0x0D, 0x0A,
+                           0x1A, 0x0A, 0,    0,    0,    0,    1,    0,    0,    0});
 }
 
 test::GltfBuilder textured_triangle(nlohmann::json texture) {
@@ -92,7 +94,8 @@ TEST(GltfErrors, Ktx2TexturesAreRefusedByName) {
   test::TempDir dir;
   write_ktx2(dir.path() / "albedo.ktx2");
   {  // the extension required
-    test::GltfBuilder b = textured_triangle({{"extensions", {{"KHR_texture_basisu", {{"source", 0}}}}}});
+    test::GltfBuilder b =
+        textured_triangle({{"extensions", {{"KHR_texture_basisu", {{"source", 0}}}}}});
     b.json()["images"] = {{{"uri", "albedo.ktx2"}, {"mimeType", "image/ktx2"}}};
     b.json()["extensionsUsed"] = {"KHR_texture_basisu"};
     b.json()["extensionsRequired"] = {"KHR_texture_basisu"};
@@ -100,7 +103,8 @@ TEST(GltfErrors, Ktx2TexturesAreRefusedByName) {
                 AllOf(HasSubstr("basisu.gltf"), HasSubstr("KHR_texture_basisu")));
   }
   {  // used but not required, with no fallback source
-    test::GltfBuilder b = textured_triangle({{"extensions", {{"KHR_texture_basisu", {{"source", 0}}}}}});
+    test::GltfBuilder b =
+        textured_triangle({{"extensions", {{"KHR_texture_basisu", {{"source", 0}}}}}});
     b.json()["images"] = {{{"uri", "albedo.ktx2"}, {"mimeType", "image/ktx2"}}};
     b.json()["extensionsUsed"] = {"KHR_texture_basisu"};
     EXPECT_THAT(import_error(b.write(dir.path(), "basisu_used")),
@@ -129,8 +133,9 @@ TEST(GltfErrors, UndecodableOrMissingImagesAreNamedWhenUsed) {
   test::write_bytes(dir.path() / "noise.png", {1, 2, 3, 4, 5, 6, 7, 8});
   test::GltfBuilder b = textured_triangle({{"source", 0}});
   b.json()["images"] = {{{"uri", "noise.png"}}};
-  EXPECT_THAT(import_error(b.write(dir.path(), "noise")),
-              AllOf(HasSubstr("noise.gltf"), HasSubstr("image 0 'noise.png'"), HasSubstr("decode")));
+  EXPECT_THAT(
+      import_error(b.write(dir.path(), "noise")),
+      AllOf(HasSubstr("noise.gltf"), HasSubstr("image 0 'noise.png'"), HasSubstr("decode")));
   test::GltfBuilder missing = textured_triangle({{"source", 0}});
   missing.json()["images"] = {{{"uri", "absent.png"}}};
   EXPECT_THAT(import_error(missing.write(dir.path(), "absent")),
@@ -145,7 +150,8 @@ TEST(GltfErrors, ImageBufferViewOutsideTheBufferIsCaughtBeforeReading) {
   test::TempDir dir;
   test::GltfBuilder b = textured_triangle({{"source", 0}});
   b.json()["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 1 << 20}});
-  b.json()["images"] = {{{"bufferView", b.json()["bufferViews"].size() - 1}, {"mimeType", "image/png"}}};
+  b.json()["images"] = {
+      {{"bufferView", b.json()["bufferViews"].size() - 1}, {"mimeType", "image/png"}}};
   EXPECT_THAT(import_error(b.write(dir.path(), "image_view")),
               AllOf(HasSubstr("image_view.gltf"), HasSubstr("image 0"), HasSubstr("outside")));
 }
@@ -159,25 +165,37 @@ TEST(GltfErrors, DamagedAccessorsAreNamed) {
   };
   const std::vector<Case> cases = {
       {"count", [](nlohmann::json& j) { j["accessors"][0]["count"] = 1000000; }, "accessor 0"},
-      {"offset", [](nlohmann::json& j) { j["accessors"][0]["byteOffset"] = 4000000000u; }, "accessor 0"},
+      {"offset", [](nlohmann::json& j) { j["accessors"][0]["byteOffset"] = 4000000000u; },
+       "accessor 0"},
       {"view", [](nlohmann::json& j) { j["accessors"][0]["bufferView"] = 42; }, "buffer view 42"},
-      {"view_length", [](nlohmann::json& j) { j["bufferViews"][0]["byteLength"] = 1 << 30; }, "buffer view 0"},
+      {"view_length", [](nlohmann::json& j) { j["bufferViews"][0]["byteLength"] = 1 << 30; },
+       "buffer view 0"},
       {"stride", [](nlohmann::json& j) { j["bufferViews"][0]["byteStride"] = 4; }, "byteStride"},
       {"index", [](nlohmann::json& j) { j["accessors"][1]["count"] = 2; }, "multiple of 3"},
       {"type", [](nlohmann::json& j) { j["accessors"][0]["type"] = "VEC2"; }, "POSITION"},
-      {"index_type", [](nlohmann::json& j) { j["accessors"][1]["componentType"] = 5126; }, "indices"},
+      {"index_type", [](nlohmann::json& j) { j["accessors"][1]["componentType"] = 5126; },
+       "indices"},
       {"mesh", [](nlohmann::json& j) { j["nodes"][0]["mesh"] = 7; }, "mesh 7"},
-      {"material", [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["material"] = 3; }, "material 3"},
-      {"cycle", [](nlohmann::json& j) {
+      {"material", [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["material"] = 3; },
+       "material 3"},
+      {"cycle",
+       [](nlohmann::json& j) {
          j["nodes"].push_back({{"children", {0}}});
          j["nodes"][0]["children"] = {1};
-       }, "cycle"},
-      {"two_parents", [](nlohmann::json& j) {
+       },
+       "cycle"},
+      {"two_parents",
+       [](nlohmann::json& j) {
          j["nodes"].push_back({{"children", {0}}});
          j["nodes"].push_back({{"children", {0}}});
-       }, "child of both"},
+       },
+       "child of both"},
       {"scene", [](nlohmann::json& j) { j["scenes"][0]["nodes"] = {5}; }, "scene 0"},
-      {"rotation", [](nlohmann::json& j) { j["nodes"][0]["rotation"] = {0, 0, 1}; }, "rotation"},
+      {"rotation",
+       [](nlohmann::json& j) {
+         j["nodes"][0]["rotation"] = {0, 0, 1};
+       },
+       "rotation"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);

@@ -42,7 +42,8 @@ class TempDir {
 
 inline void write_bytes(const std::filesystem::path& file, const std::vector<std::uint8_t>& bytes) {
   std::ofstream out(file, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 class GltfBuilder {
@@ -57,7 +58,8 @@ class GltfBuilder {
 
   // A float accessor of `type` ("SCALAR", "VEC3", ...); returns its index.
   int floats(const std::vector<float>& values, const std::string& type) {
-    return add(values.data(), values.size() * sizeof(float), 5126, type, count_of(values.size(), type));
+    return add(values.data(), values.size() * sizeof(float), 5126, type,
+               count_of(values.size(), type));
   }
   int u16(const std::vector<std::uint16_t>& values, const std::string& type) {
     return add(values.data(), values.size() * sizeof(std::uint16_t), 5123, type,
@@ -70,7 +72,8 @@ class GltfBuilder {
 
   // A node with a one-primitive mesh; returns the node index. `extra` is merged into the
   // primitive (mode, targets, ...).
-  int mesh_node(int position_accessor, int index_accessor, nlohmann::json extra = nlohmann::json::object()) {
+  int mesh_node(int position_accessor, int index_accessor,
+                nlohmann::json extra = nlohmann::json::object()) {
     nlohmann::json primitive = {{"attributes", {{"POSITION", position_accessor}}}};
     if (index_accessor >= 0) primitive["indices"] = index_accessor;
     primitive.update(extra);
@@ -95,7 +98,8 @@ class GltfBuilder {
       json_["scenes"] = nlohmann::json::array({{{"nodes", roots}}});
       json_["scene"] = 0;
     }
-    json_["buffers"] = nlohmann::json::array({{{"uri", name + ".bin"}, {"byteLength", bin_.size()}}});
+    json_["buffers"] =
+        nlohmann::json::array({{{"uri", name + ".bin"}, {"byteLength", bin_.size()}}});
     write_bytes(dir / (name + ".bin"), bin_);
     const std::filesystem::path file = dir / (name + ".gltf");
     std::ofstream(file) << json_.dump(2);
@@ -141,6 +145,8 @@ inline GltfBuilder one_triangle(int* position_accessor = nullptr) {
   return b;
 }
 
-inline std::string assets_dir() { return std::string(BLURSIM_SOURCE_DIR) + "/traces/assets"; }
+inline std::string assets_dir() {
+  return std::string(BLURSIM_SOURCE_DIR) + "/traces/assets";
+}
 
 }  // namespace blursim::test

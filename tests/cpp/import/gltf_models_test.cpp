@@ -73,8 +73,7 @@ INSTANTIATE_TEST_SUITE_P(
                       "basic/CornellBox/CornellBox.glb", "basic/SimpleSkin/SimpleSkin.gltf",
                       "kenney/AlienCake/alien.glb", "kenney/AlienCake/cakeBirthday.glb",
                       "kenney/AlienCake/tile.glb", "kenney/ship/craft_speederD.gltf",
-                      "khronos-vulkan-samples/teapot.gltf",
-                      "khronos-vulkan-samples/torusknot.gltf",
+                      "khronos-vulkan-samples/teapot.gltf", "khronos-vulkan-samples/torusknot.gltf",
                       "khronos-vulkan-samples/geosphere.gltf",
                       "khronos-vulkan-samples/primitives/primitives.gltf"));
 

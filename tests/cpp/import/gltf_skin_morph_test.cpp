@@ -55,7 +55,7 @@ TEST(GltfSkin, FoxIsSkinnedAtBothTimes) {
     max_pose_change = std::max(max_pose_change, glm::length(fox.meshes[0].positions_open[i] -
                                                             rest.meshes[0].positions_open[i]));
   }
-  EXPECT_GT(max_motion, 0.1f);       // the fox is about 100 units long and runs
+  EXPECT_GT(max_motion, 0.1f);  // the fox is about 100 units long and runs
   EXPECT_LT(max_motion, 100.0f);
   EXPECT_GT(max_pose_change, 0.1f);  // the first Run frame is not the bind pose
 }
@@ -101,7 +101,7 @@ TEST(GltfMorph, WeightsAtBothTimesBlendPositionsAndNormals) {
   expect_vec3(mesh.positions_open[1], {1.0f, 0.0f, 0.5f});
   expect_vec3(mesh.positions_close[0], {0.5f, 0.0f, 1.0f});
   expect_vec3(mesh.positions_close[2], {0.0f, 1.0f, 1.0f});
-  expect_vec3(mesh.normals_close[0], {0.0f, 1.0f, 0.0f});                     // (0,0,1)+(0,1,−1)
+  expect_vec3(mesh.normals_close[0], {0.0f, 1.0f, 0.0f});  // (0,0,1)+(0,1,−1)
   expect_vec3(mesh.normals_open[0], glm::normalize(glm::vec3(0.0f, 0.5f, 0.5f)));
 }
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "traces/import/import_error.hpp"
 
@@ -60,8 +60,8 @@ TEST(Procedural, TriangleCountsFollowTheTessellation) {
 }
 
 TEST(Procedural, WindingAgreesWithNormalsForEveryShape) {
-  for (ProceduralKind kind :
-       {ProceduralKind::plane, ProceduralKind::grid, ProceduralKind::sphere, ProceduralKind::torus}) {
+  for (ProceduralKind kind : {ProceduralKind::plane, ProceduralKind::grid, ProceduralKind::sphere,
+                              ProceduralKind::torus}) {
     SCOPED_TRACE(static_cast<int>(kind));
     expect_consistent(make_procedural(shape(kind, 12)));
   }

@@ -65,8 +65,8 @@ TEST(Exr, TruncatedAndGarbageFilesAreBadInputNotCrashes) {
   test::TempDir dir;
   write_exr(dir / "good.exr", gradient(64, 64, true));
   const std::string bytes = test::read_text(dir / "good.exr");
-  for (std::size_t keep : {std::size_t{0}, std::size_t{3}, std::size_t{40}, bytes.size() / 2,
-                           bytes.size() - 1}) {
+  for (std::size_t keep :
+       {std::size_t{0}, std::size_t{3}, std::size_t{40}, bytes.size() / 2, bytes.size() - 1}) {
     test::write_text(dir / "cut.exr", bytes.substr(0, keep));
     EXPECT_THROW(read_exr(dir / "cut.exr"), InputError) << "kept " << keep << " bytes";
   }

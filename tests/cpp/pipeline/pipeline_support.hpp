@@ -26,10 +26,12 @@ inline std::filesystem::path source_path(const std::string& rel) {
 }
 
 // A run config with `yaml` appended to a scene line (the scene is not read by render_frame).
-inline config::RunConfig make_config(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+inline config::RunConfig make_config(const std::string& yaml,
+                                     const std::vector<std::string>& sets = {}) {
   TempDir dir;
   const auto file = dir / "run.yaml";
-  write_text(file, "scene: " + source_path("traces/scenes/tests/static_in_focus.yaml").string() + "\n" + yaml);
+  write_text(file, "scene: " + source_path("traces/scenes/tests/static_in_focus.yaml").string() +
+                       "\n" + yaml);
   return config::load_run_config(file, sets);
 }
 

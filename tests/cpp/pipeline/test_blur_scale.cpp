@@ -55,7 +55,8 @@ TEST(BlurScale, TheShutterScalesAboutItsMiddle) {
     const glm::vec4 mid_after = 0.5f * (a.clip_open + a.clip_close);
     for (int k = 0; k < 4; ++k) {
       EXPECT_NEAR(mid_after[k], mid_before[k], 1e-6f);
-      EXPECT_NEAR(a.clip_close[k] - a.clip_open[k], 0.5f * (b.clip_close[k] - b.clip_open[k]), 1e-6f);
+      EXPECT_NEAR(a.clip_close[k] - a.clip_open[k], 0.5f * (b.clip_close[k] - b.clip_open[k]),
+                  1e-6f);
     }
   }
   EXPECT_EQ(std::memcmp(&vtx(before, 2), &vtx(after, 2), sizeof(traces::Vertex)), 0);
@@ -92,18 +93,23 @@ TEST(BlurScale, ZeroScalesSimulateNoTimeAndNoLens) {
 std::string moving_cube_scene(double x, double z, double shutter, double aperture) {
   return "instances:\n"
          "  - {shape: {kind: grid, tessellation: 8, size: [4, 4]}}\n"
-         "  - {gltf: " + source_path("traces/assets/basic/cube/cube.gltf").string() +
+         "  - {gltf: " +
+         source_path("traces/assets/basic/cube/cube.gltf").string() +
          ", transform: {translation: [" + std::to_string(x) + ", 0.6, " + std::to_string(z) +
          "], scale: [0.5, 0.5, 0.5]}, velocity: [30, 0, 10]}\n"
          "camera: {position: [0, 2, 4], target: [0, 0.3, 0], width: 96, height: 54, spp: 4}\n"
-         "lens: {aperture_radius: " + std::to_string(aperture) + ", focus_distance: 3}\n"
-         "shutter: {open: 0, close: " + std::to_string(shutter) + "}\n";
+         "lens: {aperture_radius: " +
+         std::to_string(aperture) +
+         ", focus_distance: 3}\n"
+         "shutter: {open: 0, close: " +
+         std::to_string(shutter) + "}\n";
 }
 
 // Scaling the shutter by 2 about its middle and the aperture by 2 is the same scene as one built
-// with the shutter [0, 0.04], starting 0.01 s earlier on the path, and twice the aperture radius, up to the rounding of the
-// extrapolated clip positions (a few edge samples may flip). The scene's instance transform is its
-// pose at shutter open, so the wider shutter starts v · 0.01 earlier on the same path.
+// with the shutter [0, 0.04], starting 0.01 s earlier on the path, and twice the aperture radius,
+// up to the rounding of the extrapolated clip positions (a few edge samples may flip). The scene's
+// instance transform is its pose at shutter open, so the wider shutter starts v · 0.01 earlier on
+// the same path.
 TEST(BlurScale, AScaledRunMatchesTheSceneBuiltWithTheScaledBlur) {
   TempDir dir;
   write_text(dir / "base.yaml", moving_cube_scene(-0.4, 0.0, 0.02, 0.05));
@@ -114,9 +120,10 @@ TEST(BlurScale, AScaledRunMatchesTheSceneBuiltWithTheScaledBlur) {
     extra.push_back("scene=" + (dir / scene).string());
     return extra;
   };
-  ASSERT_TRUE(run_command("configs/quick.yaml",
-                          with_scene("base.yaml", {"effects.shutter_scale=2", "effects.aperture_scale=2"}),
-                          dir / "scaled"));
+  ASSERT_TRUE(
+      run_command("configs/quick.yaml",
+                  with_scene("base.yaml", {"effects.shutter_scale=2", "effects.aperture_scale=2"}),
+                  dir / "scaled"));
   ASSERT_TRUE(run_command("configs/quick.yaml", with_scene("wide.yaml", {}), dir / "built"));
   ASSERT_TRUE(run_command("configs/quick.yaml", with_scene("base.yaml", {}), dir / "unscaled"));
   const auto scaled = read_json(dir / "scaled" / "stats.json");

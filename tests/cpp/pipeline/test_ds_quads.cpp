@@ -29,18 +29,21 @@ traces::Frame scene(std::uint64_t seed, std::uint32_t W, std::uint32_t H, std::u
     for (int i = 0; i < 3; ++i) {
       const double w = 0.5 + 3 * U(rng);
       const double x = (cx + size * (U(rng) * 2 - 1)) * w, y = (cy + size * (U(rng) * 2 - 1)) * w;
-      const glm::vec4 p(static_cast<float>(x), static_cast<float>(y), static_cast<float>(depth * w), static_cast<float>(w));
+      const glm::vec4 p(static_cast<float>(x), static_cast<float>(y), static_cast<float>(depth * w),
+                        static_cast<float>(w));
       d.indices.push_back(static_cast<std::uint32_t>(d.vertices.size()));
       d.vertices.push_back(vertex(p, p, glm::vec4(static_cast<float>(U(rng)), 0.5f, 0.5f, 1)));
     }
   }
   // Two triangles sharing an edge, and one partly behind the camera.
-  const glm::vec4 a(-0.9f, -0.9f, 0.1f, 1), b(0.9f, -0.8f, 0.1f, 1), c(0.8f, 0.9f, 0.1f, 1), e(-0.7f, 0.8f, 0.1f, 1);
+  const glm::vec4 a(-0.9f, -0.9f, 0.1f, 1), b(0.9f, -0.8f, 0.1f, 1), c(0.8f, 0.9f, 0.1f, 1),
+      e(-0.7f, 0.8f, 0.1f, 1);
   for (const auto& p : {a, b, c, a, c, e}) {
     d.indices.push_back(static_cast<std::uint32_t>(d.vertices.size()));
     d.vertices.push_back(vertex(p, p));
   }
-  for (const auto& p : {glm::vec4(-0.5f, 0, 0.9f, 1), glm::vec4(0.5f, 0.1f, -0.9f, -1), glm::vec4(0, 0.5f, 0.9f, 1)}) {
+  for (const auto& p : {glm::vec4(-0.5f, 0, 0.9f, 1), glm::vec4(0.5f, 0.1f, -0.9f, -1),
+                        glm::vec4(0, 0.5f, 0.9f, 1)}) {
     d.indices.push_back(static_cast<std::uint32_t>(d.vertices.size()));
     d.vertices.push_back(vertex(p, p));
   }
@@ -99,18 +102,25 @@ Expected per_pixel_quads(const config::RunConfig& c, const traces::Frame& f) {
 TEST(DsQuads, NoBlurShadesExactlyThePerPixelQuads) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const traces::Frame f = scene(seed, 64, 48, 4);
-    const auto c = make_config("seed: " + std::to_string(seed) + "\ncache: {capacity_quads: 1048576}\n");
+    const auto c =
+        make_config("seed: " + std::to_string(seed) + "\ncache: {capacity_quads: 1048576}\n");
     FrameRun run;
     render(c, f, run);
     const Expected e = per_pixel_quads(c, f);
-    std::printf("seed %llu: covered %llu/%llu, passed %llu/%llu, quads %llu/%llu (ambiguous samples %llu)\n",
-                static_cast<unsigned long long>(seed), static_cast<unsigned long long>(run.c("raster.samples_covered")),
-                static_cast<unsigned long long>(e.covered), static_cast<unsigned long long>(run.c("depth.passed")),
-                static_cast<unsigned long long>(e.passed), static_cast<unsigned long long>(run.c("shading.quads_shaded")),
-                static_cast<unsigned long long>(e.quads), static_cast<unsigned long long>(e.ambiguous));
+    std::printf(
+        "seed %llu: covered %llu/%llu, passed %llu/%llu, quads %llu/%llu (ambiguous samples "
+        "%llu)\n",
+        static_cast<unsigned long long>(seed),
+        static_cast<unsigned long long>(run.c("raster.samples_covered")),
+        static_cast<unsigned long long>(e.covered),
+        static_cast<unsigned long long>(run.c("depth.passed")),
+        static_cast<unsigned long long>(e.passed),
+        static_cast<unsigned long long>(run.c("shading.quads_shaded")),
+        static_cast<unsigned long long>(e.quads), static_cast<unsigned long long>(e.ambiguous));
     auto near_equal = [&](std::uint64_t got, std::uint64_t want, const char* what) {
       const auto diff = got > want ? got - want : want - got;
-      EXPECT_LE(diff, e.ambiguous) << what << ": pipeline " << got << ", independent count " << want;
+      EXPECT_LE(diff, e.ambiguous)
+          << what << ": pipeline " << got << ", independent count " << want;
     };
     near_equal(run.c("raster.samples_covered"), e.covered, "covered");
     near_equal(run.c("depth.passed"), e.passed, "depth.passed");

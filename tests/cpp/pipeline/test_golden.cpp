@@ -19,17 +19,27 @@ constexpr double kImageTolerance = 1e-5;
 // Results of the model, not of the traversal's efficiency: raster.tiles, raster.sample_tests and
 // raster.samples_skipped change whenever the bounds get tighter, without changing any result, so
 // they are left out.
-const char* const kStats[] = {
-    "frame.pixels",          "frame.samples",         "raster.triangles",
-    "raster.triangles_culled.near", "raster.triangles_culled.offscreen", "raster.triangles_culled.degenerate",
-    "raster.samples_covered", "depth.passed",         "depth.failed",
-    "shading.lookups",       "shading.quads_shaded",  "shading.unique_quads",
-    "shading.helper_lanes",  "shading.ref_fallbacks", "cache.hits",
-    "cache.misses",          "cache.evictions"};
+const char* const kStats[] = {"frame.pixels",
+                              "frame.samples",
+                              "raster.triangles",
+                              "raster.triangles_culled.near",
+                              "raster.triangles_culled.offscreen",
+                              "raster.triangles_culled.degenerate",
+                              "raster.samples_covered",
+                              "depth.passed",
+                              "depth.failed",
+                              "shading.lookups",
+                              "shading.quads_shaded",
+                              "shading.unique_quads",
+                              "shading.helper_lanes",
+                              "shading.ref_fallbacks",
+                              "cache.hits",
+                              "cache.misses",
+                              "cache.evictions"};
 
 struct GoldenCase {
   const char* name;
-  std::vector<std::string> sets;  // on top of configs/quick.yaml
+  std::vector<std::string> sets;              // on top of configs/quick.yaml
   std::vector<const char*> extra_stats = {};  // pinned on top of kStats
   friend void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
 };
@@ -40,8 +50,10 @@ std::string scene_set(const char* name) {
 
 std::vector<GoldenCase> cases() {
   return {{"quick", {}},
-          {"motion_only", {scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4"}},
-          {"defocus_only", {scene_set("defocus_only"), "frame.width=96", "frame.height=64", "frame.spp=4"}},
+          {"motion_only",
+           {scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4"}},
+          {"defocus_only",
+           {scene_set("defocus_only"), "frame.width=96", "frame.height=64", "frame.spp=4"}},
           // An AAS run with a small cache: the grid setup, its counted cost and the spacings.
           {"aas_motion",
            {scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4",
@@ -117,7 +129,8 @@ TEST_P(Golden, MatchesTheStoredResults) {
     return;
   }
   ASSERT_TRUE(std::filesystem::exists(folder / "stats.txt"))
-      << folder << " has no golden files; run with BLURSIM_UPDATE_GOLDEN=1 (tests/golden/README.md)";
+      << folder
+      << " has no golden files; run with BLURSIM_UPDATE_GOLDEN=1 (tests/golden/README.md)";
   // Counts: exact, line by line so that a failure names the statistic.
   std::istringstream want(read_text(folder / "stats.txt")), got(stats);
   std::string wl, gl;
@@ -134,7 +147,8 @@ TEST_P(Golden, MatchesTheStoredResults) {
   int bad = 0;
   for (std::size_t i = 3; i < a.size(); ++i)
     if (!(std::fabs(a[i] - b[i]) <= kImageTolerance) && ++bad <= 5)
-      ADD_FAILURE() << c.name << ": block value " << (i - 3) << " is " << b[i] << ", golden " << a[i];
+      ADD_FAILURE() << c.name << ": block value " << (i - 3) << " is " << b[i] << ", golden "
+                    << a[i];
   EXPECT_EQ(bad, 0) << c.name;
 }
 

@@ -73,8 +73,7 @@ TEST_P(RunHardCases, FiniteStatisticsAndPixels) {
     EXPECT_GT(count(j, "raster.tests_by_path.5d"), 0u);
     EXPECT_EQ(count(j, "frame.spp"), static_cast<std::uint64_t>(hc.spp));
     // The invariants of MODEL.md §8.
-    EXPECT_EQ(count(j, "cache.hits") + count(j, "cache.misses"),
-              count(j, "shading.lookups"));
+    EXPECT_EQ(count(j, "cache.hits") + count(j, "cache.misses"), count(j, "shading.lookups"));
     EXPECT_EQ(count(j, "shading.quads_shaded"), count(j, "cache.misses"));
     EXPECT_LE(count(j, "shading.unique_quads"), count(j, "shading.quads_shaded"));
     expect_finite_image(dir / "image.exr");

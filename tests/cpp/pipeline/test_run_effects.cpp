@@ -58,7 +58,9 @@ TEST(RunEffects, AutoAndForcedEffectsAgreeOnAStaticScene) {
     const auto out = dir / v.name;
     ASSERT_TRUE(run_command("configs/quick.yaml", with(kSmall, v.sets), out));
     const auto j = read_json(out / "stats.json");
-    EXPECT_EQ(count(j, std::string("raster.tests_by_path.") + v.path), count(j, "raster.sample_tests")) << v.name;
+    EXPECT_EQ(count(j, std::string("raster.tests_by_path.") + v.path),
+              count(j, "raster.sample_tests"))
+        << v.name;
     const std::string image = read_text(out / "image.exr");
     ASSERT_FALSE(image.empty());
     if (first.is_null()) {
@@ -80,7 +82,8 @@ TEST(RunEffects, AutoAndForcedEffectsAgreeOnAStaticScene) {
 
 TEST(RunEffects, MotionOnlySceneNeverTakesALensPath) {
   TempDir dir;
-  ASSERT_TRUE(run_command("configs/quick.yaml", with(kSmall, {scene_set("motion_only")}), dir.path()));
+  ASSERT_TRUE(
+      run_command("configs/quick.yaml", with(kSmall, {scene_set("motion_only")}), dir.path()));
   const auto j = read_json(dir / "stats.json");
   EXPECT_EQ(count(j, "frame.effects.motion"), 1u);
   EXPECT_EQ(count(j, "frame.effects.defocus"), 0u);
@@ -89,7 +92,8 @@ TEST(RunEffects, MotionOnlySceneNeverTakesALensPath) {
   EXPECT_GT(count(j, "raster.tests_by_path.time"), 0u);
   // Effects off: no time path either.
   TempDir off;
-  ASSERT_TRUE(run_command("configs/quick.yaml", with(kSmall, {scene_set("motion_only"), "effects.motion=off"}),
+  ASSERT_TRUE(run_command("configs/quick.yaml",
+                          with(kSmall, {scene_set("motion_only"), "effects.motion=off"}),
                           off.path()));
   const auto k = read_json(off / "stats.json");
   EXPECT_EQ(count(k, "raster.tests_by_path.2d"), count(k, "raster.sample_tests"));
@@ -97,7 +101,8 @@ TEST(RunEffects, MotionOnlySceneNeverTakesALensPath) {
 
 TEST(RunEffects, DefocusOnlySceneNeverTakesATimePath) {
   TempDir dir;
-  ASSERT_TRUE(run_command("configs/quick.yaml", with(kSmall, {scene_set("defocus_only")}), dir.path()));
+  ASSERT_TRUE(
+      run_command("configs/quick.yaml", with(kSmall, {scene_set("defocus_only")}), dir.path()));
   const auto j = read_json(dir / "stats.json");
   EXPECT_EQ(count(j, "frame.effects.motion"), 0u);
   EXPECT_EQ(count(j, "frame.effects.defocus"), 1u);
@@ -159,11 +164,13 @@ bool volatile_key(const std::string& key) {
 TEST(RunDeterminism, TwoRunsAreByteIdentical) {
   for (const char* scene : {"static_in_focus", "motion_only", "defocus_only"}) {
     TempDir a, b;
-    const auto sets = with(kSmall, {scene_set(scene), "output.cache_trace=true", "output.heatmap=true"});
+    const auto sets =
+        with(kSmall, {scene_set(scene), "output.cache_trace=true", "output.heatmap=true"});
     ASSERT_TRUE(run_command("configs/quick.yaml", sets, a.path()));
     ASSERT_TRUE(run_command("configs/quick.yaml", sets, b.path()));
     EXPECT_TRUE(read_text(a / "image.exr") == read_text(b / "image.exr")) << scene;
-    EXPECT_TRUE(read_text(a / "shading_heatmap.exr") == read_text(b / "shading_heatmap.exr")) << scene;
+    EXPECT_TRUE(read_text(a / "shading_heatmap.exr") == read_text(b / "shading_heatmap.exr"))
+        << scene;
     EXPECT_TRUE(read_text(a / "cache_trace.csv") == read_text(b / "cache_trace.csv")) << scene;
     auto ja = read_json(a / "stats.json"), jb = read_json(b / "stats.json");
     // Provenance: only the fields documented as volatile may differ.
@@ -189,7 +196,8 @@ void expect_invariants(const nlohmann::json& j, const std::string& what) {
   EXPECT_LE(count(j, "shading.unique_quads"), count(j, "shading.quads_shaded")) << what;
   EXPECT_EQ(count(j, "shading.invocations"), 4 * count(j, "shading.quads_shaded")) << what;
   EXPECT_EQ(lookups, count(j, "depth.passed")) << what;
-  EXPECT_EQ(count(j, "raster.samples_covered"), count(j, "depth.passed") + count(j, "depth.failed")) << what;
+  EXPECT_EQ(count(j, "raster.samples_covered"), count(j, "depth.passed") + count(j, "depth.failed"))
+      << what;
   EXPECT_EQ(count(j, "raster.sample_tests"),
             count(j, "raster.tests_by_path.2d") + count(j, "raster.tests_by_path.time") +
                 count(j, "raster.tests_by_path.lens") + count(j, "raster.tests_by_path.5d"))
@@ -203,9 +211,10 @@ TEST(RunInvariants, HoldOnEveryTestScene) {
   for (const char* scene : {"static_in_focus", "motion_only", "defocus_only"})
     for (const char* cap : {"16", "1024"}) {
       TempDir dir;
-      ASSERT_TRUE(run_command("configs/quick.yaml",
-                              with(kSmall, {scene_set(scene), std::string("cache.capacity_quads=") + cap}),
-                              dir.path()));
+      ASSERT_TRUE(
+          run_command("configs/quick.yaml",
+                      with(kSmall, {scene_set(scene), std::string("cache.capacity_quads=") + cap}),
+                      dir.path()));
       expect_invariants(read_json(dir / "stats.json"), std::string(scene) + " capacity " + cap);
     }
 }

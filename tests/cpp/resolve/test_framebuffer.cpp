@@ -27,13 +27,9 @@ std::vector<Sample> random_samples(std::uint32_t w, std::uint32_t h, std::size_t
   return samples;
 }
 
-const std::vector<PixelFilterSpec> specs = {{"box", 0.5f},
-                                            {"box", 1.0f},
-                                            {"tent", 1.0f},
-                                            {"tent", 2.0f},
-                                            {"gaussian", 1.5f},
-                                            {"gaussian", 0.8f},
-                                            {"blackman_harris", 2.0f}};
+const std::vector<PixelFilterSpec> specs = {
+    {"box", 0.5f},      {"box", 1.0f},      {"tent", 1.0f},           {"tent", 2.0f},
+    {"gaussian", 1.5f}, {"gaussian", 0.8f}, {"blackman_harris", 2.0f}};
 
 TEST(Framebuffer, ResolveOfAConstantColourIsThatColour) {
   const glm::vec4 c(0.2f, 0.4f, 0.6f, 0.8f);

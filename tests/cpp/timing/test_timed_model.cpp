@@ -145,8 +145,8 @@ TEST(TimedModel, RasterBoundFrameTakesSampleTestsOverRate) {
 // A mapper must get exactly its own tiles' lookups; work that breaks this (a raster tile spanning
 // two units' screen tiles, which the config check forbids) is an internal error, not a crash.
 TEST(TimedModel, LookupsOfAnotherUnitsTileAreAnInternalError) {
-  const auto c = make_config("", {"timing.mode=cycle", "cache.raster_units=2",
-                                  "cache.unit_tile_px=16"});
+  const auto c =
+      make_config("", {"timing.mode=cycle", "cache.raster_units=2", "cache.unit_tile_px=16"});
   auto fed = [&](std::uint32_t lookup_unit, std::uint32_t tile_unit, std::uint32_t passed) {
     pipeline::timed::TimedPipeline model(pipeline::timed::TimingParams::from(c));
     model.triangle(pipeline::TriangleWork{0, 0, false, 0, 1});

@@ -20,7 +20,8 @@ inline std::string error_of(const Bytes& bytes, const std::string& name = "bad.b
   return {};
 }
 
-#define EXPECT_MENTIONS(message, text) \
-  EXPECT_NE((message).find(text), std::string::npos) << "missing '" << (text) << "' in: " << (message)
+#define EXPECT_MENTIONS(message, text)               \
+  EXPECT_NE((message).find(text), std::string::npos) \
+      << "missing '" << (text) << "' in: " << (message)
 
 }  // namespace blursim::traces::test
