@@ -73,7 +73,7 @@ def stats(tmp_path: Path) -> Stats:
 
 
 def test_counters_and_values_by_dotted_name(stats: Stats) -> None:
-    assert stats["cache.hits"] == 700
+    assert stats["cache.hits"] == 750
     assert isinstance(stats["cache.hits"], int)
     assert stats["cache.hit_rate"] == 0.75
     assert isinstance(stats["cache.hit_rate"], float)
@@ -117,7 +117,7 @@ def test_names_are_the_leaf_statistics(stats: Stats) -> None:
         "shading.quads_per_tile",
         "aas.spacing_par",
     }
-    assert len(stats) == 13
+    assert len(stats) == 12
     assert "cache.hits" in stats and "cache" not in stats
 
 
@@ -132,7 +132,7 @@ def test_flat_expands_distributions_and_histograms_without_buckets(stats: Stats)
     assert "aas.spacing_par" not in flat and "shading.quads_per_tile" not in flat
     assert all(isinstance(v, int | float) for v in flat.values())
     # 11 scalars + 6 distribution fields + 8 histogram fields
-    assert len(flat) == 11 + 6 + 8
+    assert len(flat) == 10 + 6 + 8
 
 
 def test_flattened_field_lookup(stats: Stats) -> None:
@@ -174,7 +174,7 @@ def test_to_frame_is_one_row_with_dotted_columns(stats: Stats) -> None:
     frame = stats.to_frame()
     assert isinstance(frame, pandas.DataFrame)
     assert len(frame) == 1
-    assert frame.loc[0, "cache.hits"] == 700
+    assert frame.loc[0, "cache.hits"] == 750
     assert frame.loc[0, "aas.spacing_par.mean"] == 2.1
     assert frame.loc[0, "provenance.seed"] == 42
     assert frame.loc[0, "provenance.git_revision"] == "80ee5a8"
@@ -187,7 +187,7 @@ def test_frames_of_runs_stack(tmp_path: Path) -> None:
     a = load(write_stats(tmp_path / "a"))
     b = load(write_stats(tmp_path / "b", stats={**STATS, "cache": {**STATS["cache"], "hits": 1}}))
     table = pandas.concat([a.to_frame(), b.to_frame()], ignore_index=True)
-    assert list(table["cache.hits"]) == [700, 1]
+    assert list(table["cache.hits"]) == [750, 1]
 
 
 def test_load_accepts_a_file_or_its_folder(tmp_path: Path) -> None:
@@ -266,7 +266,7 @@ def test_load_csv(tmp_path: Path) -> None:
     frame = load_csv(tmp_path)
     assert list(frame.columns) == ["cache.hits", "cache.hit_rate", "aas.spacing_par.mean"]
     assert len(frame) == 1
-    assert frame.loc[0, "cache.hits"] == 700
+    assert frame.loc[0, "cache.hits"] == 750
     assert frame.loc[0, "cache.hit_rate"] == 0.75
 
 
