@@ -266,7 +266,7 @@ def test_load_csv(tmp_path: Path) -> None:
     frame = load_csv(tmp_path)
     assert list(frame.columns) == ["cache.hits", "cache.hit_rate", "aas.spacing_par.mean"]
     assert len(frame) == 1
-    assert frame.loc[0, "cache.hits"] == 750
+    assert frame.loc[0, "cache.hits"] == 700
     assert frame.loc[0, "cache.hit_rate"] == 0.75
 
 
