@@ -1,6 +1,6 @@
 // A table of named implementations of one interface that fills itself: each implementation's
 // file registers its factory under its name with BLURSIM_REGISTER, so adding a replacement
-// policy, a shading grid, a pixel filter or a shader is one new file and no central list to edit
+// policy, a shading grid or a pixel filter is one new file and no central list to edit
 // (the way Ramulator 2 and Mitsuba add components). Libraries holding registrations are linked
 // whole (blursim_library(... PLUGINS), cmake/BlursimTargets.cmake) so the linker keeps files that
 // nothing else references.

@@ -4,18 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "traces/format/trace.hpp"
-
 namespace blursim::models {
-
-static_assert(static_cast<std::uint32_t>(ShutterShape::box) ==
-              static_cast<std::uint32_t>(traces::ShutterShape::box));
-static_assert(static_cast<std::uint32_t>(ShutterShape::tapered_box) ==
-              static_cast<std::uint32_t>(traces::ShutterShape::tapered_box));
-static_assert(static_cast<std::uint32_t>(ApertureShape::disk) ==
-              static_cast<std::uint32_t>(traces::ApertureShape::disk));
-static_assert(static_cast<std::uint32_t>(ApertureShape::tapered_disk) ==
-              static_cast<std::uint32_t>(traces::ApertureShape::tapered_disk));
 
 namespace {
 

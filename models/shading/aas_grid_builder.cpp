@@ -3,19 +3,49 @@
 // its cost is reported. A primitive left at 1-px spacings gets the pixel-aligned 1-px DS grid,
 // so an unblurred primitive shades exactly as in DS; one without a usable shading space keeps it
 // too (a reference fallback).
+#include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "models/shading/aas_grid.hpp"
 #include "models/shading/counted_float.hpp"
+#include "models/shading/filter_spectrum.hpp"
 #include "models/shading/shading_grid_registry.hpp"
 
 namespace blursim::models {
+
+// The CoC scale is the smaller of the two axes' so the bound holds on both; with the lens not
+// simulated there is no defocus reduction.
+AasCamera aas_camera(const GridFrameSettings& s) {
+  AasCamera cam;
+  cam.width = s.viewport.width;
+  cam.height = s.viewport.height;
+  cam.focus = s.camera.focus_distance > 0.0f ? s.camera.focus_distance : 1.0f;
+  cam.near = s.camera.near;
+  if (s.defocus && s.camera.lens_radius > 0.0f)
+    cam.coc_scale = std::min(std::fabs(0.5f * s.viewport.width * s.camera.proj_x),
+                             std::fabs(0.5f * s.viewport.height * s.camera.proj_y)) *
+                    s.camera.lens_radius;
+  return cam;
+}
+
+AasParams aas_params(const GridFrameSettings& s) {
+  const PatternSettings& p = s.shapes;
+  const FilterBounds b =
+      filter_bounds(p.shutter, p.shutter_taper, p.aperture, p.aperture_taper, s.aas_epsilon);
+  AasParams a;
+  a.f_shutter = static_cast<float>(b.f_shutter);
+  a.f_aperture = static_cast<float>(b.f_aperture);
+  a.max_spacing = s.aas_max_spacing;
+  return a;
+}
+
 namespace {
 
 class AasGridBuilder final : public GridBuilder {
  public:
   explicit AasGridBuilder(const GridFrameSettings& s)
-      : camera_(s.aas_camera), params_(s.aas_params), unit_grid_(1.0f) {}
+      : camera_(aas_camera(s)), params_(aas_params(s)), unit_grid_(1.0f) {}
 
   const ShadingGrid& grid_for(const Triangle5D& tri, const ReferenceTriangle* reference,
                               GridSetupReport& report) override {

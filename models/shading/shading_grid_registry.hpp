@@ -10,20 +10,32 @@
 
 #include "models/common/registry.hpp"
 #include "models/geometry/triangle5d.hpp"
+#include "models/raster/sample_pattern.hpp"
 #include "models/shading/aas_setup.hpp"
 #include "models/shading/reference_triangle.hpp"
 #include "models/shading/shading_grid.hpp"
+#include "traces/format/trace.hpp"
 
 namespace blursim::models {
 
 inline constexpr std::string_view kSupersampleMode = "supersample";
 
-// What any grid may need, fixed for a frame.
+// What any grid may need, fixed for a frame: the raw inputs, so that each grid derives only
+// what it uses (the AAS filter bounds are a numerical search, not paid by DS).
 struct GridFrameSettings {
   float ds_spacing = 1.0f;  // shading.ds_spacing, px
-  AasCamera aas_camera;     // the frame constants of the AAS setup
-  AasParams aas_params;     // its bounds and clamps
+  Viewport viewport;
+  traces::Camera camera;   // lens radius, focus, projection scales, near plane
+  bool defocus = false;    // the lens is simulated this frame
+  PatternSettings shapes;  // the samples' shutter and aperture shapes and tapers
+  double aas_epsilon = 0.1;
+  float aas_max_spacing = 8.0f;
 };
+
+// The AAS setup's frame constants and bounds from the frame's settings (MODEL.md §5), as the
+// AAS grid uses them (aas_grid_builder.cpp).
+AasCamera aas_camera(const GridFrameSettings& s);
+AasParams aas_params(const GridFrameSettings& s);
 
 // What a grid's per-primitive setup did, for the aas.* statistics and the timed setup unit.
 struct GridSetupReport {

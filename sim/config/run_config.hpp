@@ -72,7 +72,7 @@ enum class TimingMode { functional, cycle };
 
 #define BLURSIM_SAMPLING_KEYS(KEY)                                                                \
   KEY(choice, models::PatternKind, pattern, "sampling.pattern",                                   \
-      .names = names_of(models::pattern_kind_names), .def = "sobol",                              \
+      .names = choice_names(models::pattern_kind_names), .def = "sobol",                          \
       .doc =                                                                                      \
           "[choice] visibility sample pattern: Owen-scrambled Sobol (low discrepancy in "         \
           "5D), uniform random, or jittered strata; decorrelated per pixel")                      \
@@ -107,7 +107,7 @@ enum class TimingMode { functional, cycle };
           "[choice] side of the square screen tiles the rasterizer walks (a power of "      \
           "two); cache reuse depends on it")                                                \
   KEY(choice, models::TileOrder, traversal, "raster.traversal",                             \
-      .names = names_of(models::tile_order_names), .def = "row_major",                      \
+      .names = choice_names(models::tile_order_names), .def = "row_major",                  \
       .doc =                                                                                \
           "order of tiles within a triangle's bounds: row by row, or along a Morton "       \
           "(Z-order) curve")                                                                \

@@ -2,6 +2,7 @@
 // implementations, and the checks that involve several keys.
 #include <array>
 #include <cstdio>
+#include <optional>
 #include <string_view>
 
 #include "models/cache/replacement_policy.hpp"
@@ -19,26 +20,17 @@ S::ChoiceOptions<EffectMode>::Names effect_mode_names() {
   return {{"auto", EffectMode::automatic}, {"on", EffectMode::on}, {"off", EffectMode::off}};
 }
 
-// A names table of models/ or traces/ as choice names.
-template <class E, std::size_t N>
-typename S::ChoiceOptions<E>::Names names_of(
-    const std::array<std::pair<std::string_view, E>, N>& table) {
-  typename S::ChoiceOptions<E>::Names out;
-  for (const auto& [name, value] : table) out.emplace_back(std::string(name), value);
-  return out;
-}
-
 // "scene" (the trace's own value, std::nullopt) and then the table's names.
 template <class E, std::size_t N>
 typename S::ChoiceOptions<std::optional<E>>::Names scene_or(
     const std::array<std::pair<std::string_view, E>, N>& table) {
   typename S::ChoiceOptions<std::optional<E>>::Names out{{"scene", std::nullopt}};
-  for (const auto& [name, value] : table) out.emplace_back(std::string(name), value);
+  for (const auto& [name, value] : choice_names(table)) out.emplace_back(name, value);
   return out;
 }
 
 // Registered implementations, by name (the value is the name itself).
-S::ChoiceOptions<std::string>::Names names_of(const std::vector<std::string>& names) {
+S::ChoiceOptions<std::string>::Names registered_names(const std::vector<std::string>& names) {
   S::ChoiceOptions<std::string>::Names out;
   for (const auto& n : names) out.emplace_back(n, n);
   return out;
@@ -46,13 +38,13 @@ S::ChoiceOptions<std::string>::Names names_of(const std::vector<std::string>& na
 S::ChoiceOptions<std::string>::Names shading_mode_names() {
   std::vector<std::string> names{std::string(models::kSupersampleMode)};
   for (const auto& n : models::ShadingGridRegistry::names()) names.push_back(n);
-  return names_of(names);
+  return registered_names(names);
 }
 S::ChoiceOptions<std::string>::Names replacement_policy_names() {
-  return names_of(ReplacementPolicyRegistry::names());
+  return registered_names(ReplacementPolicyRegistry::names());
 }
 S::ChoiceOptions<std::string>::Names pixel_filter_names() {
-  return names_of(PixelFilterRegistry::names());
+  return registered_names(PixelFilterRegistry::names());
 }
 
 Schema<RunConfig> build() {

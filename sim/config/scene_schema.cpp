@@ -242,12 +242,11 @@ Schema<SceneFile> build_scene_schema() {
           .max = kBig,
           .unit = "units",
           .doc = "view depth in focus; 0: the distance from the camera to its target"});
-  s.choice(
-      "lens.aperture_shape", BLURSIM_FIELD(lens.aperture_shape),
-      Schema<SceneFile>::ChoiceOptions<ApertureShape>{
-          .names = {{"disk", ApertureShape::disk}, {"tapered_disk", ApertureShape::tapered_disk}},
-          .def = "disk",
-          .doc = "aperture weight shape recorded in the trace"});
+  s.choice("lens.aperture_shape", BLURSIM_FIELD(lens.aperture_shape),
+           Schema<SceneFile>::ChoiceOptions<ApertureShape>{
+               .names = choice_names(traces::aperture_shape_names),
+               .def = "disk",
+               .doc = "aperture weight shape recorded in the trace"});
   s.real(
       "lens.aperture_taper", BLURSIM_FIELD(lens.aperture_taper),
       {.def = 0.0, .min = 0.0, .max = 1.0, .unit = "radius", .doc = "tapered disk fall-off width"});
@@ -262,7 +261,7 @@ Schema<SceneFile> build_scene_schema() {
           .doc = "shutter close (default: a 180° shutter at 24 frames per second)"});
   s.choice("shutter.shape", BLURSIM_FIELD(shutter.shape),
            Schema<SceneFile>::ChoiceOptions<ShutterShape>{
-               .names = {{"box", ShutterShape::box}, {"tapered_box", ShutterShape::tapered_box}},
+               .names = choice_names(traces::shutter_shape_names),
                .def = "box",
                .doc = "shutter weight shape recorded in the trace"});
   s.real("shutter.taper", BLURSIM_FIELD(shutter.taper),

@@ -15,6 +15,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -47,6 +48,15 @@ struct KeyInfo {
 
 // Values read from files and --set, by full key path; a later entry for a path replaces an earlier.
 using FlatValues = std::map<std::string, LocatedNode>;
+
+// A names table of models/ or traces/ (constexpr pairs of name and value) as choice names.
+template <class E, std::size_t N>
+std::vector<std::pair<std::string, E>> choice_names(
+    const std::array<std::pair<std::string_view, E>, N>& table) {
+  std::vector<std::pair<std::string, E>> out;
+  for (const auto& [name, value] : table) out.emplace_back(std::string(name), value);
+  return out;
+}
 
 template <class Root>
 class Schema {

@@ -86,7 +86,7 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
 
 void finish_statistics(const config::RunConfig& config, PipelineStats& stats) {
   stats.raster.finish();
-  stats.shading.finish();
+  stats.shading.finish(stats.frame.pixels.value());
   stats.image.rmse.set(std::numeric_limits<double>::quiet_NaN());
   stats.image.psnr.set(std::numeric_limits<double>::quiet_NaN());
 

@@ -1,7 +1,7 @@
 // The functional driver: renders one frame of a trace through the models in pipeline order
 // (setup -> 5D rasterizer -> early depth -> shading mapper with the memoization cache -> shaders
-// -> per-sample colour -> resolve), with no clock. It counts every statistic of MODEL.md §8; the
-// timed pipeline (a later issue) calls the same models in the same order.
+// -> per-sample colour -> resolve), with no clock. It counts every statistic of MODEL.md §8 and
+// reports its work, in order, to an observer: the timed pipeline attaches cycles to that stream.
 #pragma once
 
 #include <functional>

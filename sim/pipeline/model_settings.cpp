@@ -37,4 +37,17 @@ PixelFilterSpec filter_spec(const config::RunConfig& c) {
   return spec;
 }
 
+models::GridFrameSettings grid_frame_settings(const config::RunConfig& c, const traces::Frame& f,
+                                              models::Viewport viewport, bool defocus) {
+  models::GridFrameSettings s;
+  s.ds_spacing = static_cast<float>(c.shading.ds_spacing);
+  s.viewport = viewport;
+  s.camera = f.camera;
+  s.defocus = defocus;
+  s.shapes = pattern_settings(c, f, 1);
+  s.aas_epsilon = c.aas.epsilon;
+  s.aas_max_spacing = static_cast<float>(c.aas.max_spacing);
+  return s;
+}
+
 }  // namespace blursim::pipeline

@@ -7,6 +7,7 @@
 #include "models/geometry/triangle5d.hpp"
 #include "models/raster/sample_pattern.hpp"
 #include "models/resolve/pixel_filter.hpp"
+#include "models/shading/shading_grid_registry.hpp"
 #include "sim/config/run_config.hpp"
 #include "traces/format/trace.hpp"
 
@@ -21,5 +22,9 @@ models::PatternSettings pattern_settings(const config::RunConfig& c, const trace
                                          std::uint32_t spp);
 
 PixelFilterSpec filter_spec(const config::RunConfig& c);
+
+// What the frame's shading grid is built from (shading_grid_registry.hpp).
+models::GridFrameSettings grid_frame_settings(const config::RunConfig& c, const traces::Frame& f,
+                                              models::Viewport viewport, bool defocus);
 
 }  // namespace blursim::pipeline

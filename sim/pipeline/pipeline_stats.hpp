@@ -18,9 +18,7 @@ struct ImageStats {
 };
 
 struct PipelineStats {
-  explicit PipelineStats(stats::Registry& r) : frame(r), raster(r), shading(r), image(r) {
-    shading.pixels = &frame.pixels;
-  }
+  explicit PipelineStats(stats::Registry& r) : frame(r), raster(r), shading(r), image(r) {}
   FrameStats frame;
   RasterStats raster;
   ShadingStats shading;

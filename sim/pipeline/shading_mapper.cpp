@@ -1,12 +1,10 @@
 #include "sim/pipeline/shading_mapper.hpp"
 
-#include <cmath>
 #include <limits>
 #include <ostream>
 #include <string>
 
 #include "models/common/split_mix64.hpp"
-#include "models/shading/filter_spectrum.hpp"
 #include "sim/kernel/errors.hpp"
 #include "sim/pipeline/model_settings.hpp"
 
@@ -72,8 +70,8 @@ double ratio(std::uint64_t a, std::uint64_t b) {
 
 }  // namespace
 
-void ShadingStats::finish() {
-  rate.set(ratio(invocations.value(), pixels ? pixels->value() : 0));
+void ShadingStats::finish(std::uint64_t pixels) {
+  rate.set(ratio(invocations.value(), pixels));
   reshade_factor.set(ratio(quads_shaded.value(), unique_quads.value()));
   aas_setup_ops_per_triangle.set(ratio(aas_setup_ops.value(), aas_primitives.value()));
   cache_hit_rate.set(ratio(cache_hits.value(), lookups.value()));
@@ -167,43 +165,13 @@ SortLastConfig cache_config(const config::RunConfig& c) {
   return s;
 }
 
-// The frame constants of the AAS setup (MODEL.md §5). The CoC scale is the smaller of the two
-// axes' so the bound holds on both; with the lens not simulated there is no defocus reduction.
-models::AasCamera aas_camera(const traces::Frame& f, const models::Viewport& vp, bool defocus) {
-  models::AasCamera cam;
-  cam.width = vp.width;
-  cam.height = vp.height;
-  cam.focus = f.camera.focus_distance > 0.0f ? f.camera.focus_distance : 1.0f;
-  cam.near = f.camera.near;
-  if (defocus && f.camera.lens_radius > 0.0f)
-    cam.coc_scale = std::min(std::fabs(0.5f * vp.width * f.camera.proj_x),
-                             std::fabs(0.5f * vp.height * f.camera.proj_y)) *
-                    f.camera.lens_radius;
-  return cam;
-}
-
-models::AasParams aas_params(const config::RunConfig& c, const traces::Frame& f) {
-  const models::PatternSettings p = pattern_settings(c, f, 1);
-  const models::FilterBounds b = models::filter_bounds(p.shutter, p.shutter_taper, p.aperture,
-                                                       p.aperture_taper, c.aas.epsilon);
-  models::AasParams a;
-  a.f_shutter = static_cast<float>(b.f_shutter);
-  a.f_aperture = static_cast<float>(b.f_aperture);
-  a.max_spacing = static_cast<float>(c.aas.max_spacing);
-  return a;
-}
-
 std::unique_ptr<models::GridBuilder> make_grids(const config::RunConfig& c, const traces::Frame& f,
                                                 models::Viewport vp, bool defocus) {
   if (c.shading.mode == models::kSupersampleMode) return nullptr;
   const auto* entry = models::ShadingGridRegistry::find(c.shading.mode);
   if (!entry)
     throw UsageError("shading.mode: no shading grid is registered as `" + c.shading.mode + "`");
-  models::GridFrameSettings s;
-  s.ds_spacing = static_cast<float>(c.shading.ds_spacing);
-  s.aas_camera = aas_camera(f, vp, defocus);
-  s.aas_params = aas_params(c, f);
-  return entry->factory(s);
+  return entry->factory(grid_frame_settings(c, f, vp, defocus));
 }
 
 }  // namespace

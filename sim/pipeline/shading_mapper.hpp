@@ -31,8 +31,8 @@ namespace blursim::pipeline {
 // shading.*, cache.* and aas.* (MODEL.md §8).
 struct ShadingStats {
   explicit ShadingStats(stats::Registry& r);
-  // The ratios, once every frame is rendered.
-  void finish();
+  // The ratios, once every frame is rendered; `pixels` is frame.pixels (for shading.rate).
+  void finish(std::uint64_t pixels);
 
   stats::Counter& lookups;
   stats::Counter& quads_shaded;
@@ -57,9 +57,6 @@ struct ShadingStats {
   stats::Counter& aas_isotropic_fallbacks;
   stats::Counter& aas_setup_ops;
   stats::Value& aas_setup_ops_per_triangle;
-
-  // frame.pixels, for shading.rate.
-  const stats::Counter* pixels = nullptr;
 };
 
 class ShadingMapper {

@@ -40,17 +40,9 @@ inline const config::RunConfig& aas_config() {
   return c;
 }
 
-// The f_S, f_A the pipeline's aas_params derives from the shapes (the config's, or the frame's)
-// and ε.
+// The f_S, f_A and d_max the pipeline's AAS grid uses for this config and frame.
 inline AasParams pipeline_params(const config::RunConfig& c, const traces::Frame& f) {
-  const models::PatternSettings shapes = pipeline::pattern_settings(c, f, 1);
-  const models::FilterBounds b = models::filter_bounds(
-      shapes.shutter, shapes.shutter_taper, shapes.aperture, shapes.aperture_taper, c.aas.epsilon);
-  AasParams p;
-  p.f_shutter = static_cast<float>(b.f_shutter);
-  p.f_aperture = static_cast<float>(b.f_aperture);
-  p.max_spacing = static_cast<float>(c.aas.max_spacing);
-  return p;
+  return models::aas_params(pipeline::grid_frame_settings(c, f, {}, false));
 }
 
 // The cases of one frame share its camera; the frame's lens radius a gives the pipeline's CoC
