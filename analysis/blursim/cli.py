@@ -181,11 +181,7 @@ def cmd_study(args: argparse.Namespace) -> int:
 def cmd_plot(args: argparse.Namespace) -> int:
     from blursim import dataset, plots
 
-    try:
-        ds = dataset.load(args.results)
-    except (FileNotFoundError, ValueError) as exc:
-        print(f"blursim: error: {exc}", file=sys.stderr)
-        return EXIT_USAGE
+    ds = dataset.load(args.results)
     out = Path(args.out) if args.out else ds.root / "figures"
     kinds = list(plots.KINDS) if args.kind == "all" else [args.kind]
     for kind in kinds:
@@ -202,11 +198,7 @@ def cmd_plot(args: argparse.Namespace) -> int:
 def cmd_report(args: argparse.Namespace) -> int:
     from blursim import report
 
-    try:
-        rep = report.build(args.folder)
-    except (FileNotFoundError, ValueError) as exc:
-        print(f"blursim: error: {exc}", file=sys.stderr)
-        return EXIT_USAGE
+    rep = report.build(args.folder)
     print(report.summary(rep))
     return 0
 

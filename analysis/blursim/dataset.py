@@ -76,14 +76,22 @@ def derived_label(mode: Any, capacity: Any) -> str:
     return f"{mode_name(mode)} {capacity_label(capacity)}"
 
 
-def resolved_config(point_dir: Path) -> dict[str, Any]:
-    """The point's resolved config, flattened (``{"shading.mode": "ds", ...}``).
+def flatten(node: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    """A nested mapping as dotted keys, in the mapping's order (an empty section gives none)."""
+    out: dict[str, Any] = {}
+    for key, value in node.items():
+        name = f"{prefix}.{key}" if prefix else str(key)
+        if isinstance(value, Mapping):
+            out.update(flatten(value, name))
+        else:
+            out[name] = value
+    return out
 
-    json_normalize lists a mapping's top-level scalars before its sections; the simulator
-    writes them first (scene, seed), so the keys keep the file's order. Records, unlike a row,
-    give Python values (int, not numpy.int64), as yaml did."""
+
+def resolved_config(point_dir: Path) -> dict[str, Any]:
+    """The point's resolved config, flattened (``{"shading.mode": "ds", ...}``)."""
     with (point_dir / RESOLVED).open(encoding="utf-8") as f:
-        return pandas.json_normalize(yaml.safe_load(f) or {}, sep=".").to_dict("records")[0]
+        return flatten(yaml.safe_load(f) or {})
 
 
 def image_key(config: Mapping[str, Any], pinned: Sequence[str] = ()) -> str:
@@ -309,7 +317,7 @@ def load(path: PathLike, **kw: Any) -> Dataset:
         return load(p.parent)
     if p.name in (results.RESULTS_PARQUET, results.RESULTS_CSV):
         return _from_sweep(p.parent, **kw)
-    raise FileNotFoundError(
+    raise results.NoResultsError(
         f"{p}: not a study folder (table.parquet and study.json), a sweep "
         f"folder (results.parquet) or a results file"
     )

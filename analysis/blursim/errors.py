@@ -28,7 +28,7 @@ STDERR_TAIL_LINES = 20
 
 # What `python -m blursim` exits with, in the simulator's scheme: 1 for the package's own
 # failures (no binary, a broken output contract, a busy folder), 2 for a usage error (argparse,
-# a bad sweep or study file), as blursim does.
+# a bad sweep or study file, a folder that holds no results), as blursim does.
 EXIT_INTERNAL = 1
 EXIT_USAGE = 2
 

@@ -69,13 +69,3 @@ def srgb(linear: np.ndarray) -> np.ndarray:
     return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1.0 / 2.4) - 0.055).astype(
         np.float32
     )
-
-
-def write_png(path: PathLike, rgb_display: np.ndarray) -> Path:
-    """Save display values (H×W×3 in [0, 1]) as an 8-bit PNG."""
-    import matplotlib.image
-
-    out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    matplotlib.image.imsave(out, np.clip(rgb_display, 0.0, 1.0))
-    return out

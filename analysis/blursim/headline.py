@@ -20,6 +20,7 @@ from typing import Any
 
 import pandas
 
+from blursim.atomic import write_atomically, write_text_atomically
 from blursim.dataset import CAPACITY, MODE, UNBOUNDED_QUADS, Dataset
 from blursim.study_spec import HEADLINE
 
@@ -247,7 +248,7 @@ def markdown(h: Headline, title: str, images: str | None = None) -> str:
 def write(h: Headline, out_dir: Path, title: str, images: str | None = None) -> list[Path]:
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = [out_dir / HEADLINE_CSV, out_dir / RATIOS_CSV, out_dir / HEADLINE_MD]
-    h.rows.to_csv(paths[0], index=False)
-    h.ratios.to_csv(paths[1], index=False)
-    paths[2].write_text(markdown(h, title, images), encoding="utf-8")
+    write_atomically(paths[0], lambda tmp: h.rows.to_csv(tmp, index=False))
+    write_atomically(paths[1], lambda tmp: h.ratios.to_csv(tmp, index=False))
+    write_text_atomically(paths[2], markdown(h, title, images))
     return paths

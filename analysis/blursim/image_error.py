@@ -33,6 +33,7 @@ from blursim.atomic import write_atomically, write_text_atomically
 
 PathLike = str | os.PathLike[str]
 ERRORS_DIR = "errors"
+FLIP_DIR = "flip"  # under ERRORS_DIR
 FLIP_PACKAGE = "flip-evaluator"
 # Bump when what is cached changes, so old cache files are recomputed rather than misread.
 CACHE_VERSION = 1
@@ -92,7 +93,7 @@ def cached_flip(image: Path, reference: Path, errors_dir: Path) -> float:
     """flip() of the two files, cached under errors/flip/ by the files' contents."""
     if flip_unavailable():
         return math.nan
-    cache = errors_dir / "flip" / f"{_digest(image)}.vs.{_digest(reference)}.json"
+    cache = errors_dir / FLIP_DIR / f"{_digest(image)}.vs.{_digest(reference)}.json"
     try:
         return float(json.loads(cache.read_text(encoding="utf-8"))["flip"])
     except (OSError, ValueError, KeyError, TypeError):

@@ -20,6 +20,7 @@ import jinja2
 import pandas
 
 from blursim import dataset, headline, plots
+from blursim.atomic import write_text_atomically
 from blursim.dataset import Dataset
 
 REPORT_MD = "report.md"
@@ -210,12 +211,8 @@ def _html(rep: Report) -> str:
         description=ds.meta.get("description"),
         provenance=_provenance(ds),
         headline=_html_table(headline.rows_table(h)) if not h.rows.empty else None,
-        ratios=(
-            _html_table(headline.ratios_table(h))
-            if not h.rows.empty and not h.ratios.empty
-            else None
-        ),
-        notes=h.notes if not h.rows.empty else [],
+        ratios=_html_table(headline.ratios_table(h)) if not h.ratios.empty else None,
+        notes=h.notes,
         name_columns=headline.NAME_COLUMNS,
         figures=[(fig, _figure_links(fig, rep.folder)) for fig in rep.figures],
         configs=_configs(ds),
@@ -236,8 +233,8 @@ def build(folder: PathLike, *, ds: Dataset | None = None, **load_kw: Any) -> Rep
             h, root, ds.title, _rel(images, root) if images is not None else None
         )
     rep = Report(root, ds, h, figures)
-    (root / REPORT_MD).write_text(_markdown(rep), encoding="utf-8")
-    (root / REPORT_HTML).write_text(_html(rep), encoding="utf-8")
+    write_text_atomically(root / REPORT_MD, _markdown(rep))
+    write_text_atomically(root / REPORT_HTML, _html(rep))
     rep.files = files + [root / REPORT_MD, root / REPORT_HTML]
     return rep
 

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any
 
 from blursim import stats
 from blursim.atomic import write_atomically
+from blursim.errors import EXIT_USAGE, AnalysisError
 
 if TYPE_CHECKING:
     import pandas
@@ -38,6 +39,13 @@ VOLATILE_COLUMNS = (
 )
 
 PathLike = str | os.PathLike[str]
+
+
+class NoResultsError(AnalysisError, FileNotFoundError):
+    """A path that is not a study folder, a sweep folder or a results file, or a sweep folder
+    without its table yet: the command line's argument was wrong, a usage error."""
+
+    exit_status = EXIT_USAGE
 
 
 def point_row(meta: Mapping[str, Any], run_dir: PathLike) -> dict[str, Any]:
@@ -107,16 +115,18 @@ def load(path: PathLike) -> pandas.DataFrame:
                 p = p / name
                 break
         else:
-            raise FileNotFoundError(
+            raise NoResultsError(
                 f"no {RESULTS_PARQUET} or {RESULTS_CSV} in {p} (has the "
                 f"sweep finished? `python -m blursim sweep FILE --out {p}` "
                 f"resumes it)"
             )
+    elif not p.is_file():
+        raise NoResultsError(f"{p}: no such sweep folder or results table")
+    if p.suffix not in (".parquet", ".csv"):
+        raise NoResultsError(f"{p}: not a results table (expected .parquet or .csv)")
     if p.suffix == ".parquet":
         return pandas.read_parquet(p, engine="pyarrow")
-    if p.suffix == ".csv":
-        return pandas.read_csv(p)
-    raise ValueError(f"{p}: not a results table (expected .parquet or .csv)")
+    return pandas.read_csv(p)
 
 
 def drop_volatile(frame: pandas.DataFrame) -> pandas.DataFrame:

@@ -23,6 +23,7 @@ import os
 import shutil
 import sys
 import time
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
@@ -33,7 +34,7 @@ import pandas
 from blursim import dataset, results, runner
 from blursim.atomic import remove_leftovers, write_atomically, write_text_atomically
 from blursim.binary import binary_path
-from blursim.image_error import flip_unavailable
+from blursim.image_error import ERRORS_DIR, FLIP_DIR, flip_unavailable
 from blursim.study_spec import Study, load_study
 from blursim.sweep_exec import SweepResult, locked, run_sweep
 from blursim.sweep_point import POINTS_DIR
@@ -53,10 +54,16 @@ class StudyResult:
 
     @property
     def exit_code(self) -> int:
-        codes = [s.exit_code for s in self.sweeps.values() if s.exit_code != 0]
-        if not codes:
-            return 0
-        return codes[0] if len(set(codes)) == 1 else 1
+        return combined_exit_code(s.exit_code for s in self.sweeps.values())
+
+
+def combined_exit_code(codes: Iterable[int]) -> int:
+    """The study's exit code from its parts': 0 if every part's is, else the one code the
+    failing parts share, else 1."""
+    failed = {c for c in codes if c != 0}
+    if not failed:
+        return 0
+    return failed.pop() if len(failed) == 1 else 1
 
 
 def load(
@@ -195,7 +202,10 @@ def run_study(
     out_dir = Path(out if out is not None else study.default_out()).resolve()
     result = StudyResult(study, out_dir)
     with locked(out_dir):
-        remove_leftovers(out_dir)  # a table or study.json cut off by a kill
+        # what a kill cut off: a table or study.json, an error map or FLIP, a figure
+        errors = out_dir / ERRORS_DIR
+        for folder in (out_dir, errors, errors / FLIP_DIR, out_dir / report_mod.FIGURES_DIR):
+            remove_leftovers(folder)
         write_atomically(out_dir / STUDY_COPY, lambda tmp: shutil.copyfile(study.path, tmp))
         (out_dir / POINTS_DIR).mkdir(exist_ok=True)
         for part in study.parts:
@@ -226,15 +236,13 @@ def run_study(
         )
         dataset.write_table(table, out_dir)
         result.seconds = time.monotonic() - start
-        _write_meta(out_dir, _meta(study, result, table))
+        meta = _meta(study, result, table)
+        _write_meta(out_dir, meta)
         if report:
             result.report = report_mod.build(out_dir)
         result.seconds = time.monotonic() - start
-        _write_meta(
-            out_dir,
-            json.loads((out_dir / dataset.STUDY_JSON).read_text(encoding="utf-8"))
-            | {"seconds": round(result.seconds, 3)},
-        )
+        meta["seconds"] = round(result.seconds, 3)
+        _write_meta(out_dir, meta)
     return result
 
 
@@ -258,17 +266,20 @@ def dry_run(
     sets: tuple[str, ...] = (),
     out: PathLike | None = None,
     jobs: int | None = None,
+    binary: PathLike | None = None,
 ) -> tuple[str, int]:
-    """A listing of every part's points (resolved, none run) and the exit code."""
+    """A listing of every part's points (resolved, none run) and the exit code: each part's
+    as ``sweep --dry-run`` gives it, combined as StudyResult.exit_code combines the sweeps'."""
     from blursim import sweep_exec
 
-    study = load(path, variant=variant, sets=sets)
+    exe = binary_path(binary).resolve()
+    study = load(path, variant=variant, sets=sets, binary=exe)
     out_dir = Path(out if out is not None else study.default_out()).resolve()
-    texts, code = [], 0
+    texts, codes = [], []
     for part in study.parts:
-        spec, planned = sweep_exec.plan(part.spec, jobs=jobs)
-        part_dir = out_dir / PARTS_DIR / part.name
-        texts.append(f"part `{part.name}`:\n" + sweep_exec.dry_run_listing(spec, planned, part_dir))
-        if any(p.error for p in planned):
-            code = 2
-    return "\n\n".join(texts), code
+        text, code = sweep_exec.dry_run(
+            part.spec, out=out_dir / PARTS_DIR / part.name, jobs=jobs, binary=exe
+        )
+        texts.append(f"part `{part.name}`:\n{text}")
+        codes.append(code)
+    return "\n\n".join(texts), combined_exit_code(codes)

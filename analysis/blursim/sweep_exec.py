@@ -474,11 +474,15 @@ def dry_run_listing(spec: SweepSpec, planned: Sequence[PlannedPoint], out_dir: P
 
 
 def dry_run(
-    spec_path: PathLike, *, out: PathLike | None = None, jobs: int | None = None
+    spec_path: PathLike | SweepSpec,
+    *,
+    out: PathLike | None = None,
+    jobs: int | None = None,
+    binary: PathLike | None = None,
 ) -> tuple[str, int]:
     """What ``sweep --dry-run`` prints, and its exit code: the sweep's, were the points the
-    simulator rejects its only failures."""
-    spec, planned = plan(spec_path, jobs=jobs)
+    simulator rejects its only failures. A SweepSpec is taken as it is (as plan does)."""
+    spec, planned = plan(spec_path, binary=binary, jobs=jobs)
     out_dir = default_out(spec, out)
     rejected = {p.point.index: p.rejected() for p in planned if p.error}
     return (

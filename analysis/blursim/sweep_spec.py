@@ -29,7 +29,6 @@ simulator itself, point by point, so one bad value fails that point and not the 
 
 from __future__ import annotations
 
-import hashlib
 import itertools
 import json
 from collections.abc import Iterable
@@ -87,11 +86,6 @@ class Point:
         if self.seed is not None:
             out["seed"] = self.seed
         return out
-
-    def spec_id(self) -> str:
-        """A short id of the overrides, for points the simulator could not resolve."""
-        text = json.dumps(self.overrides(), sort_keys=True, default=str)
-        return hashlib.sha256(text.encode()).hexdigest()[:16]
 
     def label(self) -> str:
         """``key=value, ...`` for messages."""

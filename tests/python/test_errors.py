@@ -15,6 +15,7 @@ from blursim import cli
 from blursim.binary import BinaryNotFoundError
 from blursim.errors import AnalysisError, BlursimError
 from blursim.exr import ExrError
+from blursim.results import NoResultsError
 from blursim.stats import StatsError
 from blursim.strict_yaml import SpecError
 from blursim.sweep_exec import SweepBusyError
@@ -49,6 +50,7 @@ def test_every_package_error_derives_from_the_root() -> None:
         (ExrError, ValueError),
         (BlursimError, RuntimeError),
         (SweepBusyError, RuntimeError),
+        (NoResultsError, FileNotFoundError),
     ],
 )
 def test_the_builtin_base_callers_catch_is_kept(error: type, builtin: type) -> None:
@@ -61,6 +63,7 @@ def test_exit_status_follows_the_simulator_and_the_kind_of_error() -> None:
     assert BlursimError(["blursim", "run"], -9, "").exit_status == 1  # killed
     assert SpecError("f.yaml:1:1: bad").exit_status == 2
     assert StatsError("bad stats").exit_status == 1
+    assert NoResultsError("nowhere: not a study folder").exit_status == 2
 
 
 @pytest.mark.parametrize(("error", "status"), [(StatsError("f: bad"), 1), (SpecError("f: bad"), 2)])

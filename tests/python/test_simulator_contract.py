@@ -53,5 +53,4 @@ def test_unbounded_cache_is_the_largest_the_simulator_accepts(real_env: Path) ->
     # The analysis side keeps a copy of the top of cache.capacity_quads' range (a report is
     # made without running the simulator); this is what keeps the copy from drifting.
     key = next(k for k in runner.info()["config_keys"] if k["path"] == "cache.capacity_quads")
-    bounds = json.loads(key["range"]) if isinstance(key["range"], str) else key["range"]
-    assert bounds[-1] == UNBOUNDED_QUADS, key
+    assert json.loads(key["range"])[-1] == UNBOUNDED_QUADS, key  # range: "[1, 1048576]"

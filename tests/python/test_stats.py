@@ -131,7 +131,7 @@ def test_flat_expands_distributions_and_histograms_without_buckets(stats: Stats)
     assert "aas.spacing_par.buckets" not in flat
     assert "aas.spacing_par" not in flat and "shading.quads_per_tile" not in flat
     assert all(isinstance(v, int | float) for v in flat.values())
-    # 11 scalars + 6 distribution fields + 8 histogram fields
+    # 10 scalars + 6 distribution fields + 8 histogram fields
     assert len(flat) == 10 + 6 + 8
 
 

@@ -22,6 +22,7 @@ import pytest
 from blursim import dataset, exr, headline, plots, stats
 from blursim.plots import accuracy, style, timing
 from blursim.plots.common import Skip
+from conftest import write_executable
 
 REPO = Path(__file__).resolve().parents[2]
 SCENES = REPO / "traces" / "scenes" / "tests"
@@ -91,6 +92,12 @@ def study_dir(tmp_path_factory: pytest.TempPathFactory, env: dict[str, str]) -> 
     (folder / "curves.yaml").write_text(CURVES)
     (folder / "tiny.yaml").write_text(STUDY)
     out = folder / "out"
+    # what writers killed mid-file leave behind: the study removes them, under its lock
+    planted = [out / ".table.tmp-1-0a.parquet", out / "figures" / ".images.tmp-1-0b.csv"]
+    planted += [out / "errors" / ".a.vs.b.tmp-1-0c.exr", out / "errors" / "flip" / ".f.tmp-1.json"]
+    for path in planted:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text("cut off")
     proc = cli(
         "study",
         folder / "tiny.yaml",
@@ -107,6 +114,7 @@ def study_dir(tmp_path_factory: pytest.TempPathFactory, env: dict[str, str]) -> 
     )
     assert proc.returncode == 0, proc.stderr
     assert "report:" in proc.stderr
+    assert [p for p in planted if p.exists()] == []
     return out
 
 
@@ -570,6 +578,10 @@ def test_plot_and_report_commands(
     assert exit_.value.code == 2 and "invalid choice" in capsys.readouterr().err
     assert main(["report", str(tmp_path / "nowhere")]) == 2
     assert "not a study folder" in capsys.readouterr().err
+    assert main(["plot", "all", str(tmp_path / "nowhere")]) == 2
+    assert "not a study folder" in capsys.readouterr().err
+    assert main(["plot", "all", str(tmp_path)]) == 2  # a folder, but no sweep's
+    assert "no results.parquet or results.csv" in capsys.readouterr().err
 
 
 def test_dry_run_and_report_of_a_sweep(
@@ -609,6 +621,45 @@ def test_dry_run_and_report_of_a_sweep(
     assert main(["report", str(curves)]) == 0
     html = (curves / "report.html").read_text()
     assert "figures/miss_curves.png" in html and "sweep.yaml" in html
+
+
+# The real simulator, except that `config check` of a point on the scene `unreadable.yaml` fails
+# as bad input data (exit 3): the real one reads a scene only when it runs it.
+UNREADABLE_SCENE = """#!/bin/sh
+case "$*" in
+  "config check "*unreadable.yaml*) echo "blursim: error: unreadable.yaml: bad input" >&2; exit 3;;
+esac
+exec {real} "$@"
+"""
+
+
+def test_a_dry_run_exits_with_the_rejected_points_code(
+    tmp_path: Path,
+    real_blursim: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    from blursim.cli import main
+
+    exe = write_executable(tmp_path / "blursim", UNREADABLE_SCENE.format(real=real_blursim))
+    monkeypatch.setenv("BLURSIM_BIN", str(exe))
+    (tmp_path / "unreadable.yaml").write_bytes((SCENES / "motion_only.yaml").read_bytes())
+    sweep_file = tmp_path / "two.yaml"
+    sweep_file.write_text(
+        f"base: {BASE}\nset: {{frame.width: 64, frame.height: 36, frame.spp: 1}}\n"
+        f"scenes: [{SCENES / 'motion_only.yaml'}, unreadable.yaml]\n"
+        "points:\n  DS 1k: {shading.mode: ds}\n  supersample: {shading.mode: supersample}\n"
+    )
+    study_file = tmp_path / "study.yaml"
+    study_file.write_text(f"name: rejected\n{sweep_file.read_text()}parts: {{again: two.yaml}}\n")
+    out = tmp_path / "out"
+    # A sweep and a study give the simulator's code, 3, not the 2 of a bad config.
+    assert main(["sweep", str(sweep_file), "--out", str(out / "sweep"), "--dry-run"]) == 3
+    assert main(["study", str(study_file), "--out", str(out / "study"), "--dry-run"]) == 3
+    listing = capsys.readouterr().out
+    assert listing.count("invalid (exit 3)") == 2 + 4  # 2 points of the sweep, 2 in each part
+    assert "part `headline`" in listing and "part `again`" in listing
+    assert not out.exists()
 
 
 def test_headline_module_matches_the_file(study_dir: Path, ds: dataset.Dataset) -> None:

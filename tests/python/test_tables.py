@@ -56,16 +56,17 @@ def test_headline_markdown_keeps_the_formatted_cells() -> None:
 
 
 def test_resolved_config_is_flat_in_the_files_order_with_python_values(tmp_path: Path) -> None:
+    # A top-level scalar after a section (seed) keeps its place: the order is the file's.
     (tmp_path / RESOLVED).write_text(
-        "scene: a.yaml\nseed: 1\nframe:\n  spp: 16\n  width: 0\ncache:\n  capacity_quads: 64\n"
+        "scene: a.yaml\nframe:\n  spp: 16\n  width: 0\nseed: 1\ncache:\n  capacity_quads: 64\n"
         "  policy: lru\ntiming:\n  fifo: {latency: 1}\n  timeline: false\noutput: {}\n"
     )
     config = resolved_config(tmp_path)
     assert list(config) == [
         "scene",
-        "seed",
         "frame.spp",
         "frame.width",
+        "seed",
         "cache.capacity_quads",
         "cache.policy",
         "timing.fifo.latency",

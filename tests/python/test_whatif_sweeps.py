@@ -37,8 +37,7 @@ def test_sweep_file_validates_and_expands(path: Path, real_blursim: Path) -> Non
     assert f"blursim sweep configs/sweeps/{path.name}" in text, (
         f"{path.name}'s header does not say how to run it"
     )
-    keys = [k["path"] for k in runner.info(binary=real_blursim)["config_keys"]]
-    spec = load_spec(path, keys)
+    spec = load_spec(path, runner.config_key_paths(binary=real_blursim))
     assert spec.name == path.stem  # the default output folder is out/sweeps/<file stem>
     points = spec.expand()
     assert points

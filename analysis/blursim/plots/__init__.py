@@ -15,6 +15,8 @@ from pathlib import Path
 from types import ModuleType
 from typing import TYPE_CHECKING
 
+from blursim.atomic import write_atomically
+
 if TYPE_CHECKING:
     import pandas
 
@@ -116,7 +118,7 @@ def make(kind: str, ds: Dataset, out_dir: Path) -> PlotResult:
         fig = mod.draw(ds, data)
         out_dir.mkdir(parents=True, exist_ok=True)
         csv = out_dir / f"{mod.STEM}.csv"
-        data.to_csv(csv, index=False)
+        write_atomically(csv, lambda tmp: data.to_csv(tmp, index=False))
         result.files = [*style.save(fig, out_dir, mod.STEM), csv]
     return result
 

@@ -18,11 +18,11 @@ matplotlib.use("Agg")  # files only: no display, no GUI toolkit
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
+from blursim.atomic import write_atomically
+
 # Shading modes: DS blue, AAS orange, supersampling grey (the reference).
 MODE_COLORS = {"ds": "#1f6fb4", "aas": "#e0671b", "supersample": "#6b6b6b"}
 MODE_MARKERS = {"ds": "o", "aas": "^", "supersample": "s"}
-# Scenes, in the order they come (a qualitative palette that survives greyscale printing).
-SCENE_COLORS = ["#1b9e77", "#7570b3", "#d95f02", "#e7298a", "#66a61e", "#a6761d"]
 DPI = 150
 
 RC: dict[str, Any] = {
@@ -57,10 +57,6 @@ def mode_marker(mode: Any) -> str:
     return MODE_MARKERS.get(str(mode), "o")
 
 
-def scene_color(index: int) -> str:
-    return SCENE_COLORS[index % len(SCENE_COLORS)]
-
-
 def figure(
     rows: int, cols: int, panel: tuple[float, float] = (3.6, 2.8), **kw: Any
 ) -> tuple[Figure, Any]:
@@ -81,8 +77,9 @@ def save(fig: Figure, out_dir: Path, stem: str) -> list[Path]:
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = [out_dir / f"{stem}.png", out_dir / f"{stem}.pdf"]
     try:
-        fig.savefig(paths[0], dpi=DPI)
-        fig.savefig(paths[1])
+        # each written whole, then renamed (savefig picks the format by the suffix, kept)
+        write_atomically(paths[0], lambda tmp: fig.savefig(tmp, dpi=DPI))
+        write_atomically(paths[1], lambda tmp: fig.savefig(tmp))
     finally:
         plt.close(fig)
     return paths
