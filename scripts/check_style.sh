@@ -21,15 +21,13 @@ mapfile -t sources < <(git ls-files 'models/*.cpp' 'sim/*.cpp' 'traces/*.cpp')
 echo "style: clang-format on ${#cxx[@]} files"
 clang-format --dry-run --Werror "${cxx[@]}" || status=1
 
-# Reported, not yet enforced: the older sources still have findings (docs/STYLE.md); the full
-# list goes to $build_dir/clang-tidy.log.
-echo "style: clang-tidy on ${#sources[@]} sources (reported, not enforced yet)"
-# -Wno-restrict in the compile commands is GCC's; clang-tidy's front end does not know it.
+echo "style: clang-tidy on ${#sources[@]} sources"
+# -Wno-restrict in the compile commands is GCC's; clang-tidy's front end does not know it. The
+# findings go to $build_dir/clang-tidy.log too.
 printf '%s\n' "${sources[@]}" |
-  xargs -P "$(nproc)" -n 4 clang-tidy -p "$build_dir" --quiet \
-    --extra-arg=-Wno-unknown-warning-option >"$build_dir/clang-tidy.log" 2>/dev/null || true
-echo "style: clang-tidy: $(grep -c 'warning:' "$build_dir/clang-tidy.log" || true) findings" \
-  "(list: $build_dir/clang-tidy.log)"
+  xargs -P "$(nproc)" -n 4 clang-tidy -p "$build_dir" --quiet --warnings-as-errors='*' \
+    --extra-arg=-Wno-unknown-warning-option 2>/dev/null | tee "$build_dir/clang-tidy.log" ||
+  status=1
 
 echo "style: ruff"
 .venv/bin/ruff check analysis tests/python scripts || status=1

@@ -70,7 +70,6 @@ struct SceneFile {
   glm::vec3 background;
 };
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kBig = 1.0e7;  // scene units: bounds that keep float arithmetic meaningful
 
 Schema<InstanceFile> build_instance_schema() {

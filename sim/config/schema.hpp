@@ -54,6 +54,7 @@ template <class E, std::size_t N>
 std::vector<std::pair<std::string, E>> choice_names(
     const std::array<std::pair<std::string_view, E>, N>& table) {
   std::vector<std::pair<std::string, E>> out;
+  out.reserve(N);
   for (const auto& [name, value] : table) out.emplace_back(std::string(name), value);
   return out;
 }
@@ -106,8 +107,8 @@ class Schema {
   using Check = std::function<void(const Root&, const FlatValues&, ExitCode)>;
 
   template <class Acc>
-  void integer(std::string path, Acc acc, IntOptions o) {
-    Key k = base(std::move(path), ValueType::integer, o.unit, o.doc);
+  void integer(const std::string& path, Acc acc, IntOptions o) {
+    Key k = base(path, ValueType::integer, o.unit, o.doc);
     k.info.default_text = std::to_string(o.def);
     k.info.range_text = format_range(static_cast<double>(o.min), static_cast<double>(o.max));
     k.set_default = [acc, o](Root& r) {
@@ -127,8 +128,8 @@ class Schema {
   }
 
   template <class Acc>
-  void real(std::string path, Acc acc, RealOptions o) {
-    Key k = base(std::move(path), ValueType::real, o.unit, o.doc);
+  void real(const std::string& path, Acc acc, RealOptions o) {
+    Key k = base(path, ValueType::real, o.unit, o.doc);
     k.info.default_text = format_real(o.def);
     k.info.range_text = format_range(o.min, o.max);
     k.set_default = [acc, o](Root& r) { acc(r) = o.def; };
@@ -141,8 +142,8 @@ class Schema {
   }
 
   template <class Acc>
-  void boolean(std::string path, Acc acc, BoolOptions o) {
-    Key k = base(std::move(path), ValueType::boolean, "", o.doc);
+  void boolean(const std::string& path, Acc acc, BoolOptions o) {
+    Key k = base(path, ValueType::boolean, "", o.doc);
     k.info.default_text = o.def ? "true" : "false";
     k.info.allowed = {"true", "false"};
     k.set_default = [acc, o](Root& r) { acc(r) = o.def; };
@@ -155,8 +156,8 @@ class Schema {
   }
 
   template <class Acc>
-  void text(std::string path, Acc acc, TextOptions o) {
-    Key k = base(std::move(path), ValueType::text, "", o.doc);
+  void text(const std::string& path, Acc acc, TextOptions o) {
+    Key k = base(path, ValueType::text, "", o.doc);
     k.info.default_text = "\"" + o.def + "\"";
     k.set_default = [acc, o](Root& r) { acc(r) = o.def; };
     k.parse = [acc, p = k.info.path](Root& r, const LocatedNode& v, ExitCode code) {
@@ -168,8 +169,8 @@ class Schema {
   }
 
   template <class Acc>
-  void path(std::string key_path, Acc acc, PathOptions o) {
-    Key k = base(std::move(key_path), ValueType::path, "", o.doc);
+  void path(const std::string& key_path, Acc acc, PathOptions o) {
+    Key k = base(key_path, ValueType::path, "", o.doc);
     k.info.required = o.required;
     k.info.default_text = o.required ? "(required)" : "\"\"";
     k.set_default = [acc](Root& r) { acc(r) = std::filesystem::path(); };
@@ -186,10 +187,10 @@ class Schema {
   }
 
   template <class Acc>
-  void vector(std::string path, Acc acc, VectorOptions o) {
+  void vector(const std::string& path, Acc acc, VectorOptions o) {
     using Field = std::remove_cvref_t<decltype(acc(std::declval<Root&>()))>;
     constexpr bool optional = is_optional<Field>::value;
-    Key k = base(std::move(path), ValueType::vector, o.unit, o.doc);
+    Key k = base(path, ValueType::vector, o.unit, o.doc);
     k.info.default_text = optional ? "null" : vector_text(o.def);
     if (optional) k.info.doc += " (null: not given)";
     k.accepts_null = optional;
@@ -235,8 +236,8 @@ class Schema {
   }
 
   template <class E, class Acc>
-  void choice(std::string path, Acc acc, ChoiceOptions<E> o) {
-    Key k = base(std::move(path), ValueType::choice, "", o.doc);
+  void choice(const std::string& path, Acc acc, ChoiceOptions<E> o) {
+    Key k = base(path, ValueType::choice, "", o.doc);
     k.info.default_text = o.def;
     for (const auto& [name, value] : o.names) k.info.allowed.push_back(name);
     E def_value = lookup_choice(o.names, o.def);
@@ -262,8 +263,8 @@ class Schema {
 
   // A list of records, each a map validated by its own schema (e.g. the instances of a scene).
   template <class Rec, class Acc>
-  void records(std::string path, Acc acc, const Schema<Rec>& sub, std::string doc) {
-    Key k = base(std::move(path), ValueType::record_list, "", std::move(doc));
+  void records(const std::string& path, Acc acc, const Schema<Rec>& sub, const std::string& doc) {
+    Key k = base(path, ValueType::record_list, "", doc);
     k.info.default_text = "[]";
     k.set_default = [acc](Root& r) { acc(r).clear(); };
     k.parse = [acc, &sub, p = k.info.path](Root& r, const LocatedNode& v, ExitCode code) {

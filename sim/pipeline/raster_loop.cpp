@@ -65,9 +65,10 @@ void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
   const auto& draw = f_.draws[di];
   const auto& vs = draw.vertices;
   const auto& ix = draw.indices;
-  const auto& a = vs[ix[ti * 3]];
-  const auto& b = vs[ix[ti * 3 + 1]];
-  const auto& c = vs[ix[ti * 3 + 2]];
+  const std::size_t first = std::size_t{ti} * 3;
+  const auto& a = vs[ix[first]];
+  const auto& b = vs[ix[first + 1]];
+  const auto& c = vs[ix[first + 2]];
   st_.triangles.add(1);
   const models::Triangle5D tri =
       models::make_triangle(a.clip_open, b.clip_open, c.clip_open, a.clip_close, b.clip_close,

@@ -247,7 +247,6 @@ int type_components(int type) {
     case TINYGLTF_TYPE_VEC3:
       return 3;
     case TINYGLTF_TYPE_VEC4:
-      return 4;
     case TINYGLTF_TYPE_MAT2:
       return 4;
     case TINYGLTF_TYPE_MAT3:

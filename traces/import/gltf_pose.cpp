@@ -197,6 +197,8 @@ Rig::Rig(const tinygltf::Model& model, const std::string& file,
         t.track.width = static_cast<std::size_t>(type_components(output_type));
       }
       const std::string problem = keyframe_track_error(t.track);
+      // An error path, taken at most once: the temporaries do not matter.
+      // NOLINTNEXTLINE(performance-inefficient-string-concatenation)
       if (!problem.empty()) throw ImportError(sampler_where + ": " + problem);
       tracks_.push_back(std::move(t));
     }
