@@ -9,9 +9,13 @@
 //   BLURSIM_REGISTER(PolicyRegistry, "lru", 0, &make_lru_policy);  // in lru_policy.cpp
 //
 // `order` fixes the listing order (config docs, `blursim info`), independent of link order.
+// A table is identified by its type: two registries whose factories have the same type share one
+// table unless one of them passes its own Tag (any type, e.g. an empty struct).
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -19,7 +23,7 @@
 
 namespace blursim::models {
 
-template <class Factory>
+template <class Factory, class Tag = Factory>
 class Registry {
  public:
   struct Entry {
@@ -28,7 +32,13 @@ class Registry {
     Factory factory;
   };
 
+  // A second registration under the same name is a bug; it happens during static
+  // initialisation, before anything could catch an exception, so it aborts with a message.
   static bool add(std::string name, int order, Factory factory) {
+    if (find(name) != nullptr) {
+      std::fprintf(stderr, "blursim: internal error: \"%s\" is registered twice\n", name.c_str());
+      std::abort();
+    }
     auto& list = entries();
     list.push_back({std::move(name), order, std::move(factory)});
     std::stable_sort(list.begin(), list.end(),

@@ -3,8 +3,8 @@
 #pragma once
 
 #include <functional>
-#include <string>
-#include <vector>
+
+#include "models/common/registry.hpp"
 
 namespace CLI {
 class App;
@@ -16,19 +16,10 @@ namespace blursim::cli {
 // command and throws blursim::UserError (or a subclass) on bad input; main maps it to an exit code.
 using CommandInstaller = std::function<void(CLI::App& app)>;
 
-struct CommandEntry {
-  std::string name;
-  int order;  // position in --help
-  CommandInstaller install;
-};
-
-bool register_command(std::string name, int order, CommandInstaller install);
-const std::vector<CommandEntry>& registered_commands();
+// `order` is the position in --help.
+using CommandRegistry = models::Registry<CommandInstaller>;
 
 }  // namespace blursim::cli
 
-#define BLURSIM_CONCAT_INNER(a, b) a##b
-#define BLURSIM_CONCAT(a, b) BLURSIM_CONCAT_INNER(a, b)
-#define BLURSIM_REGISTER_COMMAND(name, order, installer)                          \
-  [[maybe_unused]] static const bool BLURSIM_CONCAT(blursim_command_, __LINE__) = \
-      ::blursim::cli::register_command(name, order, installer)
+#define BLURSIM_REGISTER_COMMAND(name, order, installer) \
+  BLURSIM_REGISTER(::blursim::cli::CommandRegistry, name, order, installer)

@@ -20,7 +20,7 @@ int main(int argc, char** argv) try {
       "blursim"};
   app.require_subcommand(1);
   app.fallthrough(false);
-  for (const auto& entry : blursim::cli::registered_commands()) entry.install(app);
+  for (const auto& entry : blursim::cli::CommandRegistry::all()) entry.factory(app);
 
   try {
     app.parse(argc, argv);

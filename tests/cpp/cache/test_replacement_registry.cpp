@@ -42,6 +42,10 @@ TEST(ReplacementRegistry, BuiltInPoliciesInTheirOrderThenOthers) {
   EXPECT_EQ(ReplacementPolicyRegistry::names(), want);
 }
 
+TEST(ReplacementRegistryDeathTest, ANameRegisteredTwiceAborts) {
+  EXPECT_DEATH(ReplacementPolicyRegistry::add("lru", 0, &make_mru), "\"lru\" is registered twice");
+}
+
 TEST(ReplacementRegistry, APolicyRegisteredElsewhereIsFoundByName) {
   ASSERT_NE(ReplacementPolicyRegistry::find("mru"), nullptr);
   MemoCacheConfig c;
