@@ -42,8 +42,4 @@ void KeyIndex::erase(std::uint64_t hash, std::uint32_t entry) {
   slots_[hole] = empty;
 }
 
-void KeyIndex::clear() {
-  std::fill(slots_.begin(), slots_.end(), empty);
-}
-
 }  // namespace blursim

@@ -36,7 +36,6 @@ class KeyIndex {
   void insert(std::uint64_t hash, std::uint32_t entry);
   // Removes `entry`, whose key has this hash.
   void erase(std::uint64_t hash, std::uint32_t entry);
-  void clear();
 
  private:
   static constexpr std::uint64_t empty = ~std::uint64_t{0};

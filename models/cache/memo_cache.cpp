@@ -1,6 +1,5 @@
 #include "models/cache/memo_cache.hpp"
 
-#include <algorithm>
 #include <bit>
 #include <string>
 
@@ -33,13 +32,21 @@ const MemoCacheConfig& validated(const MemoCacheConfig& c) {
   return c;
 }
 
-ReplacementPolicyFactory policy_factory(const MemoCacheConfig& c) {
-  if (const auto* entry = ReplacementPolicyRegistry::find(c.policy)) return entry->factory;
-  std::string accepted;
-  for (const std::string& n : ReplacementPolicyRegistry::names())
-    accepted += (accepted.empty() ? "" : ", ") + n;
-  throw UsageError(where(c) + "unknown replacement policy '" + c.policy + "': use one of " +
-                   accepted);
+std::unique_ptr<ReplacementPolicy> make_policy(const MemoCacheConfig& c, std::uint32_t sets,
+                                               std::uint32_t ways) {
+  const auto* entry = ReplacementPolicyRegistry::find(c.policy);
+  if (!entry) {
+    std::string accepted;
+    for (const std::string& n : ReplacementPolicyRegistry::names())
+      accepted += (accepted.empty() ? "" : ", ") + n;
+    throw UsageError(where(c) + "unknown replacement policy '" + c.policy + "': use one of " +
+                     accepted);
+  }
+  try {
+    return entry->factory({sets, ways, c.seed, c.ways == 0});
+  } catch (const UsageError& e) {
+    throw UsageError(where(c) + e.what());
+  }
 }
 
 }  // namespace
@@ -54,22 +61,13 @@ MemoCacheCounters& MemoCacheCounters::operator+=(const MemoCacheCounters& o) {
 
 MemoCache::MemoCache(const MemoCacheConfig& config)
     : config_(validated(config)),
-      factory_(policy_factory(config)),
       sets_(config.ways == 0 ? 1 : config.capacity / config.ways),
       ways_(config.ways == 0 ? config.capacity : config.ways),
       pow2_sets_(std::has_single_bit(sets_)),
       keys_(config.capacity),
       used_(sets_, 0),
       index_(config.capacity),
-      policy_(make_policy()) {}
-
-std::unique_ptr<ReplacementPolicy> MemoCache::make_policy() const {
-  try {
-    return factory_({sets_, ways_, config_.seed, config_.ways == 0});
-  } catch (const UsageError& e) {
-    throw UsageError(where(config_) + e.what());
-  }
-}
+      policy_(make_policy(config, sets_, ways_)) {}
 
 Outcome MemoCache::lookup(const QuadKey& key) {
   const std::uint64_t hash = quad_key_hash(key);
@@ -87,7 +85,6 @@ Outcome MemoCache::lookup(const QuadKey& key) {
   std::uint32_t way;
   if (used_[set] < ways_) {
     way = used_[set]++;
-    ++occupied_;
   } else {
     way = policy_->victim(set);
     if (way >= ways_) {
@@ -110,13 +107,6 @@ Outcome MemoCache::lookup(const QuadKey& key) {
 
 bool MemoCache::contains(const QuadKey& key) const {
   return index_.find(key, quad_key_hash(key), keys_) != KeyIndex::none;
-}
-
-void MemoCache::clear() {
-  std::fill(used_.begin(), used_.end(), 0);
-  index_.clear();
-  policy_ = make_policy();
-  occupied_ = 0;
 }
 
 }  // namespace blursim

@@ -57,11 +57,6 @@ class MemoCache {
   // Inspection, without touching replacement state.
   bool contains(const QuadKey& key) const;
   std::uint32_t set_of(const QuadKey& key) const { return set_of_hash(quad_key_hash(key)); }
-  std::uint32_t occupied() const { return occupied_; }
-
-  // Empties every entry and restarts the policy; counters are kept. O(C).
-  void clear();
-  void reset_counters() { counters_ = {}; }
 
   const MemoCacheCounters& counters() const { return counters_; }
   const MemoCacheConfig& config() const { return config_; }
@@ -73,9 +68,7 @@ class MemoCache {
     // A mask when sets is a power of two (the usual geometry), the same value as the modulo.
     return static_cast<std::uint32_t>(pow2_sets_ ? hash & (sets_ - 1) : hash % sets_);
   }
-  std::unique_ptr<ReplacementPolicy> make_policy() const;
   MemoCacheConfig config_;
-  ReplacementPolicyFactory factory_;
   std::uint32_t sets_;
   std::uint32_t ways_;
   bool pow2_sets_;
@@ -84,7 +77,6 @@ class MemoCache {
   std::vector<std::uint32_t> used_;  // per set: ways [0, used) hold a key, the rest are empty
   KeyIndex index_;
   std::unique_ptr<ReplacementPolicy> policy_;
-  std::uint32_t occupied_ = 0;
   MemoCacheCounters counters_;
 };
 

@@ -1,5 +1,5 @@
 // Hits and misses (MODEL.md §6): a miss allocates its key at once, into an empty way while the set
-// has one, else in place of the policy's victim; clear() empties the cache but keeps the counters.
+// has one, else in place of the policy's victim.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -42,7 +42,6 @@ TEST(MemoCacheLookup, AMissInAFullSetEvictsOneEntry) {
   EXPECT_FALSE(cache.contains(a));
   EXPECT_TRUE(cache.contains(d));
   EXPECT_EQ(cache.counters().evictions, 3u);
-  EXPECT_EQ(cache.occupied(), 1u);
 }
 
 TEST(MemoCacheLookup, EvictionIsPerSet) {
@@ -62,19 +61,6 @@ TEST(MemoCacheLookup, EvictionIsPerSet) {
   EXPECT_FALSE(cache.contains(a));
   EXPECT_TRUE(cache.contains(other));
   EXPECT_EQ(cache.counters().evictions, 1u);
-}
-
-TEST(MemoCacheLookup, ClearEmptiesEntriesAndKeepsCounters) {
-  MemoCache cache(config(4, 2, "plru"));
-  cache.lookup(a);
-  cache.lookup(b);
-  cache.clear();
-  EXPECT_EQ(cache.occupied(), 0u);
-  EXPECT_FALSE(cache.contains(a));
-  EXPECT_EQ(cache.counters().misses, 2u);
-  EXPECT_EQ(cache.lookup(b), Outcome::miss);
-  cache.reset_counters();
-  EXPECT_EQ(cache.counters(), MemoCacheCounters{});
 }
 
 }  // namespace

@@ -98,7 +98,6 @@ TEST(MemoCacheCapacity, MillionQuadsFullyAssociative) {
               Outcome::miss);
   }
   EXPECT_EQ(cache.counters().evictions, extra);
-  EXPECT_EQ(cache.occupied(), cfg.capacity);
   // LRU: the oldest `extra` keys left, the next one is still there.
   EXPECT_FALSE(cache.contains(QuadKey{0, 0, 0, 0}));
   EXPECT_TRUE(cache.contains(QuadKey{0, extra / 256, static_cast<std::int32_t>(extra % 16),
