@@ -3,8 +3,6 @@
 #include <bit>
 #include <string>
 
-#include "models/common/errors.hpp"
-
 namespace blursim {
 namespace {
 
@@ -14,42 +12,54 @@ std::string where(const MemoCacheConfig& c) {
          "): ";
 }
 
+// The geometry: sets of ways, ways dividing the capacity.
 const MemoCacheConfig& validated(const MemoCacheConfig& c) {
   if (c.capacity < 1 || c.capacity > MemoCacheConfig::max_capacity) {
-    throw UsageError(where(c) + "capacity must be between 1 and " +
+    throw MemoCacheConfigError(MemoCacheSetting::capacity, where(c) + "capacity must be between 1 and " +
                      std::to_string(MemoCacheConfig::max_capacity) + " quads");
   }
   if (c.ways > c.capacity) {
-    throw UsageError(where(c) +
+    throw MemoCacheConfigError(MemoCacheSetting::ways, where(c) +
                      "ways must not exceed the capacity; use ways 0 for a fully "
                      "associative cache");
   }
   if (c.ways != 0 && c.capacity % c.ways != 0) {
-    throw UsageError(where(c) +
+    throw MemoCacheConfigError(MemoCacheSetting::ways, where(c) +
                      "capacity must be a multiple of ways (sets = capacity / ways); "
                      "pick ways dividing the capacity, or 0");
   }
   return c;
 }
 
-std::unique_ptr<ReplacementPolicy> make_policy(const MemoCacheConfig& c, std::uint32_t sets,
-                                               std::uint32_t ways) {
+std::uint32_t sets_of(const MemoCacheConfig& c) {
+  return c.ways == 0 ? 1 : c.capacity / c.ways;
+}
+std::uint32_t ways_of(const MemoCacheConfig& c) {
+  return c.ways == 0 ? c.capacity : c.ways;
+}
+
+// The configured policy for a valid geometry.
+std::unique_ptr<ReplacementPolicy> make_policy(const MemoCacheConfig& c) {
   const auto* entry = ReplacementPolicyRegistry::find(c.policy);
   if (!entry) {
     std::string accepted;
     for (const std::string& n : ReplacementPolicyRegistry::names())
       accepted += (accepted.empty() ? "" : ", ") + n;
-    throw UsageError(where(c) + "unknown replacement policy '" + c.policy + "': use one of " +
-                     accepted);
+    throw MemoCacheConfigError(MemoCacheSetting::policy, where(c) + "unknown replacement policy '" +
+                                                             c.policy + "': use one of " + accepted);
   }
   try {
-    return entry->factory({sets, ways, c.seed, c.ways == 0});
+    return entry->factory({sets_of(c), ways_of(c), c.seed});
   } catch (const UsageError& e) {
-    throw UsageError(where(c) + e.what());
+    throw MemoCacheConfigError(MemoCacheSetting::policy, where(c) + e.what());
   }
 }
 
 }  // namespace
+
+void validate(const MemoCacheConfig& config) {
+  make_policy(validated(config));
+}
 
 MemoCacheCounters& MemoCacheCounters::operator+=(const MemoCacheCounters& o) {
   lookups += o.lookups;
@@ -61,13 +71,13 @@ MemoCacheCounters& MemoCacheCounters::operator+=(const MemoCacheCounters& o) {
 
 MemoCache::MemoCache(const MemoCacheConfig& config)
     : config_(validated(config)),
-      sets_(config.ways == 0 ? 1 : config.capacity / config.ways),
-      ways_(config.ways == 0 ? config.capacity : config.ways),
+      sets_(sets_of(config)),
+      ways_(ways_of(config)),
       pow2_sets_(std::has_single_bit(sets_)),
       keys_(config.capacity),
       used_(sets_, 0),
       index_(config.capacity),
-      policy_(make_policy(config, sets_, ways_)) {}
+      policy_(make_policy(config)) {}
 
 Outcome MemoCache::lookup(const QuadKey& key) {
   const std::uint64_t hash = quad_key_hash(key);

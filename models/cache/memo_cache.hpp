@@ -18,6 +18,7 @@
 #include "models/cache/key_index.hpp"
 #include "models/cache/quad_key.hpp"
 #include "models/cache/replacement_policy.hpp"
+#include "models/common/errors.hpp"
 
 namespace blursim {
 
@@ -35,6 +36,25 @@ struct MemoCacheConfig {
   std::uint64_t seed = 0;         // random policy only
 };
 
+// A configuration mistake, with the setting it is about so that a config check can name its key.
+enum class MemoCacheSetting : std::uint8_t { capacity, ways, policy };
+
+class MemoCacheConfigError : public UsageError {
+ public:
+  MemoCacheConfigError(MemoCacheSetting setting, const std::string& message)
+      : UsageError(message), setting_(setting) {}
+  MemoCacheSetting setting() const { return setting_; }
+
+ private:
+  MemoCacheSetting setting_;
+};
+
+// The one check of a cache configuration: throws MemoCacheConfigError when the geometry is
+// impossible, no policy has the configured name, or the policy cannot serve the geometry (plru:
+// ways not a power of two, the capacity when fully associative); the message says why and how.
+// It builds the policy to ask it, O(capacity).
+void validate(const MemoCacheConfig& config);
+
 // Plain counters (MODEL.md §8 `cache.*`); the simulator registers them. lookups = hits + misses.
 struct MemoCacheCounters {
   std::uint64_t lookups = 0;
@@ -48,8 +68,7 @@ struct MemoCacheCounters {
 
 class MemoCache {
  public:
-  // Throws UsageError (a configuration mistake) when the geometry is impossible, no policy has
-  // the configured name, or the policy cannot serve the geometry; the message says why and how.
+  // Throws MemoCacheConfigError as validate() does.
   explicit MemoCache(const MemoCacheConfig& config);
 
   Outcome lookup(const QuadKey& key);

@@ -2,9 +2,7 @@
 // search left, bit 1 right. An access (hit or allocation) sets the bits on its path to point away
 // from it.
 //
-// Explicit ways must be a power of two, as in hardware. A fully associative cache whose capacity
-// is not one gets a tree padded to the next power of two; the search never enters a subtree of
-// padding leaves alone (the cache still uses every real way).
+// The ways must be a power of two, as in hardware (the capacity when fully associative).
 #include <bit>
 #include <memory>
 #include <string>
@@ -19,22 +17,16 @@ namespace {
 class TreePlruPolicy final : public ReplacementPolicy {
  public:
   explicit TreePlruPolicy(const PolicyGeometry& g)
-      : ways_(g.ways), leaves_(std::bit_ceil(g.ways)), bits_(std::size_t{g.sets} * leaves_, 0) {}
+      : leaves_(g.ways), bits_(std::size_t{g.sets} * leaves_, 0) {}
 
   void on_insert(std::uint32_t set, std::uint32_t way) override { touch(set, way); }
   void on_hit(std::uint32_t set, std::uint32_t way) override { touch(set, way); }
   void on_evict(std::uint32_t, std::uint32_t) override {}
 
   std::uint32_t victim(std::uint32_t set) override {
-    // `first` is the lowest leaf under `node`. The left child always holds a real way (its parent
-    // does, and the padding leaves are the highest); the right one may be padding only.
-    std::uint32_t node = 1, first = 0;
-    for (std::uint32_t half = leaves_ / 2; half > 0; half /= 2) {
-      const bool right = bit(set, node) && first + half < ways_;
-      node = 2 * node + (right ? 1u : 0u);
-      if (right) first += half;
-    }
-    return first;
+    std::uint32_t node = 1;
+    while (node < leaves_) node = 2 * node + (bit(set, node) ? 1u : 0u);
+    return node - leaves_;
   }
 
  private:
@@ -51,13 +43,12 @@ class TreePlruPolicy final : public ReplacementPolicy {
     }
   }
 
-  std::uint32_t ways_;
-  std::uint32_t leaves_;  // the smallest power of two >= ways
+  std::uint32_t leaves_;  // the ways, a power of two
   std::vector<std::uint8_t> bits_;
 };
 
 std::unique_ptr<ReplacementPolicy> make(const PolicyGeometry& geometry) {
-  if (!geometry.fully_associative && !std::has_single_bit(geometry.ways)) {
+  if (!std::has_single_bit(geometry.ways)) {
     throw UsageError("plru (tree pseudo-LRU) needs a power-of-two number of ways, not " +
                      std::to_string(geometry.ways));
   }

@@ -16,9 +16,8 @@ namespace blursim {
 
 struct PolicyGeometry {
   std::uint32_t sets = 1;
-  std::uint32_t ways = 1;          // ways per set (the capacity when fully associative)
-  std::uint64_t seed = 0;          // only the random policy draws numbers
-  bool fully_associative = false;  // configured with ways 0: one set of any size
+  std::uint32_t ways = 1;  // ways per set (the capacity when fully associative)
+  std::uint64_t seed = 0;  // only the random policy draws numbers
 };
 
 class ReplacementPolicy {

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string_view>
 
+#include "models/cache/memo_cache.hpp"
 #include "models/cache/replacement_policy.hpp"
 #include "models/resolve/pixel_filter.hpp"
 #include "models/shading/shading_grid_registry.hpp"
@@ -66,17 +67,18 @@ Schema<RunConfig> build() {
       auto it = flat.find(key);
       return it != flat.end() ? it->second.where : SourceLocation{"(defaults)"};
     };
-    if (c.cache.ways > 0 && c.cache.capacity_quads % c.cache.ways != 0)
-      throw ConfigError(code, where("cache.ways"), "cache.ways",
-                        "cache.capacity_quads (" + std::to_string(c.cache.capacity_quads) +
-                            ") must be a multiple of cache.ways (" + std::to_string(c.cache.ways) +
-                            "); use 0 for fully associative");
-    if (c.cache.policy == "plru") {
-      const std::int64_t ways = c.cache.ways == 0 ? c.cache.capacity_quads : c.cache.ways;
-      if ((ways & (ways - 1)) != 0)
-        throw ConfigError(
-            code, where("cache.policy"), "cache.policy",
-            "tree pseudo-LRU needs a power-of-two number of ways, found " + std::to_string(ways));
+    // The cache model's own check (MemoCache rejects the same configs), at the key it is about.
+    MemoCacheConfig cache;
+    cache.capacity = static_cast<std::uint32_t>(c.cache.capacity_quads);
+    cache.ways = static_cast<std::uint32_t>(c.cache.ways);
+    cache.policy = c.cache.policy;
+    try {
+      validate(cache);
+    } catch (const MemoCacheConfigError& e) {
+      const char* key = e.setting() == MemoCacheSetting::policy ? "cache.policy"
+                        : e.setting() == MemoCacheSetting::ways ? "cache.ways"
+                                                                : "cache.capacity_quads";
+      throw ConfigError(code, where(key), key, e.what());
     }
     if (c.timing.timeline_end <= c.timing.timeline_start)
       throw ConfigError(code, where("timing.timeline_end"), "timing.timeline_end",

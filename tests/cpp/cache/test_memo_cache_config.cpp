@@ -1,5 +1,5 @@
-// Impossible geometries and unknown policies fail at construction with a UsageError (exit code 2)
-// whose message says what and how to fix it.
+// Impossible geometries and unknown policies fail at construction, and in validate(), with a
+// MemoCacheConfigError (a UsageError: exit code 2) whose message says what and how to fix it.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -43,9 +43,29 @@ TEST(MemoCacheConfig, TreePlruNeedsPowerOfTwoWays) {
               HasSubstr("memo cache (capacity 48, ways 12): plru (tree pseudo-LRU) needs a "
                         "power-of-two number of ways, not 12"));
   EXPECT_EQ(construction_error(48, 12, "lru"), "");
-  // Fully associative with a capacity that is not a power of two: a padded tree (documented).
-  EXPECT_EQ(construction_error(7, 0, "plru"), "");
+  // Fully associative: the capacity is the way count.
+  EXPECT_THAT(construction_error(7, 0, "plru"), HasSubstr("power-of-two number of ways, not 7"));
   EXPECT_THAT(construction_error(7, 7, "plru"), HasSubstr("power-of-two"));
+}
+
+TEST(MemoCacheConfig, ValidateNamesTheSettingAtFault) {
+  auto setting_of = [](std::uint32_t capacity, std::uint32_t ways, const std::string& policy) {
+    MemoCacheConfig c;
+    c.capacity = capacity;
+    c.ways = ways;
+    c.policy = policy;
+    try {
+      validate(c);
+    } catch (const MemoCacheConfigError& e) {
+      return static_cast<int>(e.setting());
+    }
+    return -1;
+  };
+  EXPECT_EQ(setting_of(0, 0, "lru"), static_cast<int>(MemoCacheSetting::capacity));
+  EXPECT_EQ(setting_of(1000, 16, "plru"), static_cast<int>(MemoCacheSetting::ways));
+  EXPECT_EQ(setting_of(48, 12, "plru"), static_cast<int>(MemoCacheSetting::policy));
+  EXPECT_EQ(setting_of(64, 4, "LRU"), static_cast<int>(MemoCacheSetting::policy));
+  EXPECT_EQ(setting_of(48, 16, "plru"), -1);
 }
 
 TEST(MemoCacheConfig, AcceptsExtremeGeometries) {

@@ -2,6 +2,7 @@
 // every policy, several associativities and capacities, and streams from uniform to raster order.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -96,12 +97,23 @@ std::string param_name(const ::testing::TestParamInfo<Param>& param) {
          stream_name(s);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllPolicies, ReferenceEquivalence,
-                         ::testing::Combine(::testing::Values("lru", "fifo", "random", "plru"),
-                                            ::testing::ValuesIn(geometries),
-                                            ::testing::Values(Stream::uniform_small,
-                                                              Stream::uniform_large,
-                                                              Stream::recency, Stream::raster)),
+// Every policy with every geometry it accepts (plru: power-of-two ways, the capacity when fully
+// associative), on every stream.
+std::vector<Param> params() {
+  std::vector<Param> out;
+  for (const char* policy : {"lru", "fifo", "random", "plru"}) {
+    for (const Geometry& g : geometries) {
+      if (std::string(policy) == "plru" && !std::has_single_bit(g.ways == 0 ? g.capacity : g.ways))
+        continue;
+      for (const Stream s :
+           {Stream::uniform_small, Stream::uniform_large, Stream::recency, Stream::raster})
+        out.emplace_back(policy, g, s);
+    }
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPolicies, ReferenceEquivalence, ::testing::ValuesIn(params()),
                          param_name);
 
 }  // namespace

@@ -119,12 +119,20 @@ TEST_F(ConfigTest, MissingFile) {
 
 TEST_F(ConfigTest, CapacityMustBeAMultipleOfWays) {
   EXPECT_THAT(error_of("scene: scene.yaml\ncache: {capacity_quads: 100, ways: 16}\n"),
-              HasSubstr("must be a multiple of cache.ways (16)"));
+              HasSubstr("key `cache.ways`: memo cache (capacity 100, ways 16): capacity must be "
+                        "a multiple of ways"));
+  EXPECT_THAT(error_of("scene: scene.yaml\ncache: {capacity_quads: 4, ways: 8}\n"),
+              HasSubstr("key `cache.ways`: memo cache (capacity 4, ways 8): ways must not exceed"));
 }
 
 TEST_F(ConfigTest, PseudoLruNeedsPowerOfTwoWays) {
   EXPECT_THAT(error_of("scene: scene.yaml\ncache: {capacity_quads: 96, ways: 12, policy: plru}\n"),
-              HasSubstr("power-of-two number of ways, found 12"));
+              HasSubstr("key `cache.policy`: memo cache (capacity 96, ways 12): plru (tree "
+                        "pseudo-LRU) needs a power-of-two number of ways, not 12"));
+  // Fully associative: the capacity is the way count.
+  EXPECT_THAT(error_of("scene: scene.yaml\ncache: {capacity_quads: 96, policy: plru}\n"),
+              HasSubstr("key `cache.policy`: memo cache (capacity 96, ways 0): plru (tree "
+                        "pseudo-LRU) needs a power-of-two number of ways, not 96"));
   EXPECT_EQ(
       load("scene: scene.yaml\ncache: {capacity_quads: 96, ways: 32, policy: plru}\n").cache.ways,
       32);
