@@ -22,8 +22,6 @@ class WayList {
   }
   // The way at the back (oldest), or none when the set's list is empty.
   std::uint32_t back(std::uint32_t set) const { return tail_[set]; }
-  // The way in front of `way` (one step newer), or none.
-  std::uint32_t prev(std::uint32_t set, std::uint32_t way) const { return prev_[entry(set, way)]; }
 
  private:
   std::size_t entry(std::uint32_t set, std::uint32_t way) const {

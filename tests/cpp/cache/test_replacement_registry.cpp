@@ -8,7 +8,6 @@
 
 #include "models/cache/memo_cache.hpp"
 #include "models/cache/replacement_policy.hpp"
-#include "models/cache/way_list.hpp"
 
 namespace blursim {
 namespace {
@@ -16,20 +15,14 @@ namespace {
 // Most recently used: the victim is the way looked up last.
 class MruPolicy final : public ReplacementPolicy {
  public:
-  explicit MruPolicy(const PolicyGeometry& g) : order_(g.sets, g.ways) {}
-  void on_insert(std::uint32_t set, std::uint32_t way) override { order_.push_front(set, way); }
-  void on_hit(std::uint32_t set, std::uint32_t way) override { order_.move_to_front(set, way); }
-  void on_evict(std::uint32_t set, std::uint32_t way) override { order_.unlink(set, way); }
-  std::uint32_t victim(std::uint32_t set) override { return front_of(set); }
+  explicit MruPolicy(const PolicyGeometry& g) : last_(g.sets, 0) {}
+  void on_insert(std::uint32_t set, std::uint32_t way) override { last_[set] = way; }
+  void on_hit(std::uint32_t set, std::uint32_t way) override { last_[set] = way; }
+  void on_evict(std::uint32_t, std::uint32_t) override {}
+  std::uint32_t victim(std::uint32_t set) override { return last_[set]; }
 
  private:
-  // WayList exposes the back; walk to the front (sets here have a few ways).
-  std::uint32_t front_of(std::uint32_t set) const {
-    std::uint32_t way = order_.back(set);
-    while (order_.prev(set, way) != WayList::none) way = order_.prev(set, way);
-    return way;
-  }
-  WayList order_;
+  std::vector<std::uint32_t> last_;  // per set
 };
 
 std::unique_ptr<ReplacementPolicy> make_mru(const PolicyGeometry& g) {
@@ -55,10 +48,11 @@ TEST(ReplacementRegistry, APolicyRegisteredElsewhereIsFoundByName) {
   const QuadKey a{0, 0, 0, 0}, b{0, 0, 1, 0}, d{0, 0, 2, 0};
   cache.lookup(a);
   cache.lookup(b);
-  EXPECT_EQ(cache.lookup(a), Outcome::hit);  // a is now the most recent
+  EXPECT_EQ(cache.lookup(b), Outcome::hit);  // b, the newer, is looked up last
   EXPECT_EQ(cache.lookup(d), Outcome::miss);
-  EXPECT_FALSE(cache.contains(a));
-  EXPECT_TRUE(cache.contains(b));
+  // LRU and FIFO would both evict a.
+  EXPECT_FALSE(cache.contains(b));
+  EXPECT_TRUE(cache.contains(a));
 }
 
 }  // namespace
