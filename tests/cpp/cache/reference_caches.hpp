@@ -8,17 +8,16 @@
 //   lru        least recently looked-up key
 //   fifo       earliest-allocated key
 //   random     the k-th way in way order, k = next() mod (number of ways)
-//   plru       follow the bits (0 left, 1 right), taking the other child where the pointed
-//              subtree holds no way of the set (a fully associative cache's tree is padded to a
-//              power of two); an access points the bits on its path away from it
+//   plru       follow the bits (0 left, 1 right) over a power-of-two number of ways; an access
+//              points the bits on its path away from it
 #pragma once
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <deque>
 #include <list>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,11 +32,10 @@ class ReferenceCache {
       : policy_(c.policy),
         sets_(c.ways == 0 ? 1 : c.capacity / c.ways),
         ways_(c.ways == 0 ? c.capacity : c.ways),
-        leaves_(std::bit_ceil(ways_)),
         slots_(sets_, std::vector<std::optional<QuadKey>>(ways_)),
         recency_(sets_),
         arrivals_(sets_),
-        plru_bits_(sets_, std::vector<bool>(leaves_, false)),
+        plru_bits_(sets_, std::vector<bool>(ways_, false)),
         rng_(c.seed) {}
 
   Outcome lookup(const QuadKey& key) {
@@ -72,9 +70,6 @@ class ReferenceCache {
   MemoCacheCounters counters;
 
  private:
-  bool valid(std::uint32_t set, std::uint32_t way) const {
-    return way < ways_ && slots_[set][way].has_value();
-  }
   std::uint32_t way_of(std::uint32_t set, const QuadKey& key) const {
     for (std::uint32_t w = 0; w < ways_; ++w) {
       if (slots_[set][w] == key) return w;
@@ -92,9 +87,9 @@ class ReferenceCache {
     arrivals_[set].erase(std::find(arrivals_[set].begin(), arrivals_[set].end(), key));
   }
 
-  // PLRU bits: node n (1 <= n < leaves) covers leaves [lo, hi); bit true = victim on the right.
+  // PLRU bits: node n (1 <= n < ways) covers ways [lo, hi); bit true = victim on the right.
   void point_away(std::uint32_t set, std::uint32_t way) {
-    std::uint32_t node = 1, lo = 0, hi = leaves_;
+    std::uint32_t node = 1, lo = 0, hi = ways_;
     while (hi - lo > 1) {
       const std::uint32_t mid = (lo + hi) / 2;
       const bool left = way < mid;
@@ -103,46 +98,26 @@ class ReferenceCache {
       (left ? hi : lo) = mid;
     }
   }
-  bool any_valid(std::uint32_t set, std::uint32_t lo, std::uint32_t hi) const {
-    for (std::uint32_t w = lo; w < hi; ++w) {
-      if (valid(set, w)) return true;
-    }
-    return false;
-  }
-
+  // Called on a full set only.
   std::uint32_t victim(std::uint32_t set) {
-    if (policy_ == "lru") {
-      for (auto it = recency_[set].rbegin(); it != recency_[set].rend(); ++it) {
-        const std::uint32_t w = way_of(set, *it);
-        if (valid(set, w)) return w;
-      }
-    } else if (policy_ == "fifo") {
-      for (const QuadKey& k : arrivals_[set]) {
-        const std::uint32_t w = way_of(set, k);
-        if (valid(set, w)) return w;
-      }
-    } else if (policy_ == "random") {
-      std::vector<std::uint32_t> candidates;
-      for (std::uint32_t w = 0; w < ways_; ++w) {
-        if (valid(set, w)) candidates.push_back(w);
-      }
-      return candidates[rng_.next() % candidates.size()];
-    } else if (policy_ == "plru") {
-      std::uint32_t node = 1, lo = 0, hi = leaves_;
+    if (policy_ == "lru") return way_of(set, recency_[set].back());
+    if (policy_ == "fifo") return way_of(set, arrivals_[set].front());
+    if (policy_ == "random") return static_cast<std::uint32_t>(rng_.next() % ways_);
+    if (policy_ == "plru") {
+      std::uint32_t node = 1, lo = 0, hi = ways_;
       while (hi - lo > 1) {
         const std::uint32_t mid = (lo + hi) / 2;
-        bool right = plru_bits_[set][node];
-        if (right ? !any_valid(set, mid, hi) : !any_valid(set, lo, mid)) right = !right;
+        const bool right = plru_bits_[set][node];
         node = 2 * node + (right ? 1 : 0);
         (right ? lo : hi) = mid;
       }
       return lo;
     }
-    return ways_;
+    throw std::invalid_argument("ReferenceCache: no reference for policy " + policy_);
   }
 
   std::string policy_;
-  std::uint32_t sets_, ways_, leaves_;
+  std::uint32_t sets_, ways_;
   std::vector<std::vector<std::optional<QuadKey>>> slots_;
   std::vector<std::list<QuadKey>> recency_;    // front = most recent
   std::vector<std::deque<QuadKey>> arrivals_;  // front = oldest
