@@ -5,7 +5,7 @@
 #include <set>
 #include <vector>
 
-#include "models/raster/sample_hash.hpp"
+#include "models/common/split_mix64.hpp"
 #include "models/raster/sample_sobol.hpp"
 
 namespace blursim::models {
@@ -114,8 +114,8 @@ TEST(Sobol, AlignedBlocksOfTheFirstTwoDimensionsAre02Nets) {
 
 TEST(Sobol, OwenScramblingKeepsThe02NetProperty) {
   for (std::uint64_t s = 0; s < 8; ++s) {
-    const auto seed_x = static_cast<std::uint32_t>(sample_mix64(2 * s + 1));
-    const auto seed_y = static_cast<std::uint32_t>(sample_mix64(2 * s + 2));
+    const auto seed_x = static_cast<std::uint32_t>(splitmix64_mix(2 * s + 1));
+    const auto seed_y = static_cast<std::uint32_t>(splitmix64_mix(2 * s + 2));
     expect_blocks_are_nets(seed_x, seed_y, true, "scrambled");
   }
 }
@@ -126,10 +126,10 @@ TEST(Sobol, OwenScramblingKeepsThe02NetProperty) {
 TEST(Sobol, OwenScrambleIsANestedPermutation) {
   std::uint64_t state = 12345;
   for (int trial = 0; trial < 2000; ++trial) {
-    state = sample_mix64(state + sample_golden_gamma);
+    state = splitmix64_mix(state + SplitMix64::golden_gamma);
     const auto x = static_cast<std::uint32_t>(state);
     const auto seed = static_cast<std::uint32_t>(state >> 32);
-    const std::uint32_t lower = static_cast<std::uint32_t>(sample_mix64(state));
+    const std::uint32_t lower = static_cast<std::uint32_t>(splitmix64_mix(state));
     for (unsigned p = 0; p < 32; ++p) {
       const std::uint32_t bit = 1u << (31 - p);
       const std::uint32_t below = bit - 1;
@@ -149,7 +149,7 @@ TEST(Sobol, OwenScrambleFlipsTheLeadingBitsWithTheSeed) {
   int ones = 0;
   std::set<std::uint32_t> top4;
   for (std::uint64_t s = 0; s < 1024; ++s) {
-    const std::uint32_t v = owen_scramble(0, static_cast<std::uint32_t>(sample_mix64(s)));
+    const std::uint32_t v = owen_scramble(0, static_cast<std::uint32_t>(splitmix64_mix(s)));
     ones += static_cast<int>(v >> 31);
     top4.insert(v >> 28);
   }
