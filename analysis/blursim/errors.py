@@ -5,7 +5,7 @@ Every error the package raises derives from AnalysisError, so ``python -m blursi
 caller) can catch them all in one place; each keeps the builtin base its callers already catch
 (a bad file is a ValueError, a missing binary a FileNotFoundError) as a second base.
 
-The simulator reports what went wrong through its exit code (sim/kernel/errors.hpp) and a message
+The simulator reports what went wrong through its exit code (models/common/errors.hpp) and a message
 on stderr. We keep both on the exception so callers (sweeps, the CLI) can decide by code whether
 a failure is the user's config, bad input data, or a simulator bug, without parsing the text.
 """

@@ -1,13 +1,13 @@
 // The `blursim` command: subcommands register themselves (command_registry.hpp); this file parses
-// the command line and maps errors to exit codes (sim/kernel/errors.hpp).
+// the command line and maps errors to exit codes (models/common/errors.hpp).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <exception>
 #include <iostream>
 
+#include "models/common/errors.hpp"
 #include "sim/cli/command_registry.hpp"
-#include "sim/kernel/errors.hpp"
 #include "traces/format/trace_error.hpp"
 
 // A function-try-block: even building the command line may throw (std::bad_alloc).

@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "models/common/errors.hpp"
 #include "sim/config/source_location.hpp"
-#include "sim/kernel/errors.hpp"
 
 namespace blursim::config {
 

@@ -4,7 +4,7 @@
 #include <limits>
 #include <vector>
 
-#include "sim/kernel/errors.hpp"
+#include "models/common/errors.hpp"
 
 namespace blursim::io {
 

@@ -9,8 +9,8 @@
 #include <limits>
 #include <utility>
 
+#include "models/common/errors.hpp"
 #include "sim/io/image.hpp"
-#include "sim/kernel/errors.hpp"
 
 namespace blursim::io {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <fstream>
 
+#include "models/common/errors.hpp"
 #include "sim/config/scalar_parse.hpp"
-#include "sim/kernel/errors.hpp"
 
 namespace blursim::io {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim/kernel/errors.hpp"
+#include "models/common/errors.hpp"
 
 namespace blursim::kernel {
 

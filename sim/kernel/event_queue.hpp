@@ -15,8 +15,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "models/common/errors.hpp"
 #include "sim/kernel/clock_domain.hpp"
-#include "sim/kernel/errors.hpp"
 
 namespace blursim::kernel {
 

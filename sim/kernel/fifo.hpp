@@ -21,9 +21,9 @@
 #include <utility>
 #include <vector>
 
+#include "models/common/errors.hpp"
 #include "sim/kernel/clock_domain.hpp"
 #include "sim/kernel/engine.hpp"
-#include "sim/kernel/errors.hpp"
 #include "sim/kernel/unit.hpp"
 
 namespace blursim::kernel {

@@ -1,6 +1,6 @@
 #include "sim/kernel/stages.hpp"
 
-#include "sim/kernel/errors.hpp"
+#include "models/common/errors.hpp"
 
 namespace blursim::kernel {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/kernel/errors.hpp"
+#include "models/common/errors.hpp"
 
 namespace blursim::stats {
 

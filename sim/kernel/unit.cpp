@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "sim/kernel/errors.hpp"
+#include "models/common/errors.hpp"
 #include "sim/kernel/fifo.hpp"
 #include "sim/kernel/stats.hpp"
 

@@ -3,8 +3,8 @@
 #include <limits>
 #include <string>
 
+#include "models/common/errors.hpp"
 #include "models/resolve/framebuffer.hpp"
-#include "sim/kernel/errors.hpp"
 #include "sim/pipeline/model_settings.hpp"
 #include "sim/pipeline/raster_loop.hpp"
 #include "sim/pipeline/sample_buffers.hpp"

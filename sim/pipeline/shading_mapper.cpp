@@ -4,8 +4,8 @@
 #include <ostream>
 #include <string>
 
+#include "models/common/errors.hpp"
 #include "models/common/split_mix64.hpp"
-#include "sim/kernel/errors.hpp"
 #include "sim/pipeline/model_settings.hpp"
 
 namespace blursim::pipeline {

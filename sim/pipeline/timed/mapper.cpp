@@ -1,6 +1,6 @@
 #include "sim/pipeline/timed/mapper.hpp"
 
-#include "sim/kernel/errors.hpp"
+#include "models/common/errors.hpp"
 #include "sim/kernel/stages.hpp"
 
 namespace blursim::pipeline::timed {

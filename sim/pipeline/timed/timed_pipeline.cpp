@@ -4,9 +4,9 @@
 #include <optional>
 #include <vector>
 
+#include "models/common/errors.hpp"
 #include "sim/kernel/clock_domain.hpp"
 #include "sim/kernel/engine.hpp"
-#include "sim/kernel/errors.hpp"
 #include "sim/kernel/fifo.hpp"
 #include "sim/pipeline/timed/depth_unit.hpp"
 #include "sim/pipeline/timed/input_assembler.hpp"

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "models/common/errors.hpp"
 #include "sim/io/image.hpp"
-#include "sim/kernel/errors.hpp"
 #include "tests/cpp/support/command.hpp"
 
 namespace blursim::io {

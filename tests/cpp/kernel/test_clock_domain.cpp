@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "models/common/errors.hpp"
 #include "sim/kernel/clock_domain.hpp"
-#include "sim/kernel/errors.hpp"
 
 namespace blursim::kernel {
 namespace {

@@ -6,8 +6,8 @@
 #include <tuple>
 #include <vector>
 
+#include "models/common/errors.hpp"
 #include "sim/kernel/engine.hpp"
-#include "sim/kernel/errors.hpp"
 #include "sim/kernel/event_queue.hpp"
 
 namespace blursim::kernel {

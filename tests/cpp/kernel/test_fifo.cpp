@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/kernel/errors.hpp"
+#include "models/common/errors.hpp"
 #include "sim/kernel/fifo.hpp"
 #include "sim/kernel/stages.hpp"
 #include "sim/kernel/stats.hpp"

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "sim/kernel/errors.hpp"
+#include "models/common/errors.hpp"
 #include "sim/kernel/fifo.hpp"
 #include "sim/kernel/stages.hpp"
 #include "sim/kernel/unit.hpp"

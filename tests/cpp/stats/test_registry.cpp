@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/kernel/errors.hpp"
+#include "models/common/errors.hpp"
 #include "sim/kernel/stats.hpp"
 
 namespace blursim::stats {
