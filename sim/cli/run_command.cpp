@@ -101,7 +101,7 @@ void run(const RunArgs& args) {
   }
   // Trace-driven timing (sim/pipeline/timed/): in cycle mode the timed model observes the
   // functional work and attaches cycles to it; in functional mode only cycles.estimate's totals.
-  const pipeline::timed::TimingParams timing = pipeline::timed::TimingParams::from(c);
+  const pipeline::timed::TimingParams timing(c);
   pipeline::timed::EstimateObserver estimate(timing);
   std::unique_ptr<pipeline::timed::TimedPipeline> timed;
   pipeline::WorkObserver* observer = &estimate;

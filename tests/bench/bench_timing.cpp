@@ -55,7 +55,7 @@ void BM_Frame(benchmark::State& state) {
   const bool cycle = state.range(0) == 1;
   const traces::Trace& trace = scene_trace();
   const config::RunConfig c = run_config(cycle ? "cycle" : "functional");
-  const auto params = pipeline::timed::TimingParams::from(c);
+  const pipeline::timed::TimingParams params(c);
   double cycles = 0, events = 0, wall = 0;
   std::uint64_t frames = 0;
   for (auto _ : state) {

@@ -30,27 +30,6 @@ Mapper::Mapper(kernel::Engine& e, const kernel::ClockDomain& c, Timeline* t, std
         timeline_->add_counter("cache " + name().substr(6) + " hit rate", "hit_rate");
 }
 
-std::uint64_t Mapper::hits_on_pending(const std::vector<std::unique_ptr<Mapper>>& mappers) {
-  std::uint64_t n = 0;
-  for (const auto& m : mappers) n += m->hits_on_pending_;
-  return n;
-}
-
-void Mapper::record_totals(stats::Registry& registry,
-                           const std::vector<std::unique_ptr<Mapper>>& mappers) {
-  std::uint64_t limit_stalls = 0;
-  for (const auto& m : mappers) limit_stalls += m->limit_stalls_;
-  registry
-      .counter("timing.hits_on_pending", "lookups",
-               "cycle mode: cache hits on a quad whose shading was still in flight, which waited "
-               "for it (a timing event: the functional cache counts them as hits)")
-      .add(hits_on_pending(mappers));
-  registry
-      .counter("timing.pending_limit_stalls", "stalls",
-               "cycle mode: times a mapper stalled with timing.mapper.pending_limit quads pending")
-      .add(limit_stalls);
-}
-
 Next Mapper::work(Cycle now) {
   // One push to the ROP per cycle: hit samples, and the samples of each completed quad (its
   // miss and the hits that waited for it), hit_latency cycles later.

@@ -12,11 +12,8 @@
 
 #include <cstdint>
 #include <deque>
-#include <memory>
 #include <unordered_map>
-#include <vector>
 
-#include "sim/kernel/stats.hpp"
 #include "sim/pipeline/timed/timed_unit.hpp"
 #include "sim/pipeline/timed/work_records.hpp"
 
@@ -29,11 +26,9 @@ class Mapper final : public TimedUnit {
          kernel::Fifo<Completion>& done, kernel::Fifo<QuadItem>& to_shader,
          kernel::Fifo<Samples>& to_rop);
 
-  // Over the raster units' mappers.
-  static std::uint64_t hits_on_pending(const std::vector<std::unique_ptr<Mapper>>& mappers);
-  // timing.hits_on_pending and timing.pending_limit_stalls, summed over the mappers.
-  static void record_totals(stats::Registry& registry,
-                            const std::vector<std::unique_ptr<Mapper>>& mappers);
+  // This unit's part of timing.hits_on_pending and timing.pending_limit_stalls.
+  std::uint64_t hits_on_pending() const { return hits_on_pending_; }
+  std::uint64_t pending_limit_stalls() const { return limit_stalls_; }
 
  protected:
   kernel::Next work(kernel::Cycle now) override;

@@ -268,7 +268,9 @@ double TimedPipeline::bottleneck_share() const {
   return impl_->busiest()->utilization();
 }
 std::uint64_t TimedPipeline::hits_on_pending() const {
-  return Mapper::hits_on_pending(impl_->mappers);
+  std::uint64_t n = 0;
+  for (const auto& mapper : impl_->mappers) n += mapper->hits_on_pending();
+  return n;
 }
 
 void TimedPipeline::record_stats(stats::Registry& registry, double wall_seconds) const {
@@ -282,7 +284,17 @@ void TimedPipeline::record_stats(stats::Registry& registry, double wall_seconds)
       .set(static_cast<double>(bottleneck()));
   registry.value("cycles.bottleneck_share", "1", "cycle mode: that unit's utilization")
       .set(bottleneck_share());
-  Mapper::record_totals(registry, m.mappers);
+  std::uint64_t limit_stalls = 0;
+  for (const auto& mapper : m.mappers) limit_stalls += mapper->pending_limit_stalls();
+  registry
+      .counter("timing.hits_on_pending", "lookups",
+               "cycle mode: cache hits on a quad whose shading was still in flight, which waited "
+               "for it (a timing event: the functional cache counts them as hits)")
+      .add(hits_on_pending());
+  registry
+      .counter("timing.pending_limit_stalls", "stalls",
+               "cycle mode: times a mapper stalled with timing.mapper.pending_limit quads pending")
+      .add(limit_stalls);
   m.rop->record_samples(registry);
   registry.counter("sim.events", "events", "cycle mode: discrete events processed by the kernel")
       .add(m.engine.events());

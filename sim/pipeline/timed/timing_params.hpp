@@ -22,7 +22,7 @@ struct TimingParams : config::RunConfig::Timing {
 
   // The keys' defaults: for `blursim info` and tests.
   TimingParams();
-  static TimingParams from(const config::RunConfig& c) { return TimingParams(c); }
+  explicit TimingParams(const config::RunConfig& c);
 
   static std::uint64_t ceil_div(std::uint64_t a, std::uint64_t b) { return (a + b - 1) / b; }
   // Setup: one cycle to cull; else cycles_per_triangle + ceil(AAS ops / ALU width).
@@ -41,9 +41,6 @@ struct TimingParams : config::RunConfig::Timing {
   std::uint64_t shader_cost(std::uint32_t alu_ops, std::uint32_t lanes) const {
     return std::max<std::uint64_t>(1, ceil_div(std::uint64_t{lanes} * alu_ops, simd_lanes));
   }
-
- private:
-  explicit TimingParams(const config::RunConfig& c);
 };
 
 // The stages of the timed pipeline, in order; cycles.bottleneck is one of these codes.

@@ -148,7 +148,7 @@ TEST(TimedModel, LookupsOfAnotherUnitsTileAreAnInternalError) {
   const auto c =
       make_config("", {"timing.mode=cycle", "cache.raster_units=2", "cache.unit_tile_px=16"});
   auto fed = [&](std::uint32_t lookup_unit, std::uint32_t tile_unit, std::uint32_t passed) {
-    pipeline::timed::TimedPipeline model(pipeline::timed::TimingParams::from(c));
+    pipeline::timed::TimedPipeline model{pipeline::timed::TimingParams(c)};
     model.triangle(pipeline::TriangleWork{0, 0, false, 0, 1});
     model.lookup(pipeline::LookupWork{lookup_unit, QuadKey{}, Outcome::miss, 64, 4});
     model.tile(pipeline::TileWork{tile_unit, 0, 0, 8, 8, 4, 1, passed});
