@@ -80,13 +80,19 @@ TEST(TimedModel, DeterministicAndMultiFrame) {
 
 TEST(TimedModel, HitsOnPendingWaitWithoutChangingTheCache) {
   // 4 spp, 1-px cells: the samples of a quad follow its miss closely, while it is being shaded.
-  const auto c = make_config("", {"timing.mode=cycle"});
+  // A cache smaller than the frame's quads, so that it evicts too.
+  const auto c = make_config("", {"timing.mode=cycle", "cache.capacity_quads=64"});
   const traces::Frame f = test_frame(32, 32, 4, 256);
   TimedFrameRun timed;
   render_timed(c, f, timed);
   EXPECT_GT(timed.model->hits_on_pending(), 0u);
-  // The functional cache decides the outcomes: a hit on a quad in flight is a cache hit.
-  EXPECT_EQ(timed.c("cache.hits") + timed.c("cache.misses"), timed.c("shading.lookups"));
+  // The functional cache decides the outcomes: a hit on a quad in flight is a cache hit, and the
+  // cache holds and evicts what it does without the timed model.
+  FrameRun functional;
+  render(c, f, functional);
+  EXPECT_GT(functional.c("cache.evictions"), 0u);
+  for (const char* name : {"cache.hits", "cache.misses", "cache.evictions"})
+    EXPECT_EQ(timed.c(name), functional.c(name)) << name;
 }
 
 std::uint64_t cycles_of(const std::vector<std::string>& sets, const traces::Frame& f,
