@@ -6,27 +6,28 @@
 namespace blursim {
 namespace {
 
-// The prefix of every configuration error: which cache.
-std::string where(const MemoCacheConfig& c) {
-  return "memo cache (capacity " + std::to_string(c.capacity) + ", ways " + std::to_string(c.ways) +
-         "): ";
+// A configuration error, prefixed with which cache.
+[[noreturn]] void reject(const MemoCacheConfig& c, MemoCacheSetting setting,
+                         const std::string& why) {
+  throw MemoCacheConfigError(setting, "memo cache (capacity " + std::to_string(c.capacity) +
+                                          ", ways " + std::to_string(c.ways) + "): " + why);
 }
 
 // The geometry: sets of ways, ways dividing the capacity.
 const MemoCacheConfig& validated(const MemoCacheConfig& c) {
   if (c.capacity < 1 || c.capacity > MemoCacheConfig::max_capacity) {
-    throw MemoCacheConfigError(MemoCacheSetting::capacity, where(c) + "capacity must be between 1 and " +
-                     std::to_string(MemoCacheConfig::max_capacity) + " quads");
+    reject(c, MemoCacheSetting::capacity,
+           "capacity must be between 1 and " + std::to_string(MemoCacheConfig::max_capacity) +
+               " quads");
   }
   if (c.ways > c.capacity) {
-    throw MemoCacheConfigError(MemoCacheSetting::ways, where(c) +
-                     "ways must not exceed the capacity; use ways 0 for a fully "
-                     "associative cache");
+    reject(c, MemoCacheSetting::ways,
+           "ways must not exceed the capacity; use ways 0 for a fully associative cache");
   }
   if (c.ways != 0 && c.capacity % c.ways != 0) {
-    throw MemoCacheConfigError(MemoCacheSetting::ways, where(c) +
-                     "capacity must be a multiple of ways (sets = capacity / ways); "
-                     "pick ways dividing the capacity, or 0");
+    reject(c, MemoCacheSetting::ways,
+           "capacity must be a multiple of ways (sets = capacity / ways); pick ways dividing the "
+           "capacity, or 0");
   }
   return c;
 }
@@ -45,13 +46,13 @@ std::unique_ptr<ReplacementPolicy> make_policy(const MemoCacheConfig& c) {
     std::string accepted;
     for (const std::string& n : ReplacementPolicyRegistry::names())
       accepted += (accepted.empty() ? "" : ", ") + n;
-    throw MemoCacheConfigError(MemoCacheSetting::policy, where(c) + "unknown replacement policy '" +
-                                                             c.policy + "': use one of " + accepted);
+    reject(c, MemoCacheSetting::policy,
+           "unknown replacement policy '" + c.policy + "': use one of " + accepted);
   }
   try {
     return entry->factory({sets_of(c), ways_of(c), c.seed});
   } catch (const UsageError& e) {
-    throw MemoCacheConfigError(MemoCacheSetting::policy, where(c) + e.what());
+    reject(c, MemoCacheSetting::policy, e.what());
   }
 }
 

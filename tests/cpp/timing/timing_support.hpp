@@ -59,8 +59,7 @@ struct TimedFrameRun : FrameRun {
 
 inline void render_timed(const config::RunConfig& c, const traces::Frame& f, TimedFrameRun& run,
                          int frames = 1) {
-  run.model =
-      std::make_unique<pipeline::timed::TimedPipeline>(pipeline::timed::TimingParams(c));
+  run.model = std::make_unique<pipeline::timed::TimedPipeline>(pipeline::timed::TimingParams(c));
   for (int i = 0; i < frames; ++i)
     run.images = pipeline::render_frame(c, f, run.stats, nullptr, {}, run.model.get());
   pipeline::finish_statistics(c, run.stats);
