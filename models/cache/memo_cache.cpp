@@ -1,48 +1,66 @@
 #include "models/cache/memo_cache.hpp"
 
-#include <algorithm>
 #include <bit>
 #include <string>
-
-#include "models/common/errors.hpp"
 
 namespace blursim {
 namespace {
 
-// The prefix of every configuration error: which cache.
-std::string where(const MemoCacheConfig& c) {
-  return "memo cache (capacity " + std::to_string(c.capacity) + ", ways " + std::to_string(c.ways) +
-         "): ";
+// A configuration error, prefixed with which cache.
+[[noreturn]] void reject(const MemoCacheConfig& c, MemoCacheSetting setting,
+                         const std::string& why) {
+  throw MemoCacheConfigError(setting, "memo cache (capacity " + std::to_string(c.capacity) +
+                                          ", ways " + std::to_string(c.ways) + "): " + why);
 }
 
+// The geometry: sets of ways, ways dividing the capacity.
 const MemoCacheConfig& validated(const MemoCacheConfig& c) {
   if (c.capacity < 1 || c.capacity > MemoCacheConfig::max_capacity) {
-    throw UsageError(where(c) + "capacity must be between 1 and " +
-                     std::to_string(MemoCacheConfig::max_capacity) + " quads");
+    reject(c, MemoCacheSetting::capacity,
+           "capacity must be between 1 and " + std::to_string(MemoCacheConfig::max_capacity) +
+               " quads");
   }
   if (c.ways > c.capacity) {
-    throw UsageError(where(c) +
-                     "ways must not exceed the capacity; use ways 0 for a fully "
-                     "associative cache");
+    reject(c, MemoCacheSetting::ways,
+           "ways must not exceed the capacity; use ways 0 for a fully associative cache");
   }
   if (c.ways != 0 && c.capacity % c.ways != 0) {
-    throw UsageError(where(c) +
-                     "capacity must be a multiple of ways (sets = capacity / ways); "
-                     "pick ways dividing the capacity, or 0");
+    reject(c, MemoCacheSetting::ways,
+           "capacity must be a multiple of ways (sets = capacity / ways); pick ways dividing the "
+           "capacity, or 0");
   }
   return c;
 }
 
-ReplacementPolicyFactory policy_factory(const MemoCacheConfig& c) {
-  if (const auto* entry = ReplacementPolicyRegistry::find(c.policy)) return entry->factory;
-  std::string accepted;
-  for (const std::string& n : ReplacementPolicyRegistry::names())
-    accepted += (accepted.empty() ? "" : ", ") + n;
-  throw UsageError(where(c) + "unknown replacement policy '" + c.policy + "': use one of " +
-                   accepted);
+std::uint32_t sets_of(const MemoCacheConfig& c) {
+  return c.ways == 0 ? 1 : c.capacity / c.ways;
+}
+std::uint32_t ways_of(const MemoCacheConfig& c) {
+  return c.ways == 0 ? c.capacity : c.ways;
+}
+
+// The configured policy for a valid geometry.
+std::unique_ptr<ReplacementPolicy> make_policy(const MemoCacheConfig& c) {
+  const auto* entry = ReplacementPolicyRegistry::find(c.policy);
+  if (!entry) {
+    std::string accepted;
+    for (const std::string& n : ReplacementPolicyRegistry::names())
+      accepted += (accepted.empty() ? "" : ", ") + n;
+    reject(c, MemoCacheSetting::policy,
+           "unknown replacement policy '" + c.policy + "': use one of " + accepted);
+  }
+  try {
+    return entry->factory({sets_of(c), ways_of(c), c.seed});
+  } catch (const UsageError& e) {
+    reject(c, MemoCacheSetting::policy, e.what());
+  }
 }
 
 }  // namespace
+
+void validate(const MemoCacheConfig& config) {
+  make_policy(validated(config));
+}
 
 MemoCacheCounters& MemoCacheCounters::operator+=(const MemoCacheCounters& o) {
   lookups += o.lookups;
@@ -54,22 +72,13 @@ MemoCacheCounters& MemoCacheCounters::operator+=(const MemoCacheCounters& o) {
 
 MemoCache::MemoCache(const MemoCacheConfig& config)
     : config_(validated(config)),
-      factory_(policy_factory(config)),
-      sets_(config.ways == 0 ? 1 : config.capacity / config.ways),
-      ways_(config.ways == 0 ? config.capacity : config.ways),
+      sets_(sets_of(config)),
+      ways_(ways_of(config)),
       pow2_sets_(std::has_single_bit(sets_)),
       keys_(config.capacity),
       used_(sets_, 0),
       index_(config.capacity),
-      policy_(make_policy()) {}
-
-std::unique_ptr<ReplacementPolicy> MemoCache::make_policy() const {
-  try {
-    return factory_({sets_, ways_, config_.seed, config_.ways == 0});
-  } catch (const UsageError& e) {
-    throw UsageError(where(config_) + e.what());
-  }
-}
+      policy_(make_policy(config)) {}
 
 Outcome MemoCache::lookup(const QuadKey& key) {
   const std::uint64_t hash = quad_key_hash(key);
@@ -87,7 +96,6 @@ Outcome MemoCache::lookup(const QuadKey& key) {
   std::uint32_t way;
   if (used_[set] < ways_) {
     way = used_[set]++;
-    ++occupied_;
   } else {
     way = policy_->victim(set);
     if (way >= ways_) {
@@ -110,13 +118,6 @@ Outcome MemoCache::lookup(const QuadKey& key) {
 
 bool MemoCache::contains(const QuadKey& key) const {
   return index_.find(key, quad_key_hash(key), keys_) != KeyIndex::none;
-}
-
-void MemoCache::clear() {
-  std::fill(used_.begin(), used_.end(), 0);
-  index_.clear();
-  policy_ = make_policy();
-  occupied_ = 0;
 }
 
 }  // namespace blursim

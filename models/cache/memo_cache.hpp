@@ -18,6 +18,7 @@
 #include "models/cache/key_index.hpp"
 #include "models/cache/quad_key.hpp"
 #include "models/cache/replacement_policy.hpp"
+#include "models/common/errors.hpp"
 
 namespace blursim {
 
@@ -35,6 +36,25 @@ struct MemoCacheConfig {
   std::uint64_t seed = 0;         // random policy only
 };
 
+// A configuration mistake, with the setting it is about so that a config check can name its key.
+enum class MemoCacheSetting : std::uint8_t { capacity, ways, policy };
+
+class MemoCacheConfigError : public UsageError {
+ public:
+  MemoCacheConfigError(MemoCacheSetting setting, const std::string& message)
+      : UsageError(message), setting_(setting) {}
+  MemoCacheSetting setting() const { return setting_; }
+
+ private:
+  MemoCacheSetting setting_;
+};
+
+// The one check of a cache configuration: throws MemoCacheConfigError when the geometry is
+// impossible, no policy has the configured name, or the policy cannot serve the geometry (plru:
+// ways not a power of two, the capacity when fully associative); the message says why and how.
+// It builds the policy to ask it, O(capacity).
+void validate(const MemoCacheConfig& config);
+
 // Plain counters (MODEL.md §8 `cache.*`); the simulator registers them. lookups = hits + misses.
 struct MemoCacheCounters {
   std::uint64_t lookups = 0;
@@ -48,8 +68,7 @@ struct MemoCacheCounters {
 
 class MemoCache {
  public:
-  // Throws UsageError (a configuration mistake) when the geometry is impossible, no policy has
-  // the configured name, or the policy cannot serve the geometry; the message says why and how.
+  // Throws MemoCacheConfigError as validate() does.
   explicit MemoCache(const MemoCacheConfig& config);
 
   Outcome lookup(const QuadKey& key);
@@ -57,11 +76,6 @@ class MemoCache {
   // Inspection, without touching replacement state.
   bool contains(const QuadKey& key) const;
   std::uint32_t set_of(const QuadKey& key) const { return set_of_hash(quad_key_hash(key)); }
-  std::uint32_t occupied() const { return occupied_; }
-
-  // Empties every entry and restarts the policy; counters are kept. O(C).
-  void clear();
-  void reset_counters() { counters_ = {}; }
 
   const MemoCacheCounters& counters() const { return counters_; }
   const MemoCacheConfig& config() const { return config_; }
@@ -73,9 +87,7 @@ class MemoCache {
     // A mask when sets is a power of two (the usual geometry), the same value as the modulo.
     return static_cast<std::uint32_t>(pow2_sets_ ? hash & (sets_ - 1) : hash % sets_);
   }
-  std::unique_ptr<ReplacementPolicy> make_policy() const;
   MemoCacheConfig config_;
-  ReplacementPolicyFactory factory_;
   std::uint32_t sets_;
   std::uint32_t ways_;
   bool pow2_sets_;
@@ -84,7 +96,6 @@ class MemoCache {
   std::vector<std::uint32_t> used_;  // per set: ways [0, used) hold a key, the rest are empty
   KeyIndex index_;
   std::unique_ptr<ReplacementPolicy> policy_;
-  std::uint32_t occupied_ = 0;
   MemoCacheCounters counters_;
 };
 
