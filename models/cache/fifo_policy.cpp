@@ -4,7 +4,7 @@
 #include "models/cache/replacement_policy.hpp"
 #include "models/cache/way_list.hpp"
 
-namespace blursim {
+namespace blursim::cache {
 namespace {
 
 class FifoPolicy final : public ReplacementPolicy {
@@ -27,4 +27,4 @@ std::unique_ptr<ReplacementPolicy> make(const PolicyGeometry& geometry) {
 BLURSIM_REGISTER(ReplacementPolicyRegistry, "fifo", 1, &make);
 
 }  // namespace
-}  // namespace blursim
+}  // namespace blursim::cache

@@ -5,7 +5,7 @@
 
 #include "models/common/errors.hpp"
 
-namespace blursim {
+namespace blursim::cache {
 
 KeyIndex::KeyIndex(std::uint32_t max_entries) {
   // At least twice the entries keeps linear probes short (expected < 2.5 slots on a miss).
@@ -42,4 +42,4 @@ void KeyIndex::erase(std::uint64_t hash, std::uint32_t entry) {
   slots_[hole] = empty;
 }
 
-}  // namespace blursim
+}  // namespace blursim::cache

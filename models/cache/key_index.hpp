@@ -12,7 +12,7 @@
 
 #include "models/cache/quad_key.hpp"
 
-namespace blursim {
+namespace blursim::cache {
 
 class KeyIndex {
  public:
@@ -49,4 +49,4 @@ class KeyIndex {
   unsigned shift_;  // 32 - log2(table size)
 };
 
-}  // namespace blursim
+}  // namespace blursim::cache

@@ -5,7 +5,7 @@
 #include "models/cache/replacement_policy.hpp"
 #include "models/cache/way_list.hpp"
 
-namespace blursim {
+namespace blursim::cache {
 namespace {
 
 class LruPolicy final : public ReplacementPolicy {
@@ -28,4 +28,4 @@ std::unique_ptr<ReplacementPolicy> make(const PolicyGeometry& geometry) {
 BLURSIM_REGISTER(ReplacementPolicyRegistry, "lru", 0, &make);
 
 }  // namespace
-}  // namespace blursim
+}  // namespace blursim::cache

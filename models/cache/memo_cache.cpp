@@ -3,7 +3,7 @@
 #include <bit>
 #include <string>
 
-namespace blursim {
+namespace blursim::cache {
 namespace {
 
 // A configuration error, prefixed with which cache.
@@ -120,4 +120,4 @@ bool MemoCache::contains(const QuadKey& key) const {
   return index_.find(key, quad_key_hash(key), keys_) != KeyIndex::none;
 }
 
-}  // namespace blursim
+}  // namespace blursim::cache

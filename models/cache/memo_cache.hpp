@@ -20,7 +20,7 @@
 #include "models/cache/replacement_policy.hpp"
 #include "models/common/errors.hpp"
 
-namespace blursim {
+namespace blursim::cache {
 
 enum class Outcome : std::uint8_t {
   hit,   // the colours are there
@@ -99,4 +99,4 @@ class MemoCache {
   MemoCacheCounters counters_;
 };
 
-}  // namespace blursim
+}  // namespace blursim::cache

@@ -11,7 +11,7 @@
 #include "models/cache/replacement_policy.hpp"
 #include "models/common/errors.hpp"
 
-namespace blursim {
+namespace blursim::cache {
 namespace {
 
 class TreePlruPolicy final : public ReplacementPolicy {
@@ -58,4 +58,4 @@ std::unique_ptr<ReplacementPolicy> make(const PolicyGeometry& geometry) {
 BLURSIM_REGISTER(ReplacementPolicyRegistry, "plru", 3, &make);
 
 }  // namespace
-}  // namespace blursim
+}  // namespace blursim::cache

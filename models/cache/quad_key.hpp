@@ -8,7 +8,7 @@
 
 #include "models/common/split_mix64.hpp"
 
-namespace blursim {
+namespace blursim::cache {
 
 struct QuadKey {
   std::uint32_t draw = 0;      // draw index within the frame
@@ -30,12 +30,12 @@ constexpr std::uint64_t quad_key_hash(const QuadKey& key) {
   return splitmix64_mix(primitive ^ splitmix64_mix(quad + SplitMix64::golden_gamma));
 }
 
-}  // namespace blursim
+}  // namespace blursim::cache
 
 // So that counts of distinct keys (shading.unique_quads) can use the standard containers.
 template <>
-struct std::hash<blursim::QuadKey> {
-  std::size_t operator()(const blursim::QuadKey& key) const noexcept {
-    return static_cast<std::size_t>(blursim::quad_key_hash(key));
+struct std::hash<blursim::cache::QuadKey> {
+  std::size_t operator()(const blursim::cache::QuadKey& key) const noexcept {
+    return static_cast<std::size_t>(blursim::cache::quad_key_hash(key));
   }
 };

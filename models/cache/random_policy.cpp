@@ -7,7 +7,7 @@
 #include "models/cache/replacement_policy.hpp"
 #include "models/common/split_mix64.hpp"
 
-namespace blursim {
+namespace blursim::cache {
 namespace {
 
 class RandomPolicy final : public ReplacementPolicy {
@@ -33,4 +33,4 @@ std::unique_ptr<ReplacementPolicy> make(const PolicyGeometry& geometry) {
 BLURSIM_REGISTER(ReplacementPolicyRegistry, "random", 2, &make);
 
 }  // namespace
-}  // namespace blursim
+}  // namespace blursim::cache

@@ -12,7 +12,7 @@
 
 #include "models/common/registry.hpp"
 
-namespace blursim {
+namespace blursim::cache {
 
 struct PolicyGeometry {
   std::uint32_t sets = 1;
@@ -36,6 +36,6 @@ class ReplacementPolicy {
 
 // A factory may throw UsageError for a geometry the policy cannot serve.
 using ReplacementPolicyFactory = std::unique_ptr<ReplacementPolicy> (*)(const PolicyGeometry&);
-using ReplacementPolicyRegistry = models::Registry<ReplacementPolicyFactory>;
+using ReplacementPolicyRegistry = Registry<ReplacementPolicyFactory>;
 
-}  // namespace blursim
+}  // namespace blursim::cache

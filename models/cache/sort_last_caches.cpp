@@ -5,7 +5,7 @@
 #include "models/common/errors.hpp"
 #include "models/common/split_mix64.hpp"
 
-namespace blursim {
+namespace blursim::cache {
 
 SortLastCaches::SortLastCaches(const SortLastConfig& config) : config_(config) {
   if (config.units < 1 || config.units > SortLastConfig::max_units) {
@@ -31,4 +31,4 @@ MemoCacheCounters SortLastCaches::total_counters() const {
   return total;
 }
 
-}  // namespace blursim
+}  // namespace blursim::cache

@@ -11,7 +11,7 @@
 
 #include "models/cache/memo_cache.hpp"
 
-namespace blursim {
+namespace blursim::cache {
 
 struct SortLastConfig {
   static constexpr std::uint32_t max_units = 1024;
@@ -49,4 +49,4 @@ class SortLastCaches {
   std::vector<MemoCache> caches_;
 };
 
-}  // namespace blursim
+}  // namespace blursim::cache

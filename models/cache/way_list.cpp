@@ -1,6 +1,6 @@
 #include "models/cache/way_list.hpp"
 
-namespace blursim {
+namespace blursim::cache {
 
 WayList::WayList(std::uint32_t sets, std::uint32_t ways)
     : ways_(ways),
@@ -36,4 +36,4 @@ void WayList::unlink(std::uint32_t set, std::uint32_t way) {
   prev_[e] = next_[e] = none;
 }
 
-}  // namespace blursim
+}  // namespace blursim::cache

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace blursim {
+namespace blursim::cache {
 
 class WayList {
  public:
@@ -33,4 +33,4 @@ class WayList {
   std::vector<std::uint32_t> prev_, next_;  // per entry, as ways within the set
 };
 
-}  // namespace blursim
+}  // namespace blursim::cache

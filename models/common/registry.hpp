@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-namespace blursim::models {
+namespace blursim {
 
 template <class Factory, class Tag = Factory>
 class Registry {
@@ -66,7 +66,7 @@ class Registry {
   }
 };
 
-}  // namespace blursim::models
+}  // namespace blursim
 
 #define BLURSIM_REGISTRY_CONCAT_INNER(a, b) a##b
 #define BLURSIM_REGISTRY_CONCAT(a, b) BLURSIM_REGISTRY_CONCAT_INNER(a, b)

@@ -4,7 +4,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-namespace blursim::models {
+namespace blursim::geometry {
 
 // Clip-space lens shear: x' = x + u·kx·(w − F), y' = y + v·ky·(w − F), with kx = P00·a/F and
 // ky = P11·a/F. Points on the focal plane (w = F) do not move.
@@ -58,4 +58,4 @@ inline float px_to_ndc_y(float y_px, float height) {
   return 1.0f - y_px / height * 2.0f;
 }
 
-}  // namespace blursim::models
+}  // namespace blursim::geometry

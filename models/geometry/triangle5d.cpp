@@ -1,6 +1,6 @@
 #include "models/geometry/triangle5d.hpp"
 
-namespace blursim::models {
+namespace blursim::geometry {
 
 Triangle5D make_triangle(const glm::vec4& a0, const glm::vec4& b0, const glm::vec4& c0,
                          const glm::vec4& a1, const glm::vec4& b1, const glm::vec4& c1,
@@ -16,4 +16,4 @@ Triangle5D make_triangle(const glm::vec4& a0, const glm::vec4& b0, const glm::ve
   return tri;
 }
 
-}  // namespace blursim::models
+}  // namespace blursim::geometry

@@ -9,7 +9,7 @@
 
 #include "models/geometry/lens.hpp"
 
-namespace blursim::models {
+namespace blursim::geometry {
 
 // Which parameters a triangle's position depends on; the rasterizer picks the cheapest exact
 // test for it (MODEL.md §10).
@@ -49,4 +49,4 @@ Triangle5D make_triangle(const glm::vec4& a0, const glm::vec4& b0, const glm::ve
                          const glm::vec4& a1, const glm::vec4& b1, const glm::vec4& c1,
                          const LensShear& lens, const EffectSwitches& effects, float t_ref);
 
-}  // namespace blursim::models
+}  // namespace blursim::geometry

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace blursim::models {
+namespace blursim::raster {
 namespace {
 
 // Float rounding of the projection: widen every box by this much (pixels, relative).
@@ -13,7 +13,8 @@ float margin(float v) {
 
 }  // namespace
 
-TriangleBounds::TriangleBounds(const Triangle5D& tri, float near, Viewport viewport)
+TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
+                               geometry::Viewport viewport)
     : tri_(tri), viewport_(viewport) {
   const int vw = static_cast<int>(viewport.width), vh = static_cast<int>(viewport.height);
   finite_ = true;
@@ -35,11 +36,11 @@ TriangleBounds::TriangleBounds(const Triangle5D& tri, float near, Viewport viewp
   const float lens_lo = tri.defocused ? -1.0f : 0.0f, lens_hi = tri.defocused ? 1.0f : 0.0f;
   const auto x_at = [&](const glm::vec4& p, float u) {
     const float d = p.w - tri_.lens.focus;
-    return ndc_to_px_x((p.x + u * tri_.lens.kx * d) / p.w, viewport_.width);
+    return geometry::ndc_to_px_x((p.x + u * tri_.lens.kx * d) / p.w, viewport_.width);
   };
   const auto y_at = [&](const glm::vec4& p, float v) {
     const float d = p.w - tri_.lens.focus;
-    return ndc_to_px_y((p.y + v * tri_.lens.ky * d) / p.w, viewport_.height);
+    return geometry::ndc_to_px_y((p.y + v * tri_.lens.ky * d) / p.w, viewport_.height);
   };
   const auto widen_x = [](ScreenBox& b) {
     b.x0 -= margin(b.x0);
@@ -129,8 +130,8 @@ ScreenBox TriangleBounds::near_clipped_box(float near) const {
     }
   ScreenBox b{INFINITY, INFINITY, -INFINITY, -INFINITY};
   auto add = [&](const glm::vec4& p) {
-    const float x = ndc_to_px_x(p.x / p.w, viewport_.width);
-    const float y = ndc_to_px_y(p.y / p.w, viewport_.height);
+    const float x = geometry::ndc_to_px_x(p.x / p.w, viewport_.width);
+    const float y = geometry::ndc_to_px_y(p.y / p.w, viewport_.height);
     b.x0 = std::min(b.x0, x);
     b.x1 = std::max(b.x1, x);
     b.y0 = std::min(b.y0, y);
@@ -165,12 +166,12 @@ ScreenBox TriangleBounds::box(float t0, float t1, float u0, float u1, float v0, 
       const glm::vec4 p = tri_.vertex_at(i, t);
       const float d = p.w - tri_.lens.focus;
       for (float u : {u0, u1}) {
-        const float x = ndc_to_px_x((p.x + u * tri_.lens.kx * d) / p.w, viewport_.width);
+        const float x = geometry::ndc_to_px_x((p.x + u * tri_.lens.kx * d) / p.w, viewport_.width);
         b.x0 = std::min(b.x0, x);
         b.x1 = std::max(b.x1, x);
       }
       for (float v : {v0, v1}) {
-        const float y = ndc_to_px_y((p.y + v * tri_.lens.ky * d) / p.w, viewport_.height);
+        const float y = geometry::ndc_to_px_y((p.y + v * tri_.lens.ky * d) / p.w, viewport_.height);
         b.y0 = std::min(b.y0, y);
         b.y1 = std::max(b.y1, y);
       }
@@ -210,4 +211,4 @@ std::uint32_t TriangleBounds::lens_v_mask(float py0, float py1) const {
   return m;
 }
 
-}  // namespace blursim::models
+}  // namespace blursim::raster

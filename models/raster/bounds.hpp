@@ -13,7 +13,7 @@
 
 #include "models/geometry/triangle5d.hpp"
 
-namespace blursim::models {
+namespace blursim::raster {
 
 // Pixels [x0, x1) × [y0, y1); empty when x0 >= x1 or y0 >= y1.
 struct PixelRect {
@@ -34,7 +34,7 @@ inline constexpr int kLensBins = 8;   // per-tile lens intervals: u and v each i
 
 class TriangleBounds {
  public:
-  TriangleBounds(const Triangle5D& tri, float near, Viewport viewport);
+  TriangleBounds(const geometry::Triangle5D& tri, float near, geometry::Viewport viewport);
 
   // Pixels any sample of the triangle may cover, clipped to the viewport.
   const PixelRect& pixels() const { return pixels_; }
@@ -62,8 +62,8 @@ class TriangleBounds {
   ScreenBox near_clipped_box(float near) const;
   static PixelRect snap(const ScreenBox& b, int vw, int vh);
 
-  const Triangle5D& tri_;
-  Viewport viewport_;
+  const geometry::Triangle5D& tri_;
+  geometry::Viewport viewport_;
   bool finite_ = false;
   PixelRect pixels_;
   std::array<ScreenBox, kTimeBins> time_boxes_{};
@@ -71,4 +71,4 @@ class TriangleBounds {
   std::array<ScreenBox, kLensBins> v_boxes_{};  // y extents per v bin (all t, all u); no x
 };
 
-}  // namespace blursim::models
+}  // namespace blursim::raster

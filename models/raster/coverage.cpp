@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-namespace blursim::models {
+namespace blursim::raster {
 namespace {
 
 bool owner(const glm::vec3& n) {
@@ -11,13 +11,13 @@ bool owner(const glm::vec3& n) {
 
 }  // namespace
 
-CoverageTester::CoverageTester(const Triangle5D& tri, float near, bool cull_back_faces)
+CoverageTester::CoverageTester(const geometry::Triangle5D& tri, float near, bool cull_back_faces)
     : tri_(tri), near_(near), cull_(cull_back_faces) {
   for (std::size_t k = 0; k < 3; ++k) {
     delta_[k] = tri_.close[k] - tri_.open[k];
     fixed_clip_[k] = tri_.vertex_at(static_cast<int>(k), tri_.t_fixed);
   }
-  if (tri_.path() == TestPath::static2d) fixed_ = edges_at(0.0f, 0.0f, tri_.t_fixed);
+  if (tri_.path() == geometry::TestPath::static2d) fixed_ = edges_at(0.0f, 0.0f, tri_.t_fixed);
 }
 
 TestResult CoverageTester::test_edges(const Edges& e, float x, float y, SampleHit& hit) const {
@@ -40,9 +40,9 @@ TestResult CoverageTester::test_edges(const Edges& e, float x, float y, SampleHi
   return TestResult::covered;
 }
 
-}  // namespace blursim::models
+}  // namespace blursim::raster
 
-namespace blursim::models {
+namespace blursim::raster {
 
 void SampleBatch::resize(std::size_t capacity) {
   capacity = (capacity + 7) / 8 * 8;  // test_batch works on groups of up to eight
@@ -64,16 +64,16 @@ void CoverageTester::test_batch(SampleBatch& batch) const {
 
 void CoverageTester::test_batch_sse2(SampleBatch& batch) const {
   switch (tri_.path()) {
-    case TestPath::static2d:
+    case geometry::TestPath::static2d:
       test_batch_of<4, false, false>(batch);
       break;
-    case TestPath::time_only:
+    case geometry::TestPath::time_only:
       test_batch_of<4, true, false>(batch);
       break;
-    case TestPath::lens_only:
+    case geometry::TestPath::lens_only:
       test_batch_of<4, false, true>(batch);
       break;
-    case TestPath::full5d:
+    case geometry::TestPath::full5d:
       test_batch_of<4, true, true>(batch);
       break;
   }
@@ -83,16 +83,16 @@ void CoverageTester::test_batch_sse2(SampleBatch& batch) const {
 // fused multiply-add (that is FMA, not enabled here), so every lane's result is unchanged.
 __attribute__((target("avx"))) void CoverageTester::test_batch_avx(SampleBatch& batch) const {
   switch (tri_.path()) {
-    case TestPath::static2d:
+    case geometry::TestPath::static2d:
       test_batch_of<8, false, false>(batch);
       break;
-    case TestPath::time_only:
+    case geometry::TestPath::time_only:
       test_batch_of<8, true, false>(batch);
       break;
-    case TestPath::lens_only:
+    case geometry::TestPath::lens_only:
       test_batch_of<8, false, true>(batch);
       break;
-    case TestPath::full5d:
+    case geometry::TestPath::full5d:
       test_batch_of<8, true, true>(batch);
       break;
   }
@@ -225,4 +225,4 @@ template <int Lanes, bool Moves, bool Sheared>
 }
 #pragma GCC diagnostic pop
 
-}  // namespace blursim::models
+}  // namespace blursim::raster

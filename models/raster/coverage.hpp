@@ -24,7 +24,7 @@
 
 #include "models/geometry/triangle5d.hpp"
 
-namespace blursim::models {
+namespace blursim::raster {
 
 struct SampleHit {
   std::array<float, 3> b{};  // perspective-correct barycentrics at the sample's (u, v, t)
@@ -46,11 +46,11 @@ struct SampleBatch {
 
 class CoverageTester {
  public:
-  CoverageTester(const Triangle5D& tri, float near, bool cull_back_faces);
+  CoverageTester(const geometry::Triangle5D& tri, float near, bool cull_back_faces);
 
   // Tests one sample at NDC (x, y) and lens/time (u, v, t).
   TestResult test(float x_ndc, float y_ndc, float u, float v, float t, SampleHit& hit) const {
-    if (tri_.path() == TestPath::static2d) return test_edges(fixed_, x_ndc, y_ndc, hit);
+    if (tri_.path() == geometry::TestPath::static2d) return test_edges(fixed_, x_ndc, y_ndc, hit);
     return test_edges(edges_at(u, v, t), x_ndc, y_ndc, hit);
   }
 
@@ -59,7 +59,7 @@ class CoverageTester {
   // the same float operations in the same order, only without branches.
   void test_batch(SampleBatch& batch) const;
 
-  const Triangle5D& triangle() const { return tri_; }
+  const geometry::Triangle5D& triangle() const { return tri_; }
 
   struct Edges {
     std::array<glm::vec3, 3> n;  // sign-normalised edge normals
@@ -74,7 +74,7 @@ class CoverageTester {
     std::array<glm::vec3, 3> q;
     for (std::size_t k = 0; k < 3; ++k) {
       const glm::vec4 p = tri_.moves ? tri_.open[k] + t * delta_[k] : fixed_clip_[k];
-      q[k] = tri_.defocused ? sheared_xyw(p, u, v, tri_.lens) : glm::vec3(p.x, p.y, p.w);
+      q[k] = tri_.defocused ? geometry::sheared_xyw(p, u, v, tri_.lens) : glm::vec3(p.x, p.y, p.w);
       e.z[k] = p.z;
       e.w[k] = p.w;
     }
@@ -92,7 +92,7 @@ class CoverageTester {
   template <int Lanes, bool Moves, bool Sheared>
   [[gnu::always_inline]] inline void test_batch_of(SampleBatch& batch) const;
 
-  Triangle5D tri_;
+  geometry::Triangle5D tri_;
   std::array<glm::vec4, 3> delta_;       // close − open: p(t) = open + t·delta (MODEL.md §1)
   std::array<glm::vec4, 3> fixed_clip_;  // positions at t_fixed, when the triangle does not move
   float near_;
@@ -100,4 +100,4 @@ class CoverageTester {
   Edges fixed_;  // the static 2D path's edges, computed once
 };
 
-}  // namespace blursim::models
+}  // namespace blursim::raster

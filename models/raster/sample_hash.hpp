@@ -8,7 +8,7 @@
 
 #include "models/common/split_mix64.hpp"
 
-namespace blursim::models {
+namespace blursim::raster {
 
 // Both mix with the SplitMix64 output function; its golden-ratio increment (an odd constant)
 // separates consecutive counters before mixing (models/common/split_mix64.hpp).
@@ -31,4 +31,4 @@ constexpr float sample_unit_float(std::uint32_t bits) {
   return static_cast<float>(bits >> 8) * 0x1p-24f;
 }
 
-}  // namespace blursim::models
+}  // namespace blursim::raster

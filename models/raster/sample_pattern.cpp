@@ -7,7 +7,7 @@
 
 #include "models/raster/sample_hash.hpp"
 
-namespace blursim::models {
+namespace blursim::raster {
 
 namespace {
 
@@ -73,9 +73,10 @@ SamplePattern::SamplePattern(const PatternSettings& settings) : settings_(settin
   check(s.kind == PatternKind::sobol || s.kind == PatternKind::random ||
             s.kind == PatternKind::jittered,
         "unknown pattern kind " + std::to_string(static_cast<std::uint32_t>(s.kind)));
-  check(s.shutter == ShutterShape::box || s.shutter == ShutterShape::tapered_box,
+  check(s.shutter == traces::ShutterShape::box || s.shutter == traces::ShutterShape::tapered_box,
         "unknown shutter shape " + std::to_string(static_cast<std::uint32_t>(s.shutter)));
-  check(s.aperture == ApertureShape::disk || s.aperture == ApertureShape::tapered_disk,
+  check(s.aperture == traces::ApertureShape::disk ||
+            s.aperture == traces::ApertureShape::tapered_disk,
         "unknown aperture shape " + std::to_string(static_cast<std::uint32_t>(s.aperture)));
   check(s.shutter_taper >= 0.0f && s.shutter_taper <= max_shutter_taper,
         "shutter taper " + std::to_string(s.shutter_taper) +
@@ -219,4 +220,4 @@ void SamplePattern::jittered_samples(std::uint64_t key, SampleDims dims,
   }
 }
 
-}  // namespace blursim::models
+}  // namespace blursim::raster

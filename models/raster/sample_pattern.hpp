@@ -33,7 +33,7 @@
 #include "models/raster/sample_sobol.hpp"
 #include "models/raster/shape_warp.hpp"
 
-namespace blursim::models {
+namespace blursim::raster {
 
 struct Sample5D {
   float sx, sy;  // position inside the pixel, [0,1)
@@ -60,9 +60,9 @@ struct PatternSettings {
   PatternKind kind = PatternKind::sobol;
   std::uint64_t seed = 0;  // the frame seed
   std::uint32_t spp = 16;  // 1 .. max_spp
-  ShutterShape shutter = ShutterShape::box;
+  traces::ShutterShape shutter = traces::ShutterShape::box;
   float shutter_taper = 0.0f;  // 0 .. 0.5 (tapered_box only)
-  ApertureShape aperture = ApertureShape::disk;
+  traces::ApertureShape aperture = traces::ApertureShape::disk;
   float aperture_taper = 0.0f;  // 0 .. 1 (tapered_disk only)
   float t_ref = 0.5f;           // [0, 1): the time of every sample when motion is not drawn
 };
@@ -92,4 +92,4 @@ class SamplePattern {
   std::uint32_t sobol_points_[sobol_dimensions][PatternSettings::max_spp] = {};
 };
 
-}  // namespace blursim::models
+}  // namespace blursim::raster

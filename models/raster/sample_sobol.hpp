@@ -20,7 +20,7 @@
 #include <array>
 #include <cstdint>
 
-namespace blursim::models {
+namespace blursim::raster {
 
 inline constexpr unsigned sobol_dimensions = 5;
 inline constexpr unsigned sobol_bits = 32;
@@ -97,4 +97,4 @@ constexpr std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
   return reverse_bits32(x);
 }
 
-}  // namespace blursim::models
+}  // namespace blursim::raster

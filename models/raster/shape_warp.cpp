@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace blursim::models {
+namespace blursim::raster {
 
 namespace {
 
@@ -89,23 +89,23 @@ double tapered_disk_inverse_radial_cdf(double y, double tau) {
 
 // ---- Shutter
 
-double shutter_density(double t, ShutterShape shape, double taper) {
+double shutter_density(double t, traces::ShutterShape shape, double taper) {
   if (!(t >= 0.0 && t < 1.0)) return 0.0;
   const double tau = clamp_taper(taper, max_shutter_taper);
-  if (shape == ShutterShape::box || tau == 0.0) return 1.0;
+  if (shape == traces::ShutterShape::box || tau == 0.0) return 1.0;
   const double ramp = std::min({1.0, t / tau, (1.0 - t) / tau});
   return ramp / (1.0 - tau);
 }
 
-double shutter_cdf(double t, ShutterShape shape, double taper) {
+double shutter_cdf(double t, traces::ShutterShape shape, double taper) {
   const double tau = clamp_taper(taper, max_shutter_taper);
-  if (shape == ShutterShape::box || tau == 0.0) return std::clamp(t, 0.0, 1.0);
+  if (shape == traces::ShutterShape::box || tau == 0.0) return std::clamp(t, 0.0, 1.0);
   return trapezoid_cdf(t, tau);
 }
 
-float warp_shutter(float xi, ShutterShape shape, float taper) {
+float warp_shutter(float xi, traces::ShutterShape shape, float taper) {
   const double tau = clamp_taper(taper, max_shutter_taper);
-  if (shape == ShutterShape::box || tau == 0.0) return xi;
+  if (shape == traces::ShutterShape::box || tau == 0.0) return xi;
   const float t = static_cast<float>(trapezoid_inverse_cdf(xi, tau));
   return std::clamp(t, 0.0f, below_one);
 }
@@ -131,26 +131,26 @@ glm::dvec2 concentric_disk(glm::dvec2 xi) {
   return {r * std::cos(phi), r * std::sin(phi)};
 }
 
-double aperture_density(glm::dvec2 uv, ApertureShape shape, double taper) {
+double aperture_density(glm::dvec2 uv, traces::ApertureShape shape, double taper) {
   const double r = std::hypot(uv.x, uv.y);
   if (!(r <= 1.0)) return 0.0;
   const double tau = clamp_taper(taper, max_aperture_taper);
-  if (shape == ApertureShape::disk || tau == 0.0) return 1.0 / std::numbers::pi;
+  if (shape == traces::ApertureShape::disk || tau == 0.0) return 1.0 / std::numbers::pi;
   const double profile = std::min(1.0, (1.0 - r) / tau);
   return profile / (std::numbers::pi * tapered_disk_total(tau));
 }
 
-double aperture_radial_cdf(double r, ApertureShape shape, double taper) {
+double aperture_radial_cdf(double r, traces::ApertureShape shape, double taper) {
   const double tau = clamp_taper(taper, max_aperture_taper);
   r = std::clamp(r, 0.0, 1.0);
-  if (shape == ApertureShape::disk || tau == 0.0) return r * r;
+  if (shape == traces::ApertureShape::disk || tau == 0.0) return r * r;
   return tapered_disk_mass(r, tau) / tapered_disk_total(tau);
 }
 
-glm::vec2 warp_aperture(glm::vec2 xi, ApertureShape shape, float taper) {
+glm::vec2 warp_aperture(glm::vec2 xi, traces::ApertureShape shape, float taper) {
   const glm::dvec2 p = concentric_disk(glm::dvec2(xi));
   const double tau = clamp_taper(taper, max_aperture_taper);
-  if (shape == ApertureShape::disk || tau == 0.0) return glm::vec2(p);
+  if (shape == traces::ApertureShape::disk || tau == 0.0) return glm::vec2(p);
   const double r = std::sqrt(p.x * p.x + p.y * p.y);
   if (r == 0.0) return {0.0f, 0.0f};
   // The concentric radius has CDF r²: feed that uniform value to the tapered radial inverse CDF.
@@ -158,4 +158,4 @@ glm::vec2 warp_aperture(glm::vec2 xi, ApertureShape shape, float taper) {
   return glm::vec2(p * (warped / r));
 }
 
-}  // namespace blursim::models
+}  // namespace blursim::raster

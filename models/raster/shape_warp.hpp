@@ -22,23 +22,19 @@
 
 #include "traces/format/trace.hpp"
 
-namespace blursim::models {
-
-// The trace's shapes (traces/format/trace.hpp): one enum per concept.
-using traces::ApertureShape;
-using traces::ShutterShape;
+namespace blursim::raster {
 
 inline constexpr double max_shutter_taper = 0.5;
 inline constexpr double max_aperture_taper = 1.0;
 
 // Inverse CDF of the shutter shape: xi ∈ [0,1) → t ∈ [0,1), monotone non-decreasing in xi.
 // The box is the identity.
-float warp_shutter(float xi, ShutterShape shape, float taper);
+float warp_shutter(float xi, traces::ShutterShape shape, float taper);
 
 // Unit square → unit disk. `disk` is the concentric map; `tapered_disk` follows it with the
 // radial inverse CDF of the tapered density (the concentric map's radius r has CDF r², independent
 // of the angle, so remapping r alone gives the tapered density). |result| ≤ 1 up to float rounding.
-glm::vec2 warp_aperture(glm::vec2 xi, ApertureShape shape, float taper);
+glm::vec2 warp_aperture(glm::vec2 xi, traces::ApertureShape shape, float taper);
 
 // The concentric (Shirley–Chiu 1997) map from [0,1)² to the unit disk: area-preserving, so a
 // uniform input gives a uniform disk; squares map to annular sectors, keeping stratification.
@@ -46,12 +42,12 @@ glm::dvec2 concentric_disk(glm::dvec2 xi);
 
 // The normalised densities: shutter_density integrates to 1 over [0,1), aperture_density to 1 over
 // the unit disk (0 outside the disk).
-double shutter_density(double t, ShutterShape shape, double taper);
-double aperture_density(glm::dvec2 uv, ApertureShape shape, double taper);
+double shutter_density(double t, traces::ShutterShape shape, double taper);
+double aperture_density(glm::dvec2 uv, traces::ApertureShape shape, double taper);
 
 // The CDFs behind the warps (for tests): the shutter CDF on [0,1], and the aperture's radial CDF
 // P(|(u,v)| ≤ r) on [0,1].
-double shutter_cdf(double t, ShutterShape shape, double taper);
-double aperture_radial_cdf(double r, ApertureShape shape, double taper);
+double shutter_cdf(double t, traces::ShutterShape shape, double taper);
+double aperture_radial_cdf(double r, traces::ApertureShape shape, double taper);
 
-}  // namespace blursim::models
+}  // namespace blursim::raster

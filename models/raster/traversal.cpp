@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-namespace blursim::models {
+namespace blursim::raster {
 namespace {
 
 std::uint64_t spread_bits(std::uint32_t v) {
@@ -45,4 +45,4 @@ void tiles_in_order(const PixelRect& bounds, int tile_size, TileOrder order,
   }
 }
 
-}  // namespace blursim::models
+}  // namespace blursim::raster

@@ -10,7 +10,7 @@
 
 #include "models/raster/bounds.hpp"
 
-namespace blursim::models {
+namespace blursim::raster {
 
 enum class TileOrder { row_major, morton };
 inline constexpr std::array<std::pair<std::string_view, TileOrder>, 2> tile_order_names{
@@ -28,4 +28,4 @@ void tiles_in_order(const PixelRect& bounds, int tile_size, TileOrder order,
 // Interleaves the bits of x and y (x in the even bits): the Z-order index.
 std::uint64_t morton_code(std::uint32_t x, std::uint32_t y);
 
-}  // namespace blursim::models
+}  // namespace blursim::raster

@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-namespace blursim {
+namespace blursim::resolve {
 
 Framebuffer::Framebuffer(std::uint32_t width, std::uint32_t height, const PixelFilterSpec& filter,
                          glm::vec4 background)
@@ -122,4 +122,4 @@ void Framebuffer::clear() {
   samples_dropped_ = 0;
 }
 
-}  // namespace blursim
+}  // namespace blursim::resolve

@@ -19,7 +19,7 @@
 
 #include "models/resolve/pixel_filter.hpp"
 
-namespace blursim {
+namespace blursim::resolve {
 
 class Framebuffer {
  public:
@@ -70,4 +70,4 @@ class Framebuffer {
   std::uint64_t samples_dropped_ = 0;
 };
 
-}  // namespace blursim
+}  // namespace blursim::resolve

@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-namespace blursim {
+namespace blursim::resolve {
 namespace {
 
 template <class Filter>
@@ -72,4 +72,4 @@ std::unique_ptr<const PixelFilter> make_pixel_filter(const PixelFilterSpec& spec
   return entry->factory(spec.radius);
 }
 
-}  // namespace blursim
+}  // namespace blursim::resolve

@@ -25,13 +25,13 @@
 
 #include "models/common/registry.hpp"
 
-namespace blursim {
+namespace blursim::resolve {
 
 class PixelFilter;
 
 // Makes a filter of the given radius (px).
 using PixelFilterFactory = std::unique_ptr<const PixelFilter> (*)(float radius);
-using PixelFilterRegistry = models::Registry<PixelFilterFactory>;
+using PixelFilterRegistry = Registry<PixelFilterFactory>;
 
 struct PixelFilterSpec {
   static constexpr float max_radius = 64.0f;  // px
@@ -94,4 +94,4 @@ class BlackmanHarrisFilter final : public PixelFilter {
 // Throws std::invalid_argument for a radius out of range.
 std::unique_ptr<const PixelFilter> make_pixel_filter(const PixelFilterSpec& spec);
 
-}  // namespace blursim
+}  // namespace blursim::resolve

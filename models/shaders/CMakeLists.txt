@@ -1,8 +1,11 @@
 # Shader programs and texture sampling with the mip LOD from the shading grid's derivatives
-# (MODEL.md §4).
-blursim_library(blursim_shaders SOURCES
+# (MODEL.md §4). The programs register themselves by name (PLUGINS: linked whole).
+blursim_library(blursim_shaders PLUGINS SOURCES
+  lambert_shader.cpp
   mip_texture.cpp
   pattern.cpp
+  pattern_shader.cpp
   shader.cpp
   srgb.cpp
+  unlit_shader.cpp
   DEPS blursim_traces glm::glm)

@@ -11,7 +11,7 @@
 
 #include "models/shaders/srgb.hpp"
 
-namespace blursim {
+namespace blursim::shaders {
 namespace {
 
 using traces::FilterMode;
@@ -268,4 +268,4 @@ glm::vec4 MipTexture::sample(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy,
   return sum / n;
 }
 
-}  // namespace blursim
+}  // namespace blursim::shaders

@@ -40,7 +40,7 @@
 
 #include "traces/format/trace.hpp"
 
-namespace blursim {
+namespace blursim::shaders {
 
 enum class FilterQuality : std::uint8_t {
   bilinear_mip,  // trilinear: bilinear in the two nearest levels, blended
@@ -95,4 +95,4 @@ class MipTexture {
 // Index i wrapped into [0, n) by the mode (n > 0).
 std::int64_t wrap_texel_index(std::int64_t i, std::int64_t n, traces::WrapMode mode);
 
-}  // namespace blursim
+}  // namespace blursim::shaders

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace blursim {
+namespace blursim::shaders {
 namespace {
 
 double finite_or_zero(double v) {
@@ -53,4 +53,4 @@ float pattern_box_filtered(glm::vec2 uv, glm::vec2 footprint, float frequency) {
   return static_cast<float>(0.5 + 0.5 * su * sv);
 }
 
-}  // namespace blursim
+}  // namespace blursim::shaders

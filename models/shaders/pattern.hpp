@@ -20,7 +20,7 @@
 
 #include <glm/vec2.hpp>
 
-namespace blursim {
+namespace blursim::shaders {
 
 // sin(x)/x, with its Taylor series near 0.
 double sinc(double x);
@@ -34,4 +34,4 @@ glm::vec2 pattern_footprint(glm::vec2 duv_dx, glm::vec2 duv_dy);
 // The exact average of pattern_value over [u ± Δu/2] × [v ± Δv/2], footprint = (Δu, Δv).
 float pattern_box_filtered(glm::vec2 uv, glm::vec2 footprint, float frequency);
 
-}  // namespace blursim
+}  // namespace blursim::shaders

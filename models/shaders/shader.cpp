@@ -5,12 +5,32 @@
 
 #include <glm/geometric.hpp>
 
-#include "models/shaders/pattern.hpp"
+#include <string>
 
-namespace blursim {
+#include "models/common/errors.hpp"
+#include "models/shaders/shader_registry.hpp"
+
+namespace blursim::shaders {
 namespace {
 
 constexpr glm::vec3 default_normal{0.0f, 0.0f, 1.0f};
+
+// The programs by ShaderKind value, resolved from the registry once.
+struct ProgramTable {
+  std::array<ShaderProgram, traces::shader_kind_names.size()> by_kind{};
+  ProgramTable() {
+    for (const auto& [name, kind] : traces::shader_kind_names) {
+      const auto* entry = ShaderRegistry::find(name);
+      if (entry == nullptr) {
+        throw InternalError("no shader program is registered for shader kind \"" +
+                            std::string(name) + "\" (models/shaders)");
+      }
+      by_kind.at(static_cast<std::size_t>(kind)) = entry->factory;
+    }
+  }
+};
+
+}  // namespace
 
 const traces::Material& material_of(const ShadeContext& ctx) {
   static const traces::Material default_material{};
@@ -22,7 +42,15 @@ const traces::DirectionalLight& light_of(const ShadeContext& ctx) {
   return ctx.light != nullptr ? *ctx.light : default_light;
 }
 
-}  // namespace
+ShaderProgram shader_program(traces::ShaderKind kind) {
+  static const ProgramTable table;
+  const auto index = static_cast<std::size_t>(kind);
+  if (index >= table.by_kind.size()) {
+    throw InternalError("shader kind " + std::to_string(index) +
+                        " has no program (the trace reader validates kinds)");
+  }
+  return table.by_kind[index];
+}
 
 glm::vec3 normalize_or(glm::vec3 v, glm::vec3 fallback) {
   if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return fallback;
@@ -49,20 +77,7 @@ glm::vec4 shade_unlit(const ShadeInput& in, const ShadeContext& ctx) {
 }
 
 glm::vec4 shade(const ShadeInput& in, const ShadeContext& ctx) {
-  const traces::Material& m = material_of(ctx);
-  const glm::vec4 unlit = shade_unlit(in, ctx);
-  switch (m.shader) {
-    case traces::ShaderKind::unlit:
-      return unlit;
-    case traces::ShaderKind::lambert:
-      return {glm::vec3(unlit) * lambert_irradiance(in.normal, light_of(ctx)), unlit.a};
-    case traces::ShaderKind::pattern: {
-      const float p =
-          pattern_box_filtered(in.uv, pattern_footprint(in.duv_dx, in.duv_dy), m.pattern_frequency);
-      return {glm::vec3(unlit) * p * lambert_irradiance(in.normal, light_of(ctx)), unlit.a};
-    }
-  }
-  return unlit;
+  return shader_program(material_of(ctx).shader)(in, ctx, shade_unlit(in, ctx));
 }
 
 QuadDerivatives quad_derivatives(const std::array<QuadLane, 4>& lanes) {
@@ -81,4 +96,4 @@ std::array<glm::vec4, 4> shade_quad(const std::array<QuadLane, 4>& lanes, const 
   return out;
 }
 
-}  // namespace blursim
+}  // namespace blursim::shaders

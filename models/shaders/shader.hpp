@@ -24,7 +24,7 @@
 #include "models/shaders/mip_texture.hpp"
 #include "traces/format/trace.hpp"
 
-namespace blursim {
+namespace blursim::shaders {
 
 struct ShadeInput {
   glm::vec3 normal{0.0f, 0.0f, 1.0f};  // view space, interpolated, not necessarily unit
@@ -41,8 +41,13 @@ struct ShadeContext {
   FilterQuality quality = FilterQuality::bilinear_mip;
 };
 
-// One lane, by ctx.material->shader.
+// One lane, by ctx.material->shader: the program registered under its name
+// (shader_registry.hpp).
 glm::vec4 shade(const ShadeInput& in, const ShadeContext& ctx);
+
+// The material and light a program reads: the context's, or the defaults when null.
+const traces::Material& material_of(const ShadeContext& ctx);
+const traces::DirectionalLight& light_of(const ShadeContext& ctx);
 
 // The pieces, for tests.
 glm::vec4 shade_unlit(const ShadeInput& in, const ShadeContext& ctx);
@@ -70,4 +75,4 @@ QuadDerivatives quad_derivatives(const std::array<QuadLane, 4>& lanes);
 // Shades the four lanes with the quad's derivatives.
 std::array<glm::vec4, 4> shade_quad(const std::array<QuadLane, 4>& lanes, const ShadeContext& ctx);
 
-}  // namespace blursim
+}  // namespace blursim::shaders

@@ -3,7 +3,7 @@
 #include <array>
 #include <cmath>
 
-namespace blursim {
+namespace blursim::shaders {
 
 double srgb_to_linear(double encoded) {
   if (encoded <= 0.04045) return encoded / 12.92;
@@ -32,4 +32,4 @@ float srgb8_to_linear(std::uint8_t byte) {
   return table[byte];
 }
 
-}  // namespace blursim
+}  // namespace blursim::shaders

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-namespace blursim {
+namespace blursim::shaders {
 
 // Encoded c in [0,1] -> linear: c/12.92 for c <= 0.04045, else ((c + 0.055)/1.055)^2.4.
 double srgb_to_linear(double encoded);
@@ -15,4 +15,4 @@ double linear_to_srgb(double linear);
 // srgb_to_linear(byte / 255), from a table built once in double precision.
 float srgb8_to_linear(std::uint8_t byte);
 
-}  // namespace blursim
+}  // namespace blursim::shaders

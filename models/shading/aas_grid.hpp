@@ -14,7 +14,7 @@
 #include "models/shading/aas_setup.hpp"
 #include "models/shading/shading_grid.hpp"
 
-namespace blursim::models {
+namespace blursim::shading {
 
 class AasGrid final : public ShadingGrid {
  public:
@@ -65,4 +65,4 @@ class AasGrid final : public ShadingGrid {
   float o_par_, o_perp_;
 };
 
-}  // namespace blursim::models
+}  // namespace blursim::shading

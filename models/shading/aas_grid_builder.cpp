@@ -12,7 +12,7 @@
 #include "models/shading/filter_spectrum.hpp"
 #include "models/shading/shading_grid_registry.hpp"
 
-namespace blursim::models {
+namespace blursim::shading {
 
 // The CoC scale is the smaller of the two axes' so the bound holds on both; with the lens not
 // simulated there is no defocus reduction.
@@ -30,7 +30,7 @@ AasCamera aas_camera(const GridFrameSettings& s) {
 }
 
 AasParams aas_params(const GridFrameSettings& s) {
-  const PatternSettings& p = s.shapes;
+  const raster::PatternSettings& p = s.shapes;
   const FilterBounds b =
       filter_bounds(p.shutter, p.shutter_taper, p.aperture, p.aperture_taper, s.aas_epsilon);
   AasParams a;
@@ -47,7 +47,7 @@ class AasGridBuilder final : public GridBuilder {
   explicit AasGridBuilder(const GridFrameSettings& s)
       : camera_(aas_camera(s)), params_(aas_params(s)), unit_grid_(1.0f) {}
 
-  const ShadingGrid& grid_for(const Triangle5D& tri, const ReferenceTriangle* reference,
+  const ShadingGrid& grid_for(const geometry::Triangle5D& tri, const ReferenceTriangle* reference,
                               GridSetupReport& report) override {
     report = {};
     if (!reference) return unit_grid_;
@@ -86,4 +86,4 @@ std::unique_ptr<GridBuilder> make_aas(const GridFrameSettings& s) {
 
 BLURSIM_REGISTER(ShadingGridRegistry, "aas", 1, &make_aas);
 
-}  // namespace blursim::models
+}  // namespace blursim::shading

@@ -8,7 +8,7 @@
 
 #include "models/shading/counted_float.hpp"
 
-namespace blursim::models {
+namespace blursim::shading {
 namespace {
 
 // Unqualified calls find std:: for float and double, and the counting overloads by ADL.
@@ -316,4 +316,4 @@ BLURSIM_AAS_INSTANTIATE(double)
 BLURSIM_AAS_INSTANTIATE(CountedFloat)
 #undef BLURSIM_AAS_INSTANTIATE
 
-}  // namespace blursim::models
+}  // namespace blursim::shading

@@ -14,7 +14,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
-namespace blursim::models {
+namespace blursim::shading {
 
 // The frame constants the setup needs (not counted as per-primitive work).
 struct AasCamera {
@@ -103,4 +103,4 @@ HullNearest<T> hull_nearest_to_origin(const std::array<T, 3>& xs, const std::arr
 template <class T>
 T slab_extent(T rho, T cos_theta, T sin_theta, T h);
 
-}  // namespace blursim::models
+}  // namespace blursim::shading

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace blursim::models {
+namespace blursim::shading {
 
 // The running count of the current thread (the simulator is single-threaded per run).
 inline std::uint64_t& counted_float_ops() {
@@ -83,4 +83,4 @@ inline bool isfinite(CountedFloat a) {
   return std::isfinite(a.v);
 }
 
-}  // namespace blursim::models
+}  // namespace blursim::shading

@@ -2,13 +2,13 @@
 // shading.ds_spacing px (MODEL.md §4).
 #include "models/shading/shading_grid_registry.hpp"
 
-namespace blursim::models {
+namespace blursim::shading {
 namespace {
 
 class DsGridBuilder final : public GridBuilder {
  public:
   explicit DsGridBuilder(const GridFrameSettings& s) : grid_(s.ds_spacing) {}
-  const ShadingGrid& grid_for(const Triangle5D&, const ReferenceTriangle*,
+  const ShadingGrid& grid_for(const geometry::Triangle5D&, const ReferenceTriangle*,
                               GridSetupReport&) override {
     return grid_;
   }
@@ -25,4 +25,4 @@ std::unique_ptr<GridBuilder> make_ds(const GridFrameSettings& s) {
 
 BLURSIM_REGISTER(ShadingGridRegistry, "ds", 0, &make_ds);
 
-}  // namespace blursim::models
+}  // namespace blursim::shading

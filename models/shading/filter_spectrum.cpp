@@ -15,7 +15,7 @@
 
 #include <glm/vec2.hpp>
 
-namespace blursim::models {
+namespace blursim::shading {
 
 namespace {
 
@@ -31,24 +31,24 @@ std::string number(double x) {
   return s.str();
 }
 
-double checked_shutter_taper(ShutterShape shape, double taper) {
-  if (!(taper >= 0.0 && taper <= max_shutter_taper)) {
+double checked_shutter_taper(traces::ShutterShape shape, double taper) {
+  if (!(taper >= 0.0 && taper <= raster::max_shutter_taper)) {
     throw std::invalid_argument("shutter taper " + number(taper) + " is outside [0, " +
-                                number(max_shutter_taper) +
+                                number(raster::max_shutter_taper) +
                                 "]: it is the ramp length as a fraction of the shutter (0 = box, "
                                 "0.5 = triangle)");
   }
-  return shape == ShutterShape::box ? 0.0 : taper;
+  return shape == traces::ShutterShape::box ? 0.0 : taper;
 }
 
-double checked_aperture_taper(ApertureShape shape, double taper) {
-  if (!(taper >= 0.0 && taper <= max_aperture_taper)) {
+double checked_aperture_taper(traces::ApertureShape shape, double taper) {
+  if (!(taper >= 0.0 && taper <= raster::max_aperture_taper)) {
     throw std::invalid_argument("aperture taper " + number(taper) + " is outside [0, " +
-                                number(max_aperture_taper) +
+                                number(raster::max_aperture_taper) +
                                 "]: it is the ramp width as a fraction of the lens radius (0 = "
                                 "disk, 1 = cone)");
   }
-  return shape == ApertureShape::disk ? 0.0 : taper;
+  return shape == traces::ApertureShape::disk ? 0.0 : taper;
 }
 
 void check_eps(double eps) {
@@ -168,13 +168,13 @@ LinearPieces measure_pieces(std::vector<double> knots, const Density& density) {
 
 LinearPieces shutter_pieces(double tau) {
   return measure_pieces(shutter_knots(tau), [tau](double t) {
-    return shutter_density(t, ShutterShape::tapered_box, tau);
+    return raster::shutter_density(t, traces::ShutterShape::tapered_box, tau);
   });
 }
 
 // The radial profile A(r) of the aperture density.
 double aperture_profile(double r, double tau) {
-  return aperture_density(glm::dvec2(r, 0.0), ApertureShape::tapered_disk, tau);
+  return raster::aperture_density(glm::dvec2(r, 0.0), traces::ApertureShape::tapered_disk, tau);
 }
 
 LinearPieces aperture_pieces(double tau) {
@@ -315,8 +315,8 @@ class ShutterTransform {
         piece.centre.push_back(centre - 0.5);
         for (std::size_t i = 0; i < gl_order; ++i) {
           const double t = centre + piece.half * gl.node[i];
-          const double w =
-              piece.half * gl.weight[i] * shutter_density(t, ShutterShape::tapered_box, tau);
+          const double w = piece.half * gl.weight[i] *
+                           raster::shutter_density(t, traces::ShutterShape::tapered_box, tau);
           piece.weighted.push_back(w);
           const double d2 = (t - 0.5) * (t - 0.5);
           fourth_moment_ += w * d2 * d2;
@@ -560,31 +560,31 @@ double padded_tail(double tail, double eps, const char* what) {
 
 }  // namespace
 
-double shutter_spectrum(double f, ShutterShape shape, double taper) {
+double shutter_spectrum(double f, traces::ShutterShape shape, double taper) {
   const double tau = checked_shutter_taper(shape, taper);
   f = checked_frequency(f);
   return std::abs(ShutterTransform(tau, f)(f).value);
 }
 
-double aperture_spectrum(double f, ApertureShape shape, double taper) {
+double aperture_spectrum(double f, traces::ApertureShape shape, double taper) {
   const double tau = checked_aperture_taper(shape, taper);
   f = checked_frequency(f);
   return std::abs(ApertureTransform(tau, f).value(f));
 }
 
-double shutter_envelope(double f, ShutterShape shape, double taper) {
+double shutter_envelope(double f, traces::ShutterShape shape, double taper) {
   const double tau = checked_shutter_taper(shape, taper);
   f = checked_frequency(f);
   return shutter_envelope_of(shutter_pieces(tau))(f);
 }
 
-double aperture_envelope(double f, ApertureShape shape, double taper) {
+double aperture_envelope(double f, traces::ApertureShape shape, double taper) {
   const double tau = checked_aperture_taper(shape, taper);
   f = checked_frequency(f);
   return aperture_envelope_of(aperture_pieces(tau))(f);
 }
 
-double shutter_bound(ShutterShape shape, double taper, double eps) {
+double shutter_bound(traces::ShutterShape shape, double taper, double eps) {
   const double tau = checked_shutter_taper(shape, taper);
   check_eps(eps);
   const ShutterEnvelope envelope = shutter_envelope_of(shutter_pieces(tau));
@@ -592,7 +592,7 @@ double shutter_bound(ShutterShape shape, double taper, double eps) {
   return find_crossing(ShutterTransform(tau, f_tail), eps, f_tail);
 }
 
-double aperture_bound(ApertureShape shape, double taper, double eps) {
+double aperture_bound(traces::ApertureShape shape, double taper, double eps) {
   const double tau = checked_aperture_taper(shape, taper);
   check_eps(eps);
   const ApertureEnvelope envelope = aperture_envelope_of(aperture_pieces(tau));
@@ -600,9 +600,9 @@ double aperture_bound(ApertureShape shape, double taper, double eps) {
   return find_crossing(ApertureTransform(tau, f_tail), eps, f_tail);
 }
 
-FilterBounds filter_bounds(ShutterShape s, double shutter_taper, ApertureShape a,
+FilterBounds filter_bounds(traces::ShutterShape s, double shutter_taper, traces::ApertureShape a,
                            double aperture_taper, double eps) {
   return {shutter_bound(s, shutter_taper, eps), aperture_bound(a, aperture_taper, eps)};
 }
 
-}  // namespace blursim::models
+}  // namespace blursim::shading

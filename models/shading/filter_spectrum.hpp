@@ -63,7 +63,7 @@
 
 #include "models/raster/shape_warp.hpp"
 
-namespace blursim::models {
+namespace blursim::shading {
 
 // The largest frequency (cycles) the spectra and bounds are evaluated at: quadrature cost and
 // memory grow linearly with it; a box shutter reaches it at ε ≈ 3e-6.
@@ -76,32 +76,32 @@ inline constexpr double bessel_j2_sqrt_bound = 0.8685;
 
 // |Ŝ(f)|: magnitude of the Fourier transform of the normalised shutter density S(t) on [0,1)
 // at frequency f in cycles per shutter (|Ŝ(0)| = 1; even in f).
-double shutter_spectrum(double f, ShutterShape shape, double taper);
+double shutter_spectrum(double f, traces::ShutterShape shape, double taper);
 
 // |Â(f)|: magnitude of the 2D Fourier transform of the normalised aperture density on the unit
 // disk at radial frequency f in cycles per unit lens radius (radially symmetric; |Â(0)| = 1; even
 // in f).
-double aperture_spectrum(double f, ApertureShape shape, double taper);
+double aperture_spectrum(double f, traces::ApertureShape shape, double taper);
 
 // The envelopes E(f) ≥ |Ŝ(f)|, |Â(f)| for f > 0 of step 1 above (non-increasing in f; 1 at f = 0).
-double shutter_envelope(double f, ShutterShape shape, double taper);
-double aperture_envelope(double f, ApertureShape shape, double taper);
+double shutter_envelope(double f, traces::ShutterShape shape, double taper);
+double aperture_envelope(double f, traces::ApertureShape shape, double taper);
 
 // The smallest f ≥ 0 beyond which the magnitude stays below eps for all larger frequencies
 // (f_S in cycles per shutter, f_A in cycles per unit CoC radius). eps in (0, 1).
-double shutter_bound(ShutterShape shape, double taper, double eps);
-double aperture_bound(ApertureShape shape, double taper, double eps);
+double shutter_bound(traces::ShutterShape shape, double taper, double eps);
+double aperture_bound(traces::ApertureShape shape, double taper, double eps);
 
 // Both bounds for one configuration, computed once (cheap to copy).
 struct FilterBounds {
   double f_shutter;
   double f_aperture;
 };
-FilterBounds filter_bounds(ShutterShape s, double shutter_taper, ApertureShape a,
+FilterBounds filter_bounds(traces::ShutterShape s, double shutter_taper, traces::ApertureShape a,
                            double aperture_taper, double eps);
 
 // All functions throw std::invalid_argument for a taper outside [0, max_shutter_taper] or
 // [0, max_aperture_taper], eps outside (0, 1), a non-finite f or |f| > max_spectrum_frequency, and
 // an eps so small that the bound would lie beyond max_spectrum_frequency.
 
-}  // namespace blursim::models
+}  // namespace blursim::shading

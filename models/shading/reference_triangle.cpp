@@ -4,20 +4,21 @@
 
 #include <glm/geometric.hpp>
 
-namespace blursim::models {
+namespace blursim::shading {
 
-ReferenceTriangle::ReferenceTriangle(const Triangle5D& tri, float t_ref, float near,
-                                     Viewport viewport)
+ReferenceTriangle::ReferenceTriangle(const geometry::Triangle5D& tri, float t_ref, float near,
+                                     geometry::Viewport viewport)
     : viewport_(viewport) {
   valid_ = true;
   for (int i = 0; i < 3; ++i) {
-    const glm::vec4 p = tri.moves ? clip_at(tri.open[static_cast<std::size_t>(i)],
-                                            tri.close[static_cast<std::size_t>(i)], t_ref)
+    const glm::vec4 p = tri.moves ? geometry::clip_at(tri.open[static_cast<std::size_t>(i)],
+                                                      tri.close[static_cast<std::size_t>(i)], t_ref)
                                   : tri.vertex_at(i, t_ref);
     const auto k = static_cast<std::size_t>(i);
     q_[k] = {p.x, p.y, p.w};
     if (!(p.w > near)) valid_ = false;
-    screen_[k] = {ndc_to_px_x(p.x / p.w, viewport.width), ndc_to_px_y(p.y / p.w, viewport.height)};
+    screen_[k] = {geometry::ndc_to_px_x(p.x / p.w, viewport.width),
+                  geometry::ndc_to_px_y(p.y / p.w, viewport.height)};
   }
   n_ = {glm::cross(q_[1], q_[2]), glm::cross(q_[2], q_[0]), glm::cross(q_[0], q_[1])};
   const float d = glm::dot(q_[0], n_[0]);
@@ -29,11 +30,13 @@ ReferenceTriangle::ReferenceTriangle(const Triangle5D& tri, float t_ref, float n
 
 glm::vec2 ReferenceTriangle::shading_position(const std::array<float, 3>& b) const {
   const glm::vec3 p = b[0] * q_[0] + b[1] * q_[1] + b[2] * q_[2];
-  return {ndc_to_px_x(p.x / p.z, viewport_.width), ndc_to_px_y(p.y / p.z, viewport_.height)};
+  return {geometry::ndc_to_px_x(p.x / p.z, viewport_.width),
+          geometry::ndc_to_px_y(p.y / p.z, viewport_.height)};
 }
 
 std::array<float, 3> ReferenceTriangle::barycentrics_at(glm::vec2 x, bool& inside) const {
-  const glm::vec3 s{px_to_ndc_x(x.x, viewport_.width), px_to_ndc_y(x.y, viewport_.height), 1.0f};
+  const glm::vec3 s{geometry::px_to_ndc_x(x.x, viewport_.width),
+                    geometry::px_to_ndc_y(x.y, viewport_.height), 1.0f};
   const std::array<float, 3> e = {glm::dot(s, n_[0]), glm::dot(s, n_[1]), glm::dot(s, n_[2])};
   const float sum = e[0] + e[1] + e[2];
   inside = e[0] >= 0.0f && e[1] >= 0.0f && e[2] >= 0.0f;
@@ -48,4 +51,4 @@ std::array<float, 3> ReferenceTriangle::barycentrics_at(glm::vec2 x, bool& insid
   return b;
 }
 
-}  // namespace blursim::models
+}  // namespace blursim::shading

@@ -11,11 +11,12 @@
 
 #include "models/geometry/triangle5d.hpp"
 
-namespace blursim::models {
+namespace blursim::shading {
 
 class ReferenceTriangle {
  public:
-  ReferenceTriangle(const Triangle5D& tri, float t_ref, float near, Viewport viewport);
+  ReferenceTriangle(const geometry::Triangle5D& tri, float t_ref, float near,
+                    geometry::Viewport viewport);
 
   // False when a vertex is at or behind the near plane at t_ref: the projection is unusable and
   // samples fall back to their own screen position (counted as shading.ref_fallbacks).
@@ -36,8 +37,8 @@ class ReferenceTriangle {
   std::array<glm::vec3, 3> q_{};  // (x, y, w) at t_ref, lens centre
   std::array<glm::vec3, 3> n_{};  // edge normals, sign-normalised
   std::array<glm::vec2, 3> screen_{};
-  Viewport viewport_;
+  geometry::Viewport viewport_;
   bool valid_ = false;
 };
 
-}  // namespace blursim::models
+}  // namespace blursim::shading

@@ -11,7 +11,7 @@
 
 #include "models/cache/quad_key.hpp"
 
-namespace blursim::models {
+namespace blursim::shading {
 
 struct Cell {
   std::int32_t x = 0;
@@ -28,8 +28,8 @@ inline int lane_of(Cell c) {
   return (c.x & 1) + 2 * (c.y & 1);
 }
 
-inline QuadKey quad_key(std::uint32_t draw, std::uint32_t triangle, Cell c) {
-  return QuadKey{draw, triangle, floor_half(c.x), floor_half(c.y)};
+inline cache::QuadKey quad_key(std::uint32_t draw, std::uint32_t triangle, Cell c) {
+  return cache::QuadKey{draw, triangle, floor_half(c.x), floor_half(c.y)};
 }
 
 // The cell of lane `lane` of the quad (qx, qy).
@@ -69,4 +69,4 @@ class DsGrid final : public ShadingGrid {
   float inv_;
 };
 
-}  // namespace blursim::models
+}  // namespace blursim::shading

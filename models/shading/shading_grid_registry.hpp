@@ -16,7 +16,7 @@
 #include "models/shading/shading_grid.hpp"
 #include "traces/format/trace.hpp"
 
-namespace blursim::models {
+namespace blursim::shading {
 
 inline constexpr std::string_view kSupersampleMode = "supersample";
 
@@ -24,10 +24,10 @@ inline constexpr std::string_view kSupersampleMode = "supersample";
 // what it uses (the AAS filter bounds are a numerical search, not paid by DS).
 struct GridFrameSettings {
   float ds_spacing = 1.0f;  // shading.ds_spacing, px
-  Viewport viewport;
-  traces::Camera camera;   // lens radius, focus, projection scales, near plane
-  bool defocus = false;    // the lens is simulated this frame
-  PatternSettings shapes;  // the samples' shutter and aperture shapes and tapers
+  geometry::Viewport viewport;
+  traces::Camera camera;           // lens radius, focus, projection scales, near plane
+  bool defocus = false;            // the lens is simulated this frame
+  raster::PatternSettings shapes;  // the samples' shutter and aperture shapes and tapers
   double aas_epsilon = 0.1;
   float aas_max_spacing = 8.0f;
 };
@@ -50,11 +50,12 @@ class GridBuilder {
   virtual ~GridBuilder() = default;
   // The grid of one primitive, valid until the next call. `reference` is its shading space, or
   // nullptr when it has none (a fallback: shading at each sample's own position).
-  virtual const ShadingGrid& grid_for(const Triangle5D& tri, const ReferenceTriangle* reference,
+  virtual const ShadingGrid& grid_for(const geometry::Triangle5D& tri,
+                                      const ReferenceTriangle* reference,
                                       GridSetupReport& report) = 0;
 };
 
 using GridFactory = std::unique_ptr<GridBuilder> (*)(const GridFrameSettings&);
 using ShadingGridRegistry = Registry<GridFactory>;
 
-}  // namespace blursim::models
+}  // namespace blursim::shading

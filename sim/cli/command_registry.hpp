@@ -17,7 +17,7 @@ namespace blursim::cli {
 using CommandInstaller = std::function<void(CLI::App& app)>;
 
 // `order` is the position in --help.
-using CommandRegistry = models::Registry<CommandInstaller>;
+using CommandRegistry = Registry<CommandInstaller>;
 
 }  // namespace blursim::cli
 

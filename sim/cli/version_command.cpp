@@ -10,8 +10,8 @@ namespace {
 void install(CLI::App& app) {
   auto* cmd = app.add_subcommand("version", "Print the blursim version and git revision");
   cmd->callback([] {
-    std::cout << "blursim " << blursim::build_version() << " (git " << blursim::build_git_revision()
-              << ")\n";
+    std::cout << "blursim " << blursim::kernel::build_version() << " (git "
+              << blursim::kernel::build_git_revision() << ")\n";
   });
 }
 }  // namespace

@@ -71,8 +71,8 @@ enum class TimingMode { functional, cycle };
           "MODEL.md §1; 0: the scene frozen at mid-shutter, no motion is simulated)")
 
 #define BLURSIM_SAMPLING_KEYS(KEY)                                                                \
-  KEY(choice, models::PatternKind, pattern, "sampling.pattern",                                   \
-      .names = choice_names(models::pattern_kind_names), .def = "sobol",                          \
+  KEY(choice, raster::PatternKind, pattern, "sampling.pattern",                                   \
+      .names = choice_names(raster::pattern_kind_names), .def = "sobol",                          \
       .doc =                                                                                      \
           "[choice] visibility sample pattern: Owen-scrambled Sobol (low discrepancy in "         \
           "5D), uniform random, or jittered strata; decorrelated per pixel")                      \
@@ -106,8 +106,8 @@ enum class TimingMode { functional, cycle };
       .doc =                                                                                \
           "[choice] side of the square screen tiles the rasterizer walks (a power of "      \
           "two); cache reuse depends on it")                                                \
-  KEY(choice, models::TileOrder, traversal, "raster.traversal",                             \
-      .names = choice_names(models::tile_order_names), .def = "row_major",                  \
+  KEY(choice, raster::TileOrder, traversal, "raster.traversal",                             \
+      .names = choice_names(raster::tile_order_names), .def = "row_major",                  \
       .doc =                                                                                \
           "order of tiles within a triangle's bounds: row by row, or along a Morton "       \
           "(Z-order) curve")                                                                \

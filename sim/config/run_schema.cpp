@@ -37,15 +37,15 @@ S::ChoiceOptions<std::string>::Names registered_names(const std::vector<std::str
   return out;
 }
 S::ChoiceOptions<std::string>::Names shading_mode_names() {
-  std::vector<std::string> names{std::string(models::kSupersampleMode)};
-  for (const auto& n : models::ShadingGridRegistry::names()) names.push_back(n);
+  std::vector<std::string> names{std::string(shading::kSupersampleMode)};
+  for (const auto& n : shading::ShadingGridRegistry::names()) names.push_back(n);
   return registered_names(names);
 }
 S::ChoiceOptions<std::string>::Names replacement_policy_names() {
-  return registered_names(ReplacementPolicyRegistry::names());
+  return registered_names(cache::ReplacementPolicyRegistry::names());
 }
 S::ChoiceOptions<std::string>::Names pixel_filter_names() {
-  return registered_names(PixelFilterRegistry::names());
+  return registered_names(resolve::PixelFilterRegistry::names());
 }
 
 Schema<RunConfig> build() {
@@ -68,16 +68,16 @@ Schema<RunConfig> build() {
       return it != flat.end() ? it->second.where : SourceLocation{"(defaults)"};
     };
     // The cache model's own check (MemoCache rejects the same configs), at the key it is about.
-    MemoCacheConfig cache;
+    cache::MemoCacheConfig cache;
     cache.capacity = static_cast<std::uint32_t>(c.cache.capacity_quads);
     cache.ways = static_cast<std::uint32_t>(c.cache.ways);
     cache.policy = c.cache.policy;
     try {
-      validate(cache);
-    } catch (const MemoCacheConfigError& e) {
-      const char* key = e.setting() == MemoCacheSetting::policy ? "cache.policy"
-                        : e.setting() == MemoCacheSetting::ways ? "cache.ways"
-                                                                : "cache.capacity_quads";
+      cache::validate(cache);
+    } catch (const cache::MemoCacheConfigError& e) {
+      const char* key = e.setting() == cache::MemoCacheSetting::policy ? "cache.policy"
+                        : e.setting() == cache::MemoCacheSetting::ways ? "cache.ways"
+                                                                       : "cache.capacity_quads";
       throw ConfigError(code, where(key), key, e.what());
     }
     if (c.timing.timeline_end <= c.timing.timeline_start)

@@ -7,10 +7,8 @@
 namespace blursim::config {
 namespace {
 
-using traces::ApertureShape;
 using traces::ProceduralKind;
 using traces::ShaderKind;
-using traces::ShutterShape;
 
 enum class ShapeChoice { none, plane, grid, sphere, torus };
 
@@ -58,11 +56,11 @@ struct SceneFile {
   } camera;
   struct {
     double aperture_radius, focal_length, f_number, focus_distance, aperture_taper;
-    ApertureShape aperture_shape;
+    traces::ApertureShape aperture_shape;
   } lens;
   struct {
     double open, close, taper;
-    ShutterShape shape;
+    traces::ShutterShape shape;
   } shutter;
   struct {
     glm::vec3 direction, color, ambient;
@@ -141,9 +139,7 @@ Schema<InstanceFile> build_instance_schema() {
          {.def = 0.0, .min = -kBig, .max = kBig, .unit = "degrees/s", .doc = "spin rate"});
   s.choice("material.shader", BLURSIM_FIELD(material.shader),
            Schema<InstanceFile>::ChoiceOptions<ShaderKind>{
-               .names = {{"unlit", ShaderKind::unlit},
-                         {"lambert", ShaderKind::lambert},
-                         {"pattern", ShaderKind::pattern}},
+               .names = choice_names(traces::shader_kind_names),
                .def = "lambert",
                .doc = "shader: unlit, lambert (directional light), or pattern (procedural "
                       "high-frequency stripes with a known box-filtered value)"});
@@ -242,7 +238,7 @@ Schema<SceneFile> build_scene_schema() {
           .unit = "units",
           .doc = "view depth in focus; 0: the distance from the camera to its target"});
   s.choice("lens.aperture_shape", BLURSIM_FIELD(lens.aperture_shape),
-           Schema<SceneFile>::ChoiceOptions<ApertureShape>{
+           Schema<SceneFile>::ChoiceOptions<traces::ApertureShape>{
                .names = choice_names(traces::aperture_shape_names),
                .def = "disk",
                .doc = "aperture weight shape recorded in the trace"});
@@ -259,7 +255,7 @@ Schema<SceneFile> build_scene_schema() {
           .unit = "s",
           .doc = "shutter close (default: a 180° shutter at 24 frames per second)"});
   s.choice("shutter.shape", BLURSIM_FIELD(shutter.shape),
-           Schema<SceneFile>::ChoiceOptions<ShutterShape>{
+           Schema<SceneFile>::ChoiceOptions<traces::ShutterShape>{
                .names = choice_names(traces::shutter_shape_names),
                .def = "box",
                .doc = "shutter weight shape recorded in the trace"});

@@ -17,8 +17,8 @@ std::uint64_t peak_rss_bytes() {
 
 Provenance current_provenance(std::string config_hash, std::uint64_t seed) {
   Provenance p;
-  p.blursim_version = build_version();
-  p.git_revision = build_git_revision();
+  p.blursim_version = kernel::build_version();
+  p.git_revision = kernel::build_git_revision();
   p.config_hash = std::move(config_hash);
   p.seed = seed;
   char host[256] = {};

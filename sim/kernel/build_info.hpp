@@ -1,7 +1,7 @@
 // Version and git revision of this build, captured at build time (cmake/WriteGitRevision.cmake).
 #pragma once
 
-namespace blursim {
+namespace blursim::kernel {
 const char* build_version();
 const char* build_git_revision();
-}  // namespace blursim
+}  // namespace blursim::kernel

@@ -24,7 +24,7 @@ FrameImages resolve(const config::RunConfig& c, const traces::Frame& f, const Sa
   auto& r = out.image.add_channel("R");
   auto& g = out.image.add_channel("G");
   auto& bl = out.image.add_channel("B");
-  Framebuffer resolver(b.width, b.height, filter_spec(c), glm::vec4(f.background, 1.0f));
+  resolve::Framebuffer resolver(b.width, b.height, filter_spec(c), glm::vec4(f.background, 1.0f));
   for (std::uint32_t y = 0; y < b.height; ++y)
     for (std::uint32_t x = 0; x < b.width; ++x)
       for (std::uint32_t s = 0; s < b.spp; ++s) {
@@ -58,8 +58,8 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
   if (spp < 1 || spp > 64)
     throw InputError("the trace asks for " + std::to_string(spp) +
                      " samples per pixel; set frame.spp to 1..64");
-  const models::Viewport viewport{static_cast<float>(width), static_cast<float>(height)};
-  const models::EffectSwitches effects = effect_switches(config, frame);
+  const geometry::Viewport viewport{static_cast<float>(width), static_cast<float>(height)};
+  const geometry::EffectSwitches effects = effect_switches(config, frame);
   ShadingMapper mapper(config, frame, viewport, effects.defocus, stats.shading, cache_trace,
                        observer);
   SampleBuffers buffers(width, height, spp, pattern_settings(config, frame, spp), effects,
@@ -101,7 +101,7 @@ void finish_statistics(const config::RunConfig& config, PipelineStats& stats) {
   require(s.lookups.value() == r.depth_passed.value(), "shading.lookups = depth.passed");
   require(r.sample_tests.value() + r.samples_skipped.value() >= r.samples_covered.value(),
           "covered samples were tested");
-  if (config.shading.mode != models::kSupersampleMode) {
+  if (config.shading.mode != shading::kSupersampleMode) {
     require(s.cache_hits.value() + s.cache_misses.value() == s.lookups.value(),
             "cache.hits + cache.misses = shading.lookups");
     require(s.quads_shaded.value() == s.cache_misses.value(), "quads_shaded = cache.misses");

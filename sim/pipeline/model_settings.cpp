@@ -2,11 +2,11 @@
 
 namespace blursim::pipeline {
 
-models::EffectSwitches effect_switches(const config::RunConfig& c, const traces::Frame& f) {
+geometry::EffectSwitches effect_switches(const config::RunConfig& c, const traces::Frame& f) {
   auto pick = [](config::EffectMode m, bool scene_has) {
     return m == config::EffectMode::on || (m == config::EffectMode::automatic && scene_has);
   };
-  models::EffectSwitches e;
+  geometry::EffectSwitches e;
   e.motion = pick(c.effects.motion, f.effects.motion);
   e.defocus = pick(c.effects.defocus, f.effects.defocus);
   e.force_general =
@@ -14,9 +14,9 @@ models::EffectSwitches effect_switches(const config::RunConfig& c, const traces:
   return e;
 }
 
-models::PatternSettings pattern_settings(const config::RunConfig& c, const traces::Frame& f,
+raster::PatternSettings pattern_settings(const config::RunConfig& c, const traces::Frame& f,
                                          std::uint32_t spp) {
-  models::PatternSettings p;
+  raster::PatternSettings p;
   p.kind = c.sampling.pattern;
   p.seed = c.seed;
   p.spp = spp;
@@ -30,16 +30,16 @@ models::PatternSettings pattern_settings(const config::RunConfig& c, const trace
   return p;
 }
 
-PixelFilterSpec filter_spec(const config::RunConfig& c) {
-  PixelFilterSpec spec;
+resolve::PixelFilterSpec filter_spec(const config::RunConfig& c) {
+  resolve::PixelFilterSpec spec;
   spec.name = c.resolve.filter;
   spec.radius = static_cast<float>(c.resolve.radius);
   return spec;
 }
 
-models::GridFrameSettings grid_frame_settings(const config::RunConfig& c, const traces::Frame& f,
-                                              models::Viewport viewport, bool defocus) {
-  models::GridFrameSettings s;
+shading::GridFrameSettings grid_frame_settings(const config::RunConfig& c, const traces::Frame& f,
+                                               geometry::Viewport viewport, bool defocus) {
+  shading::GridFrameSettings s;
   s.ds_spacing = static_cast<float>(c.shading.ds_spacing);
   s.viewport = viewport;
   s.camera = f.camera;

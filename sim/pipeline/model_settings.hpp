@@ -14,17 +14,17 @@
 namespace blursim::pipeline {
 
 // Which effects the frame simulates (MODEL.md §10): `auto` follows what the frame carries.
-models::EffectSwitches effect_switches(const config::RunConfig& c, const traces::Frame& f);
+geometry::EffectSwitches effect_switches(const config::RunConfig& c, const traces::Frame& f);
 
 // The sample pattern of `spp` samples per pixel. sampling.shutter_shape / aperture_shape
 // `scene` take the trace's shape and taper; a named shape uses sampling.*_taper.
-models::PatternSettings pattern_settings(const config::RunConfig& c, const traces::Frame& f,
+raster::PatternSettings pattern_settings(const config::RunConfig& c, const traces::Frame& f,
                                          std::uint32_t spp);
 
-PixelFilterSpec filter_spec(const config::RunConfig& c);
+resolve::PixelFilterSpec filter_spec(const config::RunConfig& c);
 
 // What the frame's shading grid is built from (shading_grid_registry.hpp).
-models::GridFrameSettings grid_frame_settings(const config::RunConfig& c, const traces::Frame& f,
-                                              models::Viewport viewport, bool defocus);
+shading::GridFrameSettings grid_frame_settings(const config::RunConfig& c, const traces::Frame& f,
+                                               geometry::Viewport viewport, bool defocus);
 
 }  // namespace blursim::pipeline

@@ -42,7 +42,7 @@ void RasterStats::finish() {
 }
 
 RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& frame,
-                       const models::EffectSwitches& effects, SampleBuffers& buffers,
+                       const geometry::EffectSwitches& effects, SampleBuffers& buffers,
                        RasterStats& stats, ShadingMapper& mapper, WorkObserver* observer)
     : c_(config),
       f_(frame),
@@ -52,8 +52,8 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
       observer_(observer),
       viewport_{static_cast<float>(buffers.width), static_cast<float>(buffers.height)},
       effects_(effects),
-      lens_(models::make_lens_shear(frame.camera.proj_x, frame.camera.proj_y,
-                                    frame.camera.lens_radius, frame.camera.focus_distance)),
+      lens_(geometry::make_lens_shear(frame.camera.proj_x, frame.camera.proj_y,
+                                      frame.camera.lens_radius, frame.camera.focus_distance)),
       t_ref_(static_cast<float>(config.shading.t_ref)),
       order_(config.raster.traversal) {
   const auto tile = static_cast<std::size_t>(config.raster.tile_size);
@@ -70,9 +70,9 @@ void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
   const auto& b = vs[ix[first + 1]];
   const auto& c = vs[ix[first + 2]];
   st_.triangles.add(1);
-  const models::Triangle5D tri =
-      models::make_triangle(a.clip_open, b.clip_open, c.clip_open, a.clip_close, b.clip_close,
-                            c.clip_close, lens_, effects_, t_ref_);
+  const geometry::Triangle5D tri =
+      geometry::make_triangle(a.clip_open, b.clip_open, c.clip_open, a.clip_close, b.clip_close,
+                              c.clip_close, lens_, effects_, t_ref_);
   const float near = f_.camera.near;
   bool all_behind = true;
   for (int i = 0; i < 3; ++i)
@@ -90,19 +90,19 @@ void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
     if (observer_) observer_->triangle(work);
     return;
   }
-  const models::TriangleBounds bounds(tri, near, viewport_);
+  const raster::TriangleBounds bounds(tri, near, viewport_);
   if (bounds.pixels().empty()) {
     st_.culled_offscreen.add(1);
     if (observer_) observer_->triangle(work);
     return;
   }
-  const models::CoverageTester tester(tri, near, c_.raster.backface_cull);
+  const raster::CoverageTester tester(tri, near, c_.raster.backface_cull);
   const std::uint64_t setup_ops = mapper_.begin_triangle(di, ti, tri, near);
-  models::tiles_in_order(bounds.pixels(), static_cast<int>(c_.raster.tile_size), order_, tiles_);
-  stats::Counter& path_tests = tri.path() == models::TestPath::static2d    ? st_.tests_2d
-                               : tri.path() == models::TestPath::time_only ? st_.tests_time
-                               : tri.path() == models::TestPath::lens_only ? st_.tests_lens
-                                                                           : st_.tests_5d;
+  raster::tiles_in_order(bounds.pixels(), static_cast<int>(c_.raster.tile_size), order_, tiles_);
+  stats::Counter& path_tests = tri.path() == geometry::TestPath::static2d    ? st_.tests_2d
+                               : tri.path() == geometry::TestPath::time_only ? st_.tests_time
+                               : tri.path() == geometry::TestPath::lens_only ? st_.tests_lens
+                                                                             : st_.tests_5d;
   if (observer_) {
     work.culled = false;
     work.aas_setup_ops = setup_ops;
@@ -132,9 +132,9 @@ void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
     }
     // Bit u + kLensBins·v: both lens bins of a sample may be covered, one shift per sample.
     std::uint64_t uvmask = 0;
-    for (int v = 0; v < models::kLensBins; ++v)
+    for (int v = 0; v < raster::kLensBins; ++v)
       if ((vmask >> v) & 1u)
-        uvmask |= std::uint64_t{umask & ((1u << models::kLensBins) - 1)} << (models::kLensBins * v);
+        uvmask |= std::uint64_t{umask & ((1u << raster::kLensBins) - 1)} << (raster::kLensBins * v);
     // Counted here and added once per tile: the registry's counters are memory the compiler
     // must update on every sample, as the stores to the sample buffers may alias them.
     std::uint32_t backfacing = 0, depth_failed = 0;
@@ -161,10 +161,10 @@ void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
       }
       ++tile_work.depth_passed;
       buf_.depth[si] = depth;
-      models::SampleHit hit;
+      raster::SampleHit hit;
       hit.b = {batch_.b0[j], batch_.b1[j], batch_.b2[j]};
       hit.depth = depth;
-      const models::Sample5D& smp = buf_.samples[si];
+      const raster::Sample5D& smp = buf_.samples[si];
       buf_.colour[si] = mapper_.shade(
           hit, entry.px, entry.py,
           {static_cast<float>(entry.px) + smp.sx, static_cast<float>(entry.py) + smp.sy}, pixel,
@@ -186,10 +186,10 @@ void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
 // Puts the tile's samples that pass the skip test into batch_, in the order of the walk (pixels
 // row by row, samples in order), and returns how many. Out of line so that its few values stay
 // in registers (inlined, the masks were reloaded from the stack per sample).
-[[gnu::noinline]] std::uint32_t RasterLoop::gather_tile(const models::Tile& tile,
+[[gnu::noinline]] std::uint32_t RasterLoop::gather_tile(const raster::Tile& tile,
                                                         std::uint32_t tmask, std::uint64_t uvmask) {
   const SampleBins* const bins = buf_.bins.data();
-  const models::Sample5D* const samples = buf_.samples.data();
+  const raster::Sample5D* const samples = buf_.samples.data();
   BatchEntry* const entries = batch_entries_.data();
   float* const xs = batch_.x.data();
   float* const ys = batch_.y.data();
@@ -211,7 +211,7 @@ void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
       const float fx = static_cast<float>(px), fy = static_cast<float>(py);
       for (; active; active &= active - 1) {
         const std::size_t si = first + static_cast<std::size_t>(std::countr_zero(active));
-        const models::Sample5D& smp = samples[si];
+        const raster::Sample5D& smp = samples[si];
         entries[m] = {si, pixel, static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py)};
         xs[m] = fx + smp.sx;
         ys[m] = fy + smp.sy;
@@ -223,8 +223,8 @@ void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
     }
   const float width_f = viewport_.width, height_f = viewport_.height;
   for (std::size_t j = 0; j < m; ++j) {
-    xs[j] = models::px_to_ndc_x(xs[j], width_f);
-    ys[j] = models::px_to_ndc_y(ys[j], height_f);
+    xs[j] = geometry::px_to_ndc_x(xs[j], width_f);
+    ys[j] = geometry::px_to_ndc_y(ys[j], height_f);
   }
   batch_.size = m;
   return static_cast<std::uint32_t>(m);

@@ -47,14 +47,14 @@ struct RasterStats {
 class RasterLoop {
  public:
   RasterLoop(const config::RunConfig& config, const traces::Frame& frame,
-             const models::EffectSwitches& effects, SampleBuffers& buffers, RasterStats& stats,
+             const geometry::EffectSwitches& effects, SampleBuffers& buffers, RasterStats& stats,
              ShadingMapper& mapper, WorkObserver* observer);
 
   // Rasterizes triangle `ti` of draw `di`, shading its visible samples through the mapper.
   void triangle(std::uint32_t di, std::uint32_t ti);
 
  private:
-  std::uint32_t gather_tile(const models::Tile& tile, std::uint32_t tmask, std::uint64_t uvmask);
+  std::uint32_t gather_tile(const raster::Tile& tile, std::uint32_t tmask, std::uint64_t uvmask);
 
   const config::RunConfig& c_;
   const traces::Frame& f_;
@@ -62,19 +62,19 @@ class RasterLoop {
   RasterStats& st_;
   ShadingMapper& mapper_;
   WorkObserver* observer_;
-  models::Viewport viewport_;
-  models::EffectSwitches effects_;
-  models::LensShear lens_;
+  geometry::Viewport viewport_;
+  geometry::EffectSwitches effects_;
+  geometry::LensShear lens_;
   float t_ref_;
-  models::TileOrder order_;
-  models::SampleBatch batch_;  // a tile's samples to test
+  raster::TileOrder order_;
+  raster::SampleBatch batch_;  // a tile's samples to test
   struct BatchEntry {
     std::size_t sample;  // index in the sample buffers
     std::size_t pixel;
     std::uint32_t px, py;
   };
   std::vector<BatchEntry> batch_entries_;  // where batch_'s samples are
-  std::vector<models::Tile> tiles_;
+  std::vector<raster::Tile> tiles_;
 };
 
 }  // namespace blursim::pipeline

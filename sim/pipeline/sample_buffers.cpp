@@ -19,24 +19,24 @@ FrameStats::FrameStats(stats::Registry& r)
                     "frames in which defocus blur is simulated (the lens is sampled)")) {}
 
 SampleBuffers::SampleBuffers(std::uint32_t w, std::uint32_t h, std::uint32_t n_spp,
-                             const models::PatternSettings& pattern_settings,
-                             const models::EffectSwitches& effects, const glm::vec4& background,
+                             const raster::PatternSettings& pattern_settings,
+                             const geometry::EffectSwitches& effects, const glm::vec4& background,
                              FrameStats& stats)
     : width(w), height(h), spp(n_spp) {
   const std::size_t n = std::size_t{w} * h * n_spp;
   samples.resize(n);
-  const models::SamplePattern pattern(pattern_settings);
-  const models::SampleDims dims{effects.motion, effects.defocus};
+  const raster::SamplePattern pattern(pattern_settings);
+  const raster::SampleDims dims{effects.motion, effects.defocus};
   for (std::uint32_t y = 0; y < h; ++y)
     for (std::uint32_t x = 0; x < w; ++x)
       pattern.pixel_samples(x, y, dims,
-                            std::span<models::Sample5D>(&samples[index(x, y) * n_spp], n_spp));
+                            std::span<raster::Sample5D>(&samples[index(x, y) * n_spp], n_spp));
   bins.resize(n);
   for (std::size_t i = 0; i < n; ++i)
-    bins[i] = {static_cast<std::uint8_t>(models::TriangleBounds::time_bin(samples[i].t)),
-               static_cast<std::uint8_t>(models::TriangleBounds::lens_bin(samples[i].u) +
-                                         models::kLensBins *
-                                             models::TriangleBounds::lens_bin(samples[i].v))};
+    bins[i] = {static_cast<std::uint8_t>(raster::TriangleBounds::time_bin(samples[i].t)),
+               static_cast<std::uint8_t>(raster::TriangleBounds::lens_bin(samples[i].u) +
+                                         raster::kLensBins *
+                                             raster::TriangleBounds::lens_bin(samples[i].v))};
   depth.assign(n, std::numeric_limits<float>::infinity());
   colour.assign(n, background);
   heat.assign(std::size_t{w} * h, 0.0f);

@@ -34,7 +34,7 @@ struct SampleBuffers {
   // Draws the pattern of every pixel (only the dimensions `effects` simulates) and counts the
   // frame in `stats`.
   SampleBuffers(std::uint32_t width, std::uint32_t height, std::uint32_t spp,
-                const models::PatternSettings& pattern, const models::EffectSwitches& effects,
+                const raster::PatternSettings& pattern, const geometry::EffectSwitches& effects,
                 const glm::vec4& background, FrameStats& stats);
 
   std::size_t index(std::uint32_t px, std::uint32_t py) const {
@@ -42,7 +42,7 @@ struct SampleBuffers {
   }
 
   std::uint32_t width, height, spp;
-  std::vector<models::Sample5D> samples;  // pixel-major: (y·W + x)·spp + s
+  std::vector<raster::Sample5D> samples;  // pixel-major: (y·W + x)·spp + s
   // The skip test of every triangle and tile reads only the bins, so they are found once and
   // kept apart from the samples: a skipped sample then costs two bytes of memory traffic.
   std::vector<SampleBins> bins;

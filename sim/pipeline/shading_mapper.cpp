@@ -82,20 +82,22 @@ void ShadingStats::finish(std::uint64_t pixels) {
 // so a quad not found here is shaded again without being counted.
 struct ShadingMapper::ColourMemo {
   ColourMemo() : slots(1u << 16) {}
-  const std::array<glm::vec4, 4>* find(const QuadKey& k) const {
+  const std::array<glm::vec4, 4>* find(const cache::QuadKey& k) const {
     const Slot& s = slots[index(k)];
     return s.used && s.key == k ? &s.lanes : nullptr;
   }
-  void put(const QuadKey& k, const std::array<glm::vec4, 4>& lanes) {
+  void put(const cache::QuadKey& k, const std::array<glm::vec4, 4>& lanes) {
     slots[index(k)] = {k, lanes, true};
   }
 
   struct Slot {
-    QuadKey key;
+    cache::QuadKey key;
     std::array<glm::vec4, 4> lanes;
     bool used = false;
   };
-  std::size_t index(const QuadKey& k) const { return quad_key_hash(k) & (slots.size() - 1); }
+  std::size_t index(const cache::QuadKey& k) const {
+    return cache::quad_key_hash(k) & (slots.size() - 1);
+  }
   std::vector<Slot> slots;
 };
 
@@ -144,18 +146,18 @@ struct ShadingMapper::QuadSet {
 
 namespace {
 
-const char* outcome_name(Outcome o) {
+const char* outcome_name(cache::Outcome o) {
   switch (o) {
-    case Outcome::hit:
+    case cache::Outcome::hit:
       return "hit";
-    case Outcome::miss:
+    case cache::Outcome::miss:
       return "miss";
   }
   return "?";
 }
 
-SortLastConfig cache_config(const config::RunConfig& c) {
-  SortLastConfig s;
+cache::SortLastConfig cache_config(const config::RunConfig& c) {
+  cache::SortLastConfig s;
   s.units = static_cast<std::uint32_t>(c.cache.raster_units);
   s.tile_px = static_cast<std::uint32_t>(c.cache.unit_tile_px);
   s.cache.capacity = static_cast<std::uint32_t>(c.cache.capacity_quads);
@@ -165,10 +167,10 @@ SortLastConfig cache_config(const config::RunConfig& c) {
   return s;
 }
 
-std::unique_ptr<models::GridBuilder> make_grids(const config::RunConfig& c, const traces::Frame& f,
-                                                models::Viewport vp, bool defocus) {
-  if (c.shading.mode == models::kSupersampleMode) return nullptr;
-  const auto* entry = models::ShadingGridRegistry::find(c.shading.mode);
+std::unique_ptr<shading::GridBuilder> make_grids(const config::RunConfig& c, const traces::Frame& f,
+                                                 geometry::Viewport vp, bool defocus) {
+  if (c.shading.mode == shading::kSupersampleMode) return nullptr;
+  const auto* entry = shading::ShadingGridRegistry::find(c.shading.mode);
   if (!entry)
     throw UsageError("shading.mode: no shading grid is registered as `" + c.shading.mode + "`");
   return entry->factory(grid_frame_settings(c, f, vp, defocus));
@@ -177,7 +179,7 @@ std::unique_ptr<models::GridBuilder> make_grids(const config::RunConfig& c, cons
 }  // namespace
 
 ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Frame& frame,
-                             models::Viewport viewport, bool defocus, ShadingStats& stats,
+                             geometry::Viewport viewport, bool defocus, ShadingStats& stats,
                              std::ostream* cache_trace, WorkObserver* observer)
     : f_(frame),
       st_(stats),
@@ -195,7 +197,7 @@ ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Fram
 ShadingMapper::~ShadingMapper() = default;
 
 std::uint64_t ShadingMapper::begin_triangle(std::uint32_t di, std::uint32_t ti,
-                                            const models::Triangle5D& tri, float near) {
+                                            const geometry::Triangle5D& tri, float near) {
   draw_ = &f_.draws[di];
   draw_index_ = di;
   triangle_ = ti;
@@ -206,7 +208,7 @@ std::uint64_t ShadingMapper::begin_triangle(std::uint32_t di, std::uint32_t ti,
   ref_.emplace(tri, t_ref_, near, viewport_);
   if (!ref_->valid() && tri.moves) {
     for (float t : {0.0f, 1.0f}) {
-      models::ReferenceTriangle alt(tri, t, near, viewport_);
+      shading::ReferenceTriangle alt(tri, t, near, viewport_);
       if (alt.valid()) {
         st_.ref_time_moved.add(1);
         ref_.emplace(alt);
@@ -217,7 +219,7 @@ std::uint64_t ShadingMapper::begin_triangle(std::uint32_t di, std::uint32_t ti,
   if (!ref_->valid()) ref_.reset();
   std::uint64_t ops = 0;
   if (grids_) {
-    models::GridSetupReport report;
+    shading::GridSetupReport report;
     grid_ = &grids_->grid_for(tri, ref_ ? &*ref_ : nullptr, report);
     if (report.ran) {
       ops = report.ops;
@@ -245,14 +247,14 @@ void ShadingMapper::end_triangle() {
 
 void ShadingMapper::end_frame() {
   // The cache counters are the caches' own; copy them once per frame.
-  const MemoCacheCounters cc = caches_.total_counters();
+  const cache::MemoCacheCounters cc = caches_.total_counters();
   st_.cache_hits.add(cc.hits);
   st_.cache_misses.add(cc.misses);
   st_.cache_evictions.add(cc.evictions);
 }
 
-QuadLane ShadingMapper::lane_at(const std::array<float, 3>& b) const {
-  QuadLane lane;
+shaders::QuadLane ShadingMapper::lane_at(const std::array<float, 3>& b) const {
+  shaders::QuadLane lane;
   lane.normal = glm::vec3(0.0f);
   lane.uv = glm::vec2(0.0f);
   lane.vertex_color = glm::vec4(0.0f);
@@ -266,7 +268,7 @@ QuadLane ShadingMapper::lane_at(const std::array<float, 3>& b) const {
   return lane;
 }
 
-glm::vec4 ShadingMapper::shade(const models::SampleHit& hit, std::uint32_t px, std::uint32_t py,
+glm::vec4 ShadingMapper::shade(const raster::SampleHit& hit, std::uint32_t px, std::uint32_t py,
                                glm::vec2 own_position, std::size_t pixel,
                                std::vector<float>& heat) {
   if (!ref_ && !counted_fallback_) {
@@ -277,11 +279,12 @@ glm::vec4 ShadingMapper::shade(const models::SampleHit& hit, std::uint32_t px, s
 }
 
 // Supersampled shading (the reference): the sample's own surface point, 1-px derivatives.
-glm::vec4 ShadingMapper::shade_sample(const models::SampleHit& hit) {
+glm::vec4 ShadingMapper::shade_sample(const raster::SampleHit& hit) {
   st_.invocations.add(1);
   if (observer_)
-    observer_->lookup(LookupWork{0, QuadKey{}, Outcome::miss, ctx_.material->alu_ops_per_quad, 1});
-  std::array<QuadLane, 4> lanes;
+    observer_->lookup(
+        LookupWork{0, cache::QuadKey{}, cache::Outcome::miss, ctx_.material->alu_ops_per_quad, 1});
+  std::array<shaders::QuadLane, 4> lanes;
   lanes[0] = lane_at(hit.b);
   lanes[1] = lanes[2] = lanes[3] = lanes[0];
   if (ref_) {
@@ -290,28 +293,28 @@ glm::vec4 ShadingMapper::shade_sample(const models::SampleHit& hit) {
     lanes[1] = lane_at(ref_->barycentrics_at(x0 + glm::vec2(1, 0), inside));
     lanes[2] = lane_at(ref_->barycentrics_at(x0 + glm::vec2(0, 1), inside));
   }
-  ShadeInput in;
+  shaders::ShadeInput in;
   in.normal = lanes[0].normal;
   in.uv = lanes[0].uv;
   in.vertex_color = lanes[0].vertex_color;
-  const QuadDerivatives d = quad_derivatives(lanes);
+  const shaders::QuadDerivatives d = shaders::quad_derivatives(lanes);
   in.duv_dx = d.duv_dx;
   in.duv_dy = d.duv_dy;
-  return ::blursim::shade(in, ctx_);
+  return shaders::shade(in, ctx_);
 }
 
 // Decoupled sampling: the sample's shading-space point picks a cell of the primitive's grid;
 // its quad is looked up in the memoization cache and shaded on a miss.
-glm::vec4 ShadingMapper::shade_through_cache(const models::SampleHit& hit, std::uint32_t px,
+glm::vec4 ShadingMapper::shade_through_cache(const raster::SampleHit& hit, std::uint32_t px,
                                              std::uint32_t py, glm::vec2 own_position,
                                              std::size_t pixel, std::vector<float>& heat) {
   const glm::vec2 x0 = ref_ ? ref_->shading_position(hit.b) : own_position;
-  const models::Cell cell = grid_->cell_of(x0);
-  const QuadKey key = models::quad_key(draw_index_, triangle_, cell);
+  const shading::Cell cell = grid_->cell_of(x0);
+  const cache::QuadKey key = shading::quad_key(draw_index_, triangle_, cell);
   triangle_quads_->insert(key.qx, key.qy);
   // unit_of divides: once per lookup, not once per use.
   const std::uint32_t unit = caches_.unit_of(px, py);
-  const Outcome outcome = caches_.unit_cache(unit).lookup(key);
+  const cache::Outcome outcome = caches_.unit_cache(unit).lookup(key);
   if (cache_trace_) {
     *cache_trace_ << key.draw << ',' << key.triangle << ',' << key.qx << ',' << key.qy << ','
                   << unit << ',' << caches_.unit_cache(unit).set_of(key) << ','
@@ -320,26 +323,26 @@ glm::vec4 ShadingMapper::shade_through_cache(const models::SampleHit& hit, std::
   if (observer_)
     observer_->lookup(LookupWork{unit, key, outcome, ctx_.material->alu_ops_per_quad, 4});
   const std::array<glm::vec4, 4>* lanes = memo_->find(key);
-  if (outcome == Outcome::miss) {
+  if (outcome == cache::Outcome::miss) {
     st_.quads_shaded.add(1);
     st_.invocations.add(4);
     heat[pixel] += 4.0f;
   }
-  if (outcome == Outcome::miss || !lanes) {
-    memo_->put(key, shade_quad_of(hit, key, outcome == Outcome::miss));
+  if (outcome == cache::Outcome::miss || !lanes) {
+    memo_->put(key, shade_quad_of(hit, key, outcome == cache::Outcome::miss));
     lanes = memo_->find(key);
   }
-  return (*lanes)[static_cast<std::size_t>(models::lane_of(cell))];
+  return (*lanes)[static_cast<std::size_t>(shading::lane_of(cell))];
 }
 
-std::array<glm::vec4, 4> ShadingMapper::shade_quad_of(const models::SampleHit& hit,
-                                                      const QuadKey& key, bool count) {
-  std::array<QuadLane, 4> lanes;
+std::array<glm::vec4, 4> ShadingMapper::shade_quad_of(const raster::SampleHit& hit,
+                                                      const cache::QuadKey& key, bool count) {
+  std::array<shaders::QuadLane, 4> lanes;
   for (int l = 0; l < 4; ++l) {
     if (ref_) {
       bool inside = false;
       const auto b =
-          ref_->barycentrics_at(grid_->cell_center(models::lane_cell(key.qx, key.qy, l)), inside);
+          ref_->barycentrics_at(grid_->cell_center(shading::lane_cell(key.qx, key.qy, l)), inside);
       lanes[static_cast<std::size_t>(l)] = lane_at(b);
       if (count && !inside) st_.helper_lanes.add(1);
     } else {
@@ -347,7 +350,7 @@ std::array<glm::vec4, 4> ShadingMapper::shade_quad_of(const models::SampleHit& h
       lanes[static_cast<std::size_t>(l)] = lane_at(hit.b);
     }
   }
-  return shade_quad(lanes, ctx_);
+  return shaders::shade_quad(lanes, ctx_);
 }
 
 }  // namespace blursim::pipeline

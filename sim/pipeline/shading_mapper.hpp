@@ -63,7 +63,7 @@ class ShadingMapper {
  public:
   // Throws UsageError when shading.mode names no registered grid.
   ShadingMapper(const config::RunConfig& config, const traces::Frame& frame,
-                models::Viewport viewport, bool defocus, ShadingStats& stats,
+                geometry::Viewport viewport, bool defocus, ShadingStats& stats,
                 std::ostream* cache_trace, WorkObserver* observer);
   ~ShadingMapper();
 
@@ -76,10 +76,10 @@ class ShadingMapper {
   // A triangle that will be rasterized: finds its shading space and grid. Returns the counted
   // operations of its grid setup (0 for grids without one).
   std::uint64_t begin_triangle(std::uint32_t draw, std::uint32_t triangle,
-                               const models::Triangle5D& tri, float near);
+                               const geometry::Triangle5D& tri, float near);
   // The colour of a sample of the current triangle that passed the depth test. `pixel` indexes
   // `heat`; `own_position` is the sample's screen position (for a triangle with no shading space).
-  glm::vec4 shade(const models::SampleHit& hit, std::uint32_t px, std::uint32_t py,
+  glm::vec4 shade(const raster::SampleHit& hit, std::uint32_t px, std::uint32_t py,
                   glm::vec2 own_position, std::size_t pixel, std::vector<float>& heat);
   // Samples that passed the depth test in a tile (shading.lookups), counted once per tile.
   void count_lookups(std::uint32_t n) { st_.lookups.add(n); }
@@ -93,32 +93,32 @@ class ShadingMapper {
   struct ColourMemo;
 
   // The lanes' attributes at barycentrics b of the current triangle.
-  QuadLane lane_at(const std::array<float, 3>& b) const;
-  glm::vec4 shade_sample(const models::SampleHit& hit);
-  glm::vec4 shade_through_cache(const models::SampleHit& hit, std::uint32_t px, std::uint32_t py,
+  shaders::QuadLane lane_at(const std::array<float, 3>& b) const;
+  glm::vec4 shade_sample(const raster::SampleHit& hit);
+  glm::vec4 shade_through_cache(const raster::SampleHit& hit, std::uint32_t px, std::uint32_t py,
                                 glm::vec2 own_position, std::size_t pixel,
                                 std::vector<float>& heat);
-  std::array<glm::vec4, 4> shade_quad_of(const models::SampleHit& hit, const QuadKey& key,
+  std::array<glm::vec4, 4> shade_quad_of(const raster::SampleHit& hit, const cache::QuadKey& key,
                                          bool count);
 
   const traces::Frame& f_;
   ShadingStats& st_;
   std::ostream* cache_trace_;
   WorkObserver* observer_;
-  models::Viewport viewport_;
+  geometry::Viewport viewport_;
   float t_ref_;
-  std::unique_ptr<models::GridBuilder> grids_;  // null in supersample mode
-  SortLastCaches caches_;
+  std::unique_ptr<shading::GridBuilder> grids_;  // null in supersample mode
+  cache::SortLastCaches caches_;
   std::unique_ptr<ColourMemo> memo_;
   std::unique_ptr<QuadSet> triangle_quads_;  // this triangle's requests
-  std::vector<MipTexture> textures_;
+  std::vector<shaders::MipTexture> textures_;
 
   // The current triangle.
   const traces::Draw* draw_ = nullptr;
   std::uint32_t draw_index_ = 0, triangle_ = 0;
-  ShadeContext ctx_;
-  std::optional<models::ReferenceTriangle> ref_;  // its shading space, if it has one
-  const models::ShadingGrid* grid_ = nullptr;
+  shaders::ShadeContext ctx_;
+  std::optional<shading::ReferenceTriangle> ref_;  // its shading space, if it has one
+  const shading::ShadingGrid* grid_ = nullptr;
   bool counted_fallback_ = false;
 };
 

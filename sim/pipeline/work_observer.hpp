@@ -37,8 +37,8 @@ struct TileWork {
 // supersample mode every lookup is a miss of one lane, with no key.
 struct LookupWork {
   std::uint32_t unit = 0;
-  QuadKey key{};
-  Outcome outcome = Outcome::miss;
+  cache::QuadKey key{};
+  cache::Outcome outcome = cache::Outcome::miss;
   std::uint32_t alu_ops_per_quad = 0;
   std::uint32_t lanes = 4;  // lanes a miss shades: 4 (a quad), 1 in supersample mode (a sample)
 };

@@ -26,10 +26,10 @@
 
 namespace {
 
-using blursim::models::CoverageTester;
-using blursim::models::EffectSwitches;
-using blursim::models::SampleHit;
-using blursim::models::TestPath;
+using blursim::geometry::EffectSwitches;
+using blursim::geometry::TestPath;
+using blursim::raster::CoverageTester;
+using blursim::raster::SampleHit;
 
 constexpr int kTriangles = 256;
 constexpr int kSamplesPerTriangle = 16;
@@ -54,10 +54,10 @@ Work make_work(int path, std::uint64_t seed) {
       b[i] = a[i] + glm::vec4(0.3f * (U(rng) - 0.5f), 0.3f * (U(rng) - 0.5f), 0.0f,
                               0.2f * (U(rng) - 0.5f));
     }
-    const auto lens = blursim::models::make_lens_shear(1.5f, 1.5f, 0.1f, 2.0f);
+    const auto lens = blursim::geometry::make_lens_shear(1.5f, 1.5f, 0.1f, 2.0f);
     const EffectSwitches fx{(p & 1) != 0, (p & 2) != 0, true};
     w.testers.emplace_back(
-        blursim::models::make_triangle(a[0], a[1], a[2], b[0], b[1], b[2], lens, fx, 0.5f), 0.05f,
+        blursim::geometry::make_triangle(a[0], a[1], a[2], b[0], b[1], b[2], lens, fx, 0.5f), 0.05f,
         false);
   }
   // Each triangle gets its own samples, uniform over the box its vertices are drawn from (so
@@ -122,7 +122,7 @@ void BM_CoverageTests(benchmark::State& state) {
   for (auto _ : state) {
     const float* p = &w.samples[5 * round];
     for (const auto& t : w.testers) {
-      covered += t.test(p[0], p[1], p[2], p[3], p[4], hit) == blursim::models::TestResult::covered;
+      covered += t.test(p[0], p[1], p[2], p[3], p[4], hit) == blursim::raster::TestResult::covered;
       p += 5 * kSamplesPerTriangle;
     }
     round = round + 1 == kSamplesPerTriangle ? 0 : round + 1;
@@ -143,7 +143,7 @@ void BM_CoverageTests(benchmark::State& state) {
   state.counters["covered_fraction"] =
       static_cast<double>(covered) /
       (static_cast<double>(state.iterations()) * static_cast<double>(w.testers.size()));
-  state.SetLabel(path < 0 ? "mix" : blursim::models::test_path_name(static_cast<TestPath>(path)));
+  state.SetLabel(path < 0 ? "mix" : blursim::geometry::test_path_name(static_cast<TestPath>(path)));
 }
 
 BENCHMARK(BM_CoverageTests)->ArgName("path")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(-1);

@@ -22,10 +22,10 @@
 
 namespace {
 
-using blursim::MemoCache;
-using blursim::MemoCacheConfig;
-using blursim::Outcome;
-using blursim::QuadKey;
+using blursim::cache::MemoCache;
+using blursim::cache::MemoCacheConfig;
+using blursim::cache::Outcome;
+using blursim::cache::QuadKey;
 
 // Generated as it is consumed, so the stream is long enough to cycle a 2^20-quad cache; the
 // generator's cost is the same at every capacity.
@@ -105,7 +105,7 @@ void lookups(benchmark::State& state, std::string name, MemoCacheConfig config) 
 }
 
 void register_all() {
-  for (const std::string& policy : blursim::ReplacementPolicyRegistry::names()) {
+  for (const std::string& policy : blursim::cache::ReplacementPolicyRegistry::names()) {
     for (const std::uint32_t ways : {0u, 16u}) {
       for (const std::uint32_t capacity : {64u, 1024u, 16384u, 1u << 20}) {
         MemoCacheConfig config;

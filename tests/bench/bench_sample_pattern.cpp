@@ -15,13 +15,13 @@
 
 namespace {
 
-using blursim::models::ApertureShape;
-using blursim::models::PatternKind;
-using blursim::models::PatternSettings;
-using blursim::models::Sample5D;
-using blursim::models::SampleDims;
-using blursim::models::SamplePattern;
-using blursim::models::ShutterShape;
+using blursim::raster::PatternKind;
+using blursim::raster::PatternSettings;
+using blursim::raster::Sample5D;
+using blursim::raster::SampleDims;
+using blursim::raster::SamplePattern;
+using blursim::traces::ApertureShape;
+using blursim::traces::ShutterShape;
 
 // This thread's CPU time: other jobs on a shared host inflate wall time far more than CPU time.
 double thread_cpu_seconds() {

@@ -26,12 +26,12 @@
 
 namespace {
 
-using blursim::FilterQuality;
-using blursim::Framebuffer;
-using blursim::MipTexture;
-using blursim::PixelFilterSpec;
-using blursim::ShadeContext;
-using blursim::ShadeInput;
+using blursim::resolve::Framebuffer;
+using blursim::resolve::PixelFilterSpec;
+using blursim::shaders::FilterQuality;
+using blursim::shaders::MipTexture;
+using blursim::shaders::ShadeContext;
+using blursim::shaders::ShadeInput;
 namespace traces = blursim::traces;
 
 double thread_cpu_seconds() {
@@ -105,7 +105,7 @@ void shade_calls(benchmark::State& state, traces::ShaderKind kind, bool textured
   std::size_t i = 0;
   const double start = thread_cpu_seconds();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(blursim::shade(inputs[i], ctx));
+    benchmark::DoNotOptimize(blursim::shaders::shade(inputs[i], ctx));
     i = (i + 1) & (inputs.size() - 1);
   }
   const double elapsed = thread_cpu_seconds() - start;

@@ -44,7 +44,7 @@
 
 namespace blursim::hard {
 
-using models::AasSetupT;
+using shading::AasSetupT;
 
 inline constexpr double kRel = 1e-3;    // float vs double, rotation: relative on spacings
 inline constexpr double kDelta = 1e-4;  // relative input perturbation
@@ -98,27 +98,27 @@ inline std::string fmt(const char* f, double a, double b = 0, double c = 0, doub
 
 struct Setups {
   BuiltPrimitive built;
-  AasSetupT<float> f;
-  AasSetupT<double> d;
-  AasSetupT<float> counted;
+  shading::AasSetupT<float> f;
+  shading::AasSetupT<double> d;
+  shading::AasSetupT<float> counted;
   std::uint64_t ops = 0;
 };
 
 inline Setups run_setups(const HardCase& c) {
   Setups s;
   s.built = build(c);
-  const AasCamera cam = aas_camera(c.cam);
-  s.f = models::aas_setup<float>(s.built.prim, cam, c.params);
-  s.d = models::aas_setup<double>(s.built.prim, cam, c.params);
-  const std::uint64_t before = models::counted_float_ops();
+  const shading::AasCamera cam = aas_camera(c.cam);
+  s.f = shading::aas_setup<float>(s.built.prim, cam, c.params);
+  s.d = shading::aas_setup<double>(s.built.prim, cam, c.params);
+  const std::uint64_t before = shading::counted_float_ops();
   s.counted =
-      models::to_float(models::aas_setup<models::CountedFloat>(s.built.prim, cam, c.params));
-  s.ops = models::counted_float_ops() - before;
+      shading::to_float(shading::aas_setup<shading::CountedFloat>(s.built.prim, cam, c.params));
+  s.ops = shading::counted_float_ops() - before;
   return s;
 }
 
-inline AasSetupT<double> double_setup(const HardCase& c) {
-  return models::aas_setup<double>(build(c).prim, aas_camera(c.cam), c.params);
+inline shading::AasSetupT<double> double_setup(const HardCase& c) {
+  return shading::aas_setup<double>(build(c).prim, aas_camera(c.cam), c.params);
 }
 
 // ---- An independent evaluation of §5's per-vertex inputs, in double, from the float input ----
@@ -137,8 +137,8 @@ struct Oracle {
 
 inline Oracle oracle(const HardCase& c) {
   const BuiltPrimitive b = build(c);
-  const AasPrimitive& p = b.prim;
-  const AasCamera cam = aas_camera(c.cam);
+  const shading::AasPrimitive& p = b.prim;
+  const shading::AasCamera cam = aas_camera(c.cam);
   const double near = cam.near, hw = 0.5f * cam.width, hh = 0.5f * cam.height;
   Oracle o;
   if (p.moves) {
@@ -157,8 +157,8 @@ inline Oracle oracle(const HardCase& c) {
       o.max_mu = std::max(o.max_mu, std::hypot(o.mu[i].x, o.mu[i].y));
     }
     if (o.motion == Oracle::Motion::usable) {
-      const auto h = models::hull_nearest_to_origin<double>({o.mu[0].x, o.mu[1].x, o.mu[2].x},
-                                                            {o.mu[0].y, o.mu[1].y, o.mu[2].y});
+      const auto h = shading::hull_nearest_to_origin<double>({o.mu[0].x, o.mu[1].x, o.mu[2].x},
+                                                             {o.mu[0].y, o.mu[1].y, o.mu[2].y});
       o.s_min = h.distance;
       if (o.s_min > 0.0)
         for (const auto& m : o.mu)
@@ -212,7 +212,7 @@ inline bool within(double v, double lo, double hi, double rel = kRel) {
 
 struct SpacingRange {
   double par_lo = HUGE_VAL, par_hi = -HUGE_VAL, perp_lo = HUGE_VAL, perp_hi = -HUGE_VAL;
-  void add(const AasSetupT<double>& s) {
+  void add(const shading::AasSetupT<double>& s) {
     par_lo = std::min(par_lo, s.d_par);
     par_hi = std::max(par_hi, s.d_par);
     perp_lo = std::min(perp_lo, s.d_perp);
@@ -245,13 +245,14 @@ inline double double_noise(const Oracle& o) {
 // (2^-24 relative), from the moduli of check_continuity_pair: the motions move by up to
 // ε = 2^-22·max_pos px, each φₑ by k·2^-23/w. Used where a transform (rotation, scaled motion)
 // rounds the input anew: differences within it are rounding, not the formulas.
-inline double rounding_bound(const HardCase& c, const AasSetupT<double>& s, const Oracle& o) {
+inline double rounding_bound(const HardCase& c, const shading::AasSetupT<double>& s,
+                             const Oracle& o) {
   const double f_s = c.params.f_shutter, f_a = c.params.f_aperture, w_r = c.params.pixel_bound;
   double dln_rho = 0.0;
   if (o.phi_defined) {
     const double near = aas_camera(c.cam).near;
     double eps_phi = 0.0;
-    const AasPrimitive p = build(c).prim;
+    const shading::AasPrimitive p = build(c).prim;
     for (std::size_t i = 0; i < 3; ++i)
       for (float w : {p.open[i].w, p.close[i].w})
         eps_phi = std::max(eps_phi, std::ldexp(c.cam.coc_scale / std::max(double(w), near), -22));
@@ -276,7 +277,7 @@ inline double rounding_bound(const HardCase& c, const AasSetupT<double>& s, cons
 }
 
 template <class T>
-bool all_fields_not_nan(const AasSetupT<T>& s) {
+bool all_fields_not_nan(const shading::AasSetupT<T>& s) {
   for (double v : {double(s.e_par_x), double(s.e_par_y), double(s.d_par), double(s.d_perp),
                    double(s.origin_par), double(s.origin_perp), double(s.s_min),
                    double(s.cos_delta), double(s.phi_min), double(s.rho), double(s.omega_par)})
@@ -287,8 +288,8 @@ bool all_fields_not_nan(const AasSetupT<T>& s) {
 // ---- sanity ----
 
 template <class T>
-void check_one_scalar(const char* name, const AasSetupT<T>& s, const AasSetupT<double>& ref,
-                      const HardCase& c, Findings& F) {
+void check_one_scalar(const char* name, const shading::AasSetupT<T>& s,
+                      const shading::AasSetupT<double>& ref, const HardCase& c, Findings& F) {
   const double d_max = c.params.max_spacing, w_r = c.params.pixel_bound;
   const std::string n = name;
   if (!all_fields_not_nan(s)) F.fail("sanity", c, n + ": a NaN in the setup");
@@ -323,7 +324,7 @@ void check_one_scalar(const char* name, const AasSetupT<T>& s, const AasSetupT<d
                    double(s.rho), double(s.omega_par), double(s.cos_delta), double(s.s_min)));
 }
 
-inline bool bitwise_equal(const AasSetupT<float>& a, const AasSetupT<float>& b) {
+inline bool bitwise_equal(const shading::AasSetupT<float>& a, const shading::AasSetupT<float>& b) {
   auto eq = [](float x, float y) {
     return std::bit_cast<std::uint32_t>(x) == std::bit_cast<std::uint32_t>(y);
   };
@@ -395,12 +396,12 @@ inline void check_float_vs_double(const HardCase& c, const Setups& s, const Orac
 // ---- grid ----
 
 inline void check_grid(const HardCase& c, const Setups& s, Findings& F) {
-  const models::AasGrid g(s.f);
+  const shading::AasGrid g(s.f);
   const auto& v = s.built.prim.reference_screen;
   // Points a pipeline can produce, up to far-off and non-finite extrapolations: no UB, no crash.
   for (glm::vec2 x : {v[0], v[1], v[2], (v[0] + v[1] + v[2]) / 3.0f, glm::vec2(FLT_MAX, -FLT_MAX),
                       glm::vec2(INFINITY, 0.0f), glm::vec2(NAN, 1.0f)}) {
-    const models::Cell cell = g.cell_of(x);
+    const shading::Cell cell = g.cell_of(x);
     const glm::vec2 centre = g.cell_center(cell);
     if (!std::isfinite(centre.x) || !std::isfinite(centre.y))
       F.fail("grid", c, fmt("cell (%g, %g) has a non-finite centre", cell.x, cell.y));
@@ -411,16 +412,16 @@ inline void check_grid(const HardCase& c, const Setups& s, Findings& F) {
   if (extent > 1e5) return;  // beyond here float positions are coarser than the test's margins
   int min_x = 1 << 30, min_y = 1 << 30;
   for (const auto& p : v) {
-    const models::Cell cell = g.cell_of(p);
+    const shading::Cell cell = g.cell_of(p);
     min_x = std::min(min_x, cell.x);
     min_y = std::min(min_y, cell.y);
-    const models::Cell back = g.cell_of(g.cell_center(cell));
+    const shading::Cell back = g.cell_of(g.cell_center(cell));
     if (back.x != cell.x || back.y != cell.y)
       F.fail("grid", c,
              fmt("cell (%g, %g) centre maps to (%g, %g)", cell.x, cell.y, back.x, back.y));
     // One spacing along e∥ from the centre is the next cell.
     const glm::vec2 e = g.e_par();
-    const models::Cell next = g.cell_of(g.cell_center(cell) + g.d_par() * e);
+    const shading::Cell next = g.cell_of(g.cell_center(cell) + g.d_par() * e);
     if (next.x != cell.x + 1 || next.y != cell.y)
       F.fail("grid", c,
              fmt("one d_par from cell (%g, %g) is (%g, %g)", cell.x, cell.y, next.x, next.y));
@@ -447,7 +448,7 @@ inline void check_grid(const HardCase& c, const Setups& s, Findings& F) {
 // Across the near-plane motion fallback §5 is discontinuous by design: such pairs are counted,
 // not checked (see the ModelSection5 tests).
 inline void check_continuity_pair(const HardCase& p, const HardCase& q, double delta, Findings& F) {
-  const AasSetupT<double> a = double_setup(p), b = double_setup(q);
+  const shading::AasSetupT<double> a = double_setup(p), b = double_setup(q);
   const Oracle op = oracle(p), oq = oracle(q);
   if (op.phi_defined != oq.phi_defined) {
     ++F.behind_near;  // every w at or behind the near plane on one side: culled, never shaded

@@ -19,12 +19,12 @@
 #include <string>
 #include <vector>
 
-#include "../cpp/pipeline/pipeline_support.hpp"
 #include "hard_checks.hpp"
 #include "models/raster/bounds.hpp"
 #include "models/raster/sample_pattern.hpp"
 #include "models/shading/filter_spectrum.hpp"
 #include "sim/pipeline/model_settings.hpp"
+#include "tests/cpp/sim/pipeline/pipeline_support.hpp"
 
 namespace blursim::hard {
 
@@ -41,8 +41,8 @@ inline const config::RunConfig& aas_config() {
 }
 
 // The f_S, f_A and d_max the pipeline's AAS grid uses for this config and frame.
-inline AasParams pipeline_params(const config::RunConfig& c, const traces::Frame& f) {
-  return models::aas_params(pipeline::grid_frame_settings(c, f, {}, false));
+inline shading::AasParams pipeline_params(const config::RunConfig& c, const traces::Frame& f) {
+  return shading::aas_params(pipeline::grid_frame_settings(c, f, {}, false));
 }
 
 // The cases of one frame share its camera; the frame's lens radius a gives the pipeline's CoC
@@ -81,12 +81,12 @@ inline traces::Frame hard_frame(const std::vector<HardCase>& cases) {
 // The primitives the pipeline sets up an AAS grid for, in its order, as its set_up_aas_grid
 // builds them (culled near / degenerate / off screen, no valid reference: none).
 inline std::vector<HardCase> primitives_set_up(const traces::Frame& f, const config::RunConfig& c,
-                                               const AasParams& params) {
+                                               const shading::AasParams& params) {
   std::vector<HardCase> out;
-  const models::Viewport vp{float(kFramePx), float(kFramePx)};
-  const models::LensShear lens = models::make_lens_shear(
+  const geometry::Viewport vp{float(kFramePx), float(kFramePx)};
+  const geometry::LensShear lens = geometry::make_lens_shear(
       f.camera.proj_x, f.camera.proj_y, f.camera.lens_radius, f.camera.focus_distance);
-  models::EffectSwitches fx;
+  geometry::EffectSwitches fx;
   fx.motion = f.effects.motion;
   fx.defocus = f.effects.defocus;
   const auto t_ref = static_cast<float>(c.shading.t_ref);
@@ -96,9 +96,9 @@ inline std::vector<HardCase> primitives_set_up(const traces::Frame& f, const con
       const auto& a = draw.vertices[draw.indices[t]];
       const auto& b = draw.vertices[draw.indices[t + 1]];
       const auto& e = draw.vertices[draw.indices[t + 2]];
-      const models::Triangle5D tri =
-          models::make_triangle(a.clip_open, b.clip_open, e.clip_open, a.clip_close, b.clip_close,
-                                e.clip_close, lens, fx, t_ref);
+      const geometry::Triangle5D tri =
+          geometry::make_triangle(a.clip_open, b.clip_open, e.clip_open, a.clip_close, b.clip_close,
+                                  e.clip_close, lens, fx, t_ref);
       bool all_behind = true;
       for (std::size_t i = 0; i < 3; ++i)
         all_behind = all_behind && !(tri.open[i].w > near) && !(tri.close[i].w > near);
@@ -106,10 +106,10 @@ inline std::vector<HardCase> primitives_set_up(const traces::Frame& f, const con
       if (tri.open[0] == tri.open[1] && tri.open[1] == tri.open[2] &&
           tri.close[0] == tri.close[1] && tri.close[1] == tri.close[2])
         continue;
-      if (models::TriangleBounds(tri, near, vp).pixels().empty()) continue;
-      bool valid = models::ReferenceTriangle(tri, t_ref, near, vp).valid();
+      if (raster::TriangleBounds(tri, near, vp).pixels().empty()) continue;
+      bool valid = shading::ReferenceTriangle(tri, t_ref, near, vp).valid();
       for (float tt : {0.0f, 1.0f})
-        valid = valid || (tri.moves && models::ReferenceTriangle(tri, tt, near, vp).valid());
+        valid = valid || (tri.moves && shading::ReferenceTriangle(tri, tt, near, vp).valid());
       if (!valid) continue;
       HardCase h;
       h.cam = HardCamera{double(kFramePx), double(kFramePx),
@@ -194,7 +194,7 @@ inline void render_and_check(const traces::Frame& f, FrameResult& r, Findings& F
   finite_image(r.run.images.sample_counts, "sample counts");
 
   // The spacing histograms: within the clamps, and exactly the grid-level setups'.
-  const AasParams params = pipeline_params(c, f);
+  const shading::AasParams params = pipeline_params(c, f);
   r.set_up = primitives_set_up(f, c, params);
   const double d_max = params.max_spacing;
   stats::Histogram par(1.0, 65.0, 128), perp(1.0, 65.0, 128);

@@ -56,8 +56,8 @@ class ExtremeRng {
     return c;
   }
 
-  AasParams params() {
-    AasParams p;
+  shading::AasParams params() {
+    shading::AasParams p;
     p.f_shutter = static_cast<float>(log_uniform(0.3, 30.0));
     p.f_aperture = static_cast<float>(log_uniform(0.3, 30.0));
     p.pixel_bound = 0.5f;

@@ -19,9 +19,9 @@
 
 namespace blursim::hard {
 
-using models::AasCamera;
-using models::AasParams;
-using models::AasPrimitive;
+using shading::AasCamera;
+using shading::AasParams;
+using shading::AasPrimitive;
 
 struct HardCamera {
   double width = 1280.0, height = 720.0;  // px
@@ -35,7 +35,7 @@ struct HardCamera {
 struct HardCase {
   std::array<glm::dvec4, 3> open{}, close{};
   HardCamera cam;
-  AasParams params;
+  shading::AasParams params;
   bool force_moves = false;  // `moves` even when open == close (effects.motion = on)
   struct Screen {
     std::array<glm::dvec2, 3> pos{};  // px from the screen centre (y down), at shutter open
@@ -46,8 +46,8 @@ struct HardCase {
   Screen screen;
 };
 
-inline AasParams default_params(double d_max = 8.0) {
-  AasParams p;
+inline shading::AasParams default_params(double d_max = 8.0) {
+  shading::AasParams p;
   p.f_shutter = 3.0f;
   p.f_aperture = 2.0f;
   p.pixel_bound = 0.5f;
@@ -70,7 +70,8 @@ inline void rebuild_from_screen(HardCase& c) {
 
 inline HardCase from_screen(const HardCamera& cam, std::array<glm::dvec2, 3> pos,
                             std::array<glm::dvec2, 3> mu, std::array<double, 3> w0,
-                            std::array<double, 3> w1, AasParams params = default_params()) {
+                            std::array<double, 3> w1,
+                            shading::AasParams params = default_params()) {
   HardCase c;
   c.cam = cam;
   c.params = params;
@@ -81,7 +82,8 @@ inline HardCase from_screen(const HardCamera& cam, std::array<glm::dvec2, 3> pos
 }
 
 inline HardCase from_clip(const HardCamera& cam, std::array<glm::dvec4, 3> open,
-                          std::array<glm::dvec4, 3> close, AasParams params = default_params()) {
+                          std::array<glm::dvec4, 3> close,
+                          shading::AasParams params = default_params()) {
   HardCase c;
   c.cam = cam;
   c.params = params;
@@ -90,8 +92,8 @@ inline HardCase from_clip(const HardCamera& cam, std::array<glm::dvec4, 3> open,
   return c;
 }
 
-inline AasCamera aas_camera(const HardCamera& h) {
-  AasCamera c;
+inline shading::AasCamera aas_camera(const HardCamera& h) {
+  shading::AasCamera c;
   c.width = static_cast<float>(h.width);
   c.height = static_cast<float>(h.height);
   c.coc_scale = static_cast<float>(h.coc_scale);
@@ -111,13 +113,13 @@ inline glm::vec4 to_float(const glm::dvec4& p) {
 // pipeline's reference_for does). `reference_valid` false: the pipeline would not set up a grid;
 // the setup still runs here, with the origin at 0, since its spacings must not depend on it.
 struct BuiltPrimitive {
-  AasPrimitive prim;
+  shading::AasPrimitive prim;
   bool reference_valid = false;
 };
 
 inline BuiltPrimitive build(const HardCase& c) {
   BuiltPrimitive b;
-  models::Triangle5D tri;
+  geometry::Triangle5D tri;
   for (std::size_t i = 0; i < 3; ++i) {
     tri.open[i] = to_float(c.open[i]);
     tri.close[i] = to_float(c.close[i]);
@@ -129,11 +131,11 @@ inline BuiltPrimitive build(const HardCase& c) {
   b.prim.close = tri.close;
   b.prim.moves = tri.moves;
   b.prim.defocused = tri.defocused;
-  const models::Viewport vp{static_cast<float>(c.cam.width), static_cast<float>(c.cam.height)};
+  const geometry::Viewport vp{static_cast<float>(c.cam.width), static_cast<float>(c.cam.height)};
   const auto near = static_cast<float>(c.cam.near);
   for (float t : {0.5f, 0.0f, 1.0f}) {
     if (t != 0.5f && !tri.moves) break;
-    const models::ReferenceTriangle ref(tri, t, near, vp);
+    const shading::ReferenceTriangle ref(tri, t, near, vp);
     if (ref.valid()) {
       b.prim.reference_screen = ref.screen_vertices();
       b.reference_valid = true;

@@ -31,7 +31,7 @@ Findings run_all(const std::vector<HardCase>& cases, std::uint64_t seed) {
 
 void expect_unit(const HardCase& c, const char* what) {
   const Setups s = run_setups(c);
-  for (const AasSetupT<float>& f : {s.f, s.counted, models::to_float(s.d)}) {
+  for (const shading::AasSetupT<float>& f : {s.f, s.counted, shading::to_float(s.d)}) {
     EXPECT_EQ(f.d_par, 1.0f) << what;
     EXPECT_EQ(f.d_perp, 1.0f) << what;
     EXPECT_EQ(f.e_par_x, 1.0f) << what;

@@ -25,7 +25,7 @@ TEST(ModelSection5, MotionDirectionIsOnlyHolderContinuousAtAVertexEdgeSwitch) {
   auto with_b = [&](double bx) {
     return from_screen(cam, t, {glm::dvec2{100, 0}, glm::dvec2{bx, 1}, glm::dvec2{150, -60}}, w, w);
   };
-  const AasSetupT<double> a = double_setup(with_b(100.0)), b = double_setup(with_b(99.99));
+  const shading::AasSetupT<double> a = double_setup(with_b(100.0)), b = double_setup(with_b(99.99));
   const double turn = angle_mod_pi({a.e_par_x, a.e_par_y}, {b.e_par_x, b.e_par_y});
   const double change = std::abs(std::log(b.d_par / a.d_par));
   std::printf("d_par %.6f -> %.6f (%.2f %%), e_par turns %.4f rad, s_min %.4f -> %.4f\n", a.d_par,
@@ -39,7 +39,7 @@ TEST(ModelSection5, MotionDirectionIsOnlyHolderContinuousAtAVertexEdgeSwitch) {
   check_continuity_pair(with_b(100.0), with_b(99.99), 1e-4, F);
   EXPECT_TRUE(F.ok()) << F.summary();
   // The other way the nearest point stays at the vertex: nothing moves.
-  const AasSetupT<double> c = double_setup(with_b(100.01));
+  const shading::AasSetupT<double> c = double_setup(with_b(100.01));
   EXPECT_NEAR(c.d_par, a.d_par, 1e-6 * a.d_par);
 }
 
@@ -56,8 +56,8 @@ TEST(ModelSection5, MotionFallbackAtTheNearPlaneIsAJumpToAFinerGrid) {
                                           clip(0.05, -0.3, 5)};
     return from_clip(cam, open, close);
   };
-  const AasSetupT<double> in_front = double_setup(with_w0(cam.near * (1 + 1e-6)));
-  const AasSetupT<double> behind = double_setup(with_w0(cam.near * (1 - 1e-6)));
+  const shading::AasSetupT<double> in_front = double_setup(with_w0(cam.near * (1 + 1e-6)));
+  const shading::AasSetupT<double> behind = double_setup(with_w0(cam.near * (1 - 1e-6)));
   std::printf("w0 = near·(1 ± 1e-6): d_par %.3f -> %.3f, d_perp %.3f -> %.3f\n", in_front.d_par,
               behind.d_par, in_front.d_perp, behind.d_perp);
   EXPECT_FALSE(in_front.motion_fallback);

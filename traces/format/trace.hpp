@@ -21,6 +21,12 @@ enum class ShaderKind : std::uint32_t {
   lambert = 1,  // unlit × max(0, n·l) × light colour + ambient
   pattern = 2,  // procedural high-frequency pattern with an analytic box-filtered value
 };
+// The scene files' spelling, and the names the shader programs register under
+// (models/shaders/shader_registry.hpp).
+inline constexpr std::array<std::pair<std::string_view, ShaderKind>, 3> shader_kind_names{
+    {{"unlit", ShaderKind::unlit},
+     {"lambert", ShaderKind::lambert},
+     {"pattern", ShaderKind::pattern}}};
 
 enum class TexelFormat : std::uint32_t {
   rgba8_srgb = 0,  // 4 bytes per texel, sRGB-encoded colour, linear alpha

@@ -167,8 +167,8 @@ void validate_materials(const std::vector<Material>& materials, std::size_t text
   for (std::size_t m = 0; m < materials.size(); ++m) {
     const Material& material = materials[m];
     const std::string prefix = "materials[" + std::to_string(m) + "]";
-    check_enum(material.shader, 3, where, record, prefix + ".shader",
-               "0 unlit, 1 lambert, 2 pattern");
+    check_enum(material.shader, static_cast<std::uint32_t>(shader_kind_names.size()), where, record,
+               prefix + ".shader", "0 unlit, 1 lambert, 2 pattern");
     check_finite(material.base_color, where, record + 4, prefix + ".base_color");
     const std::int32_t texture = material.base_color_texture;
     check(texture == -1 || (texture >= 0 && static_cast<std::size_t>(texture) < texture_count),

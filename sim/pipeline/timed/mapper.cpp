@@ -57,7 +57,7 @@ Next Mapper::work(Cycle now) {
       break;
     }
     const LookupRecord& l = lookups_.front();
-    if (l.outcome == Outcome::hit) {
+    if (l.outcome == cache::Outcome::hit) {
       if (!rop_ok) {
         why = Why::output;
         break;

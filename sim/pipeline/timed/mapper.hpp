@@ -50,7 +50,7 @@ class Mapper final : public TimedUnit {
   kernel::Fifo<QuadItem>& to_shader_;
   kernel::Fifo<Samples>& to_rop_;
   // Only found and erased by key, never iterated, so its order cannot reach any output.
-  std::unordered_map<QuadKey, Pending> pending_quads_;
+  std::unordered_map<cache::QuadKey, Pending> pending_quads_;
   std::uint64_t available_ = 0;  // lookups whose tile has reached the mapper
   std::uint32_t pending_ = 0;    // quads issued and not completed, keyed or not
   bool limited_ = false;

@@ -72,7 +72,7 @@ class WorkTotals {
   void lookup(const LookupWork& w) {
     ++lookups_;
     ++mapper_[w.unit];
-    if (w.outcome == Outcome::miss) shader_ += p_.shader_cost(w.alu_ops_per_quad, w.lanes);
+    if (w.outcome == cache::Outcome::miss) shader_ += p_.shader_cost(w.alu_ops_per_quad, w.lanes);
   }
   void tile(const TileWork& w) {
     raster_[w.unit] += p_.raster_cost(w.sample_tests);

@@ -24,9 +24,9 @@ struct TileRecord {
   std::uint32_t tests = 0, covered = 0, passed = 0;
 };
 struct LookupRecord {
-  QuadKey key{};
+  cache::QuadKey key{};
   std::uint32_t shader_cycles = 0;
-  Outcome outcome = Outcome::miss;
+  cache::Outcome outcome = cache::Outcome::miss;
   bool keyed = false;  // a quad key (not a supersample lookup)
 };
 
@@ -57,12 +57,12 @@ struct LookupBatch {
   std::uint32_t lookups = 0;
 };
 struct QuadItem {
-  QuadKey key{};
+  cache::QuadKey key{};
   std::uint32_t cycles = 0, unit = 0;
   bool keyed = false;
 };
 struct Completion {
-  QuadKey key{};
+  cache::QuadKey key{};
   bool keyed = false;
 };
 struct Samples {

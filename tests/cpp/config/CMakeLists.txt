@@ -1,4 +1,0 @@
-blursim_test(test_config
-  SOURCES test_schema_parsing.cpp test_config_errors.cpp test_includes_overrides.cpp
-          test_resolved_roundtrip.cpp test_suggest.cpp
-  DEPS blursim_core)

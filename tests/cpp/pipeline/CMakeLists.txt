@@ -1,8 +1,0 @@
-blursim_test(test_pipeline
-  SOURCES
-    test_ds_quads.cpp
-    test_golden.cpp
-    test_run_cache.cpp
-    test_run_effects.cpp
-    test_blur_scale.cpp
-  DEPS blursim_core)

@@ -1,7 +1,0 @@
-blursim_test(test_shaders
-  SOURCES
-    test_mip_texture.cpp
-    test_pattern.cpp
-    test_shader.cpp
-    test_srgb.cpp
-  DEPS blursim_core)

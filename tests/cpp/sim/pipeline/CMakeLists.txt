@@ -1,0 +1,8 @@
+blursim_test(test_pipeline
+  SOURCES
+    test_blur_scale.cpp
+    test_ds_quads.cpp
+    test_golden.cpp
+    test_run_cache.cpp
+    test_run_effects.cpp
+  DEPS blursim_core)

@@ -1,5 +1,0 @@
-blursim_test(test_timing
-  SOURCES
-    test_timed_model.cpp
-    test_timed_runs.cpp
-  DEPS blursim_core)
