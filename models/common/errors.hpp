@@ -2,9 +2,12 @@
 // UsageError -> 2 (command line or configuration), InputError -> 3 (bad trace, scene or image),
 // anything else -> 1 (internal error: a bug, or a violated invariant).
 //
-// Here rather than in sim/kernel so that the models, which may not include sim/, can report a
-// configuration mistake (an impossible cache geometry, an unknown policy name) with the exit code
-// of one, instead of a std::invalid_argument that would end as an internal error.
+// Here rather than in sim/kernel so that the models, which may not include sim/, can use them.
+// A model checks its preconditions with InternalError: every value a user can write is
+// validated where it enters (the config schema, which names the key; the trace validator, which
+// names the chunk and field), so a model that still rejects a value has met a missing
+// validation, a bug. The memoization cache is the one model whose own check is the config's
+// (MemoCacheConfigError, a UsageError the schema reports at its key).
 #pragma once
 
 #include <stdexcept>

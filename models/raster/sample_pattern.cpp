@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
+#include "models/common/errors.hpp"
 #include "models/raster/sample_hash.hpp"
 
 namespace blursim::raster {
@@ -60,7 +60,7 @@ float stratum_value(std::uint32_t stratum, double j, std::uint32_t strata) {
 }
 
 void check(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("sample pattern: " + what);
+  if (!ok) throw InternalError("sample pattern: " + what);
 }
 
 }  // namespace
@@ -78,10 +78,10 @@ SamplePattern::SamplePattern(const PatternSettings& settings) : settings_(settin
   check(s.aperture == traces::ApertureShape::disk ||
             s.aperture == traces::ApertureShape::tapered_disk,
         "unknown aperture shape " + std::to_string(static_cast<std::uint32_t>(s.aperture)));
-  check(s.shutter_taper >= 0.0f && s.shutter_taper <= max_shutter_taper,
+  check(s.shutter_taper >= 0.0f && s.shutter_taper <= traces::max_shutter_taper,
         "shutter taper " + std::to_string(s.shutter_taper) +
             " is outside [0, 0.5] (the ramp length at each end, as a fraction of the shutter)");
-  check(s.aperture_taper >= 0.0f && s.aperture_taper <= max_aperture_taper,
+  check(s.aperture_taper >= 0.0f && s.aperture_taper <= traces::max_aperture_taper,
         "aperture taper " + std::to_string(s.aperture_taper) +
             " is outside [0, 1] (the fraction of the lens radius over which the weight falls)");
   check(s.t_ref >= 0.0f && s.t_ref < 1.0f,

@@ -67,13 +67,13 @@ struct PatternSettings {
   float t_ref = 0.5f;           // [0, 1): the time of every sample when motion is not drawn
 };
 
-// Built once per frame. Throws std::invalid_argument when a setting is out of range.
+// Built once per frame. Throws InternalError when a setting is out of range.
 class SamplePattern {
  public:
   explicit SamplePattern(const PatternSettings& settings);
 
   // The spp samples of pixel (px, py), drawing only the dimensions in `dims`.
-  // `out.size()` must equal spp (std::invalid_argument otherwise).
+  // `out.size()` must equal spp (InternalError otherwise).
   void pixel_samples(std::uint32_t px, std::uint32_t py, SampleDims dims,
                      std::span<Sample5D> out) const;
 

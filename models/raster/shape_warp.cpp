@@ -91,20 +91,20 @@ double tapered_disk_inverse_radial_cdf(double y, double tau) {
 
 double shutter_density(double t, traces::ShutterShape shape, double taper) {
   if (!(t >= 0.0 && t < 1.0)) return 0.0;
-  const double tau = clamp_taper(taper, max_shutter_taper);
+  const double tau = clamp_taper(taper, traces::max_shutter_taper);
   if (shape == traces::ShutterShape::box || tau == 0.0) return 1.0;
   const double ramp = std::min({1.0, t / tau, (1.0 - t) / tau});
   return ramp / (1.0 - tau);
 }
 
 double shutter_cdf(double t, traces::ShutterShape shape, double taper) {
-  const double tau = clamp_taper(taper, max_shutter_taper);
+  const double tau = clamp_taper(taper, traces::max_shutter_taper);
   if (shape == traces::ShutterShape::box || tau == 0.0) return std::clamp(t, 0.0, 1.0);
   return trapezoid_cdf(t, tau);
 }
 
 float warp_shutter(float xi, traces::ShutterShape shape, float taper) {
-  const double tau = clamp_taper(taper, max_shutter_taper);
+  const double tau = clamp_taper(taper, traces::max_shutter_taper);
   if (shape == traces::ShutterShape::box || tau == 0.0) return xi;
   const float t = static_cast<float>(trapezoid_inverse_cdf(xi, tau));
   return std::clamp(t, 0.0f, below_one);
@@ -134,14 +134,14 @@ glm::dvec2 concentric_disk(glm::dvec2 xi) {
 double aperture_density(glm::dvec2 uv, traces::ApertureShape shape, double taper) {
   const double r = std::hypot(uv.x, uv.y);
   if (!(r <= 1.0)) return 0.0;
-  const double tau = clamp_taper(taper, max_aperture_taper);
+  const double tau = clamp_taper(taper, traces::max_aperture_taper);
   if (shape == traces::ApertureShape::disk || tau == 0.0) return 1.0 / std::numbers::pi;
   const double profile = std::min(1.0, (1.0 - r) / tau);
   return profile / (std::numbers::pi * tapered_disk_total(tau));
 }
 
 double aperture_radial_cdf(double r, traces::ApertureShape shape, double taper) {
-  const double tau = clamp_taper(taper, max_aperture_taper);
+  const double tau = clamp_taper(taper, traces::max_aperture_taper);
   r = std::clamp(r, 0.0, 1.0);
   if (shape == traces::ApertureShape::disk || tau == 0.0) return r * r;
   return tapered_disk_mass(r, tau) / tapered_disk_total(tau);
@@ -149,7 +149,7 @@ double aperture_radial_cdf(double r, traces::ApertureShape shape, double taper) 
 
 glm::vec2 warp_aperture(glm::vec2 xi, traces::ApertureShape shape, float taper) {
   const glm::dvec2 p = concentric_disk(glm::dvec2(xi));
-  const double tau = clamp_taper(taper, max_aperture_taper);
+  const double tau = clamp_taper(taper, traces::max_aperture_taper);
   if (shape == traces::ApertureShape::disk || tau == 0.0) return glm::vec2(p);
   const double r = std::sqrt(p.x * p.x + p.y * p.y);
   if (r == 0.0) return {0.0f, 0.0f};

@@ -24,9 +24,6 @@
 
 namespace blursim::raster {
 
-inline constexpr double max_shutter_taper = 0.5;
-inline constexpr double max_aperture_taper = 1.0;
-
 // Inverse CDF of the shutter shape: xi ∈ [0,1) → t ∈ [0,1), monotone non-decreasing in xi.
 // The box is the identity.
 float warp_shutter(float xi, traces::ShutterShape shape, float taper);

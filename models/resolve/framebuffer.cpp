@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "models/common/errors.hpp"
 
 namespace blursim::resolve {
 
@@ -16,10 +17,10 @@ Framebuffer::Framebuffer(std::uint32_t width, std::uint32_t height,
                          std::unique_ptr<const PixelFilter> filter, glm::vec4 background)
     : width_(width), height_(height), filter_(std::move(filter)), background_(background) {
   if (width_ == 0 || height_ == 0) {
-    throw std::invalid_argument("framebuffer size " + std::to_string(width_) + "x" +
-                                std::to_string(height_) + " is empty; give both sides >= 1 px");
+    throw InternalError("framebuffer size " + std::to_string(width_) + "x" +
+                        std::to_string(height_) + " is empty; give both sides >= 1 px");
   }
-  if (filter_ == nullptr) throw std::invalid_argument("framebuffer needs a pixel filter");
+  if (filter_ == nullptr) throw InternalError("framebuffer needs a pixel filter");
   unit_box_ = filter_->name() == "box" && filter_->radius() == 0.5f;
   pixels_.resize(std::size_t{width_} * height_);
 }

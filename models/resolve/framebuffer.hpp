@@ -23,7 +23,7 @@ namespace blursim::resolve {
 
 class Framebuffer {
  public:
-  // Throws std::invalid_argument for a zero size or a bad filter radius.
+  // Throws InternalError for a zero size or a bad filter radius.
   Framebuffer(std::uint32_t width, std::uint32_t height, const PixelFilterSpec& filter,
               glm::vec4 background);
   Framebuffer(std::uint32_t width, std::uint32_t height, std::unique_ptr<const PixelFilter> filter,

@@ -3,9 +3,10 @@
 #include <array>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "models/common/errors.hpp"
 
 namespace blursim::resolve {
 namespace {
@@ -19,9 +20,9 @@ std::unique_ptr<const PixelFilter> make(float radius) {
 
 PixelFilter::PixelFilter(float radius) : radius_(radius) {
   if (!(radius > 0.0f && radius <= PixelFilterSpec::max_radius)) {
-    throw std::invalid_argument("pixel filter radius " + std::to_string(radius) +
-                                " px is out of range; use a radius in (0, " +
-                                std::to_string(PixelFilterSpec::max_radius) + "]");
+    throw InternalError("pixel filter radius " + std::to_string(radius) +
+                        " px is out of range; use a radius in (0, " +
+                        std::to_string(PixelFilterSpec::max_radius) + "]");
   }
 }
 
@@ -67,7 +68,7 @@ std::unique_ptr<const PixelFilter> make_pixel_filter(const PixelFilterSpec& spec
   if (!entry) {
     std::string known;
     for (const auto& n : PixelFilterRegistry::names()) known += (known.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("unknown pixel filter '" + spec.name + "': use one of " + known);
+    throw InternalError("unknown pixel filter '" + spec.name + "': use one of " + known);
   }
   return entry->factory(spec.radius);
 }

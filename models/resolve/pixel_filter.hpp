@@ -51,7 +51,7 @@ class PixelFilter {
   float radius() const { return radius_; }
 
  protected:
-  // Throws std::invalid_argument unless 0 < radius <= PixelFilterSpec::max_radius.
+  // Throws InternalError unless 0 < radius <= PixelFilterSpec::max_radius.
   explicit PixelFilter(float radius);
 
  private:
@@ -91,7 +91,7 @@ class BlackmanHarrisFilter final : public PixelFilter {
   float weight_1d(float d) const override;
 };
 
-// Throws std::invalid_argument for a radius out of range.
+// Throws InternalError for a radius out of range.
 std::unique_ptr<const PixelFilter> make_pixel_filter(const PixelFilterSpec& spec);
 
 }  // namespace blursim::resolve

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <stdexcept>
 #include <string>
 
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 
+#include "models/common/errors.hpp"
 #include "models/shaders/srgb.hpp"
 
 namespace blursim::shaders {
@@ -23,21 +23,19 @@ std::size_t bytes_per_texel(traces::TexelFormat format) {
 
 MipLevel decode_level0(const traces::Texture& texture) {
   if (texture.width == 0 || texture.height == 0) {
-    throw std::invalid_argument("texture '" + texture.name + "': size " +
-                                std::to_string(texture.width) + "x" +
-                                std::to_string(texture.height) + " is empty; give it texels");
+    throw InternalError("texture '" + texture.name + "': size " + std::to_string(texture.width) +
+                        "x" + std::to_string(texture.height) + " is empty; give it texels");
   }
   if (texture.format != traces::TexelFormat::rgba8_srgb &&
       texture.format != traces::TexelFormat::rgba32f) {
-    throw std::invalid_argument("texture '" + texture.name + "': unknown texel format");
+    throw InternalError("texture '" + texture.name + "': unknown texel format");
   }
   const std::size_t count = std::size_t{texture.width} * texture.height;
   const std::size_t expected = count * bytes_per_texel(texture.format);
   if (texture.texels.size() != expected) {
-    throw std::invalid_argument(
-        "texture '" + texture.name + "': " + std::to_string(texture.texels.size()) +
-        " texel bytes, expected " + std::to_string(expected) + " for " +
-        std::to_string(texture.width) + "x" + std::to_string(texture.height));
+    throw InternalError("texture '" + texture.name + "': " + std::to_string(texture.texels.size()) +
+                        " texel bytes, expected " + std::to_string(expected) + " for " +
+                        std::to_string(texture.width) + "x" + std::to_string(texture.height));
   }
   MipLevel level{texture.width, texture.height, std::vector<glm::vec4>(count)};
   const std::uint8_t* bytes = texture.texels.data();

@@ -66,7 +66,7 @@ class MipTexture {
   static constexpr float max_derivative_uv = 1.0e6f;  // larger (or infinite) derivatives clamp
   static constexpr float min_lod = -64.0f;            // the LOD of a zero footprint
 
-  // Throws std::invalid_argument for an empty texture or a texel array of the wrong size.
+  // Throws InternalError for an empty texture or a texel array of the wrong size.
   explicit MipTexture(const traces::Texture& texture);
 
   // The filtered colour at uv for a footprint given by the derivatives of uv across one shading

@@ -8,12 +8,13 @@
 #include <numbers>
 #include <optional>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
+
+#include "models/common/errors.hpp"
 
 namespace blursim::shading {
 
@@ -32,37 +33,37 @@ std::string number(double x) {
 }
 
 double checked_shutter_taper(traces::ShutterShape shape, double taper) {
-  if (!(taper >= 0.0 && taper <= raster::max_shutter_taper)) {
-    throw std::invalid_argument("shutter taper " + number(taper) + " is outside [0, " +
-                                number(raster::max_shutter_taper) +
-                                "]: it is the ramp length as a fraction of the shutter (0 = box, "
-                                "0.5 = triangle)");
+  if (!(taper >= 0.0 && taper <= traces::max_shutter_taper)) {
+    throw InternalError("shutter taper " + number(taper) + " is outside [0, " +
+                        number(traces::max_shutter_taper) +
+                        "]: it is the ramp length as a fraction of the shutter (0 = box, "
+                        "0.5 = triangle)");
   }
   return shape == traces::ShutterShape::box ? 0.0 : taper;
 }
 
 double checked_aperture_taper(traces::ApertureShape shape, double taper) {
-  if (!(taper >= 0.0 && taper <= raster::max_aperture_taper)) {
-    throw std::invalid_argument("aperture taper " + number(taper) + " is outside [0, " +
-                                number(raster::max_aperture_taper) +
-                                "]: it is the ramp width as a fraction of the lens radius (0 = "
-                                "disk, 1 = cone)");
+  if (!(taper >= 0.0 && taper <= traces::max_aperture_taper)) {
+    throw InternalError("aperture taper " + number(taper) + " is outside [0, " +
+                        number(traces::max_aperture_taper) +
+                        "]: it is the ramp width as a fraction of the lens radius (0 = "
+                        "disk, 1 = cone)");
   }
   return shape == traces::ApertureShape::disk ? 0.0 : taper;
 }
 
 void check_eps(double eps) {
   if (!(eps > 0.0 && eps < 1.0)) {
-    throw std::invalid_argument("spectrum threshold eps " + number(eps) +
-                                " is outside (0, 1): it is a magnitude relative to the "
-                                "spectrum's value 1 at f = 0");
+    throw InternalError("spectrum threshold eps " + number(eps) +
+                        " is outside (0, 1): it is a magnitude relative to the "
+                        "spectrum's value 1 at f = 0");
   }
 }
 
 double checked_frequency(double f) {
   if (!(std::abs(f) <= max_spectrum_frequency)) {
-    throw std::invalid_argument("spectrum frequency " + number(f) + " is not finite or beyond " +
-                                number(max_spectrum_frequency) + " cycles");
+    throw InternalError("spectrum frequency " + number(f) + " is not finite or beyond " +
+                        number(max_spectrum_frequency) + " cycles");
   }
   return std::abs(f);  // real densities: |F(−f)| = |F(f)|
 }
@@ -154,9 +155,9 @@ LinearPieces measure_pieces(std::vector<double> knots, const Density& density) {
     const double g2 = density(a + 0.5 * len);
     const double g3 = density(a + 0.75 * len);
     if (std::abs(g2 - 0.5 * (g1 + g3)) > 1e-12 * (std::abs(g1) + std::abs(g3) + 1.0)) {
-      throw std::logic_error("filter_spectrum: the density is not linear on [" + number(a) + ", " +
-                             number(knots[i + 1]) +
-                             "]; the spectrum envelopes assume linear pieces between its kinks");
+      throw InternalError("filter_spectrum: the density is not linear on [" + number(a) + ", " +
+                          number(knots[i + 1]) +
+                          "]; the spectrum envelopes assume linear pieces between its kinks");
     }
     const double slope = (g3 - g1) / (0.5 * len);
     pieces.left.push_back(g1 - 0.25 * len * slope);
@@ -550,10 +551,9 @@ double find_crossing(const Transform& transform, double eps, double f_tail) {
 double padded_tail(double tail, double eps, const char* what) {
   const double padded = tail * (1.0 + 1e-9) + 1e-12;
   if (!(padded <= max_spectrum_frequency)) {
-    throw std::invalid_argument(std::string(what) + " spectrum threshold eps " + number(eps) +
-                                " is too small: the spectrum may stay above it out to " +
-                                number(padded) + " cycles, beyond the supported " +
-                                number(max_spectrum_frequency));
+    throw InternalError(std::string(what) + " spectrum threshold eps " + number(eps) +
+                        " is too small: the spectrum may stay above it out to " + number(padded) +
+                        " cycles, beyond the supported " + number(max_spectrum_frequency));
   }
   return padded;
 }

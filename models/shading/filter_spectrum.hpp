@@ -13,7 +13,7 @@
 // The bound f_ε = sup{f : |F(f)| ≥ ε} is found in three steps:
 //  1. A tail limit from an envelope |F(f)| ≤ E(f), obtained by integrating by parts once or twice
 //     over the linear pieces (the envelope constants are measured from the density, which must be
-//     linear between its kinks; a std::logic_error says so otherwise):
+//     linear between its kinks; an InternalError says so otherwise):
 //       shutter  E = min(1, TV(S)/ω, ΣJ/ω + ΣD/ω²), ω = 2πf, with J the jumps of S and D the
 //                jumps of S′ (box: 1/(πf), which sinc's peaks touch; trapezoid: ∝ 1/f²);
 //       aperture with |J_ν(x)| ≤ c_ν/√x, the one-step bound ∝ k^(−3/2) and, for a profile
@@ -100,8 +100,9 @@ struct FilterBounds {
 FilterBounds filter_bounds(traces::ShutterShape s, double shutter_taper, traces::ApertureShape a,
                            double aperture_taper, double eps);
 
-// All functions throw std::invalid_argument for a taper outside [0, max_shutter_taper] or
-// [0, max_aperture_taper], eps outside (0, 1), a non-finite f or |f| > max_spectrum_frequency, and
-// an eps so small that the bound would lie beyond max_spectrum_frequency.
+// All functions throw InternalError for a taper outside [0, traces::max_shutter_taper] or
+// [0, traces::max_aperture_taper], eps outside (0, 1), a non-finite f or |f| >
+// max_spectrum_frequency, and an eps so small that the bound would lie beyond
+// max_spectrum_frequency.
 
 }  // namespace blursim::shading

@@ -128,7 +128,9 @@ enum class TimingMode { functional, cycle };
           "anisotropic shading, Vaidyanathan et al. 2012: per-primitive motion-aligned cells "     \
           "from the blur's frequency bounds, MODEL.md §5); every registered grid is listed")       \
   KEY(real, double, t_ref, "shading.t_ref", .def = 0.5, .min = 0.0, .max = 1.0, .unit = "shutter", \
-      .doc = "[choice] reference time of the shading space, as a fraction of the shutter")         \
+      .doc =                                                                                       \
+          "[choice] reference time of the shading space, as a fraction of the shutter, in "        \
+          "[0, 1)")                                                                                \
   KEY(real, double, ds_spacing, "shading.ds_spacing", .def = 1.0, .min = 0.25, .max = 16.0,        \
       .unit = "px", .doc = "[choice] cell size of the DS shading grid (a quad is 2×2 cells)")
 

@@ -85,6 +85,12 @@ Schema<RunConfig> build() {
                         "the timeline window [" + std::to_string(c.timing.timeline_start) + ", " +
                             std::to_string(c.timing.timeline_end) +
                             ") is empty; timeline_end must exceed timeline_start");
+    // The shutter closes at 1, which no sample reaches (t is in [0, 1)), so the reference time
+    // of the shading space and of a run without motion must be below it.
+    if (!(c.shading.t_ref < 1.0))
+      throw ConfigError(code, where("shading.t_ref"), "shading.t_ref",
+                        "expected a number in [0, 1) (1 is the instant the shutter closes, which "
+                        "no sample reaches), found 1; use e.g. 0.999 for the end of the shutter");
     const std::int64_t t = c.raster.tile_size;
     if ((t & (t - 1)) != 0)
       throw ConfigError(code, where("raster.tile_size"), "raster.tile_size",

@@ -41,6 +41,10 @@ enum class FilterMode : std::uint32_t { nearest = 0, linear = 1 };
 // The names tables are the configs' and scene files' spelling of the same values.
 enum class ShutterShape : std::uint32_t { box = 0, tapered_box = 1 };
 enum class ApertureShape : std::uint32_t { disk = 0, tapered_disk = 1 };
+// The tapers' ranges: a shutter ramp longer than half the shutter would overlap the other ramp;
+// an aperture fall-off wider than the radius has no meaning.
+inline constexpr double max_shutter_taper = 0.5;
+inline constexpr double max_aperture_taper = 1.0;
 inline constexpr std::array<std::pair<std::string_view, ShutterShape>, 2> shutter_shape_names{
     {{"box", ShutterShape::box}, {"tapered_box", ShutterShape::tapered_box}}};
 inline constexpr std::array<std::pair<std::string_view, ApertureShape>, 2> aperture_shape_names{

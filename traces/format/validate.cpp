@@ -114,10 +114,12 @@ void validate_frame_parameters(const Frame& frame, const Location& where) {
   check(shutter.close_time >= shutter.open_time, where, 40, "shutter.close_time",
         "is " + show(shutter.close_time) + ", before open_time " + show(shutter.open_time));
   check_enum(shutter.shape, 2, where, 44, "shutter.shape", "0 box, 1 tapered_box");
-  check_range(shutter.taper, 0.0f, 1.0f, where, 48, "shutter.taper");
+  check_range(shutter.taper, 0.0f, static_cast<float>(max_shutter_taper), where, 48,
+              "shutter.taper");
   check_enum(shutter.aperture_shape, 2, where, 52, "shutter.aperture_shape",
              "0 disk, 1 tapered_disk");
-  check_range(shutter.aperture_taper, 0.0f, 1.0f, where, 56, "shutter.aperture_taper");
+  check_range(shutter.aperture_taper, 0.0f, static_cast<float>(max_aperture_taper), where, 56,
+              "shutter.aperture_taper");
 
   check_finite(frame.light.direction_to_light, where, 60, "light.direction_to_light");
   check_finite(frame.light.color, where, 72, "light.color");

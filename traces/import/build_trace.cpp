@@ -86,7 +86,9 @@ void validate(const SceneDescription& scene) {
          ") must be finite and not before shutter.open_time (" + std::to_string(shutter.open_time) +
          ")");
   }
-  if (!(shutter.taper >= 0.0f && shutter.taper <= 1.0f)) fail("shutter.taper must be in [0, 1]");
+  if (!(shutter.taper >= 0.0f && shutter.taper <= max_shutter_taper)) {
+    fail("shutter.taper must be in [0, 0.5] (each ramp at most half the shutter)");
+  }
   if (!(glm::length(scene.light.direction_to_light) > 0.0f)) {
     fail("light.direction_to_light must not be zero");
   }

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "models/common/errors.hpp"
 #include "models/raster/sample_pattern.hpp"
 
 namespace blursim::raster {
@@ -379,7 +380,7 @@ TEST(SamplePattern, RejectsBadSettings) {
   const auto bad = [](auto&& change) {
     raster::PatternSettings s;
     change(s);
-    EXPECT_THROW(raster::SamplePattern{s}, std::invalid_argument);
+    EXPECT_THROW(raster::SamplePattern{s}, InternalError);
   };
   bad([](raster::PatternSettings& s) { s.spp = 0; });
   bad([](raster::PatternSettings& s) { s.spp = 65; });
@@ -399,13 +400,13 @@ TEST(SamplePattern, RejectsBadSettings) {
     s.spp = 100;
     raster::SamplePattern pattern(s);
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const InternalError& e) {
     EXPECT_NE(std::string(e.what()).find("spp = 100"), std::string::npos) << e.what();
   }
 
   const raster::SamplePattern pattern(settings(raster::PatternKind::sobol, 16));
   std::vector<raster::Sample5D> wrong(8);
-  EXPECT_THROW(pattern.pixel_samples(0, 0, full, wrong), std::invalid_argument);
+  EXPECT_THROW(pattern.pixel_samples(0, 0, full, wrong), InternalError);
 }
 
 }  // namespace

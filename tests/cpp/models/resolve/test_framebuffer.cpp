@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "models/common/errors.hpp"
 #include "models/resolve/framebuffer.hpp"
 
 namespace blursim {
@@ -205,12 +206,12 @@ TEST(Framebuffer, AccumulationIsDeterministicInTheCallersOrder) {
 
 TEST(Framebuffer, BadSizesAreRejected) {
   EXPECT_THROW(resolve::Framebuffer(0, 4, resolve::PixelFilterSpec{}, glm::vec4(0.0f)),
-               std::invalid_argument);
+               InternalError);
   EXPECT_THROW(resolve::Framebuffer(4, 0, resolve::PixelFilterSpec{}, glm::vec4(0.0f)),
-               std::invalid_argument);
+               InternalError);
   EXPECT_THROW(
       resolve::Framebuffer(4, 4, std::unique_ptr<const resolve::PixelFilter>{}, glm::vec4(0.0f)),
-      std::invalid_argument);
+      InternalError);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "models/common/errors.hpp"
 #include "models/resolve/pixel_filter.hpp"
 
 namespace blursim {
@@ -74,7 +75,7 @@ TEST(PixelFilter, NamesAndSpecs) {
   EXPECT_EQ(resolve::PixelFilterRegistry::names(),
             (std::vector<std::string>{"box", "tent", "gaussian", "blackman_harris"}));
   EXPECT_EQ(resolve::PixelFilterRegistry::find("mitchell"), nullptr);
-  EXPECT_THROW(resolve::make_pixel_filter({"mitchell", 1.0f}), std::invalid_argument);
+  EXPECT_THROW(resolve::make_pixel_filter({"mitchell", 1.0f}), InternalError);
   EXPECT_EQ(resolve::PixelFilterSpec{}.name, "box");
   EXPECT_EQ(resolve::PixelFilterSpec{}.radius, 0.5f);
 }
@@ -82,7 +83,7 @@ TEST(PixelFilter, NamesAndSpecs) {
 TEST(PixelFilter, BadRadiusIsRejected) {
   for (const float r : {0.0f, -1.0f, 65.0f, std::numeric_limits<float>::quiet_NaN(),
                         std::numeric_limits<float>::infinity()}) {
-    EXPECT_THROW(resolve::make_pixel_filter({"tent", r}), std::invalid_argument) << r;
+    EXPECT_THROW(resolve::make_pixel_filter({"tent", r}), InternalError) << r;
   }
 }
 

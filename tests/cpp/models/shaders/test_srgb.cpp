@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "models/common/errors.hpp"
 #include "models/shaders/mip_texture.hpp"
 #include "models/shaders/srgb.hpp"
 
@@ -61,10 +62,10 @@ TEST(Srgb, BadTexturesAreRejected) {
   t.width = 2;
   t.height = 2;
   t.texels.resize(15);
-  EXPECT_THROW(shaders::MipTexture{t}, std::invalid_argument);
+  EXPECT_THROW(shaders::MipTexture{t}, InternalError);
   t.width = 0;
   t.texels.clear();
-  EXPECT_THROW(shaders::MipTexture{t}, std::invalid_argument);
+  EXPECT_THROW(shaders::MipTexture{t}, InternalError);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "models/common/errors.hpp"
 #include "models/shading/filter_spectrum.hpp"
 #include "tests/cpp/models/shading/spectrum_reference.hpp"
 
@@ -176,7 +177,7 @@ void expect_invalid(const F& call, const std::string& mentions) {
   try {
     call();
     ADD_FAILURE() << "no exception; expected one mentioning '" << mentions << "'";
-  } catch (const std::invalid_argument& e) {
+  } catch (const InternalError& e) {
     EXPECT_NE(std::string(e.what()).find(mentions), std::string::npos) << e.what();
   }
 }

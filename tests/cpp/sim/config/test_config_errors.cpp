@@ -51,6 +51,9 @@ TEST_F(ConfigTest, OutOfRangeValues) {
   EXPECT_THAT(error_of("scene: scene.yaml\nshading: {t_ref: 1.5}\n"),
               HasSubstr("expected a finite number in [0, 1] shutter, found `1.5`"));
   EXPECT_THAT(error_of("scene: scene.yaml\nseed: -1\n"), HasSubstr("`seed`"));
+  // 1 is the instant the shutter closes, which no sample reaches.
+  EXPECT_THAT(error_of("scene: scene.yaml\nshading: {t_ref: 1.0}\n"),
+              ::testing::AllOf(HasSubstr("shading.t_ref"), HasSubstr("[0, 1)")));
 }
 
 TEST_F(ConfigTest, NonFiniteRealsAreRejected) {

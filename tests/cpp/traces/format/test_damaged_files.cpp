@@ -337,6 +337,17 @@ TEST(InvalidTrace, FrameParameters) {
   EXPECT_MENTIONS(error_of(bytes), "field 'spp'");
 }
 
+// A taper the sampler cannot use is refused where it enters, naming the field: a shutter ramp
+// longer than half the shutter would overlap the other ramp.
+TEST(InvalidTrace, ShutterTaperAboveHalfTheShutter) {
+  Bytes bytes = raw_sample();
+  poke(bytes, find_chunk(bytes, "FRAM").payload + 48, 0.75f);
+  reseal(bytes);
+  const std::string message = error_of(bytes);
+  EXPECT_MENTIONS(message, "field 'shutter.taper'");
+  EXPECT_MENTIONS(message, "must be in [0, 0.5]");
+}
+
 TEST(InvalidTrace, ChunkOutOfOrder) {
   auto chunks = split(raw_sample());
   std::swap(chunks[4], chunks[5]);  // DRAW before MATL
