@@ -11,11 +11,17 @@
 //                     arithmetic limit of a scalar implementation (SIMD over samples would raise
 //                     it);
 //   of_arith_limit    items_per_second / arith_limit_per_s;
+//   fma_limit_per_s   the tests per second at this host's measured vector FMA throughput (a
+//                     calibration loop of independent 8-wide AVX2 fused multiply-adds, each lane
+//                     counted as one operation) and ops_per_test operations per test: the limit a
+//                     kernel vectorised over samples could approach (0 on a CPU without AVX2);
+//   of_fma_limit      items_per_second / fma_limit_per_s (the kernel's target is 0.25);
 //   covered_fraction  share of the tests that cover their sample.
 // ops_per_test counts a test that runs to the end (covered); a sample rejected at its first or
 // second edge does less, so with mostly rejected samples (as in rasterization) of_arith_limit can
 // exceed 1: the limit is that of a covered sample, i.e. a lower bound of the true limit.
 #include <benchmark/benchmark.h>
+#include <immintrin.h>
 
 #include <cstdint>
 #include <ctime>
@@ -114,6 +120,41 @@ double host_flops() {
   return flops;
 }
 
+// 8-wide FMA lane-operations per CPU second: ten independent accumulator chains hide the FMA
+// latency on two FMA ports. Compiled for AVX2 + FMA only here; called only where the CPU has both.
+__attribute__((target("avx2,fma"))) double avx2_fma_lanes_per_second() {
+  constexpr int kChains = 10;
+  constexpr long kIter = 20'000'000;
+  __m256 acc[kChains];  // NOLINT(*-avoid-c-arrays): std::array drops __m256's alignment attribute
+  for (int i = 0; i < kChains; ++i) acc[i] = _mm256_set1_ps(1.0f + 0.001f * static_cast<float>(i));
+  const __m256 m = _mm256_set1_ps(0.9999999f), c = _mm256_set1_ps(1e-7f);
+  const std::clock_t t0 = std::clock();
+  for (long k = 0; k < kIter; ++k) {
+    for (int i = 0; i < kChains; ++i) {
+      acc[i] = _mm256_fmadd_ps(acc[i], m, c);
+      asm("" : "+x"(acc[i]));
+    }
+  }
+  const double s = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
+  float sum = 0;
+  for (const __m256& a : acc) {
+    alignas(32) float lanes[8];
+    _mm256_store_ps(lanes, a);
+    for (float x : lanes) sum += x;
+  }
+  benchmark::DoNotOptimize(sum);
+  return 8.0 * kChains * static_cast<double>(kIter) / s;
+}
+
+double host_fma_lanes() {
+  static const double lanes = [] {
+    __builtin_cpu_init();
+    if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) return 0.0;
+    return avx2_fma_lanes_per_second();
+  }();
+  return lanes;
+}
+
 void BM_CoverageTests(benchmark::State& state) {
   const int path = static_cast<int>(state.range(0));  // -1: a mix of all paths
   const Work w = make_work(path, 42);
@@ -140,6 +181,13 @@ void BM_CoverageTests(benchmark::State& state) {
   state.counters["of_arith_limit"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * static_cast<double>(w.testers.size()) / limit,
       benchmark::Counter::kIsRate);
+  const double fma_limit = host_fma_lanes() / ops;
+  state.counters["fma_limit_per_s"] = fma_limit;
+  state.counters["of_fma_limit"] =
+      benchmark::Counter(fma_limit > 0 ? static_cast<double>(state.iterations()) *
+                                             static_cast<double>(w.testers.size()) / fma_limit
+                                       : 0.0,
+                         benchmark::Counter::kIsRate);
   state.counters["covered_fraction"] =
       static_cast<double>(covered) /
       (static_cast<double>(state.iterations()) * static_cast<double>(w.testers.size()));
