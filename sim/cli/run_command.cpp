@@ -19,6 +19,7 @@
 #include "sim/io/stats_writer.hpp"
 #include "sim/pipeline/blur_scale.hpp"
 #include "sim/pipeline/functional_pipeline.hpp"
+#include "sim/pipeline/memory_estimate.hpp"
 #include "sim/pipeline/run_statistics.hpp"
 #include "sim/pipeline/timed/timed_pipeline.hpp"
 #include "sim/pipeline/timed/timing_params.hpp"
@@ -32,6 +33,7 @@ struct RunArgs {
   std::string config;
   std::vector<std::string> sets;
   std::string out;
+  std::string max_memory;
   bool quiet = false;
 };
 
@@ -90,6 +92,15 @@ void run(const RunArgs& args) {
 
   traces::Trace trace = load_input(c);
   pipeline::scale_blur(trace, c.effects.aperture_scale, c.effects.shutter_scale);
+  // Refused before any frame is allocated (exit 2), naming the keys that drive the estimate.
+  const pipeline::MemoryEstimate memory = pipeline::estimate_memory(c, trace);
+  if (!args.max_memory.empty()) {
+    pipeline::refuse_if_too_big(memory, pipeline::parse_bytes(args.max_memory, "--max-memory"),
+                                "--max-memory " + args.max_memory);
+  } else if (const auto available = pipeline::available_memory_bytes()) {
+    pipeline::refuse_if_too_big(memory, *available,
+                                "the memory available on this machine; --max-memory sets it");
+  }
   stats::Registry registry;
   pipeline::PipelineStats st(registry);
   const pipeline::SimStats sim = pipeline::declare_sim_stats(registry);
@@ -137,6 +148,7 @@ void run(const RunArgs& args) {
   if (timed) timed->record_stats(registry, seconds);
   sim.wall_seconds.set(seconds);
   sim.peak_rss_bytes.add(io::peak_rss_bytes());
+  sim.memory_estimate_bytes.add(memory.bytes);
   sim.samples_per_second.set(static_cast<double>(st.frame.samples.value()) / seconds);
 
   io::Provenance prov = io::current_provenance(config::config_hash(c), c.seed);
@@ -168,6 +180,9 @@ void install(CLI::App& app) {
   cmd->add_option("CONFIG", args->config, "The run config YAML (see configs/)")->required();
   cmd->add_option("--set", args->sets, "Override a key: --set key.path=value (repeatable)");
   cmd->add_option("--out,-o", args->out, "Output folder (default: out/<config name>)");
+  cmd->add_option("--max-memory", args->max_memory,
+                  "Refuse the run (exit 2) if its estimated memory exceeds SIZE (e.g. 8G, 512M; "
+                  "default: the memory available on this machine)");
   cmd->add_flag("--quiet,-q", args->quiet, "No progress or summary on stderr");
   cmd->callback([args] { run(*args); });
 }

@@ -5,6 +5,7 @@
 
 #include "models/common/errors.hpp"
 #include "models/resolve/framebuffer.hpp"
+#include "sim/pipeline/memory_estimate.hpp"
 #include "sim/pipeline/model_settings.hpp"
 #include "sim/pipeline/raster_loop.hpp"
 #include "sim/pipeline/sample_buffers.hpp"
@@ -12,10 +13,6 @@
 
 namespace blursim::pipeline {
 namespace {
-
-std::uint32_t frame_dim(std::int64_t configured, std::uint32_t scene) {
-  return configured > 0 ? static_cast<std::uint32_t>(configured) : scene;
-}
 
 // The resolve (MODEL.md §7): every sample's colour through the pixel filter.
 FrameImages resolve(const config::RunConfig& c, const traces::Frame& f, const SampleBuffers& b) {
@@ -51,10 +48,7 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
                          PipelineStats& stats, std::ostream* cache_trace,
                          const ProgressFn& progress, WorkObserver* observer) {
   const std::uint64_t invocations_before = stats.shading.invocations.value();
-  const std::uint32_t width = frame_dim(config.frame.width, frame.width);
-  const std::uint32_t height = frame_dim(config.frame.height, frame.height);
-  const std::uint32_t spp =
-      config.frame.spp > 0 ? static_cast<std::uint32_t>(config.frame.spp) : frame.spp;
+  const auto [width, height, spp] = frame_size(config, frame);
   if (spp < 1 || spp > 64)
     throw InputError("the trace asks for " + std::to_string(spp) +
                      " samples per pixel; set frame.spp to 1..64");

@@ -12,6 +12,9 @@ SimStats declare_sim_stats(stats::Registry& r) {
       r.counter("sim.peak_rss_bytes", "bytes", "peak resident memory of the simulator process"),
       r.value("sim.samples_per_second", "samples/s",
               "visibility samples simulated per wall-clock second (frame.samples / wall time)"),
+      r.counter("sim.memory_estimate_bytes", "bytes",
+                "the memory the run was estimated to need before it started (memory_estimate.hpp); "
+                "a run whose estimate exceeds the memory it may use is refused"),
   };
 }
 

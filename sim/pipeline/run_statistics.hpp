@@ -11,6 +11,7 @@ struct SimStats {
   stats::Value& wall_seconds;
   stats::Counter& peak_rss_bytes;
   stats::Value& samples_per_second;
+  stats::Counter& memory_estimate_bytes;
 };
 SimStats declare_sim_stats(stats::Registry& registry);
 

@@ -3,6 +3,7 @@ blursim_test(test_pipeline
     test_blur_scale.cpp
     test_ds_quads.cpp
     test_golden.cpp
+    test_memory_estimate.cpp
     test_run_cache.cpp
     test_run_effects.cpp
   DEPS blursim_core)

@@ -1,0 +1,168 @@
+#include "sim/pipeline/memory_estimate.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "models/common/errors.hpp"
+#include "models/raster/sample_pattern.hpp"
+#include "sim/pipeline/sample_buffers.hpp"
+
+namespace blursim::pipeline {
+namespace {
+
+// What render_frame keeps per visibility sample (SampleBuffers).
+constexpr std::uint64_t kPerSample =
+    sizeof(raster::Sample5D) + sizeof(SampleBins) + sizeof(float) + sizeof(glm::vec4);
+// Per pixel: SampleBuffers' heat and counts; the resolve's accumulators (five doubles) and its
+// RGBA result; the image's R, G, B and the two maps' one channel each.
+constexpr std::uint64_t kPerPixel =
+    2 * sizeof(float) + 5 * sizeof(double) + sizeof(glm::vec4) + 5 * sizeof(float);
+// A decoded texture: RGBA float texels, the mip chain adding a third.
+constexpr double kPerTexel = 4.0 / 3.0 * sizeof(glm::vec4);
+
+std::uint64_t saturating_mul(std::uint64_t a, std::uint64_t b) {
+  if (a != 0 && b > std::numeric_limits<std::uint64_t>::max() / a)
+    return std::numeric_limits<std::uint64_t>::max();
+  return a * b;
+}
+
+std::uint64_t saturating_add(std::uint64_t a, std::uint64_t b) {
+  return b > std::numeric_limits<std::uint64_t>::max() - a
+             ? std::numeric_limits<std::uint64_t>::max()
+             : a + b;
+}
+
+std::optional<std::uint64_t> read_meminfo_available() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  std::uint64_t kib = 0;
+  std::string unit;
+  while (in >> key >> kib >> unit) {
+    if (key == "MemAvailable:") return kib * 1024;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::uint64_t> read_cgroup_limit() {
+  std::ifstream in("/sys/fs/cgroup/memory.max");
+  std::string text;
+  if (!(in >> text) || text == "max") return std::nullopt;
+  try {
+    return std::stoull(text);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+FrameSize frame_size(const config::RunConfig& config, const traces::Frame& frame) {
+  FrameSize s;
+  s.width = config.frame.width > 0 ? static_cast<std::uint32_t>(config.frame.width) : frame.width;
+  s.height =
+      config.frame.height > 0 ? static_cast<std::uint32_t>(config.frame.height) : frame.height;
+  s.spp = config.frame.spp > 0 ? static_cast<std::uint32_t>(config.frame.spp) : frame.spp;
+  return s;
+}
+
+MemoryEstimate estimate_memory(const config::RunConfig& config, const traces::Trace& trace) {
+  MemoryEstimate e;
+  e.bytes_per_sample = kPerSample;
+  std::uint64_t largest_frame = 0, largest_samples = 0;
+  for (const traces::Frame& frame : trace.frames) {
+    const FrameSize s = frame_size(config, frame);
+    const std::uint64_t pixels = std::uint64_t{s.width} * s.height;
+    const std::uint64_t samples = saturating_mul(pixels, s.spp);
+    std::uint64_t texels = 0;
+    for (const traces::Texture& t : frame.textures) texels += std::uint64_t{t.width} * t.height;
+    const std::uint64_t bytes = saturating_add(
+        saturating_add(saturating_mul(samples, kPerSample), saturating_mul(pixels, kPerPixel)),
+        static_cast<std::uint64_t>(static_cast<double>(texels) * kPerTexel));
+    largest_frame = std::max(largest_frame, bytes);
+    if (samples >= largest_samples) {
+      largest_samples = samples;
+      e.largest = s;
+    }
+    for (const traces::Draw& d : frame.draws) {
+      e.trace_bytes +=
+          d.vertices.size() * sizeof(traces::Vertex) + d.indices.size() * sizeof(std::uint32_t);
+    }
+    for (const traces::Texture& t : frame.textures) e.trace_bytes += t.texels.size();
+  }
+  e.bytes = saturating_add(largest_frame, e.trace_bytes);
+  return e;
+}
+
+std::optional<std::uint64_t> available_memory_bytes() {
+  const auto available = read_meminfo_available();
+  const auto cgroup = read_cgroup_limit();
+  if (available && cgroup) return std::min(*available, *cgroup);
+  return available ? available : cgroup;
+}
+
+void refuse_if_too_big(const MemoryEstimate& e, std::uint64_t limit,
+                       const std::string& limit_source) {
+  if (e.bytes <= limit) return;
+  const FrameSize& s = e.largest;
+  const std::uint64_t samples = std::uint64_t{s.width} * s.height * s.spp;
+  std::ostringstream m;
+  m << "this run needs about " << format_bytes(e.bytes) << " of memory, more than the "
+    << format_bytes(limit) << " it may use (" << limit_source << "): frame.width " << s.width
+    << " x frame.height " << s.height << " x frame.spp " << s.spp << " = " << samples
+    << " visibility samples at " << e.bytes_per_sample
+    << " bytes each, plus the per-pixel images and the trace (" << format_bytes(e.trace_bytes)
+    << "); lower frame.width, frame.height or frame.spp, or raise the limit with "
+       "--max-memory SIZE (e.g. --max-memory 64G)";
+  throw UsageError(m.str());
+}
+
+std::string format_bytes(std::uint64_t bytes) {
+  static constexpr const char* units[] = {"KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  if (bytes < 1024) return std::to_string(bytes) + " bytes";
+  double v = static_cast<double>(bytes);
+  int u = -1;
+  while (v >= 1024.0 && u < 5) {
+    v /= 1024.0;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, v < 10.0 ? "%.2f %s" : "%.1f %s", v, units[u]);
+  return buf;
+}
+
+std::uint64_t parse_bytes(const std::string& text, const std::string& what) {
+  auto fail = [&]() -> std::uint64_t {
+    throw UsageError(what + ": expected a size in bytes such as 8G, 512M or 1000000, found '" +
+                     text + "'");
+  };
+  std::size_t i = 0;
+  while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+  if (i == 0 || i > 15) return fail();
+  std::uint64_t value = std::stoull(text.substr(0, i));
+  std::string suffix = text.substr(i);
+  for (char& ch : suffix) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  if (suffix.ends_with("IB"))
+    suffix.resize(suffix.size() - 2);
+  else if (suffix.ends_with("B"))
+    suffix.resize(suffix.size() - 1);
+  int shift = 0;
+  if (suffix == "K")
+    shift = 10;
+  else if (suffix == "M")
+    shift = 20;
+  else if (suffix == "G")
+    shift = 30;
+  else if (suffix == "T")
+    shift = 40;
+  else if (!suffix.empty())
+    return fail();
+  if (value > (std::numeric_limits<std::uint64_t>::max() >> shift)) return fail();
+  return value << shift;
+}
+
+}  // namespace blursim::pipeline
