@@ -9,6 +9,7 @@
 #include "pipeline_support.hpp"
 #include "sim/io/image_compare.hpp"
 #include "sim/pipeline/blur_scale.hpp"
+#include "tests/cpp/support/command.hpp"
 
 namespace blursim::test {
 namespace {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "pipeline_support.hpp"
+#include "tests/cpp/support/command.hpp"
 
 namespace blursim::test {
 namespace {

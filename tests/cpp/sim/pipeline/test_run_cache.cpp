@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "pipeline_support.hpp"
+#include "tests/cpp/support/command.hpp"
 
 namespace blursim::test {
 namespace {

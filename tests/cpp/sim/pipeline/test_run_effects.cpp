@@ -7,6 +7,7 @@
 
 #include "models/raster/sample_pattern.hpp"
 #include "pipeline_support.hpp"
+#include "tests/cpp/support/command.hpp"
 
 namespace blursim::test {
 namespace {

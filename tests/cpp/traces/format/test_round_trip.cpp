@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "tests/cpp/traces/format/run_blursim.hpp"
+#include "tests/cpp/support/command.hpp"
 #include "tests/cpp/traces/format/sample_traces.hpp"
 #include "tests/cpp/traces/format/trace_bytes.hpp"
 #include "traces/format/reader.hpp"
@@ -12,6 +12,9 @@
 
 namespace blursim::traces::test {
 namespace {
+
+using blursim::test::read_text;
+using blursim::test::TempDir;
 
 const WriteOptions kRaw{false, 3};
 const WriteOptions kZstd{true, 3};
@@ -50,7 +53,7 @@ TEST(TraceRoundTrip, EveryZstdLevelReadsBack) {
 }
 
 TEST(TraceRoundTrip, ThroughFiles) {
-  ScratchDir dir;
+  TempDir dir;
   const Trace trace = make_sample_trace();
   write_trace(trace, dir / "a.btrace", kZstd);
   write_trace(trace, dir / "b.btrace", kRaw);
@@ -82,10 +85,10 @@ TEST(TraceWriter, IsDeterministic) {
   const Trace trace = make_sample_trace();
   EXPECT_EQ(encode_trace(trace, kRaw), encode_trace(trace, kRaw));
   EXPECT_EQ(encode_trace(trace, kZstd), encode_trace(trace, kZstd));
-  ScratchDir dir;
+  TempDir dir;
   write_trace(trace, dir / "1.btrace", kZstd);
   write_trace(make_sample_trace(), dir / "2.btrace", kZstd);
-  EXPECT_EQ(slurp(dir / "1.btrace"), slurp(dir / "2.btrace"));
+  EXPECT_EQ(read_text(dir / "1.btrace"), read_text(dir / "2.btrace"));
 }
 
 TEST(TraceWriter, FollowsTheSpecifiedLayout) {

@@ -9,6 +9,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "gltf_fixture.hpp"
+#include "tests/cpp/support/command.hpp"
 #include "traces/format/validate.hpp"
 #include "traces/import/import_error.hpp"
 

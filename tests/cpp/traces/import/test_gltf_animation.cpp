@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "gltf_fixture.hpp"
+#include "tests/cpp/support/command.hpp"
 #include "traces/import/gltf_import.hpp"
 #include "traces/import/import_error.hpp"
 

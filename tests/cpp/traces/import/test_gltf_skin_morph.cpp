@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "gltf_fixture.hpp"
+#include "tests/cpp/support/command.hpp"
 #include "traces/import/gltf_import.hpp"
 
 namespace blursim::traces {

@@ -6,6 +6,7 @@
 
 #include <set>
 
+#include "tests/cpp/support/command.hpp"
 #include "timing_support.hpp"
 
 namespace blursim::test {
