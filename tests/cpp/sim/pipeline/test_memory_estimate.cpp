@@ -91,15 +91,15 @@ TEST(MemoryEstimate, SizesParseAndPrint) {
 
 // The run of the speed issue that ended in std::bad_alloc: refused before it starts (exit 2).
 TEST(MemoryEstimate, TheCommandRefusesARunTooBigForTheMachine) {
-  const auto r = test::run_blursim(std::string("run ") + BLURSIM_SOURCE_DIR +
-                                   "/configs/quick.yaml -q --out /tmp/blursim-memory-refusal "
+  const test::TempDir dir;
+  const std::string run = std::string("run ") + BLURSIM_SOURCE_DIR +
+                          "/configs/quick.yaml -q --out '" + (dir / "out").string() + "' ";
+  const auto r = test::run_blursim(run +
                                    "--set frame.width=16384 --set frame.height=16384 "
                                    "--set frame.spp=64");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr("frame.width 16384 x frame.height 16384 x frame.spp 64"));
-  const auto small = test::run_blursim(std::string("run ") + BLURSIM_SOURCE_DIR +
-                                       "/configs/quick.yaml -q --out /tmp/blursim-memory-refusal "
-                                       "--max-memory 1M");
+  const auto small = test::run_blursim(run + "--max-memory 1M");
   EXPECT_EQ(small.exit_code, 2) << small.err;
   EXPECT_THAT(small.err, HasSubstr("(--max-memory 1M)"));
 }
