@@ -32,6 +32,7 @@ VOLATILE_STATS = {
     "sim.peak_rss_bytes",
     "sim.samples_per_second",
     "sim.cycles_per_second",
+    "sim.threads",
 }
 OUTPUT_FILES = [
     "image.exr",

@@ -36,6 +36,7 @@ VOLATILE_COLUMNS = (
     "sim.wall_seconds",
     "sim.peak_rss_bytes",
     "sim.samples_per_second",
+    "sim.threads",
 )
 
 PathLike = str | os.PathLike[str]

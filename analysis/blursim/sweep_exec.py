@@ -19,6 +19,7 @@ sweep file's folder as its working directory.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import fcntl
 import json
 import os
@@ -376,6 +377,8 @@ def run_sweep(
         remove_leftovers(out_dir)  # a table or manifest cut off by a kill
         write_atomically(out_dir / SWEEP_COPY, lambda tmp: shutil.copyfile(spec.path, tmp))
         tasks = _tasks(result, exe, timeout)
+        threads = pool.threads_per_point(len(tasks))
+        tasks = [dataclasses.replace(t, threads=threads) for t in tasks]
         bar = Progress(
             len(planned),
             name=spec.name,

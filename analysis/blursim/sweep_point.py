@@ -55,6 +55,7 @@ class PointTask:
     points_dir: str
     meta: dict[str, Any] = field(default_factory=dict)
     timeout: float | None = None
+    threads: int = 1  # blursim run --threads: the pool's share of the cores per point
 
     @property
     def final_dir(self) -> Path:
@@ -207,7 +208,7 @@ def run_point(task: PointTask) -> Outcome:
     command = [task.binary, "run", task.config]
     for assignment in task.sets:
         command += ["--set", assignment]
-    command += ["--out", str(tmp), "--quiet"]
+    command += ["--out", str(tmp), "--quiet", "--threads", str(task.threads)]
     shown = format_command(command)
     try:
         Path(task.points_dir).mkdir(parents=True, exist_ok=True)

@@ -34,6 +34,11 @@ class LocalPool:
     def describe(self) -> str:
         return f"local pool of {self.jobs} job{'s' if self.jobs != 1 else ''}"
 
+    def threads_per_point(self, points: int) -> int:
+        """The cores shared out among the points that run at once, so that points times threads
+        never exceeds the cores (results do not depend on it)."""
+        return max(1, (os.cpu_count() or 1) // max(1, min(self.jobs, points)))
+
     def __enter__(self) -> LocalPool:
         return self
 
@@ -73,6 +78,14 @@ class DaskPool:
         if self.scheduler is not None:
             return f"Dask scheduler {self.scheduler}"
         return f"Dask LocalCluster of {self.local_workers} workers"
+
+    def threads_per_point(self, points: int) -> int:
+        """A local cluster shares this machine's cores out among its workers; on a remote
+        scheduler a worker's host is unknown here, so each point runs on one thread, as each
+        worker process has one."""
+        if self.local_workers is None:
+            return 1
+        return max(1, (os.cpu_count() or 1) // max(1, min(self.local_workers, points)))
 
     def __enter__(self) -> DaskPool:
         try:

@@ -17,6 +17,7 @@
 #include "sim/io/image.hpp"
 #include "sim/io/image_compare.hpp"
 #include "sim/io/stats_writer.hpp"
+#include "sim/kernel/threads.hpp"
 #include "sim/pipeline/blur_scale.hpp"
 #include "sim/pipeline/functional_pipeline.hpp"
 #include "sim/pipeline/memory_estimate.hpp"
@@ -34,6 +35,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::string out;
   std::string max_memory;
+  int threads = 0;
   bool quiet = false;
 };
 
@@ -78,6 +80,7 @@ std::filesystem::path frame_file(const std::filesystem::path& dir, const std::st
 }
 
 void run(const RunArgs& args) {
+  kernel::set_threads(args.threads);
   Progress progress(args.quiet);
   const config::RunConfig c = config::load_run_config(args.config, args.sets);
   const std::filesystem::path out =
@@ -149,6 +152,7 @@ void run(const RunArgs& args) {
   sim.wall_seconds.set(seconds);
   sim.peak_rss_bytes.add(io::peak_rss_bytes());
   sim.memory_estimate_bytes.add(memory.bytes);
+  sim.threads.add(static_cast<std::uint64_t>(kernel::threads()));
   sim.samples_per_second.set(static_cast<double>(st.frame.samples.value()) / seconds);
 
   io::Provenance prov = io::current_provenance(config::config_hash(c), c.seed);
@@ -183,6 +187,10 @@ void install(CLI::App& app) {
   cmd->add_option("--max-memory", args->max_memory,
                   "Refuse the run (exit 2) if its estimated memory exceeds SIZE (e.g. 8G, 512M; "
                   "default: the memory available on this machine)");
+  cmd->add_option("--threads", args->threads,
+                  "Host threads for the order-independent work (0, the default: one per core); "
+                  "every result is the same for any count")
+      ->check(CLI::Range(0, 1024));
   cmd->add_flag("--quiet,-q", args->quiet, "No progress or summary on stderr");
   cmd->callback([args] { run(*args); });
 }

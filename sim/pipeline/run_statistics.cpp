@@ -15,6 +15,9 @@ SimStats declare_sim_stats(stats::Registry& r) {
       r.counter("sim.memory_estimate_bytes", "bytes",
                 "the memory the run was estimated to need before it started (memory_estimate.hpp); "
                 "a run whose estimate exceeds the memory it may use is refused"),
+      r.counter("sim.threads", "threads",
+                "host threads of the order-independent work (run --threads; no result depends on "
+                "it)"),
   };
 }
 

@@ -12,6 +12,7 @@ struct SimStats {
   stats::Counter& peak_rss_bytes;
   stats::Value& samples_per_second;
   stats::Counter& memory_estimate_bytes;
+  stats::Counter& threads;
 };
 SimStats declare_sim_stats(stats::Registry& registry);
 

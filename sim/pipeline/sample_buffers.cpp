@@ -27,16 +27,23 @@ SampleBuffers::SampleBuffers(std::uint32_t w, std::uint32_t h, std::uint32_t n_s
   samples.resize(n);
   const raster::SamplePattern pattern(pattern_settings);
   const raster::SampleDims dims{effects.motion, effects.defocus};
-  for (std::uint32_t y = 0; y < h; ++y)
-    for (std::uint32_t x = 0; x < w; ++x)
-      pattern.pixel_samples(x, y, dims,
-                            std::span<raster::Sample5D>(&samples[index(x, y) * n_spp], n_spp));
   bins.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    bins[i] = {static_cast<std::uint8_t>(raster::TriangleBounds::time_bin(samples[i].t)),
-               static_cast<std::uint8_t>(raster::TriangleBounds::lens_bin(samples[i].u) +
-                                         raster::kLensBins *
-                                             raster::TriangleBounds::lens_bin(samples[i].v))};
+  // A pixel's samples are a function of the pixel alone, so rows are drawn on every thread
+  // (kernel::set_threads), each writing only its own rows: the same buffers for any thread count.
+  const auto rows = static_cast<std::int64_t>(h);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t y = 0; y < rows; ++y) {
+    const auto py = static_cast<std::uint32_t>(y);
+    for (std::uint32_t x = 0; x < w; ++x) {
+      const std::size_t first = index(x, py) * n_spp;
+      pattern.pixel_samples(x, py, dims, std::span<raster::Sample5D>(&samples[first], n_spp));
+      for (std::size_t i = first; i < first + n_spp; ++i)
+        bins[i] = {static_cast<std::uint8_t>(raster::TriangleBounds::time_bin(samples[i].t)),
+                   static_cast<std::uint8_t>(raster::TriangleBounds::lens_bin(samples[i].u) +
+                                             raster::kLensBins *
+                                                 raster::TriangleBounds::lens_bin(samples[i].v))};
+    }
+  }
   depth.assign(n, std::numeric_limits<float>::infinity());
   colour.assign(n, background);
   heat.assign(std::size_t{w} * h, 0.0f);

@@ -6,4 +6,5 @@ blursim_test(test_pipeline
     test_memory_estimate.cpp
     test_run_cache.cpp
     test_run_effects.cpp
-  DEPS blursim_core)
+    test_threads.cpp
+  DEPS blursim_core nlohmann_json::nlohmann_json)
