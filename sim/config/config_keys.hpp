@@ -2,10 +2,13 @@
 //
 //   KEY(kind, Type, field, "key.path", option designators...)
 //
-// with kind one of integer, real, boolean, path, choice (the Schema<Root> method that parses it,
-// sim/config/schema.hpp). The one list gives both the typed field (BLURSIM_CONFIG_FIELDS, inside
-// the group's struct) and its schema entry with default, range, unit and meaning
-// (BLURSIM_DECLARE_KEYS, in the schema builder), so a key is written in one place:
+// with kind one of integer, real, boolean, text, path, vector, choice (the Schema<Root> method
+// that parses it, sim/config/schema.hpp), or records: a list of maps each validated by its own
+// schema, which, with the doc string, takes the place of the designators
+// (`KEY(records, std::vector<Item>, items, "items", item_schema(), "the items")`). The one list
+// gives both the typed field (BLURSIM_CONFIG_FIELDS, inside the group's struct) and its schema
+// entry with default, range, unit and meaning (BLURSIM_DECLARE_KEYS, in the schema builder), so
+// a key is written in one place:
 //
 //   #define MY_GROUP_KEYS(KEY)  (each line but the last ends in a backslash)
 //     KEY(integer, std::uint32_t, lanes, "shader.lanes", .def = 32, .min = 1, .unit = "lanes",
@@ -41,8 +44,14 @@
   blursim_schema_.real(key_path, BLURSIM_KEY_ACCESSOR(field), {__VA_ARGS__});
 #define BLURSIM_DECLARE_KEY_boolean(Type, field, key_path, ...) \
   blursim_schema_.boolean(key_path, BLURSIM_KEY_ACCESSOR(field), {__VA_ARGS__});
+#define BLURSIM_DECLARE_KEY_text(Type, field, key_path, ...) \
+  blursim_schema_.text(key_path, BLURSIM_KEY_ACCESSOR(field), {__VA_ARGS__});
 #define BLURSIM_DECLARE_KEY_path(Type, field, key_path, ...) \
   blursim_schema_.path(key_path, BLURSIM_KEY_ACCESSOR(field), {__VA_ARGS__});
+#define BLURSIM_DECLARE_KEY_vector(Type, field, key_path, ...) \
+  blursim_schema_.vector(key_path, BLURSIM_KEY_ACCESSOR(field), {__VA_ARGS__});
 #define BLURSIM_DECLARE_KEY_choice(Type, field, key_path, ...)  \
   blursim_schema_.choice(key_path, BLURSIM_KEY_ACCESSOR(field), \
                          typename BlursimSchema_::template ChoiceOptions<Type>{__VA_ARGS__});
+#define BLURSIM_DECLARE_KEY_records(Type, field, key_path, sub_schema, doc) \
+  blursim_schema_.records(key_path, BLURSIM_KEY_ACCESSOR(field), sub_schema, doc);

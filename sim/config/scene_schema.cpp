@@ -1,6 +1,9 @@
-// Every key of a scene YAML, declared once, and the mapping onto traces::SceneDescription.
+// Every key of a scene YAML, declared once in the X-macro lists below (sim/config/config_keys.hpp:
+// one line gives the typed field of the file struct and its schema entry), the checks across
+// keys, and the mapping onto traces::SceneDescription.
 #include <cmath>
 
+#include "sim/config/config_keys.hpp"
 #include "sim/config/config_loader.hpp"
 #include "sim/config/scene_file.hpp"
 
@@ -12,152 +15,110 @@ using traces::ShaderKind;
 
 enum class ShapeChoice { none, plane, grid, sphere, torus };
 
+constexpr double kBig = 1.0e7;  // scene units: bounds that keep float arithmetic meaningful
+
+// The keys of one instance (an entry of `instances`), in declaration order: a group's keys are
+// one list; the instance's own keys come in two lists, before and after the transform.
+#define BLURSIM_INSTANCE_KEYS(KEY)                                                           \
+  KEY(text, std::string, name, "name", .def = "",                                            \
+      .doc = "prefix of the draw names; empty: the file stem or the shape kind")             \
+  KEY(path, std::filesystem::path, gltf, "gltf", .required = false, .must_exist = true,      \
+      .doc = "a .gltf or .glb model, relative to the scene file; give this or shape.kind")   \
+  KEY(integer, std::int64_t, gltf_scene, "gltf_scene", .def = -1, .min = -1, .max = 1 << 20, \
+      .unit = "", .doc = "glTF scene index; -1: the file's default scene")                   \
+  KEY(text, std::string, animation, "animation", .def = "none",                              \
+      .doc =                                                                                 \
+          "glTF animation sampled at shutter open and close: none (rest pose), all, an "     \
+          "index, or a name")
+
+#define BLURSIM_INSTANCE_SHAPE_KEYS(KEY)                                                           \
+  KEY(choice, ShapeChoice, kind, "shape.kind",                                                     \
+      .names = {{"none", ShapeChoice::none},                                                       \
+                {"plane", ShapeChoice::plane},                                                     \
+                {"grid", ShapeChoice::grid},                                                       \
+                {"sphere", ShapeChoice::sphere},                                                   \
+                {"torus", ShapeChoice::torus}},                                                    \
+      .def = "none",                                                                               \
+      .doc =                                                                                       \
+          "procedural shape (instead of gltf): plane, grid (N×N quads), UV sphere or "            \
+          "torus")                                                                                 \
+  KEY(integer, std::int64_t, tessellation, "shape.tessellation", .def = 16, .min = 1, .max = 2048, \
+      .unit = "segments",                                                                          \
+      .doc =                                                                                       \
+          "segments per side (grid), rings (sphere), tube segments (torus); large "                \
+          "values give micro-triangles")                                                           \
+  KEY(vector, glm::vec2, size, "shape.size", .def = {1.0, 1.0}, .unit = "units",                   \
+      .doc = "plane and grid extent along x and z")                                                \
+  KEY(real, double, radius, "shape.radius", .def = 0.5, .min = 1e-6, .max = kBig, .unit = "units", \
+      .doc = "sphere radius")                                                                      \
+  KEY(real, double, major_radius, "shape.major_radius", .def = 0.5, .min = 1e-6, .max = kBig,      \
+      .unit = "units", .doc = "torus: distance from its centre to the centre of the tube")         \
+  KEY(real, double, minor_radius, "shape.minor_radius", .def = 0.2, .min = 1e-6, .max = kBig,      \
+      .unit = "units", .doc = "torus: tube radius")
+
+#define BLURSIM_INSTANCE_TRANSFORM_KEYS(KEY)                                                      \
+  KEY(vector, glm::vec3, translation, "transform.translation", .def = {0, 0, 0}, .unit = "units", \
+      .doc = "position at shutter open")                                                          \
+  KEY(vector, glm::vec3, rotation, "transform.rotation", .def = {0, 0, 0}, .unit = "degrees",     \
+      .doc = "Euler angles about world x, then y, then z, at shutter open")                       \
+  KEY(vector, std::optional<glm::vec4>, quaternion, "transform.quaternion", .def = {0, 0, 0, 1},  \
+      .unit = "", .doc = "rotation as a quaternion (x, y, z, w); wins over transform.rotation")   \
+  KEY(vector, glm::vec3, scale, "transform.scale", .def = {1, 1, 1}, .unit = "",                  \
+      .doc = "scale along x, y, z")
+
+#define BLURSIM_INSTANCE_VELOCITY_KEYS(KEY)                                         \
+  KEY(vector, glm::vec3, velocity, "velocity", .def = {0, 0, 0}, .unit = "units/s", \
+      .doc = "linear velocity added to any glTF animation")
+
+#define BLURSIM_INSTANCE_ANGULAR_VELOCITY_KEYS(KEY)                                        \
+  KEY(vector, glm::vec3, axis, "angular_velocity.axis", .def = {0, 1, 0}, .unit = "",      \
+      .doc = "world axis of the spin, through the instance origin")                        \
+  KEY(real, double, degrees_per_second, "angular_velocity.degrees_per_second", .def = 0.0, \
+      .min = -kBig, .max = kBig, .unit = "degrees/s", .doc = "spin rate")
+
+#define BLURSIM_INSTANCE_MATERIAL_KEYS(KEY)                                                      \
+  KEY(choice, ShaderKind, shader, "material.shader",                                             \
+      .names = choice_names(traces::shader_kind_names), .def = "lambert",                        \
+      .doc =                                                                                     \
+          "shader: unlit, lambert (directional light), or pattern (procedural "                  \
+          "high-frequency stripes with a known box-filtered value)")                             \
+  KEY(vector, glm::vec4, base_color, "material.base_color", .def = {0.8, 0.8, 0.8, 1.0},         \
+      .unit = "linear RGBA",                                                                     \
+      .doc = "base colour of procedural shapes and of glTF primitives without a material")       \
+  KEY(real, double, pattern_frequency, "material.pattern_frequency", .def = 8.0, .min = 0.0,     \
+      .max = 1e6, .unit = "cycles/uv", .doc = "pattern shader frequency")                        \
+  KEY(integer, std::int64_t, alu_ops_per_quad, "material.alu_ops_per_quad", .def = 64, .min = 1, \
+      .max = 1 << 20, .unit = "ops",                                                             \
+      .doc = "shading cost per quad, for the shader-array timing model")                         \
+  KEY(boolean, bool, override_gltf, "material.override_gltf", .def = false,                      \
+      .doc = "give every glTF primitive this material")
+
 // The YAML's own shape: one field per key, converted to SceneDescription after validation.
 struct InstanceFile {
-  std::string name;
-  std::filesystem::path gltf;
-  std::int64_t gltf_scene;
-  std::string animation;
-  struct {
-    ShapeChoice kind;
-    std::int64_t tessellation;
-    glm::vec2 size;
-    double radius, major_radius, minor_radius;
+  BLURSIM_CONFIG_FIELDS(BLURSIM_INSTANCE_KEYS)
+  struct Shape {
+    BLURSIM_CONFIG_FIELDS(BLURSIM_INSTANCE_SHAPE_KEYS)
   } shape;
-  struct {
-    glm::vec3 translation, rotation, scale;
-    std::optional<glm::vec4> quaternion;
+  struct Transform {
+    BLURSIM_CONFIG_FIELDS(BLURSIM_INSTANCE_TRANSFORM_KEYS)
   } transform;
-  glm::vec3 velocity;
-  struct {
-    glm::vec3 axis;
-    double degrees_per_second;
+  BLURSIM_CONFIG_FIELDS(BLURSIM_INSTANCE_VELOCITY_KEYS)
+  struct AngularVelocity {
+    BLURSIM_CONFIG_FIELDS(BLURSIM_INSTANCE_ANGULAR_VELOCITY_KEYS)
   } angular_velocity;
-  struct {
-    ShaderKind shader;
-    glm::vec4 base_color;
-    double pattern_frequency;
-    std::int64_t alu_ops_per_quad;
-    bool override_gltf;
+  struct Material {
+    BLURSIM_CONFIG_FIELDS(BLURSIM_INSTANCE_MATERIAL_KEYS)
   } material;
 };
 
-struct SceneFile {
-  std::string description;
-  std::vector<InstanceFile> instances;
-  struct {
-    glm::vec3 position, target, up;
-    std::optional<glm::vec3> position_close, target_close;
-    double fov_degrees, near;
-    std::int64_t width, height, spp;
-    struct {
-      std::int64_t instance, camera;
-    } gltf;
-  } camera;
-  struct {
-    double aperture_radius, focal_length, f_number, focus_distance, aperture_taper;
-    traces::ApertureShape aperture_shape;
-  } lens;
-  struct {
-    double open, close, taper;
-    traces::ShutterShape shape;
-  } shutter;
-  struct {
-    glm::vec3 direction, color, ambient;
-  } light;
-  glm::vec3 background;
-};
-
-constexpr double kBig = 1.0e7;  // scene units: bounds that keep float arithmetic meaningful
-
 Schema<InstanceFile> build_instance_schema() {
   Schema<InstanceFile> s;
-  s.text("name", BLURSIM_FIELD(name),
-         {.def = "", .doc = "prefix of the draw names; empty: the file stem or the shape kind"});
-  s.path("gltf", BLURSIM_FIELD(gltf),
-         {.required = false,
-          .must_exist = true,
-          .doc = "a .gltf or .glb model, relative to the scene file; give this or shape.kind"});
-  s.integer("gltf_scene", BLURSIM_FIELD(gltf_scene),
-            {.def = -1,
-             .min = -1,
-             .max = 1 << 20,
-             .unit = "",
-             .doc = "glTF scene index; -1: the file's default scene"});
-  s.text("animation", BLURSIM_FIELD(animation),
-         {.def = "none",
-          .doc = "glTF animation sampled at shutter open and close: none (rest pose), all, an "
-                 "index, or a name"});
-  s.choice("shape.kind", BLURSIM_FIELD(shape.kind),
-           Schema<InstanceFile>::ChoiceOptions<ShapeChoice>{
-               .names = {{"none", ShapeChoice::none},
-                         {"plane", ShapeChoice::plane},
-                         {"grid", ShapeChoice::grid},
-                         {"sphere", ShapeChoice::sphere},
-                         {"torus", ShapeChoice::torus}},
-               .def = "none",
-               .doc = "procedural shape (instead of gltf): plane, grid (N×N quads), UV sphere or "
-                      "torus"});
-  s.integer("shape.tessellation", BLURSIM_FIELD(shape.tessellation),
-            {.def = 16,
-             .min = 1,
-             .max = 2048,
-             .unit = "segments",
-             .doc = "segments per side (grid), rings (sphere), tube segments (torus); large "
-                    "values give micro-triangles"});
-  s.vector("shape.size", BLURSIM_FIELD(shape.size),
-           {.def = {1.0, 1.0}, .unit = "units", .doc = "plane and grid extent along x and z"});
-  s.real("shape.radius", BLURSIM_FIELD(shape.radius),
-         {.def = 0.5, .min = 1e-6, .max = kBig, .unit = "units", .doc = "sphere radius"});
-  s.real("shape.major_radius", BLURSIM_FIELD(shape.major_radius),
-         {.def = 0.5,
-          .min = 1e-6,
-          .max = kBig,
-          .unit = "units",
-          .doc = "torus: distance from its centre to the centre of the tube"});
-  s.real("shape.minor_radius", BLURSIM_FIELD(shape.minor_radius),
-         {.def = 0.2, .min = 1e-6, .max = kBig, .unit = "units", .doc = "torus: tube radius"});
-  s.vector("transform.translation", BLURSIM_FIELD(transform.translation),
-           {.def = {0, 0, 0}, .unit = "units", .doc = "position at shutter open"});
-  s.vector("transform.rotation", BLURSIM_FIELD(transform.rotation),
-           {.def = {0, 0, 0},
-            .unit = "degrees",
-            .doc = "Euler angles about world x, then y, then z, at shutter open"});
-  s.vector("transform.quaternion", BLURSIM_FIELD(transform.quaternion),
-           {.def = {0, 0, 0, 1},
-            .unit = "",
-            .doc = "rotation as a quaternion (x, y, z, w); wins over transform.rotation"});
-  s.vector("transform.scale", BLURSIM_FIELD(transform.scale),
-           {.def = {1, 1, 1}, .unit = "", .doc = "scale along x, y, z"});
-  s.vector(
-      "velocity", BLURSIM_FIELD(velocity),
-      {.def = {0, 0, 0}, .unit = "units/s", .doc = "linear velocity added to any glTF animation"});
-  s.vector(
-      "angular_velocity.axis", BLURSIM_FIELD(angular_velocity.axis),
-      {.def = {0, 1, 0}, .unit = "", .doc = "world axis of the spin, through the instance origin"});
-  s.real("angular_velocity.degrees_per_second", BLURSIM_FIELD(angular_velocity.degrees_per_second),
-         {.def = 0.0, .min = -kBig, .max = kBig, .unit = "degrees/s", .doc = "spin rate"});
-  s.choice("material.shader", BLURSIM_FIELD(material.shader),
-           Schema<InstanceFile>::ChoiceOptions<ShaderKind>{
-               .names = choice_names(traces::shader_kind_names),
-               .def = "lambert",
-               .doc = "shader: unlit, lambert (directional light), or pattern (procedural "
-                      "high-frequency stripes with a known box-filtered value)"});
-  s.vector("material.base_color", BLURSIM_FIELD(material.base_color),
-           {.def = {0.8, 0.8, 0.8, 1.0},
-            .unit = "linear RGBA",
-            .doc = "base colour of procedural shapes and of glTF primitives without a material"});
-  s.real(
-      "material.pattern_frequency", BLURSIM_FIELD(material.pattern_frequency),
-      {.def = 8.0, .min = 0.0, .max = 1e6, .unit = "cycles/uv", .doc = "pattern shader frequency"});
-  s.integer("material.alu_ops_per_quad", BLURSIM_FIELD(material.alu_ops_per_quad),
-            {.def = 64,
-             .min = 1,
-             .max = 1 << 20,
-             .unit = "ops",
-             .doc = "shading cost per quad, for the shader-array timing model"});
-  s.boolean("material.override_gltf", BLURSIM_FIELD(material.override_gltf),
-            {.def = false, .doc = "give every glTF primitive this material"});
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_ROOT, BLURSIM_INSTANCE_KEYS);
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(shape), BLURSIM_INSTANCE_SHAPE_KEYS);
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(transform), BLURSIM_INSTANCE_TRANSFORM_KEYS);
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_ROOT, BLURSIM_INSTANCE_VELOCITY_KEYS);
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(angular_velocity), BLURSIM_INSTANCE_ANGULAR_VELOCITY_KEYS);
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(material), BLURSIM_INSTANCE_MATERIAL_KEYS);
   s.check([](const InstanceFile& i, const FlatValues& flat, ExitCode code) {
     const bool has_gltf = !i.gltf.empty();
     const bool has_shape = i.shape.kind != ShapeChoice::none;
@@ -179,96 +140,115 @@ const Schema<InstanceFile>& instance_schema() {
   return s;
 }
 
+// The keys of a scene file, in declaration order: the file's own keys come in two lists, before
+// the camera and after the light.
+#define BLURSIM_SCENE_ROOT_KEYS(KEY)                                                       \
+  KEY(text, std::string, description, "description", .def = "",                            \
+      .doc = "free text about the scene")                                                  \
+  KEY(records, std::vector<InstanceFile>, instances, "instances", instance_schema(),       \
+      "the objects of the scene: glTF models or procedural shapes, each with a transform " \
+      "and motion")
+
+#define BLURSIM_SCENE_CAMERA_KEYS(KEY)                                                             \
+  KEY(vector, glm::vec3, position, "camera.position", .def = {0, 1, 5}, .unit = "units",           \
+      .doc = "eye position at shutter open")                                                       \
+  KEY(vector, glm::vec3, target, "camera.target", .def = {0, 0, 0}, .unit = "units",               \
+      .doc = "point looked at, at shutter open")                                                   \
+  KEY(vector, std::optional<glm::vec3>, position_close, "camera.position_close", .def = {0, 0, 0}, \
+      .unit = "units", .doc = "eye position at shutter close")                                     \
+  KEY(vector, std::optional<glm::vec3>, target_close, "camera.target_close", .def = {0, 0, 0},     \
+      .unit = "units", .doc = "point looked at, at shutter close")                                 \
+  KEY(vector, glm::vec3, up, "camera.up", .def = {0, 1, 0}, .unit = "", .doc = "up vector")        \
+  KEY(real, double, fov_degrees, "camera.fov_degrees", .def = 45.0, .min = 1.0, .max = 170.0,      \
+      .unit = "degrees", .doc = "vertical field of view")                                          \
+  KEY(real, double, near, "camera.near", .def = 0.1, .min = 1e-6, .max = kBig, .unit = "units",    \
+      .doc = "near plane (view depth)")                                                            \
+  KEY(integer, std::int64_t, width, "camera.width", .def = 1280, .min = 1, .max = 16384,           \
+      .unit = "px", .doc = "image width")                                                          \
+  KEY(integer, std::int64_t, height, "camera.height", .def = 720, .min = 1, .max = 16384,          \
+      .unit = "px", .doc = "image height")                                                         \
+  KEY(integer, std::int64_t, spp, "camera.spp", .def = 16, .min = 1, .max = 64, .unit = "samples", \
+      .doc = "samples per pixel")
+
+#define BLURSIM_SCENE_CAMERA_GLTF_KEYS(KEY)                                                    \
+  KEY(integer, std::int64_t, instance, "camera.gltf.instance", .def = -1, .min = -1,           \
+      .max = 1 << 20, .unit = "",                                                              \
+      .doc =                                                                                   \
+          "use a glTF camera of this instance (index into instances); -1: the camera "         \
+          "keys above")                                                                        \
+  KEY(integer, std::int64_t, camera, "camera.gltf.camera", .def = 0, .min = 0, .max = 1 << 20, \
+      .unit = "", .doc = "index into the file's cameras")
+
+#define BLURSIM_SCENE_LENS_KEYS(KEY)                                                              \
+  KEY(real, double, aperture_radius, "lens.aperture_radius", .def = 0.0, .min = 0.0, .max = kBig, \
+      .unit = "units",                                                                            \
+      .doc = "thin-lens aperture radius; 0: from focal_length and f_number, or a pinhole")        \
+  KEY(real, double, focal_length, "lens.focal_length", .def = 0.0, .min = 0.0, .max = kBig,       \
+      .unit = "units",                                                                            \
+      .doc = "focal length (0.05 = 50 mm in metres); radius = focal_length / (2 f_number)")       \
+  KEY(real, double, f_number, "lens.f_number", .def = 0.0, .min = 0.0, .max = 1e4, .unit = "",    \
+      .doc = "f-number N")                                                                        \
+  KEY(real, double, focus_distance, "lens.focus_distance", .def = 0.0, .min = 0.0, .max = kBig,   \
+      .unit = "units",                                                                            \
+      .doc = "view depth in focus; 0: the distance from the camera to its target")                \
+  KEY(choice, traces::ApertureShape, aperture_shape, "lens.aperture_shape",                       \
+      .names = choice_names(traces::aperture_shape_names), .def = "disk",                         \
+      .doc = "aperture weight shape recorded in the trace")                                       \
+  KEY(real, double, aperture_taper, "lens.aperture_taper", .def = 0.0, .min = 0.0, .max = 1.0,    \
+      .unit = "radius", .doc = "tapered disk fall-off width")
+
+#define BLURSIM_SCENE_SHUTTER_KEYS(KEY)                                                            \
+  KEY(real, double, open, "shutter.open", .def = 0.0, .min = -kBig, .max = kBig, .unit = "s",      \
+      .doc = "shutter open, animation clock")                                                      \
+  KEY(real, double, close, "shutter.close", .def = 1.0 / 48.0, .min = -kBig, .max = kBig,          \
+      .unit = "s", .doc = "shutter close (default: a 180° shutter at 24 frames per second)")       \
+  KEY(choice, traces::ShutterShape, shape, "shutter.shape",                                        \
+      .names = choice_names(traces::shutter_shape_names), .def = "box",                            \
+      .doc = "shutter weight shape recorded in the trace")                                         \
+  KEY(real, double, taper, "shutter.taper", .def = 0.0, .min = 0.0, .max = 0.5, .unit = "shutter", \
+      .doc = "tapered box ramp length")
+
+#define BLURSIM_SCENE_LIGHT_KEYS(KEY)                                                            \
+  KEY(vector, glm::vec3, direction, "light.direction", .def = {0.3, 1.0, 0.5}, .unit = "",       \
+      .doc = "world direction towards the light")                                                \
+  KEY(vector, glm::vec3, color, "light.color", .def = {1, 1, 1}, .unit = "linear RGB",           \
+      .doc = "light colour")                                                                     \
+  KEY(vector, glm::vec3, ambient, "light.ambient", .def = {0.1, 0.1, 0.1}, .unit = "linear RGB", \
+      .doc = "ambient light")
+
+#define BLURSIM_SCENE_BACKGROUND_KEYS(KEY)                                                 \
+  KEY(vector, glm::vec3, background, "background", .def = {0, 0, 0}, .unit = "linear RGB", \
+      .doc = "colour where nothing is drawn")
+
+struct SceneFile {
+  BLURSIM_CONFIG_FIELDS(BLURSIM_SCENE_ROOT_KEYS)
+  struct Camera {
+    BLURSIM_CONFIG_FIELDS(BLURSIM_SCENE_CAMERA_KEYS)
+    struct Gltf {
+      BLURSIM_CONFIG_FIELDS(BLURSIM_SCENE_CAMERA_GLTF_KEYS)
+    } gltf;
+  } camera;
+  struct Lens {
+    BLURSIM_CONFIG_FIELDS(BLURSIM_SCENE_LENS_KEYS)
+  } lens;
+  struct Shutter {
+    BLURSIM_CONFIG_FIELDS(BLURSIM_SCENE_SHUTTER_KEYS)
+  } shutter;
+  struct Light {
+    BLURSIM_CONFIG_FIELDS(BLURSIM_SCENE_LIGHT_KEYS)
+  } light;
+  BLURSIM_CONFIG_FIELDS(BLURSIM_SCENE_BACKGROUND_KEYS)
+};
+
 Schema<SceneFile> build_scene_schema() {
   Schema<SceneFile> s;
-  s.text("description", BLURSIM_FIELD(description),
-         {.def = "", .doc = "free text about the scene"});
-  s.records("instances", BLURSIM_FIELD(instances), instance_schema(),
-            "the objects of the scene: glTF models or procedural shapes, each with a transform "
-            "and motion");
-  s.vector("camera.position", BLURSIM_FIELD(camera.position),
-           {.def = {0, 1, 5}, .unit = "units", .doc = "eye position at shutter open"});
-  s.vector("camera.target", BLURSIM_FIELD(camera.target),
-           {.def = {0, 0, 0}, .unit = "units", .doc = "point looked at, at shutter open"});
-  s.vector("camera.position_close", BLURSIM_FIELD(camera.position_close),
-           {.def = {0, 0, 0}, .unit = "units", .doc = "eye position at shutter close"});
-  s.vector("camera.target_close", BLURSIM_FIELD(camera.target_close),
-           {.def = {0, 0, 0}, .unit = "units", .doc = "point looked at, at shutter close"});
-  s.vector("camera.up", BLURSIM_FIELD(camera.up),
-           {.def = {0, 1, 0}, .unit = "", .doc = "up vector"});
-  s.real(
-      "camera.fov_degrees", BLURSIM_FIELD(camera.fov_degrees),
-      {.def = 45.0, .min = 1.0, .max = 170.0, .unit = "degrees", .doc = "vertical field of view"});
-  s.real("camera.near", BLURSIM_FIELD(camera.near),
-         {.def = 0.1, .min = 1e-6, .max = kBig, .unit = "units", .doc = "near plane (view depth)"});
-  s.integer("camera.width", BLURSIM_FIELD(camera.width),
-            {.def = 1280, .min = 1, .max = 16384, .unit = "px", .doc = "image width"});
-  s.integer("camera.height", BLURSIM_FIELD(camera.height),
-            {.def = 720, .min = 1, .max = 16384, .unit = "px", .doc = "image height"});
-  s.integer("camera.spp", BLURSIM_FIELD(camera.spp),
-            {.def = 16, .min = 1, .max = 64, .unit = "samples", .doc = "samples per pixel"});
-  s.integer("camera.gltf.instance", BLURSIM_FIELD(camera.gltf.instance),
-            {.def = -1,
-             .min = -1,
-             .max = 1 << 20,
-             .unit = "",
-             .doc = "use a glTF camera of this instance (index into instances); -1: the camera "
-                    "keys above"});
-  s.integer(
-      "camera.gltf.camera", BLURSIM_FIELD(camera.gltf.camera),
-      {.def = 0, .min = 0, .max = 1 << 20, .unit = "", .doc = "index into the file's cameras"});
-  s.real("lens.aperture_radius", BLURSIM_FIELD(lens.aperture_radius),
-         {.def = 0.0,
-          .min = 0.0,
-          .max = kBig,
-          .unit = "units",
-          .doc = "thin-lens aperture radius; 0: from focal_length and f_number, or a pinhole"});
-  s.real("lens.focal_length", BLURSIM_FIELD(lens.focal_length),
-         {.def = 0.0,
-          .min = 0.0,
-          .max = kBig,
-          .unit = "units",
-          .doc = "focal length (0.05 = 50 mm in metres); radius = focal_length / (2 f_number)"});
-  s.real("lens.f_number", BLURSIM_FIELD(lens.f_number),
-         {.def = 0.0, .min = 0.0, .max = 1e4, .unit = "", .doc = "f-number N"});
-  s.real("lens.focus_distance", BLURSIM_FIELD(lens.focus_distance),
-         {.def = 0.0,
-          .min = 0.0,
-          .max = kBig,
-          .unit = "units",
-          .doc = "view depth in focus; 0: the distance from the camera to its target"});
-  s.choice("lens.aperture_shape", BLURSIM_FIELD(lens.aperture_shape),
-           Schema<SceneFile>::ChoiceOptions<traces::ApertureShape>{
-               .names = choice_names(traces::aperture_shape_names),
-               .def = "disk",
-               .doc = "aperture weight shape recorded in the trace"});
-  s.real(
-      "lens.aperture_taper", BLURSIM_FIELD(lens.aperture_taper),
-      {.def = 0.0, .min = 0.0, .max = 1.0, .unit = "radius", .doc = "tapered disk fall-off width"});
-  s.real(
-      "shutter.open", BLURSIM_FIELD(shutter.open),
-      {.def = 0.0, .min = -kBig, .max = kBig, .unit = "s", .doc = "shutter open, animation clock"});
-  s.real("shutter.close", BLURSIM_FIELD(shutter.close),
-         {.def = 1.0 / 48.0,
-          .min = -kBig,
-          .max = kBig,
-          .unit = "s",
-          .doc = "shutter close (default: a 180° shutter at 24 frames per second)"});
-  s.choice("shutter.shape", BLURSIM_FIELD(shutter.shape),
-           Schema<SceneFile>::ChoiceOptions<traces::ShutterShape>{
-               .names = choice_names(traces::shutter_shape_names),
-               .def = "box",
-               .doc = "shutter weight shape recorded in the trace"});
-  s.real("shutter.taper", BLURSIM_FIELD(shutter.taper),
-         {.def = 0.0, .min = 0.0, .max = 0.5, .unit = "shutter", .doc = "tapered box ramp length"});
-  s.vector("light.direction", BLURSIM_FIELD(light.direction),
-           {.def = {0.3, 1.0, 0.5}, .unit = "", .doc = "world direction towards the light"});
-  s.vector("light.color", BLURSIM_FIELD(light.color),
-           {.def = {1, 1, 1}, .unit = "linear RGB", .doc = "light colour"});
-  s.vector("light.ambient", BLURSIM_FIELD(light.ambient),
-           {.def = {0.1, 0.1, 0.1}, .unit = "linear RGB", .doc = "ambient light"});
-  s.vector("background", BLURSIM_FIELD(background),
-           {.def = {0, 0, 0}, .unit = "linear RGB", .doc = "colour where nothing is drawn"});
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_ROOT, BLURSIM_SCENE_ROOT_KEYS);
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(camera), BLURSIM_SCENE_CAMERA_KEYS);
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(camera.gltf), BLURSIM_SCENE_CAMERA_GLTF_KEYS);
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(lens), BLURSIM_SCENE_LENS_KEYS);
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(shutter), BLURSIM_SCENE_SHUTTER_KEYS);
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(light), BLURSIM_SCENE_LIGHT_KEYS);
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_ROOT, BLURSIM_SCENE_BACKGROUND_KEYS);
   s.check([](const SceneFile& f, const FlatValues& flat, ExitCode code) {
     auto where = [&](const char* key) {
       auto it = flat.find(key);
