@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "sim/cli/command_registry.hpp"
 #include "sim/config/run_config.hpp"
@@ -81,6 +82,13 @@ std::filesystem::path frame_file(const std::filesystem::path& dir, const std::st
 
 void run(const RunArgs& args) {
   kernel::set_threads(args.threads);
+  // The memory limit, read before anything slow; checked once the trace is loaded.
+  const std::optional<std::uint64_t> memory_limit =
+      args.max_memory.empty() ? pipeline::available_memory_bytes()
+                              : pipeline::parse_bytes(args.max_memory, "--max-memory");
+  const std::string limit_source =
+      args.max_memory.empty() ? "the memory available on this machine; --max-memory sets it"
+                              : "--max-memory " + args.max_memory;
   Progress progress(args.quiet);
   const config::RunConfig c = config::load_run_config(args.config, args.sets);
   const std::filesystem::path out =
@@ -97,13 +105,7 @@ void run(const RunArgs& args) {
   pipeline::scale_blur(trace, c.effects.aperture_scale, c.effects.shutter_scale);
   // Refused before any frame is allocated (exit 2), naming the keys that drive the estimate.
   const pipeline::MemoryEstimate memory = pipeline::estimate_memory(c, trace);
-  if (!args.max_memory.empty()) {
-    pipeline::refuse_if_too_big(memory, pipeline::parse_bytes(args.max_memory, "--max-memory"),
-                                "--max-memory " + args.max_memory);
-  } else if (const auto available = pipeline::available_memory_bytes()) {
-    pipeline::refuse_if_too_big(memory, *available,
-                                "the memory available on this machine; --max-memory sets it");
-  }
+  if (memory_limit) pipeline::refuse_if_too_big(memory, *memory_limit, limit_source);
   stats::Registry registry;
   pipeline::PipelineStats st(registry);
   const pipeline::SimStats sim = pipeline::declare_sim_stats(registry);
