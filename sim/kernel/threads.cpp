@@ -4,8 +4,10 @@
 
 namespace blursim::kernel {
 
+// 0 leaves OpenMP's own choice in place, which honours OMP_NUM_THREADS and otherwise takes the
+// cores this process may run on.
 void set_threads(int n) {
-  omp_set_num_threads(n > 0 ? n : omp_get_num_procs());
+  if (n > 0) omp_set_num_threads(n);
 }
 
 int threads() {
