@@ -1,7 +1,8 @@
 // The worker threads of the host-parallel parts of a run (OpenMP). Only work whose iterations
-// write disjoint memory runs in parallel, with a static schedule, so every statistic and image is
-// identical for any thread count; what depends on order (the raster loop's depth tests, the
-// memoization cache, shading) stays on the calling thread.
+// write disjoint memory runs in parallel, so every statistic and image is identical for any
+// thread count: the sample pattern by pixel rows, triangle setup by triangles, coverage and depth
+// by tile rows (each sample's depth tests stay in triangle order); what depends on the order of
+// the whole frame (the memoization cache, shading, statistics) stays on the calling thread.
 #pragma once
 
 namespace blursim::kernel {

@@ -60,16 +60,7 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
                         glm::vec4(frame.background, 1.0f), stats.frame);
   RasterLoop raster(config, frame, effects, buffers, stats.raster, mapper, observer);
 
-  std::uint64_t total = 0, done = 0;
-  for (const auto& d : frame.draws) total += d.indices.size() / 3;
-  for (std::uint32_t di = 0; di < frame.draws.size(); ++di) {
-    const auto& draw = frame.draws[di];
-    for (std::uint32_t ti = 0; ti * 3 + 2 < draw.indices.size(); ++ti) {
-      raster.triangle(di, ti);
-      if (progress && (++done & 4095) == 0)
-        progress(static_cast<double>(done) / static_cast<double>(total));
-    }
-  }
+  raster.run(progress);
   mapper.end_frame();
   if (observer) observer->frame_done();
   if (mapper.supersample())  // one invocation per sample

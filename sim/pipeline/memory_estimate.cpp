@@ -10,6 +10,7 @@
 
 #include "models/common/errors.hpp"
 #include "models/raster/sample_pattern.hpp"
+#include "sim/pipeline/raster_loop.hpp"
 #include "sim/pipeline/sample_buffers.hpp"
 
 namespace blursim::pipeline {
@@ -81,8 +82,10 @@ MemoryEstimate estimate_memory(const config::RunConfig& config, const traces::Tr
     std::uint64_t texels = 0;
     for (const traces::Texture& t : frame.textures) texels += std::uint64_t{t.width} * t.height;
     const std::uint64_t bytes = saturating_add(
-        saturating_add(saturating_mul(samples, kPerSample), saturating_mul(pixels, kPerPixel)),
-        static_cast<std::uint64_t>(static_cast<double>(texels) * kPerTexel));
+        saturating_add(
+            saturating_add(saturating_mul(samples, kPerSample), saturating_mul(pixels, kPerPixel)),
+            static_cast<std::uint64_t>(static_cast<double>(texels) * kPerTexel)),
+        RasterLoop::working_set_bytes(samples));
     largest_frame = std::max(largest_frame, bytes);
     if (samples >= largest_samples) {
       largest_samples = samples;

@@ -1,9 +1,17 @@
 #include "sim/pipeline/raster_loop.hpp"
 
-#include <bit>
-#include <limits>
+#include <omp.h>
 
-#include "models/raster/bounds.hpp"
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <barrier>
+#include <bit>
+#include <exception>
+#include <limits>
+#include <mutex>
+
+#include "sim/kernel/threads.hpp"
 
 namespace blursim::pipeline {
 
@@ -41,6 +49,42 @@ void RasterStats::finish() {
                                : std::numeric_limits<double>::quiet_NaN());
 }
 
+namespace {
+
+// A chunk sets up at most kChunkTriangles triangles and covers at most kSlotsInFlight sample
+// slots (tile pixels × spp; a large triangle's tiles may span several chunks). With two chunks in
+// flight, these bound the set-up records (about 1 KB a triangle) and the hits waiting for shading
+// (32 B a slot at most: 32 MB).
+constexpr std::size_t kChunkTriangles = 512;
+constexpr std::size_t kSlotsInFlight = std::size_t{1} << 19;
+
+// The first exception of any thread, rethrown on the calling thread once all have stopped.
+class FirstError {
+ public:
+  template <typename Body>
+  void run(const Body& body) {
+    if (failed()) return;
+    try {
+      body();
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (!error_) error_ = std::current_exception();
+      failed_.store(true, std::memory_order_relaxed);
+    }
+  }
+  bool failed() const { return failed_.load(std::memory_order_relaxed); }
+  void rethrow() const {
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::exception_ptr error_;
+  std::atomic<bool> failed_{false};
+};
+
+}  // namespace
+
 RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& frame,
                        const geometry::EffectSwitches& effects, SampleBuffers& buffers,
                        RasterStats& stats, ShadingMapper& mapper, WorkObserver* observer)
@@ -55,147 +99,344 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
       lens_(geometry::make_lens_shear(frame.camera.proj_x, frame.camera.proj_y,
                                       frame.camera.lens_radius, frame.camera.focus_distance)),
       t_ref_(static_cast<float>(config.shading.t_ref)),
-      order_(config.raster.traversal) {
+      tile_size_(static_cast<int>(config.raster.tile_size)),
+      order_(config.raster.traversal),
+      threads_(std::max(1, kernel::threads())),
+      coverage_threads_(std::max(1, threads_ - 1)) {
+  for (std::uint32_t di = 0; di < frame.draws.size(); ++di)
+    for (std::uint32_t ti = 0; std::size_t{ti} * 3 + 2 < frame.draws[di].indices.size(); ++ti)
+      triangles_.emplace_back(di, ti);
+  // Live at once: the chunk being shaded and the one being set up, each within kChunkTriangles.
+  prepared_.resize(std::min(triangles_.size(), 2 * kChunkTriangles + 2));
+  workers_.resize(static_cast<std::size_t>(threads_));
   const auto tile = static_cast<std::size_t>(config.raster.tile_size);
-  batch_.resize(tile * tile * buffers.spp);
-  batch_entries_.resize(tile * tile * buffers.spp);
+  for (auto& w : workers_) {
+    w.batch.resize(tile * tile * buffers.spp);
+    w.entries.resize(tile * tile * buffers.spp);
+  }
 }
 
-void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
-  const auto& draw = f_.draws[di];
+std::uint64_t RasterLoop::working_set_bytes(std::uint64_t samples) {
+  return 2 * std::min<std::uint64_t>(samples, kSlotsInFlight) * sizeof(Hit) +
+         (2 * kChunkTriangles + 2) * sizeof(Prepared);
+}
+
+void RasterLoop::run(const std::function<void(double)>& progress) {
+  const std::size_t n = triangles_.size();
+  std::array<Chunk, 2> chunks;
+  for (auto& c : chunks) c.hits.resize(workers_.size());
+  const auto report = [&](const Chunk& c) {
+    if (progress) progress(static_cast<double>(c.triangles_done) / static_cast<double>(n));
+  };
+  bool pending = false;  // chunks[(k + 1) % 2] is covered and waits for shading
+  for (std::size_t k = 0; next_triangle_ < n || pending; ++k) {
+    Chunk& current = chunks[k % 2];
+    Chunk& previous = chunks[(k + 1) % 2];
+    const bool cover = next_triangle_ < n;
+    if (cover) {
+      prepare_begin_ = prepared_end_;
+      prepare_end_ = std::min(n, next_triangle_ + kChunkTriangles);
+    }
+    FirstError error;
+    // Stages 1 and 2 of `current`, in sequence on this thread.
+    const auto cover_here = [&] {
+      for (int c = 0; c < coverage_threads_; ++c) error.run([&] { prepare_stride(c); });
+      error.run([&] { plan_chunk(current); });
+      error.run([&] { cover_rows(current, 0); });
+    };
+    if (threads_ == 1) {
+      if (cover) cover_here();
+      error.rethrow();
+      if (cover) {
+        shade_chunk(current);
+        report(current);
+      }
+      continue;
+    }
+    std::barrier barrier(coverage_threads_);
+    std::atomic<bool> planned{false};
+#pragma omp parallel num_threads(threads_)
+    {
+      const int t = omp_get_thread_num();
+      if (omp_get_num_threads() != threads_) {
+        // Fewer threads than asked for (nested or limited): the same work, in sequence.
+        if (t == 0) {
+          if (pending) error.run([&] { shade_chunk(previous); });
+          if (cover) cover_here();
+        }
+      } else if (t == 0) {
+        if (pending) error.run([&] { shade_chunk(previous); });
+        if (cover) {
+          planned.wait(false);
+          error.run([&] { cover_rows(current, 0); });
+        }
+      } else if (cover) {
+        const int c = t - 1;
+        error.run([&] { prepare_stride(c); });
+        barrier.arrive_and_wait();
+        if (c == 0) {
+          error.run([&] { plan_chunk(current); });
+          planned.store(true);
+          planned.notify_all();
+        }
+        barrier.arrive_and_wait();
+        error.run([&] { cover_rows(current, t); });
+      }
+    }
+    error.rethrow();
+    if (pending) report(previous);
+    pending = cover;
+  }
+}
+
+// Stage 1 on coverage thread c: the chunk's new triangles c, c + C, c + 2C, ...
+void RasterLoop::prepare_stride(int c) {
+  for (std::size_t i = prepare_begin_ + static_cast<std::size_t>(c); i < prepare_end_;
+       i += static_cast<std::size_t>(coverage_threads_)) {
+    Prepared& p = prepared(i);
+    p.draw = triangles_[i].first;
+    p.triangle = triangles_[i].second;
+    prepare(p);
+  }
+}
+
+// Culling, bounds, the coverage tester and the tiles of one triangle.
+void RasterLoop::prepare(Prepared& p) const {
+  const auto& draw = f_.draws[p.draw];
   const auto& vs = draw.vertices;
   const auto& ix = draw.indices;
-  const std::size_t first = std::size_t{ti} * 3;
+  const std::size_t first = std::size_t{p.triangle} * 3;
   const auto& a = vs[ix[first]];
   const auto& b = vs[ix[first + 1]];
   const auto& c = vs[ix[first + 2]];
-  st_.triangles.add(1);
-  const geometry::Triangle5D tri =
-      geometry::make_triangle(a.clip_open, b.clip_open, c.clip_open, a.clip_close, b.clip_close,
-                              c.clip_close, lens_, effects_, t_ref_);
+  p.bounds.reset();
+  p.tester.reset();
+  p.tiles.clear();
+  p.tri = geometry::make_triangle(a.clip_open, b.clip_open, c.clip_open, a.clip_close, b.clip_close,
+                                  c.clip_close, lens_, effects_, t_ref_);
+  const geometry::Triangle5D& tri = p.tri;
   const float near = f_.camera.near;
   bool all_behind = true;
   for (int i = 0; i < 3; ++i)
     all_behind = all_behind && !(tri.open[static_cast<std::size_t>(i)].w > near) &&
                  !(tri.close[static_cast<std::size_t>(i)].w > near);
-  TriangleWork work{di, ti, true, 0, 0};
   if (all_behind) {
-    st_.culled_near.add(1);
-    if (observer_) observer_->triangle(work);
+    p.cull = Cull::near;
     return;
   }
   if (tri.open[0] == tri.open[1] && tri.open[1] == tri.open[2] && tri.close[0] == tri.close[1] &&
       tri.close[1] == tri.close[2]) {
-    st_.culled_degenerate.add(1);
-    if (observer_) observer_->triangle(work);
+    p.cull = Cull::degenerate;
     return;
   }
-  const raster::TriangleBounds bounds(tri, near, viewport_);
-  if (bounds.pixels().empty()) {
-    st_.culled_offscreen.add(1);
-    if (observer_) observer_->triangle(work);
+  p.bounds.emplace(tri, near, viewport_);
+  if (p.bounds->pixels().empty()) {
+    p.cull = Cull::offscreen;
     return;
   }
-  const raster::CoverageTester tester(tri, near, c_.raster.backface_cull);
-  const std::uint64_t setup_ops = mapper_.begin_triangle(di, ti, tri, near);
-  raster::tiles_in_order(bounds.pixels(), static_cast<int>(c_.raster.tile_size), order_, tiles_);
-  stats::Counter& path_tests = tri.path() == geometry::TestPath::static2d    ? st_.tests_2d
-                               : tri.path() == geometry::TestPath::time_only ? st_.tests_time
-                               : tri.path() == geometry::TestPath::lens_only ? st_.tests_lens
-                                                                             : st_.tests_5d;
-  if (observer_) {
-    work.culled = false;
-    work.aas_setup_ops = setup_ops;
-    work.tiles = static_cast<std::uint32_t>(tiles_.size());
-    observer_->triangle(work);
-  }
-  const std::uint32_t spp = buf_.spp;
-  for (const auto& tile : tiles_) {
-    st_.tiles.add(1);
-    TileWork tile_work{observer_ ? mapper_.unit_of(static_cast<std::uint32_t>(tile.x0),
-                                                   static_cast<std::uint32_t>(tile.y0))
-                                 : 0u,
-                       tile.x0,
-                       tile.y0,
-                       tile.x1,
-                       tile.y1,
-                       0,
-                       0,
-                       0};
-    std::uint32_t tmask = ~0u, umask = ~0u, vmask = ~0u;
-    if (c_.raster.tile_bounds) {
-      const float x0 = static_cast<float>(tile.x0), y0 = static_cast<float>(tile.y0);
-      const float x1 = static_cast<float>(tile.x1), y1 = static_cast<float>(tile.y1);
-      tmask = bounds.time_mask(x0, y0, x1, y1);
-      umask = bounds.lens_u_mask(x0, x1);
-      vmask = bounds.lens_v_mask(y0, y1);
-    }
-    // Bit u + kLensBins·v: both lens bins of a sample may be covered, one shift per sample.
-    std::uint64_t uvmask = 0;
-    for (int v = 0; v < raster::kLensBins; ++v)
-      if ((vmask >> v) & 1u)
-        uvmask |= std::uint64_t{umask & ((1u << raster::kLensBins) - 1)} << (raster::kLensBins * v);
-    // Counted here and added once per tile: the registry's counters are memory the compiler
-    // must update on every sample, as the stores to the sample buffers may alias them.
-    std::uint32_t backfacing = 0, depth_failed = 0;
-    // The tile's samples that pass the skip test are tested together (test_batch), then
-    // handled one by one in the order of the walk, as the cache must see them.
-    const std::uint32_t m = gather_tile(tile, tmask, uvmask);
-    const std::uint32_t skipped = static_cast<std::uint32_t>(tile.x1 - tile.x0) *
-                                      static_cast<std::uint32_t>(tile.y1 - tile.y0) * spp -
-                                  m;
-    tile_work.sample_tests = m;
-    tester.test_batch(batch_);
-    for (std::size_t j = 0; j < m; ++j) {
-      backfacing += batch_.back_facing[j];
-      if (!batch_.covered[j]) continue;
-      const BatchEntry& entry = batch_entries_[j];
-      const std::size_t si = entry.sample;
-      const std::size_t pixel = entry.pixel;
-      ++tile_work.samples_covered;
-      buf_.counts[pixel] += 1.0f;
-      const float depth = batch_.depth[j];
-      if (!(depth < buf_.depth[si])) {
-        ++depth_failed;
-        continue;
-      }
-      ++tile_work.depth_passed;
-      buf_.depth[si] = depth;
-      raster::SampleHit hit;
-      hit.b = {batch_.b0[j], batch_.b1[j], batch_.b2[j]};
-      hit.depth = depth;
-      const raster::Sample5D& smp = buf_.samples[si];
-      buf_.colour[si] = mapper_.shade(
-          hit, entry.px, entry.py,
-          {static_cast<float>(entry.px) + smp.sx, static_cast<float>(entry.py) + smp.sy}, pixel,
-          buf_.heat);
-    }
-    st_.samples_skipped.add(skipped);
-    st_.sample_tests.add(tile_work.sample_tests);
-    path_tests.add(tile_work.sample_tests);
-    st_.samples_backfacing.add(backfacing);
-    st_.samples_covered.add(tile_work.samples_covered);
-    st_.depth_failed.add(depth_failed);
-    st_.depth_passed.add(tile_work.depth_passed);
-    mapper_.count_lookups(tile_work.depth_passed);
-    if (observer_) observer_->tile(tile_work);
-  }
-  mapper_.end_triangle();
+  p.cull = Cull::none;
+  p.tester.emplace(tri, near, c_.raster.backface_cull);
+  raster::tiles_in_order(p.bounds->pixels(), tile_size_, order_, p.tiles);
 }
 
-// Puts the tile's samples that pass the skip test into batch_, in the order of the walk (pixels
-// row by row, samples in order), and returns how many. Out of line so that its few values stay
-// in registers (inlined, the masks were reloaded from the stack per sample).
+// The chunk's segments: from where the last chunk stopped, the set-up triangles' tiles in order,
+// up to kSlotsInFlight sample slots; and its tiles grouped by tile row for stage 2.
+void RasterLoop::plan_chunk(Chunk& chunk) {
+  prepared_end_ = prepare_end_;
+  chunk.segments.clear();
+  const std::size_t slots_per_tile =
+      static_cast<std::size_t>(tile_size_) * static_cast<std::size_t>(tile_size_) * buf_.spp;
+  std::size_t slots = 0, tiles_in_chunk = 0;
+  while (next_triangle_ < prepared_end_) {
+    const std::size_t tiles = prepared(next_triangle_).tiles.size();
+    // At least one tile per chunk, however large a tile is.
+    const std::size_t room = slots >= kSlotsInFlight ? 0
+                             : slots == 0
+                                 ? std::max<std::size_t>(1, kSlotsInFlight / slots_per_tile)
+                                 : (kSlotsInFlight - slots) / slots_per_tile;
+    if (tiles > next_tile_ && room == 0) break;
+    const std::size_t end = std::min(tiles, next_tile_ + room);
+    chunk.segments.push_back({next_triangle_, next_tile_, end, tiles_in_chunk});
+    slots += (end - next_tile_) * slots_per_tile;
+    tiles_in_chunk += end - next_tile_;
+    if (end < tiles) {
+      next_tile_ = end;
+      break;
+    }
+    ++next_triangle_;
+    next_tile_ = 0;
+  }
+  chunk.triangles_done = next_triangle_;
+  chunk.results.resize(tiles_in_chunk);
+  // A counting sort of the tiles by row, stable: each row keeps the chunk's order.
+  const std::size_t rows = (buf_.height + static_cast<std::size_t>(tile_size_) - 1) /
+                           static_cast<std::size_t>(tile_size_);
+  chunk.row_begin.assign(rows + 2, 0);
+  for (const Segment& seg : chunk.segments) {
+    const Prepared& p = prepared(seg.triangle);
+    for (std::size_t k = seg.tile_begin; k < seg.tile_end; ++k)
+      ++chunk.row_begin[static_cast<std::size_t>(p.tiles[k].y0 / tile_size_) + 2];
+  }
+  for (std::size_t r = 2; r < rows + 2; ++r) chunk.row_begin[r] += chunk.row_begin[r - 1];
+  chunk.row_tiles.resize(tiles_in_chunk);
+  for (std::size_t si = 0; si < chunk.segments.size(); ++si) {
+    const Segment& seg = chunk.segments[si];
+    const Prepared& p = prepared(seg.triangle);
+    for (std::size_t k = seg.tile_begin; k < seg.tile_end; ++k) {
+      auto& at = chunk.row_begin[static_cast<std::size_t>(p.tiles[k].y0 / tile_size_) + 1];
+      chunk.row_tiles[at++] = {static_cast<std::uint32_t>(si), static_cast<std::uint32_t>(k)};
+    }
+  }
+  chunk.row_begin.pop_back();  // now row r's tiles start at row_begin[r]
+  chunk.next_row.store(0);
+}
+
+// Stage 2 on any thread: claims rows of tiles until none is left, and covers each row's tiles
+// in order.
+void RasterLoop::cover_rows(Chunk& chunk, int thread) {
+  Worker& w = workers_[static_cast<std::size_t>(thread)];
+  std::vector<Hit>& hits = chunk.hits[static_cast<std::size_t>(thread)];
+  hits.clear();
+  const std::size_t rows = chunk.row_begin.size() - 1;
+  for (std::size_t r = chunk.next_row.fetch_add(1); r < rows; r = chunk.next_row.fetch_add(1))
+    for (std::size_t i = chunk.row_begin[r]; i < chunk.row_begin[r + 1]; ++i) {
+      const RowTile& rt = chunk.row_tiles[i];
+      const Segment& seg = chunk.segments[rt.segment];
+      const Prepared& p = prepared(seg.triangle);
+      TileResult& result = chunk.results[seg.result_begin + (rt.tile - seg.tile_begin)];
+      result = cover_tile(p, p.tiles[rt.tile], w, hits);
+      result.thread = static_cast<std::uint32_t>(thread);
+    }
+}
+
+RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::Tile& tile,
+                                              Worker& w, std::vector<Hit>& hits) {
+  std::uint32_t tmask = ~0u, umask = ~0u, vmask = ~0u;
+  if (c_.raster.tile_bounds) {
+    const float x0 = static_cast<float>(tile.x0), y0 = static_cast<float>(tile.y0);
+    const float x1 = static_cast<float>(tile.x1), y1 = static_cast<float>(tile.y1);
+    tmask = p.bounds->time_mask(x0, y0, x1, y1);
+    umask = p.bounds->lens_u_mask(x0, x1);
+    vmask = p.bounds->lens_v_mask(y0, y1);
+  }
+  // Bit u + kLensBins·v: both lens bins of a sample may be covered, one shift per sample.
+  std::uint64_t uvmask = 0;
+  for (int v = 0; v < raster::kLensBins; ++v)
+    if ((vmask >> v) & 1u)
+      uvmask |= std::uint64_t{umask & ((1u << raster::kLensBins) - 1)} << (raster::kLensBins * v);
+  const std::uint32_t m = gather_tile(tile, tmask, uvmask, w);
+  const raster::SampleBatch& batch = w.batch;
+  p.tester->test_batch(w.batch);
+  // Counted in locals: the stores to the buffers may alias members, which the compiler would
+  // then update in memory on every sample.
+  std::uint32_t covered = 0, backfacing = 0, depth_failed = 0;
+  float* const depth_buffer = buf_.depth.data();
+  float* const counts = buf_.counts.data();
+  const std::size_t hit_begin = hits.size();
+  for (std::size_t j = 0; j < m; ++j) {
+    backfacing += batch.back_facing[j];
+    if (!batch.covered[j]) continue;
+    const Worker::Entry& entry = w.entries[j];
+    ++covered;
+    counts[entry.pixel] += 1.0f;
+    const float depth = batch.depth[j];
+    if (!(depth < depth_buffer[entry.sample])) {
+      ++depth_failed;
+      continue;
+    }
+    depth_buffer[entry.sample] = depth;
+    hits.push_back(
+        {entry.sample, entry.px, entry.py, batch.b0[j], batch.b1[j], batch.b2[j], depth});
+  }
+  const std::uint32_t slots = static_cast<std::uint32_t>(tile.x1 - tile.x0) *
+                              static_cast<std::uint32_t>(tile.y1 - tile.y0) * buf_.spp;
+  return {hit_begin,
+          0,
+          m,
+          slots - m,
+          covered,
+          backfacing,
+          depth_failed,
+          static_cast<std::uint32_t>(hits.size() - hit_begin)};
+}
+
+// Stage 3, on the calling thread: the chunk's segments in order, as a serial loop would.
+void RasterLoop::shade_chunk(const Chunk& chunk) {
+  for (const Segment& seg : chunk.segments) {
+    const Prepared& p = prepared(seg.triangle);
+    if (seg.tile_begin == 0) {
+      st_.triangles.add(1);
+      TriangleWork work{p.draw, p.triangle, true, 0, 0};
+      if (p.cull != Cull::none) {
+        (p.cull == Cull::near         ? st_.culled_near
+         : p.cull == Cull::degenerate ? st_.culled_degenerate
+                                      : st_.culled_offscreen)
+            .add(1);
+        if (observer_) observer_->triangle(work);
+        continue;
+      }
+      const std::uint64_t setup_ops =
+          mapper_.begin_triangle(p.draw, p.triangle, p.tri, f_.camera.near);
+      if (observer_) {
+        work.culled = false;
+        work.aas_setup_ops = setup_ops;
+        work.tiles = static_cast<std::uint32_t>(p.tiles.size());
+        observer_->triangle(work);
+      }
+    }
+    const geometry::TestPath path = p.tri.path();
+    stats::Counter& path_tests = path == geometry::TestPath::static2d    ? st_.tests_2d
+                                 : path == geometry::TestPath::time_only ? st_.tests_time
+                                 : path == geometry::TestPath::lens_only ? st_.tests_lens
+                                                                         : st_.tests_5d;
+    for (std::size_t k = seg.tile_begin; k < seg.tile_end; ++k) {
+      const raster::Tile& tile = p.tiles[k];
+      const TileResult& r = chunk.results[seg.result_begin + (k - seg.tile_begin)];
+      const std::vector<Hit>& hits = chunk.hits[r.thread];
+      st_.tiles.add(1);
+      for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
+        const Hit& hit = hits[h];
+        raster::SampleHit sample_hit;
+        sample_hit.b = {hit.b0, hit.b1, hit.b2};
+        sample_hit.depth = hit.depth;
+        const raster::Sample5D& smp = buf_.samples[hit.sample];
+        buf_.colour[hit.sample] = mapper_.shade(
+            sample_hit, hit.px, hit.py,
+            {static_cast<float>(hit.px) + smp.sx, static_cast<float>(hit.py) + smp.sy},
+            hit.sample / buf_.spp, buf_.heat);
+      }
+      st_.samples_skipped.add(r.skipped);
+      st_.sample_tests.add(r.sample_tests);
+      path_tests.add(r.sample_tests);
+      st_.samples_backfacing.add(r.backfacing);
+      st_.samples_covered.add(r.covered);
+      st_.depth_failed.add(r.depth_failed);
+      st_.depth_passed.add(r.depth_passed);
+      mapper_.count_lookups(r.depth_passed);
+      if (observer_)
+        observer_->tile({mapper_.unit_of(static_cast<std::uint32_t>(tile.x0),
+                                         static_cast<std::uint32_t>(tile.y0)),
+                         tile.x0, tile.y0, tile.x1, tile.y1, r.sample_tests, r.covered,
+                         r.depth_passed});
+    }
+    if (seg.tile_end == p.tiles.size()) mapper_.end_triangle();
+  }
+}
+
+// Puts the tile's samples that pass the skip test into the worker's batch, in the order of the
+// walk (pixels row by row, samples in order), and returns how many. Out of line so that its few
+// values stay in registers (inlined, the masks were reloaded from the stack per sample).
 [[gnu::noinline]] std::uint32_t RasterLoop::gather_tile(const raster::Tile& tile,
-                                                        std::uint32_t tmask, std::uint64_t uvmask) {
+                                                        std::uint32_t tmask, std::uint64_t uvmask,
+                                                        Worker& w) const {
   const SampleBins* const bins = buf_.bins.data();
   const raster::Sample5D* const samples = buf_.samples.data();
-  BatchEntry* const entries = batch_entries_.data();
-  float* const xs = batch_.x.data();
-  float* const ys = batch_.y.data();
-  float* const us = batch_.u.data();
-  float* const vs = batch_.v.data();
-  float* const ts = batch_.t.data();
+  Worker::Entry* const entries = w.entries.data();
+  float* const xs = w.batch.x.data();
+  float* const ys = w.batch.y.data();
+  float* const us = w.batch.u.data();
+  float* const vs = w.batch.v.data();
+  float* const ts = w.batch.t.data();
   const std::uint32_t spp = buf_.spp;
   const std::size_t width = buf_.width;
   std::size_t m = 0;
@@ -226,7 +467,7 @@ void RasterLoop::triangle(std::uint32_t di, std::uint32_t ti) {
     xs[j] = geometry::px_to_ndc_x(xs[j], width_f);
     ys[j] = geometry::px_to_ndc_y(ys[j], height_f);
   }
-  batch_.size = m;
+  w.batch.size = m;
   return static_cast<std::uint32_t>(m);
 }
 

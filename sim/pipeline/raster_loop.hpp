@@ -1,14 +1,30 @@
 // The raster side of the functional pipeline (MODEL.md §3): per triangle, culling, conservative
 // bounds and the tiles in traversal order; per tile, the samples the per-tile time and lens
-// intervals cannot rule out, tested together (the 5D coverage test), then handled one by one in
-// the order of the walk, as the memoization cache must see them: the early depth test, and the
-// shading mapper for each sample that passes.
+// intervals cannot rule out, tested together (the 5D coverage test), then the early depth test;
+// then, in the order of the walk, the shading mapper for each sample that passed, as the
+// memoization cache must see them.
+//
+// The frame's triangles are handled in chunks that flow through three stages (MODEL.md §3):
+//   1. setup of the chunk's triangles, in parallel (each writes only its own record);
+//   2. coverage and depth of the chunk's tiles, in parallel by tile rows: a thread claims a
+//      screen row of tiles and walks its tiles in the chunk's order, so every sample sees its
+//      depth tests in triangle order whichever thread takes the row;
+//   3. on the calling thread, the chunk's triangles and tiles in order: statistics, the observer,
+//      and the shading of the samples that passed, exactly as a serial loop would.
+// With T > 1 threads, the calling thread shades chunk k while the other T − 1 set up and cover
+// chunk k + 1 (stages 1 and 2 write depth and counts, stage 3 colour and heat), then claims rows
+// of chunk k + 1 too. So every statistic, image and cache trace is identical for any thread count.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "models/geometry/triangle5d.hpp"
+#include "models/raster/bounds.hpp"
 #include "models/raster/coverage.hpp"
 #include "models/raster/traversal.hpp"
 #include "sim/config/run_config.hpp"
@@ -50,11 +66,79 @@ class RasterLoop {
              const geometry::EffectSwitches& effects, SampleBuffers& buffers, RasterStats& stats,
              ShadingMapper& mapper, WorkObserver* observer);
 
-  // Rasterizes triangle `ti` of draw `di`, shading its visible samples through the mapper.
-  void triangle(std::uint32_t di, std::uint32_t ti);
+  // Rasterizes every triangle of the frame, draw by draw, shading the samples that pass the
+  // depth test through the mapper; `progress` (if set) gets the fraction of triangles done.
+  void run(const std::function<void(double)>& progress);
+
+  // The most the loop holds besides the sample buffers, for a frame of `samples` visibility
+  // samples: the hits of the two chunks in flight and the set-up triangles (memory_estimate.hpp).
+  static std::uint64_t working_set_bytes(std::uint64_t samples);
 
  private:
-  std::uint32_t gather_tile(const raster::Tile& tile, std::uint32_t tmask, std::uint64_t uvmask);
+  enum class Cull : std::uint8_t { none, near, degenerate, offscreen };
+  // A triangle after setup (stage 1).
+  struct Prepared {
+    std::uint32_t draw = 0, triangle = 0;
+    Cull cull = Cull::none;
+    geometry::Triangle5D tri;
+    std::optional<raster::TriangleBounds> bounds;  // refers to `tri`: Prepared never moves
+    std::optional<raster::CoverageTester> tester;
+    std::vector<raster::Tile> tiles;  // in traversal order
+  };
+  // A run of one triangle's tiles, [tile_begin, tile_end); `triangle` counts over the frame.
+  // Their results are the chunk's results[result_begin, result_begin + tile_end − tile_begin).
+  struct Segment {
+    std::size_t triangle, tile_begin, tile_end, result_begin;
+  };
+  // A sample that passed the depth test (stage 2), to be shaded in stage 3.
+  struct Hit {
+    std::size_t sample;
+    std::uint32_t px, py;
+    float b0, b1, b2, depth;
+  };
+  // What stage 2 found in one tile; its hits are hits[hit_begin, hit_begin + depth_passed) of
+  // the output of the thread that covered it.
+  struct TileResult {
+    std::size_t hit_begin;
+    std::uint32_t thread;
+    std::uint32_t sample_tests, skipped, covered, backfacing, depth_failed, depth_passed;
+  };
+  // A tile of the chunk, as a tile row lists it.
+  struct RowTile {
+    std::uint32_t segment, tile;
+  };
+  struct Chunk {
+    std::vector<Segment> segments;
+    std::vector<TileResult> results;  // per tile, in chunk order
+    // The chunk's tiles grouped by screen tile row, in chunk order within each row: row r's are
+    // row_tiles[row_begin[r], row_begin[r + 1]).
+    std::vector<RowTile> row_tiles;
+    std::vector<std::size_t> row_begin;
+    std::atomic<std::size_t> next_row{0};  // rows are claimed in order by any thread
+    std::vector<std::vector<Hit>> hits;    // per thread
+    std::size_t triangles_done = 0;        // triangles wholly done once the chunk is shaded
+  };
+  // One thread's scratch.
+  struct Worker {
+    raster::SampleBatch batch;  // a tile's samples to test
+    struct Entry {
+      std::size_t sample;  // index in the sample buffers
+      std::size_t pixel;
+      std::uint32_t px, py;
+    };
+    std::vector<Entry> entries;  // where batch's samples are
+  };
+
+  Prepared& prepared(std::size_t triangle) { return prepared_[triangle % prepared_.size()]; }
+  void prepare(Prepared& p) const;
+  void prepare_stride(int c);
+  void plan_chunk(Chunk& chunk);
+  void cover_rows(Chunk& chunk, int thread);
+  TileResult cover_tile(const Prepared& p, const raster::Tile& tile, Worker& w,
+                        std::vector<Hit>& hits);
+  std::uint32_t gather_tile(const raster::Tile& tile, std::uint32_t tmask, std::uint64_t uvmask,
+                            Worker& w) const;
+  void shade_chunk(const Chunk& chunk);
 
   const config::RunConfig& c_;
   const traces::Frame& f_;
@@ -66,15 +150,17 @@ class RasterLoop {
   geometry::EffectSwitches effects_;
   geometry::LensShear lens_;
   float t_ref_;
+  int tile_size_;
   raster::TileOrder order_;
-  raster::SampleBatch batch_;  // a tile's samples to test
-  struct BatchEntry {
-    std::size_t sample;  // index in the sample buffers
-    std::size_t pixel;
-    std::uint32_t px, py;
-  };
-  std::vector<BatchEntry> batch_entries_;  // where batch_'s samples are
-  std::vector<raster::Tile> tiles_;
+  int threads_;           // all threads: the calling thread shades while the others cover
+  int coverage_threads_;  // threads_ − 1, or 1 when threads_ is 1
+
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> triangles_;  // (draw, triangle) in order
+  std::vector<Prepared> prepared_;                   // a ring: triangle i at i mod its size
+  std::size_t next_triangle_ = 0, next_tile_ = 0;    // where the next chunk starts
+  std::size_t prepared_end_ = 0;                     // triangles set up so far
+  std::size_t prepare_begin_ = 0, prepare_end_ = 0;  // the triangles the current chunk sets up
+  std::vector<Worker> workers_;                      // per thread
 };
 
 }  // namespace blursim::pipeline

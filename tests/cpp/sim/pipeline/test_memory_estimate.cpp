@@ -11,6 +11,7 @@
 #include "models/raster/sample_pattern.hpp"
 #include "sim/config/config_loader.hpp"
 #include "sim/pipeline/memory_estimate.hpp"
+#include "sim/pipeline/raster_loop.hpp"
 #include "sim/pipeline/sample_buffers.hpp"
 #include "tests/cpp/support/command.hpp"
 
@@ -34,9 +35,15 @@ TEST(MemoryEstimate, CountsTheSampleBuffersPerSampleAndTheImagesPerPixel) {
   const MemoryEstimate more_spp = estimate_memory(c, one_frame(100, 50, 8));
   EXPECT_EQ(small.bytes_per_sample,
             sizeof(raster::Sample5D) + sizeof(SampleBins) + sizeof(float) + sizeof(glm::vec4));
-  // Four more samples per pixel add exactly their per-sample bytes.
-  EXPECT_EQ(more_spp.bytes - small.bytes, 100u * 50u * 4u * small.bytes_per_sample);
-  EXPECT_GT(small.bytes, 100u * 50u * 4u * small.bytes_per_sample);  // plus the per-pixel part
+  // Four more samples per pixel add exactly their per-sample bytes, and the raster loop's hits
+  // in flight (which grow with the samples up to a chunk's).
+  const std::uint64_t four_spp = std::uint64_t{100} * 50 * 4;
+  EXPECT_EQ(more_spp.bytes - small.bytes, four_spp * small.bytes_per_sample +
+                                              RasterLoop::working_set_bytes(2 * four_spp) -
+                                              RasterLoop::working_set_bytes(four_spp));
+  EXPECT_EQ(RasterLoop::working_set_bytes(std::uint64_t{1} << 40),
+            RasterLoop::working_set_bytes(std::uint64_t{1} << 30));  // bounded
+  EXPECT_GT(small.bytes, four_spp * small.bytes_per_sample);         // plus the per-pixel part
   EXPECT_EQ(small.largest.width, 100u);
   EXPECT_EQ(small.largest.spp, 4u);
 }

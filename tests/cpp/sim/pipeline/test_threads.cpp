@@ -44,10 +44,49 @@ TEST_P(Threads, OneTwoAndSevenThreadsGiveTheSameRun) {
   }
 }
 
+// More triangles than the raster loop sets up at once (512 per chunk), and a screen-filling
+// plane whose tiles hold more samples than one chunk covers (2^19), so that it is split across
+// chunks; motion and defocus on every triangle.
+class ChunkedThreads : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ChunkedThreads, ChunkedAndSplitTrianglesGiveTheSameRun) {
+  const test::TempDir dir;
+  test::write_text(dir / "scene.yaml", R"(instances:
+  - {shape: {kind: plane, size: [40, 40]}, velocity: [1, 0, 0],
+     transform: {translation: [0, 0, -1], rotation: [90, 0, 0]}}
+  - {shape: {kind: plane, size: [2, 2]}, velocity: [0, 0.5, 0],
+     transform: {translation: [0, 0, 2.5], rotation: [90, 0, 0]}}
+  - {shape: {kind: grid, tessellation: 24, size: [3, 3]}, velocity: [2, 0, 0],
+     transform: {translation: [0, 0, 1], rotation: [90, 0, 0]}}
+camera: {position: [0, 0, 4], target: [0, 0, 0], width: 128, height: 72, spp: 64}
+lens: {aperture_radius: 0.1, focus_distance: 4}
+)");
+  const std::string base = std::string("run ") + BLURSIM_SOURCE_DIR + "/configs/quick.yaml -q " +
+                           GetParam() + " --set scene='" + (dir / "scene.yaml").string() +
+                           "' --set frame.width=128 --set frame.height=72 --set frame.spp=64 "
+                           "--set output.heatmap=true --set output.cache_trace=true";
+  for (const char* n : {"1", "2", "3"}) {
+    const auto r =
+        test::run_blursim(base + " --threads " + n + " --out '" + (dir / n).string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const nlohmann::json one = model_stats(dir / "1");
+  ASSERT_GT(one["raster"]["triangles"].get<double>(), 2 * 512.0);
+  ASSERT_GT(one["raster"]["tests_by_path"]["5d"].get<double>(), 0.0);
+  for (const char* n : {"2", "3"}) {
+    EXPECT_EQ(model_stats(dir / n), one) << n << " threads";
+    for (const char* file : {"image.exr", "shading_heatmap.exr", "cache_trace.csv"})
+      EXPECT_EQ(test::read_text(dir / n / file), test::read_text(dir / "1" / file))
+          << file << " with " << n << " threads";
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Modes, Threads,
                          ::testing::Values("--set shading.mode=ds", "--set shading.mode=aas",
                                            "--set shading.mode=supersample",
                                            "--set timing.mode=cycle"));
+INSTANTIATE_TEST_SUITE_P(Modes, ChunkedThreads,
+                         ::testing::Values("--set shading.mode=aas", "--set timing.mode=cycle"));
 
 }  // namespace
 }  // namespace blursim::pipeline
