@@ -65,6 +65,7 @@ struct PatternSettings {
   traces::ApertureShape aperture = traces::ApertureShape::disk;
   float aperture_taper = 0.0f;  // 0 .. 1 (tapered_disk only)
   float t_ref = 0.5f;           // [0, 1): the time of every sample when motion is not drawn
+  bool operator==(const PatternSettings&) const = default;
 };
 
 // Built once per frame. Throws InternalError when a setting is out of range.

@@ -126,10 +126,12 @@ void run(const RunArgs& args) {
     observer = timed.get();
   }
   io::Image first_image;
+  pipeline::FrameCarry carry;
   for (std::size_t f = 0; f < trace.frames.size(); ++f) {
     auto images = pipeline::render_frame(
         c, trace.frames[f], st, cache_trace.get(),
-        [&](double fraction) { progress.report(f, trace.frames.size(), fraction); }, observer);
+        [&](double fraction) { progress.report(f, trace.frames.size(), fraction); }, observer,
+        &carry);
     if (c.output.image) io::write_exr(frame_file(out, "image", f), images.image);
     if (c.output.heatmap) io::write_exr(frame_file(out, "shading_heatmap", f), images.heatmap);
     if (c.output.sample_count_map)

@@ -46,7 +46,7 @@ FrameImages resolve(const config::RunConfig& c, const traces::Frame& f, const Sa
 
 FrameImages render_frame(const config::RunConfig& config, const traces::Frame& frame,
                          PipelineStats& stats, std::ostream* cache_trace,
-                         const ProgressFn& progress, WorkObserver* observer) {
+                         const ProgressFn& progress, WorkObserver* observer, FrameCarry* carry) {
   const std::uint64_t invocations_before = stats.shading.invocations.value();
   const auto [width, height, spp] = frame_size(config, frame);
   if (spp < 1 || spp > 64)
@@ -56,8 +56,11 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
   const geometry::EffectSwitches effects = effect_switches(config, frame);
   ShadingMapper mapper(config, frame, viewport, effects.defocus, stats.shading, cache_trace,
                        observer);
-  SampleBuffers buffers(width, height, spp, pattern_settings(config, frame, spp), effects,
-                        glm::vec4(frame.background, 1.0f), stats.frame);
+  FrameCarry own;
+  SampleBuffers& buffers = SampleBuffers::for_frame(
+      (carry ? carry : &own)->buffers,
+      {width, height, spp, pattern_settings(config, frame, spp), effects.motion, effects.defocus},
+      glm::vec4(frame.background, 1.0f), stats.frame);
   RasterLoop raster(config, frame, effects, buffers, stats.raster, mapper, observer);
 
   raster.run(progress);

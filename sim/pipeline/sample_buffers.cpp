@@ -18,19 +18,17 @@ FrameStats::FrameStats(stats::Registry& r)
           r.counter("frame.effects.defocus", "frames",
                     "frames in which defocus blur is simulated (the lens is sampled)")) {}
 
-SampleBuffers::SampleBuffers(std::uint32_t w, std::uint32_t h, std::uint32_t n_spp,
-                             const raster::PatternSettings& pattern_settings,
-                             const geometry::EffectSwitches& effects, const glm::vec4& background,
-                             FrameStats& stats)
-    : width(w), height(h), spp(n_spp) {
-  const std::size_t n = std::size_t{w} * h * n_spp;
+SampleBuffers::SampleBuffers(const PatternKey& k)
+    : key(k), width(k.width), height(k.height), spp(k.spp) {
+  const std::size_t n = std::size_t{width} * height * spp;
   samples.resize(n);
-  const raster::SamplePattern pattern(pattern_settings);
-  const raster::SampleDims dims{effects.motion, effects.defocus};
+  const raster::SamplePattern pattern(k.pattern);
+  const raster::SampleDims dims{k.motion, k.defocus};
   bins.resize(n);
   // A pixel's samples are a function of the pixel alone, so rows are drawn on every thread
   // (kernel::set_threads), each writing only its own rows: the same buffers for any thread count.
-  const auto rows = static_cast<std::int64_t>(h);
+  const auto rows = static_cast<std::int64_t>(height);
+  const std::uint32_t w = width, n_spp = spp;
 #pragma omp parallel for schedule(static)
   for (std::int64_t y = 0; y < rows; ++y) {
     const auto py = static_cast<std::uint32_t>(y);
@@ -44,16 +42,27 @@ SampleBuffers::SampleBuffers(std::uint32_t w, std::uint32_t h, std::uint32_t n_s
                                                  raster::TriangleBounds::lens_bin(samples[i].v))};
     }
   }
-  depth.assign(n, std::numeric_limits<float>::infinity());
-  colour.assign(n, background);
-  heat.assign(std::size_t{w} * h, 0.0f);
-  counts.assign(std::size_t{w} * h, 0.0f);
+}
+
+SampleBuffers& SampleBuffers::for_frame(std::optional<SampleBuffers>& slot, const PatternKey& key,
+                                        const glm::vec4& background, FrameStats& stats) {
+  if (!slot || !(slot->key == key)) {
+    slot.reset();  // the old frame's memory first
+    slot.emplace(key);
+  }
+  SampleBuffers& b = *slot;
+  const std::size_t n = b.samples.size();
+  b.depth.assign(n, std::numeric_limits<float>::infinity());
+  b.colour.assign(n, background);
+  b.heat.assign(std::size_t{b.width} * b.height, 0.0f);
+  b.counts.assign(std::size_t{b.width} * b.height, 0.0f);
   stats.frames.add(1);
-  if (stats.frames.value() == 1) stats.spp.add(n_spp);
-  stats.pixels.add(std::uint64_t{w} * h);
+  if (stats.frames.value() == 1) stats.spp.add(b.spp);
+  stats.pixels.add(std::uint64_t{b.width} * b.height);
   stats.samples.add(n);
-  stats.effects_motion.add(effects.motion ? 1 : 0);
-  stats.effects_defocus.add(effects.defocus ? 1 : 0);
+  stats.effects_motion.add(key.motion ? 1 : 0);
+  stats.effects_defocus.add(key.defocus ? 1 : 0);
+  return b;
 }
 
 }  // namespace blursim::pipeline

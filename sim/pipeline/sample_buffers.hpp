@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -30,17 +31,27 @@ struct SampleBins {
   std::uint8_t uv;  // lens_bin(u) + kLensBins · lens_bin(v)
 };
 
+// What a frame's sample pattern depends on: frames that agree on it share one pattern.
+struct PatternKey {
+  std::uint32_t width = 0, height = 0, spp = 0;
+  raster::PatternSettings pattern;
+  bool motion = false, defocus = false;  // the dimensions drawn
+  bool operator==(const PatternKey&) const = default;
+};
+
 struct SampleBuffers {
-  // Draws the pattern of every pixel (only the dimensions `effects` simulates) and counts the
-  // frame in `stats`.
-  SampleBuffers(std::uint32_t width, std::uint32_t height, std::uint32_t spp,
-                const raster::PatternSettings& pattern, const geometry::EffectSwitches& effects,
-                const glm::vec4& background, FrameStats& stats);
+  // Draws the pattern of every pixel (only the dimensions `effects` simulates).
+  explicit SampleBuffers(const PatternKey& key);
+  // The buffers of a frame of `key`: these, cleared, when the pattern is the same (it is not
+  // drawn again: frames of a sequence share it), else `slot` built anew. Counts the frame.
+  static SampleBuffers& for_frame(std::optional<SampleBuffers>& slot, const PatternKey& key,
+                                  const glm::vec4& background, FrameStats& stats);
 
   std::size_t index(std::uint32_t px, std::uint32_t py) const {
     return std::size_t{py} * width + px;
   }
 
+  PatternKey key;
   std::uint32_t width, height, spp;
   std::vector<raster::Sample5D> samples;  // pixel-major: (y·W + x)·spp + s
   // The skip test of every triangle and tile reads only the bins, so they are found once and

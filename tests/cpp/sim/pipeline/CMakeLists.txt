@@ -2,6 +2,7 @@ blursim_test(test_pipeline
   SOURCES
     test_blur_scale.cpp
     test_ds_quads.cpp
+    test_frame_carry.cpp
     test_golden.cpp
     test_memory_estimate.cpp
     test_run_cache.cpp
