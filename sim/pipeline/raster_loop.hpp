@@ -153,7 +153,7 @@ class RasterLoop {
   int tile_size_;
   raster::TileOrder order_;
   int threads_;           // all threads: the calling thread shades while the others cover
-  int coverage_threads_;  // threads_ − 1, or 1 when threads_ is 1
+  int coverage_threads_;  // those that set up the next chunk meanwhile: threads_ − 1, at least 1
 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> triangles_;  // (draw, triangle) in order
   std::vector<Prepared> prepared_;                   // a ring: triangle i at i mod its size
