@@ -145,16 +145,29 @@ void fill_samples(const PatternSettings& s, SampleDims dims, std::span<Sample5D>
 
 }  // namespace
 
+namespace {
+
+// Dimension d's scrambled values of samples 0 .. n−1, in one pass per dimension so that the
+// integer hash runs on several samples at once (AVX2 where the CPU has it: the same integers).
+[[gnu::target_clones("avx2", "default")]] void scrambled_values(const std::uint32_t* points,
+                                                                std::uint32_t seed, std::uint32_t n,
+                                                                float* out) {
+  for (std::uint32_t i = 0; i < n; ++i) out[i] = sample_unit_float(owen_scramble(points[i], seed));
+}
+
+}  // namespace
+
 void SamplePattern::sobol_samples(std::uint64_t key, SampleDims dims,
                                   std::span<Sample5D> out) const {
-  std::uint32_t seed[sobol_dimensions];
+  float values[sobol_dimensions][PatternSettings::max_spp];
+  const std::uint32_t n = settings_.spp;
   for (unsigned d = 0; d < sobol_dimensions; ++d) {
-    seed[d] = hash32(sample_hash(key, purpose_sobol_seed, d));
+    if ((d == dim_lu || d == dim_lv) && !dims.lens) continue;
+    if (d == dim_t && !dims.time) continue;
+    scrambled_values(sobol_points_[d], hash32(sample_hash(key, purpose_sobol_seed, d)), n,
+                     values[d]);
   }
-  const auto value = [&](unsigned d, std::uint32_t i) {
-    return sample_unit_float(owen_scramble(sobol_points_[d][i], seed[d]));
-  };
-  fill_samples(settings_, dims, out, value);
+  fill_samples(settings_, dims, out, [&](unsigned d, std::uint32_t i) { return values[d][i]; });
 }
 
 void SamplePattern::random_samples(std::uint64_t key, SampleDims dims,
