@@ -143,10 +143,6 @@ void fill_samples(const PatternSettings& s, SampleDims dims, std::span<Sample5D>
   }
 }
 
-}  // namespace
-
-namespace {
-
 // Dimension d's scrambled values of samples 0 .. n−1, in one pass per dimension so that the
 // integer hash runs on several samples at once (AVX2 where the CPU has it: the same integers).
 [[gnu::target_clones("avx2", "default")]] void scrambled_values(const std::uint32_t* points,
