@@ -2,7 +2,8 @@
 # models/, wired from the config.
 blursim_library(blursim_pipeline
   SOURCES run_statistics.cpp pipeline_stats.cpp functional_pipeline.cpp blur_scale.cpp
-          model_settings.cpp sample_buffers.cpp memory_estimate.cpp raster_loop.cpp shading_mapper.cpp
+          model_settings.cpp sample_buffers.cpp memory_estimate.cpp raster_loop.cpp skip_test.cpp
+          shading_mapper.cpp
           timed/timing_params.cpp timed/timeline.cpp timed/input_assembler.cpp
           timed/setup_unit.cpp timed/rasterizer_unit.cpp timed/depth_unit.cpp timed/mapper.cpp
           timed/shader_array.cpp timed/rop.cpp timed/timed_pipeline.cpp

@@ -12,6 +12,7 @@
 #include <mutex>
 
 #include "sim/kernel/threads.hpp"
+#include "sim/pipeline/skip_test.hpp"
 
 namespace blursim::pipeline {
 
@@ -113,6 +114,7 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
   for (auto& w : workers_) {
     w.batch.resize(tile * tile * buffers.spp);
     w.entries.resize(tile * tile * buffers.spp);
+    w.skip_words.resize((tile * buffers.spp + 63) / 64 + 1);
   }
 }
 
@@ -439,16 +441,18 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
   float* const ts = w.batch.t.data();
   const std::uint32_t spp = buf_.spp;
   const std::size_t width = buf_.width;
+  std::uint64_t* const words = w.skip_words.data();
   std::size_t m = 0;
-  for (int py = tile.y0; py < tile.y1; ++py)
+  for (int py = tile.y0; py < tile.y1; ++py) {
+    // The tile row's samples are consecutive: one skip test for all of them.
+    const std::size_t row_first =
+        (static_cast<std::size_t>(py) * width + static_cast<std::size_t>(tile.x0)) * spp;
+    skip_test(bins + row_first, static_cast<std::size_t>(tile.x1 - tile.x0) * spp, tmask, uvmask,
+              words);
     for (int px = tile.x0; px < tile.x1; ++px) {
       const std::size_t pixel = static_cast<std::size_t>(py) * width + static_cast<std::size_t>(px);
       const std::size_t first = pixel * spp;
-      const SampleBins* const b = bins + first;
-      // Without branches: which samples pass the skip test is close to random.
-      std::uint64_t active = 0;
-      for (std::uint32_t s = 0; s < spp; ++s)
-        active |= std::uint64_t{((tmask >> b[s].t) & (uvmask >> b[s].uv)) & 1u} << s;
+      std::uint64_t active = bit_range(words, static_cast<std::size_t>(px - tile.x0) * spp, spp);
       const float fx = static_cast<float>(px), fy = static_cast<float>(py);
       for (; active; active &= active - 1) {
         const std::size_t si = first + static_cast<std::size_t>(std::countr_zero(active));
@@ -462,6 +466,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
         ++m;
       }
     }
+  }
   const float width_f = viewport_.width, height_f = viewport_.height;
   for (std::size_t j = 0; j < m; ++j) {
     xs[j] = geometry::px_to_ndc_x(xs[j], width_f);

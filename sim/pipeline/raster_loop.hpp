@@ -126,7 +126,8 @@ class RasterLoop {
       std::size_t pixel;
       std::uint32_t px, py;
     };
-    std::vector<Entry> entries;  // where batch's samples are
+    std::vector<Entry> entries;             // where batch's samples are
+    std::vector<std::uint64_t> skip_words;  // a tile row's skip-test bits (skip_test.hpp)
   };
 
   Prepared& prepared(std::size_t triangle) { return prepared_[triangle % prepared_.size()]; }

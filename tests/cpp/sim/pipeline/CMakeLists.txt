@@ -7,5 +7,6 @@ blursim_test(test_pipeline
     test_memory_estimate.cpp
     test_run_cache.cpp
     test_run_effects.cpp
+    test_skip_test.cpp
     test_threads.cpp
   DEPS blursim_core nlohmann_json::nlohmann_json)
