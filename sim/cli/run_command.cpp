@@ -36,7 +36,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::string out;
   std::string max_memory;
-  int threads = 0;
+  int threads = -1;  // -1: not given, the config's host.threads
   bool quiet = false;
 };
 
@@ -81,7 +81,6 @@ std::filesystem::path frame_file(const std::filesystem::path& dir, const std::st
 }
 
 void run(const RunArgs& args) {
-  kernel::set_threads(args.threads);
   // The memory limit, read before anything slow; checked once the trace is loaded.
   const std::optional<std::uint64_t> memory_limit =
       args.max_memory.empty() ? pipeline::available_memory_bytes()
@@ -91,6 +90,7 @@ void run(const RunArgs& args) {
                               : "--max-memory " + args.max_memory;
   Progress progress(args.quiet);
   const config::RunConfig c = config::load_run_config(args.config, args.sets);
+  kernel::set_threads(args.threads >= 0 ? args.threads : static_cast<int>(c.host.threads));
   const std::filesystem::path out =
       args.out.empty() ? std::filesystem::path("out") / std::filesystem::path(args.config).stem()
                        : std::filesystem::path(args.out);
@@ -192,8 +192,9 @@ void install(CLI::App& app) {
                   "Refuse the run (exit 2) if its estimated memory exceeds SIZE (e.g. 8G, 512M; "
                   "default: the memory available on this machine)");
   cmd->add_option("--threads", args->threads,
-                  "Host threads for the order-independent work (0, the default: one per core); "
-                  "every result is the same for any count")
+                  "Host threads for the order-independent work (0: one per core; default: the "
+                  "config's host.threads, itself one per core by default); every result is the "
+                  "same for any count")
       ->check(CLI::Range(0, 1024));
   cmd->add_flag("--quiet,-q", args->quiet, "No progress or summary on stderr");
   cmd->callback([args] { run(*args); });

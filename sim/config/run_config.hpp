@@ -297,6 +297,16 @@ enum class TimingMode { functional, cycle };
       .must_exist = true,                                                                        \
       .doc = "an image.exr to compare with (image.rmse, image.psnr); empty for none")
 
+// How the host runs the simulation: these change no result, so they are left out of the config
+// hash (two configs that differ only here name the same run).
+#define BLURSIM_HOST_KEYS(KEY)                                                                \
+  KEY(integer, std::int64_t, threads, "host.threads", .def = 0, .min = 0, .max = 1024,        \
+      .unit = "threads",                                                                      \
+      .doc =                                                                                  \
+          "host threads for the parallel work (sample pattern, triangle setup, coverage and " \
+          "depth); 0 = one per core (or OMP_NUM_THREADS); `run --threads` overrides it, and " \
+          "sweeps pass their own share of the cores")
+
 // The timed model's defaults describe one slice of a 2012-era GPU: a GPC of an NVIDIA GeForce
 // GTX 680 (Kepler GK104, 1006 MHz: one raster engine of 8 px/clock, 2 SMX = 12 SIMD32 groups,
 // 8 of the chip's 32 ROPs), rounded. The `timing` group is read only when timing.mode is cycle
@@ -334,6 +344,9 @@ struct RunConfig {
   struct Output {
     BLURSIM_CONFIG_FIELDS(BLURSIM_OUTPUT_KEYS)
   } output;
+  struct Host {
+    BLURSIM_CONFIG_FIELDS(BLURSIM_HOST_KEYS)
+  } host;
 };
 
 // The schema of run configs (a function-local static: built once, on first use).
@@ -351,8 +364,8 @@ RunConfig default_run_config();
 // text again gives the same text, byte for byte.
 std::string resolved_yaml(const RunConfig& config);
 
-// 64-bit FNV-1a of the resolved YAML, as 16 hex digits: names a configuration in provenance and
-// in sweep folders.
+// 64-bit FNV-1a of the resolved YAML with host.* at its defaults, as 16 hex digits: names a
+// configuration in provenance and in sweep folders.
 std::string config_hash(const RunConfig& config);
 
 }  // namespace blursim::config

@@ -61,6 +61,7 @@ Schema<RunConfig> build() {
   BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(resolve), BLURSIM_RESOLVE_KEYS);
   BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(timing), BLURSIM_TIMING_KEYS);
   BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(output), BLURSIM_OUTPUT_KEYS);
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(host), BLURSIM_HOST_KEYS);
 
   s.check([](const RunConfig& c, const FlatValues& flat, ExitCode code) {
     auto where = [&](const char* key) {
@@ -131,8 +132,10 @@ std::string resolved_yaml(const RunConfig& config) {
 }
 
 std::string config_hash(const RunConfig& config) {
+  RunConfig hashed = config;
+  hashed.host = RunConfig::Host{};  // how the host runs it changes no result
   std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char ch : resolved_yaml(config)) {
+  for (unsigned char ch : resolved_yaml(hashed)) {
     h ^= ch;
     h *= 1099511628211ull;
   }

@@ -41,6 +41,16 @@ TEST_F(ConfigTest, HashDiffersWhenAValueDiffers) {
   EXPECT_EQ(config::config_hash(a).size(), 16u);
 }
 
+// host.* changes how the host runs a simulation, never its results: two configs that differ only
+// there name the same run (one sweep folder), while the resolved config still records the value.
+TEST_F(ConfigTest, HostKeysAreLeftOutOfTheHash) {
+  const auto a = load("scene: scene.yaml\n");
+  const auto b = load("scene: scene.yaml\nhost: {threads: 3}\n");
+  EXPECT_EQ(b.host.threads, 3);
+  EXPECT_EQ(config::config_hash(a), config::config_hash(b));
+  EXPECT_THAT(config::resolved_yaml(b), HasSubstr("threads: 3"));
+}
+
 TEST_F(ConfigTest, JsonFormHasTheSameValues) {
   const auto c = load("scene: scene.yaml\ncache: {capacity_quads: 64}\n");
   const auto j = config::run_schema().to_json(c);

@@ -44,6 +44,21 @@ TEST_P(Threads, OneTwoAndSevenThreadsGiveTheSameRun) {
   }
 }
 
+// host.threads sets the thread count when run --threads is not given; --threads overrides it.
+TEST(HostThreads, TheConfigKeyAppliesAndTheFlagOverridesIt) {
+  const test::TempDir dir;
+  const std::string base = std::string("run ") + BLURSIM_SOURCE_DIR + "/configs/quick.yaml -q ";
+  const auto threads = [&](const std::string& args, const char* name) {
+    const auto r = test::run_blursim(base + args + " --out '" + (dir / name).string() + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(
+               test::read_text(dir / name / "stats.json"))["stats"]["sim"]["threads"]
+        .get<int>();
+  };
+  EXPECT_EQ(threads("--set host.threads=3", "config"), 3);
+  EXPECT_EQ(threads("--set host.threads=3 --threads 2", "flag"), 2);
+}
+
 // More triangles than the raster loop sets up at once (512 per chunk), and a screen-filling
 // plane whose tiles hold more samples than one chunk covers (2^19), so that it is split across
 // chunks; motion and defocus on every triangle.
