@@ -59,9 +59,10 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
     b.y0 = std::min(b.y0, y);
     b.y1 = std::max(b.y1, y);
   };
-  // Time bin k spans times k and k + 1 of kTimeBins + 1 (all the fixed time when not moving).
+  // Time bin k spans times k and k + 1 of kTimeBins + 1. Without motion the masks keep every bin
+  // (time_mask), and without defocus every lens bin, so those boxes are not computed.
   time_boxes_.fill(none);
-  for (int j = 0; j <= kTimeBins; ++j) {
+  for (int j = 0; tri.moves && j <= kTimeBins; ++j) {
     const float t = static_cast<float>(j) / kTimeBins;
     for (int i = 0; i < 3; ++i) {
       const glm::vec4 p = tri.vertex_at(i, t);
@@ -75,13 +76,14 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
       }
     }
   }
-  for (auto& b : time_boxes_) widen_x(b), widen_y(b);
+  if (tri.moves)
+    for (auto& b : time_boxes_) widen_x(b), widen_y(b);
   // Lens bin k spans positions k and k + 1 of kLensBins + 1 on [-1, 1], over the whole shutter;
   // the u bins keep only x extents and the v bins only y, as their masks read.
   u_boxes_.fill(none);
   v_boxes_.fill(none);
   for (float t : {0.0f, 1.0f})
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; tri.defocused && i < 3; ++i) {
       const glm::vec4 p = tri.vertex_at(i, t);
       for (int j = 0; j <= kLensBins; ++j) {
         const float a = tri.defocused ? -1.0f + 2.0f * static_cast<float>(j) / kLensBins : 0.0f;
@@ -93,8 +95,10 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
         }
       }
     }
-  for (auto& b : u_boxes_) widen_x(b);
-  for (auto& b : v_boxes_) widen_y(b);
+  if (tri.defocused) {
+    for (auto& b : u_boxes_) widen_x(b);
+    for (auto& b : v_boxes_) widen_y(b);
+  }
 }
 
 PixelRect TriangleBounds::snap(const ScreenBox& b, int vw, int vh) {
