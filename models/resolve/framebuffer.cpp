@@ -51,6 +51,15 @@ void Framebuffer::add_sample(float x_px, float y_px, glm::vec4 rgba) {
   accumulate(j * width_ + i, 1.0, rgba);
 }
 
+void Framebuffer::add_box_sample_to_row(float x_px, float y_px, glm::vec4 rgba, std::uint32_t row) {
+  if (!(x_px >= 0.0f && x_px < static_cast<float>(width_) && y_px >= 0.0f &&
+        y_px < static_cast<float>(height_)))
+    return;
+  const auto i = std::min(static_cast<std::size_t>(x_px), std::size_t{width_} - 1);
+  const auto j = std::min(static_cast<std::size_t>(y_px), std::size_t{height_} - 1);
+  if (j == row) accumulate(j * width_ + i, 1.0, rgba);
+}
+
 void Framebuffer::add_sample_filtered(float x_px, float y_px, glm::vec4 rgba) {
   ++samples_added_;
   const double r = filter_->radius();

@@ -31,6 +31,11 @@ class Framebuffer {
 
   // The fast path when the filter is the 1-px box, else add_sample_filtered.
   void add_sample(float x_px, float y_px, glm::vec4 rgba);
+  // add_sample for the 1-px box (uses_box_fast_path), accumulating only if the sample's pixel is in
+  // `row`, and counting nothing. A sample at y + sy can round up into the next row, so a caller
+  // that offers rows `row` − 1 and `row` in order gives every pixel of the row its samples in the
+  // order add_sample would: rows can then be resolved on separate threads.
+  void add_box_sample_to_row(float x_px, float y_px, glm::vec4 rgba, std::uint32_t row);
   // The general path for any filter (the reference for the fast path).
   void add_sample_filtered(float x_px, float y_px, glm::vec4 rgba);
 

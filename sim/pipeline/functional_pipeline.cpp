@@ -22,13 +22,32 @@ FrameImages resolve(const config::RunConfig& c, const traces::Frame& f, const Sa
   auto& g = out.image.add_channel("G");
   auto& bl = out.image.add_channel("B");
   resolve::Framebuffer resolver(b.width, b.height, filter_spec(c), glm::vec4(f.background, 1.0f));
-  for (std::uint32_t y = 0; y < b.height; ++y)
+  const auto add_row = [&](std::uint32_t y, const auto& add) {
     for (std::uint32_t x = 0; x < b.width; ++x)
       for (std::uint32_t s = 0; s < b.spp; ++s) {
         const std::size_t i = b.index(x, y) * b.spp + s;
-        resolver.add_sample(static_cast<float>(x) + b.samples[i].sx,
-                            static_cast<float>(y) + b.samples[i].sy, b.colour[i]);
+        add(static_cast<float>(x) + b.samples[i].sx, static_cast<float>(y) + b.samples[i].sy,
+            b.colour[i]);
       }
+  };
+  if (resolver.uses_box_fast_path()) {
+    // Each output row on any thread: its samples come from its own row and the one above.
+    const auto rows = static_cast<std::int64_t>(b.height);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t y = 0; y < rows; ++y) {
+      const auto row = static_cast<std::uint32_t>(y);
+      const auto add = [&](float x_px, float y_px, glm::vec4 rgba) {
+        resolver.add_box_sample_to_row(x_px, y_px, rgba, row);
+      };
+      if (row > 0) add_row(row - 1, add);
+      add_row(row, add);
+    }
+  } else {
+    for (std::uint32_t y = 0; y < b.height; ++y)
+      add_row(y, [&](float x_px, float y_px, glm::vec4 rgba) {
+        resolver.add_sample(x_px, y_px, rgba);
+      });
+  }
   const auto pixels = resolver.resolve();
   for (std::size_t p = 0; p < pixels.size(); ++p) {
     r[p] = pixels[p].r;

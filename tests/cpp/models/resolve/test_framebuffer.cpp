@@ -105,6 +105,45 @@ TEST(Framebuffer, BoxFastPathEqualsTheGeneralPath) {
   }
 }
 
+// Rows resolved one at a time (each offered its own row of source pixels and the one above, as the
+// parallel resolve does) equal the serial box path bit for bit, including samples whose
+// y + sy rounds up into the next row and samples rounding out of the frame.
+TEST(Framebuffer, RowsResolvedApartEqualTheSerialBoxPath) {
+  const std::uint32_t w = 7, h = 2050;  // rows near 2048: a float's y + (1 − 2^-24) rounds up
+  resolve::Framebuffer serial(w, h, resolve::PixelFilterSpec{}, glm::vec4(0.0f));
+  resolve::Framebuffer rows(w, h, resolve::PixelFilterSpec{}, glm::vec4(0.0f));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  const float almost_one = 1.0f - 0x1p-24f;
+  const auto offset = [&](std::uint32_t k) { return k % 3 == 0 ? almost_one : unit(rng); };
+  // Samples by source pixel, row by row, three per pixel, in the order the resolve offers them.
+  std::vector<std::vector<Sample>> by_row(h);
+  for (std::uint32_t y = 0; y < h; ++y)
+    for (std::uint32_t x = 0; x < w; ++x)
+      for (std::uint32_t k = 0; k < 3; ++k)
+        by_row[y].push_back({static_cast<float>(x) + offset(k),
+                             static_cast<float>(y) + offset(k + 1),
+                             glm::vec4(unit(rng), unit(rng), unit(rng), 1.0f)});
+  std::size_t rounded_up = 0;
+  for (std::uint32_t y = 0; y < h; ++y)
+    for (const Sample& s : by_row[y]) {
+      serial.add_sample(s.x, s.y, s.rgba);
+      rounded_up += static_cast<std::uint32_t>(s.y) != y;
+    }
+  ASSERT_GT(rounded_up, 0u);
+  for (std::uint32_t row = h; row-- > 0;) {  // any order of rows
+    for (std::uint32_t src : {row - 1, row}) {
+      if (src >= h) continue;
+      for (const Sample& s : by_row[src]) rows.add_box_sample_to_row(s.x, s.y, s.rgba, row);
+    }
+  }
+  for (std::uint32_t j = 0; j < h; ++j)
+    for (std::uint32_t i = 0; i < w; ++i) {
+      ASSERT_EQ(rows.weight_sum(i, j), serial.weight_sum(i, j)) << i << ", " << j;
+      ASSERT_EQ(rows.resolved_pixel(i, j), serial.resolved_pixel(i, j)) << i << ", " << j;
+    }
+}
+
 // The general path against a brute force over every (sample, pixel) pair.
 TEST(Framebuffer, FilteredResolveMatchesABruteForceSum) {
   const std::uint32_t w = 12, h = 8;
