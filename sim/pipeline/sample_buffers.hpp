@@ -40,7 +40,8 @@ struct PatternKey {
 };
 
 struct SampleBuffers {
-  // Draws the pattern of every pixel (only the dimensions `effects` simulates).
+  // Draws the pattern of every pixel (only the dimensions the key draws); depth, colours and maps
+  // are left for for_frame to clear.
   explicit SampleBuffers(const PatternKey& key);
   // The buffers of a frame of `key`: these, cleared, when the pattern is the same (it is not
   // drawn again: frames of a sequence share it), else `slot` built anew. Counts the frame.
