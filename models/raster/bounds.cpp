@@ -59,43 +59,45 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
     b.y0 = std::min(b.y0, y);
     b.y1 = std::max(b.y1, y);
   };
-  // Time bin k spans times k and k + 1 of kTimeBins + 1. Without motion the masks keep every bin
-  // (time_mask), and without defocus every lens bin, so those boxes are not computed.
+  // Without motion the time masks keep every bin (time_mask), and without defocus the lens masks
+  // every lens bin, so those boxes are only computed for the dimensions the triangle has.
+  // Time bin k spans times k and k + 1 of kTimeBins + 1.
   time_boxes_.fill(none);
-  for (int j = 0; tri.moves && j <= kTimeBins; ++j) {
-    const float t = static_cast<float>(j) / kTimeBins;
-    for (int i = 0; i < 3; ++i) {
-      const glm::vec4 p = tri.vertex_at(i, t);
-      const float xs[2] = {x_at(p, lens_lo), x_at(p, lens_hi)};
-      const float ys[2] = {y_at(p, lens_lo), y_at(p, lens_hi)};
-      for (int k : {j - 1, j}) {
-        if (k < 0 || k >= kTimeBins) continue;
-        ScreenBox& b = time_boxes_[static_cast<std::size_t>(k)];
-        for (float x : xs) add_x(b, x);
-        for (float y : ys) add_y(b, y);
+  if (tri.moves) {
+    for (int j = 0; j <= kTimeBins; ++j) {
+      const float t = static_cast<float>(j) / kTimeBins;
+      for (int i = 0; i < 3; ++i) {
+        const glm::vec4 p = tri.vertex_at(i, t);
+        const float xs[2] = {x_at(p, lens_lo), x_at(p, lens_hi)};
+        const float ys[2] = {y_at(p, lens_lo), y_at(p, lens_hi)};
+        for (int k : {j - 1, j}) {
+          if (k < 0 || k >= kTimeBins) continue;
+          ScreenBox& b = time_boxes_[static_cast<std::size_t>(k)];
+          for (float x : xs) add_x(b, x);
+          for (float y : ys) add_y(b, y);
+        }
       }
     }
-  }
-  if (tri.moves)
     for (auto& b : time_boxes_) widen_x(b), widen_y(b);
+  }
   // Lens bin k spans positions k and k + 1 of kLensBins + 1 on [-1, 1], over the whole shutter;
   // the u bins keep only x extents and the v bins only y, as their masks read.
   u_boxes_.fill(none);
   v_boxes_.fill(none);
-  for (float t : {0.0f, 1.0f})
-    for (int i = 0; tri.defocused && i < 3; ++i) {
-      const glm::vec4 p = tri.vertex_at(i, t);
-      for (int j = 0; j <= kLensBins; ++j) {
-        const float a = tri.defocused ? -1.0f + 2.0f * static_cast<float>(j) / kLensBins : 0.0f;
-        const float x = x_at(p, a), y = y_at(p, a);
-        for (int k : {j - 1, j}) {
-          if (k < 0 || k >= kLensBins) continue;
-          add_x(u_boxes_[static_cast<std::size_t>(k)], x);
-          add_y(v_boxes_[static_cast<std::size_t>(k)], y);
+  if (tri.defocused) {
+    for (float t : {0.0f, 1.0f})
+      for (int i = 0; i < 3; ++i) {
+        const glm::vec4 p = tri.vertex_at(i, t);
+        for (int j = 0; j <= kLensBins; ++j) {
+          const float a = -1.0f + 2.0f * static_cast<float>(j) / kLensBins;
+          const float x = x_at(p, a), y = y_at(p, a);
+          for (int k : {j - 1, j}) {
+            if (k < 0 || k >= kLensBins) continue;
+            add_x(u_boxes_[static_cast<std::size_t>(k)], x);
+            add_y(v_boxes_[static_cast<std::size_t>(k)], y);
+          }
         }
       }
-    }
-  if (tri.defocused) {
     for (auto& b : u_boxes_) widen_x(b);
     for (auto& b : v_boxes_) widen_y(b);
   }

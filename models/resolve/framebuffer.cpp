@@ -1,5 +1,7 @@
 #include "models/resolve/framebuffer.hpp"
 
+#include <optional>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -34,30 +36,35 @@ void Framebuffer::accumulate(std::size_t pixel, double w, glm::vec4 rgba) {
   acc.w += w;
 }
 
+std::optional<std::size_t> Framebuffer::box_pixel(float x_px, float y_px) const {
+  // Written so that NaN fails every comparison and is dropped.
+  if (!(x_px >= 0.0f && x_px < static_cast<float>(width_) && y_px >= 0.0f &&
+        y_px < static_cast<float>(height_)))
+    return std::nullopt;
+  const auto i = std::min(static_cast<std::size_t>(x_px), std::size_t{width_} - 1);
+  const auto j = std::min(static_cast<std::size_t>(y_px), std::size_t{height_} - 1);
+  return j * width_ + i;
+}
+
 void Framebuffer::add_sample(float x_px, float y_px, glm::vec4 rgba) {
   if (!unit_box_) {
     add_sample_filtered(x_px, y_px, rgba);
     return;
   }
   ++samples_added_;
-  // Written so that NaN fails every comparison and is dropped.
-  if (!(x_px >= 0.0f && x_px < static_cast<float>(width_) && y_px >= 0.0f &&
-        y_px < static_cast<float>(height_))) {
+  const std::optional<std::size_t> pixel = box_pixel(x_px, y_px);
+  if (!pixel) {
     ++samples_dropped_;
     return;
   }
-  const auto i = std::min(static_cast<std::size_t>(x_px), std::size_t{width_} - 1);
-  const auto j = std::min(static_cast<std::size_t>(y_px), std::size_t{height_} - 1);
-  accumulate(j * width_ + i, 1.0, rgba);
+  accumulate(*pixel, 1.0, rgba);
 }
 
-void Framebuffer::add_box_sample_to_row(float x_px, float y_px, glm::vec4 rgba, std::uint32_t row) {
-  if (!(x_px >= 0.0f && x_px < static_cast<float>(width_) && y_px >= 0.0f &&
-        y_px < static_cast<float>(height_)))
-    return;
-  const auto i = std::min(static_cast<std::size_t>(x_px), std::size_t{width_} - 1);
-  const auto j = std::min(static_cast<std::size_t>(y_px), std::size_t{height_} - 1);
-  if (j == row) accumulate(j * width_ + i, 1.0, rgba);
+void Framebuffer::add_box_sample_to_rows(float x_px, float y_px, glm::vec4 rgba,
+                                         std::uint32_t row_begin, std::uint32_t row_end) {
+  const std::optional<std::size_t> pixel = box_pixel(x_px, y_px);
+  if (pixel && *pixel >= std::size_t{row_begin} * width_ && *pixel < std::size_t{row_end} * width_)
+    accumulate(*pixel, 1.0, rgba);
 }
 
 void Framebuffer::add_sample_filtered(float x_px, float y_px, glm::vec4 rgba) {

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -32,10 +33,12 @@ class Framebuffer {
   // The fast path when the filter is the 1-px box, else add_sample_filtered.
   void add_sample(float x_px, float y_px, glm::vec4 rgba);
   // add_sample for the 1-px box (uses_box_fast_path), accumulating only if the sample's pixel is in
-  // `row`, and counting nothing. A sample at y + sy can round up into the next row, so a caller
-  // that offers rows `row` − 1 and `row` in order gives every pixel of the row its samples in the
-  // order add_sample would: rows can then be resolved on separate threads.
-  void add_box_sample_to_row(float x_px, float y_px, glm::vec4 rgba, std::uint32_t row);
+  // rows [row_begin, row_end), and counting nothing. A sample at y + sy can round up into the next
+  // row, so a caller that offers source rows row_begin − 1 to row_end − 1 in order gives every
+  // pixel of the band its samples in the order add_sample would: bands can then be resolved on
+  // separate threads.
+  void add_box_sample_to_rows(float x_px, float y_px, glm::vec4 rgba, std::uint32_t row_begin,
+                              std::uint32_t row_end);
   // The general path for any filter (the reference for the fast path).
   void add_sample_filtered(float x_px, float y_px, glm::vec4 rgba);
 
@@ -62,6 +65,8 @@ class Framebuffer {
   };
 
   void accumulate(std::size_t pixel, double w, glm::vec4 rgba);
+  // The 1-px box's pixel of a sample, or none when it falls outside the frame (or is NaN).
+  std::optional<std::size_t> box_pixel(float x_px, float y_px) const;
 
   std::uint32_t width_;
   std::uint32_t height_;

@@ -1,5 +1,6 @@
 #include "sim/pipeline/functional_pipeline.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <string>
 
@@ -31,16 +32,18 @@ FrameImages resolve(const config::RunConfig& c, const traces::Frame& f, const Sa
       }
   };
   if (resolver.uses_box_fast_path()) {
-    // Each output row on any thread: its samples come from its own row and the one above.
-    const auto rows = static_cast<std::int64_t>(b.height);
+    // Bands of output rows on any thread: a band's samples come from its rows and the one above
+    // (whose samples can round into its first row), which is the only row read twice.
+    constexpr std::uint32_t kBandRows = 16;
+    const auto bands = static_cast<std::int64_t>((b.height + kBandRows - 1) / kBandRows);
 #pragma omp parallel for schedule(static)
-    for (std::int64_t y = 0; y < rows; ++y) {
-      const auto row = static_cast<std::uint32_t>(y);
+    for (std::int64_t band = 0; band < bands; ++band) {
+      const auto first = static_cast<std::uint32_t>(band) * kBandRows;
+      const std::uint32_t last = std::min(b.height, first + kBandRows);
       const auto add = [&](float x_px, float y_px, glm::vec4 rgba) {
-        resolver.add_box_sample_to_row(x_px, y_px, rgba, row);
+        resolver.add_box_sample_to_rows(x_px, y_px, rgba, first, last);
       };
-      if (row > 0) add_row(row - 1, add);
-      add_row(row, add);
+      for (std::uint32_t y = first > 0 ? first - 1 : 0; y < last; ++y) add_row(y, add);
     }
   } else {
     for (std::uint32_t y = 0; y < b.height; ++y)

@@ -135,14 +135,13 @@ void RasterLoop::run(const std::function<void(double)>& progress) {
     Chunk& current = chunks[k % 2];
     Chunk& previous = chunks[(k + 1) % 2];
     const bool cover = next_triangle_ < n;
-    if (cover) {
-      prepare_begin_ = prepared_end_;
-      prepare_end_ = std::min(n, next_triangle_ + kChunkTriangles);
-    }
+    // The chunk sets up triangles [from, prepared_end_).
+    const std::size_t from = prepared_end_;
+    if (cover) prepared_end_ = std::min(n, next_triangle_ + kChunkTriangles);
     FirstError error;
     // Stages 1 and 2 of `current`, in sequence on this thread.
     const auto cover_here = [&] {
-      for (int c = 0; c < coverage_threads_; ++c) error.run([&] { prepare_stride(c); });
+      for (int c = 0; c < coverage_threads_; ++c) error.run([&] { prepare_stride(c, from); });
       error.run([&] { plan_chunk(current); });
       error.run([&] { cover_rows(current, 0); });
     };
@@ -174,7 +173,7 @@ void RasterLoop::run(const std::function<void(double)>& progress) {
         }
       } else if (cover) {
         const int c = t - 1;
-        error.run([&] { prepare_stride(c); });
+        error.run([&] { prepare_stride(c, from); });
         barrier.arrive_and_wait();
         if (c == 0) {
           error.run([&] { plan_chunk(current); });
@@ -192,8 +191,8 @@ void RasterLoop::run(const std::function<void(double)>& progress) {
 }
 
 // Stage 1 on coverage thread c: the chunk's new triangles c, c + C, c + 2C, ...
-void RasterLoop::prepare_stride(int c) {
-  for (std::size_t i = prepare_begin_ + static_cast<std::size_t>(c); i < prepare_end_;
+void RasterLoop::prepare_stride(int c, std::size_t from) {
+  for (std::size_t i = from + static_cast<std::size_t>(c); i < prepared_end_;
        i += static_cast<std::size_t>(coverage_threads_)) {
     Prepared& p = prepared(i);
     p.draw = triangles_[i].first;
@@ -244,7 +243,6 @@ void RasterLoop::prepare(Prepared& p) const {
 // The chunk's segments: from where the last chunk stopped, the set-up triangles' tiles in order,
 // up to kSlotsInFlight sample slots; and its tiles grouped by tile row for stage 2.
 void RasterLoop::plan_chunk(Chunk& chunk) {
-  prepared_end_ = prepare_end_;
   chunk.segments.clear();
   const std::size_t slots_per_tile =
       static_cast<std::size_t>(tile_size_) * static_cast<std::size_t>(tile_size_) * buf_.spp;
@@ -405,7 +403,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
         buf_.colour[hit.sample] = mapper_.shade(
             sample_hit, hit.px, hit.py,
             {static_cast<float>(hit.px) + smp.sx, static_cast<float>(hit.py) + smp.sy},
-            hit.sample / buf_.spp, buf_.heat);
+            buf_.index(hit.px, hit.py), buf_.heat);
       }
       st_.samples_skipped.add(r.skipped);
       st_.sample_tests.add(r.sample_tests);

@@ -132,7 +132,7 @@ class RasterLoop {
 
   Prepared& prepared(std::size_t triangle) { return prepared_[triangle % prepared_.size()]; }
   void prepare(Prepared& p) const;
-  void prepare_stride(int c);
+  void prepare_stride(int c, std::size_t from);
   void plan_chunk(Chunk& chunk);
   void cover_rows(Chunk& chunk, int thread);
   TileResult cover_tile(const Prepared& p, const raster::Tile& tile, Worker& w,
@@ -157,11 +157,10 @@ class RasterLoop {
   int coverage_threads_;  // those that set up the next chunk meanwhile: threads_ − 1, at least 1
 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> triangles_;  // (draw, triangle) in order
-  std::vector<Prepared> prepared_;                   // a ring: triangle i at i mod its size
-  std::size_t next_triangle_ = 0, next_tile_ = 0;    // where the next chunk starts
-  std::size_t prepared_end_ = 0;                     // triangles set up so far
-  std::size_t prepare_begin_ = 0, prepare_end_ = 0;  // the triangles the current chunk sets up
-  std::vector<Worker> workers_;                      // per thread
+  std::vector<Prepared> prepared_;                 // a ring: triangle i at i mod its size
+  std::size_t next_triangle_ = 0, next_tile_ = 0;  // where the next chunk starts
+  std::size_t prepared_end_ = 0;  // triangles set up so far, or being set up by the chunk
+  std::vector<Worker> workers_;   // per thread
 };
 
 }  // namespace blursim::pipeline

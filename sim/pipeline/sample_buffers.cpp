@@ -46,7 +46,7 @@ SampleBuffers::SampleBuffers(const PatternKey& k)
 
 SampleBuffers& SampleBuffers::for_frame(std::optional<SampleBuffers>& slot, const PatternKey& key,
                                         const glm::vec4& background, FrameStats& stats) {
-  if (!slot || !(slot->key == key)) {
+  if (!slot || slot->key != key) {
     slot.reset();  // the old frame's memory first
     slot.emplace(key);
   }

@@ -7,8 +7,13 @@
 namespace blursim::pipeline {
 namespace {
 
-bool passes(const SampleBins& b, std::uint32_t tmask, std::uint64_t uvmask) {
-  return (((tmask >> b.t) & (uvmask >> b.uv)) & 1u) != 0;
+// Samples [first, n) one at a time (first: where the AVX2 steps stopped, or 0).
+void skip_test_from(std::size_t first, const SampleBins* bins, std::size_t n, std::uint32_t tmask,
+                    std::uint64_t uvmask, std::uint64_t* words) {
+  for (std::size_t i = first; i < n; ++i) {
+    if (i % 64 == 0) words[i / 64] = 0;
+    words[i / 64] |= ((tmask >> bins[i].t) & (uvmask >> bins[i].uv) & 1u) << (i % 64);
+  }
 }
 
 // Eight samples per step: the two bins of each in a 32-bit lane (t in the low byte, uv in the
@@ -24,9 +29,8 @@ __attribute__((target("avx2"))) void skip_test_avx2(const SampleBins* bins, std:
       _mm256_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(uvmask >> 32)));
   const __m256i byte = _mm256_set1_epi32(0xff);
   const __m256i thirty_two = _mm256_set1_epi32(32);
-  const std::size_t full = n / 8 * 8;
   std::size_t i = 0;
-  for (; i < full; i += 8) {
+  for (; i + 8 <= n; i += 8) {
     __m128i packed;
     std::memcpy(&packed, bins + i, sizeof(packed));
     const __m256i lanes = _mm256_cvtepu16_epi32(packed);
@@ -41,20 +45,14 @@ __attribute__((target("avx2"))) void skip_test_avx2(const SampleBins* bins, std:
     if (i % 64 == 0) words[i / 64] = 0;
     words[i / 64] |= bits << (i % 64);
   }
-  for (; i < n; ++i) {
-    if (i % 64 == 0) words[i / 64] = 0;
-    words[i / 64] |= std::uint64_t{passes(bins[i], tmask, uvmask)} << (i % 64);
-  }
+  skip_test_from(i, bins, n, tmask, uvmask, words);
 }
 
 }  // namespace
 
 void skip_test_scalar(const SampleBins* bins, std::size_t n, std::uint32_t tmask,
                       std::uint64_t uvmask, std::uint64_t* words) {
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i % 64 == 0) words[i / 64] = 0;
-    words[i / 64] |= std::uint64_t{passes(bins[i], tmask, uvmask)} << (i % 64);
-  }
+  skip_test_from(0, bins, n, tmask, uvmask, words);
 }
 
 void skip_test(const SampleBins* bins, std::size_t n, std::uint32_t tmask, std::uint64_t uvmask,

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -105,13 +106,13 @@ TEST(Framebuffer, BoxFastPathEqualsTheGeneralPath) {
   }
 }
 
-// Rows resolved one at a time (each offered its own row of source pixels and the one above, as the
+// Bands of rows resolved apart (each offered its own source rows and the one above, as the
 // parallel resolve does) equal the serial box path bit for bit, including samples whose
-// y + sy rounds up into the next row and samples rounding out of the frame.
-TEST(Framebuffer, RowsResolvedApartEqualTheSerialBoxPath) {
+// y + sy rounds up into the next row (and band) and samples rounding out of the frame.
+TEST(Framebuffer, BandsResolvedApartEqualTheSerialBoxPath) {
   const std::uint32_t w = 7, h = 2050;  // rows near 2048: a float's y + (1 − 2^-24) rounds up
   resolve::Framebuffer serial(w, h, resolve::PixelFilterSpec{}, glm::vec4(0.0f));
-  resolve::Framebuffer rows(w, h, resolve::PixelFilterSpec{}, glm::vec4(0.0f));
+
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   const float almost_one = 1.0f - 0x1p-24f;
@@ -131,17 +132,23 @@ TEST(Framebuffer, RowsResolvedApartEqualTheSerialBoxPath) {
       rounded_up += static_cast<std::uint32_t>(s.y) != y;
     }
   ASSERT_GT(rounded_up, 0u);
-  for (std::uint32_t row = h; row-- > 0;) {  // any order of rows
-    for (std::uint32_t src : {row - 1, row}) {
-      if (src >= h) continue;
-      for (const Sample& s : by_row[src]) rows.add_box_sample_to_row(s.x, s.y, s.rgba, row);
+  for (std::uint32_t band_rows : {1u, 5u, 16u}) {
+    resolve::Framebuffer bands(w, h, resolve::PixelFilterSpec{}, glm::vec4(0.0f));
+    for (std::uint32_t first = (h - 1) / band_rows * band_rows;; first -= band_rows) {
+      const std::uint32_t last = std::min(h, first + band_rows);  // bands in any order
+      for (std::uint32_t src = first > 0 ? first - 1 : 0; src < last; ++src)
+        for (const Sample& s : by_row[src])
+          bands.add_box_sample_to_rows(s.x, s.y, s.rgba, first, last);
+      if (first == 0) break;
     }
+    for (std::uint32_t j = 0; j < h; ++j)
+      for (std::uint32_t i = 0; i < w; ++i) {
+        ASSERT_EQ(bands.weight_sum(i, j), serial.weight_sum(i, j))
+            << band_rows << ": " << i << ", " << j;
+        ASSERT_EQ(bands.resolved_pixel(i, j), serial.resolved_pixel(i, j))
+            << band_rows << ": " << i << ", " << j;
+      }
   }
-  for (std::uint32_t j = 0; j < h; ++j)
-    for (std::uint32_t i = 0; i < w; ++i) {
-      ASSERT_EQ(rows.weight_sum(i, j), serial.weight_sum(i, j)) << i << ", " << j;
-      ASSERT_EQ(rows.resolved_pixel(i, j), serial.resolved_pixel(i, j)) << i << ", " << j;
-    }
 }
 
 // The general path against a brute force over every (sample, pixel) pair.

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <initializer_list>
 #include <string>
 
 #include "tests/cpp/support/command.hpp"
@@ -18,6 +20,28 @@ nlohmann::json model_stats(const std::filesystem::path& folder) {
   return stats;
 }
 
+// Runs `base` with each thread count into dir/<count> and expects the statistics and `files` of
+// every run to equal the first's, and sim.threads to be the count asked for.
+void expect_same_runs(const std::filesystem::path& dir, const std::string& base,
+                      std::initializer_list<const char*> counts,
+                      std::initializer_list<const char*> files) {
+  for (const char* n : counts) {
+    const auto r =
+        test::run_blursim(base + " --threads " + n + " --out '" + (dir / n).string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const std::filesystem::path first = dir / *counts.begin();
+  const nlohmann::json reference = model_stats(first);
+  for (const char* n : counts) {
+    EXPECT_EQ(model_stats(dir / n), reference) << n << " threads";
+    for (const char* file : files)
+      EXPECT_EQ(test::read_text(dir / n / file), test::read_text(first / file))
+          << file << " with " << n << " threads";
+    const nlohmann::json all = nlohmann::json::parse(test::read_text(dir / n / "stats.json"));
+    EXPECT_EQ(all["stats"]["sim"]["threads"], std::stoi(n));
+  }
+}
+
 class Threads : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Threads, OneTwoAndSevenThreadsGiveTheSameRun) {
@@ -26,22 +50,8 @@ TEST_P(Threads, OneTwoAndSevenThreadsGiveTheSameRun) {
                            GetParam() +
                            " --set output.heatmap=true --set output.sample_count_map=true "
                            "--set output.cache_trace=true";
-  for (const char* n : {"1", "2", "7"}) {
-    const auto r =
-        test::run_blursim(base + " --threads " + n + " --out '" + (dir / n).string() + "'");
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-  }
-  const nlohmann::json one = model_stats(dir / "1");
-  for (const char* n : {"2", "7"}) {
-    EXPECT_EQ(model_stats(dir / n), one) << n << " threads";
-    for (const char* file :
-         {"image.exr", "shading_heatmap.exr", "sample_counts.exr", "cache_trace.csv"}) {
-      EXPECT_EQ(test::read_text(dir / n / file), test::read_text(dir / "1" / file))
-          << file << " with " << n << " threads";
-    }
-    const nlohmann::json all = nlohmann::json::parse(test::read_text(dir / n / "stats.json"));
-    EXPECT_EQ(all["stats"]["sim"]["threads"], std::stoi(n));
-  }
+  expect_same_runs(dir.path(), base, {"1", "2", "7"},
+                   {"image.exr", "shading_heatmap.exr", "sample_counts.exr", "cache_trace.csv"});
 }
 
 // host.threads sets the thread count when run --threads is not given; --threads overrides it.
@@ -80,20 +90,11 @@ lens: {aperture_radius: 0.1, focus_distance: 4}
                            GetParam() + " --set scene='" + (dir / "scene.yaml").string() +
                            "' --set frame.width=128 --set frame.height=72 --set frame.spp=64 "
                            "--set output.heatmap=true --set output.cache_trace=true";
-  for (const char* n : {"1", "2", "3"}) {
-    const auto r =
-        test::run_blursim(base + " --threads " + n + " --out '" + (dir / n).string() + "'");
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-  }
+  expect_same_runs(dir.path(), base, {"1", "2", "3"},
+                   {"image.exr", "shading_heatmap.exr", "cache_trace.csv"});
   const nlohmann::json one = model_stats(dir / "1");
-  ASSERT_GT(one["raster"]["triangles"].get<double>(), 2 * 512.0);
-  ASSERT_GT(one["raster"]["tests_by_path"]["5d"].get<double>(), 0.0);
-  for (const char* n : {"2", "3"}) {
-    EXPECT_EQ(model_stats(dir / n), one) << n << " threads";
-    for (const char* file : {"image.exr", "shading_heatmap.exr", "cache_trace.csv"})
-      EXPECT_EQ(test::read_text(dir / n / file), test::read_text(dir / "1" / file))
-          << file << " with " << n << " threads";
-  }
+  EXPECT_GT(one["raster"]["triangles"].get<double>(), 2 * 512.0);
+  EXPECT_GT(one["raster"]["tests_by_path"]["5d"].get<double>(), 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, Threads,
