@@ -5,8 +5,10 @@ For each benchmark scene (courtyard, subd, arena) at one size, in DS with a 1,02
 AAS with a 64-quad cache and supersampled shading (functional mode), and DS 1k in cycle mode,
 runs `blursim run` and prints, from the run's own statistics: visibility samples per second
 (frame.samples / sim.wall_seconds), sample tests per second (raster.sample_tests /
-sim.wall_seconds), STE (raster.ste), peak resident bytes per visibility sample
-(peak_rss_bytes / frame.samples) and, in cycle mode, simulated cycles per second.
+sim.wall_seconds), STE (raster.ste), the tests the simulator itself ran and its STE
+(sim.host_sample_tests, sim.host_ste: the modelled tests less those it proves outside), peak
+resident bytes per visibility sample (peak_rss_bytes / frame.samples) and, in cycle mode,
+simulated cycles per second.
 
 With --baseline BINARY (a build of the commit a change started from) every run is made with
 both binaries, one after the other, so that both rows see the same machine load, and the
@@ -67,6 +69,12 @@ def measure(binary: Path, trace: Path, sets: list[str], out: Path) -> dict:
         "ste": stat(stats, "raster.ste"),
         "peak_bytes_per_sample": stats["provenance"]["peak_rss_bytes"] / samples,
     }
+    # Builds before host culling ran every modelled test: there the two counts are one.
+    host = stats["stats"].get("sim", {}).get("host_sample_tests")
+    row["host_tests_per_s"] = (
+        float(host) if host is not None else stat(stats, "raster.sample_tests")
+    ) / wall
+    row["host_ste"] = float(stats["stats"]["sim"].get("host_ste", row["ste"]))
     if "timing.mode=cycle" in sets:
         row["cycles_per_s"] = stat(stats, "cycles.total") / wall
     return row
@@ -97,6 +105,8 @@ COLUMNS = [
     ("samples_per_s", "vis samples/s", 1e-6, "M"),
     ("tests_per_s", "tests/s", 1e-6, "M"),
     ("ste", "STE", 1.0, ""),
+    ("host_tests_per_s", "host tests/s", 1e-6, "M"),
+    ("host_ste", "host STE", 1.0, ""),
     ("peak_bytes_per_sample", "peak B/sample", 1.0, ""),
     ("cycles_per_s", "cycles/s", 1e-6, "M"),
 ]

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 namespace blursim::raster {
 namespace {
 
@@ -12,6 +16,25 @@ float margin(float v) {
 }
 
 }  // namespace
+
+template <std::size_t N>
+std::uint32_t TriangleBounds::overlapping(const Extents<N>& e, float a0, float a1) {
+  static_assert(N % 4 == 0);
+  std::uint32_t m = 0;
+#if defined(__SSE2__)
+  // Four bins per compare; _mm_cmple_ps is false for NaN, as <= is.
+  const __m128 lo_limit = _mm_set1_ps(a1), hi_limit = _mm_set1_ps(a0);
+  for (std::size_t k = 0; k < N; k += 4) {
+    const __m128 hit = _mm_and_ps(_mm_cmple_ps(_mm_loadu_ps(&e.lo[k]), lo_limit),
+                                  _mm_cmple_ps(hi_limit, _mm_loadu_ps(&e.hi[k])));
+    m |= static_cast<std::uint32_t>(_mm_movemask_ps(hit)) << k;
+  }
+#else
+  for (std::size_t k = 0; k < N; ++k)
+    if (e.lo[k] <= a1 && a0 <= e.hi[k]) m |= 1u << k;
+#endif
+  return m;
+}
 
 TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
                                geometry::Viewport viewport)
@@ -62,7 +85,8 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
   // Without motion the time masks keep every bin (time_mask), and without defocus the lens masks
   // every lens bin, so those boxes are only computed for the dimensions the triangle has.
   // Time bin k spans times k and k + 1 of kTimeBins + 1.
-  time_boxes_.fill(none);
+  std::array<ScreenBox, kTimeBins> time_boxes;
+  time_boxes.fill(none);
   if (tri.moves) {
     for (int j = 0; j <= kTimeBins; ++j) {
       const float t = static_cast<float>(j) / kTimeBins;
@@ -72,18 +96,19 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
         const float ys[2] = {y_at(p, lens_lo), y_at(p, lens_hi)};
         for (int k : {j - 1, j}) {
           if (k < 0 || k >= kTimeBins) continue;
-          ScreenBox& b = time_boxes_[static_cast<std::size_t>(k)];
+          ScreenBox& b = time_boxes[static_cast<std::size_t>(k)];
           for (float x : xs) add_x(b, x);
           for (float y : ys) add_y(b, y);
         }
       }
     }
-    for (auto& b : time_boxes_) widen_x(b), widen_y(b);
+    for (auto& b : time_boxes) widen_x(b), widen_y(b);
   }
   // Lens bin k spans positions k and k + 1 of kLensBins + 1 on [-1, 1], over the whole shutter;
   // the u bins keep only x extents and the v bins only y, as their masks read.
-  u_boxes_.fill(none);
-  v_boxes_.fill(none);
+  std::array<ScreenBox, kLensBins> u_boxes, v_boxes;
+  u_boxes.fill(none);
+  v_boxes.fill(none);
   if (tri.defocused) {
     for (float t : {0.0f, 1.0f})
       for (int i = 0; i < 3; ++i) {
@@ -93,13 +118,21 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
           const float x = x_at(p, a), y = y_at(p, a);
           for (int k : {j - 1, j}) {
             if (k < 0 || k >= kLensBins) continue;
-            add_x(u_boxes_[static_cast<std::size_t>(k)], x);
-            add_y(v_boxes_[static_cast<std::size_t>(k)], y);
+            add_x(u_boxes[static_cast<std::size_t>(k)], x);
+            add_y(v_boxes[static_cast<std::size_t>(k)], y);
           }
         }
       }
-    for (auto& b : u_boxes_) widen_x(b);
-    for (auto& b : v_boxes_) widen_y(b);
+    for (auto& b : u_boxes) widen_x(b);
+    for (auto& b : v_boxes) widen_y(b);
+  }
+  for (std::size_t k = 0; k < kTimeBins; ++k) {
+    time_x_.lo[k] = time_boxes[k].x0, time_x_.hi[k] = time_boxes[k].x1;
+    time_y_.lo[k] = time_boxes[k].y0, time_y_.hi[k] = time_boxes[k].y1;
+  }
+  for (std::size_t k = 0; k < kLensBins; ++k) {
+    u_x_.lo[k] = u_boxes[k].x0, u_x_.hi[k] = u_boxes[k].x1;
+    v_y_.lo[k] = v_boxes[k].y0, v_y_.hi[k] = v_boxes[k].y1;
   }
 }
 
@@ -189,32 +222,20 @@ ScreenBox TriangleBounds::box(float t0, float t1, float u0, float u1, float v0, 
   return b;
 }
 
-std::uint32_t TriangleBounds::time_mask(float px0, float py0, float px1, float py1) const {
-  if (!finite_ || !tri_.moves) return (1u << kTimeBins) - 1;
-  std::uint32_t m = 0;
-  for (int k = 0; k < kTimeBins; ++k)
-    if (time_boxes_[static_cast<std::size_t>(k)].overlaps(px0, py0, px1, py1)) m |= 1u << k;
-  return m;
+std::uint32_t TriangleBounds::time_mask_x(float px0, float px1) const {
+  return finite_ && tri_.moves ? overlapping(time_x_, px0, px1) : (1u << kTimeBins) - 1;
+}
+
+std::uint32_t TriangleBounds::time_mask_y(float py0, float py1) const {
+  return finite_ && tri_.moves ? overlapping(time_y_, py0, py1) : (1u << kTimeBins) - 1;
 }
 
 std::uint32_t TriangleBounds::lens_u_mask(float px0, float px1) const {
-  if (!finite_ || !tri_.defocused) return (1u << kLensBins) - 1;
-  std::uint32_t m = 0;
-  for (int k = 0; k < kLensBins; ++k) {
-    const auto& b = u_boxes_[static_cast<std::size_t>(k)];
-    if (b.x0 <= px1 && px0 <= b.x1) m |= 1u << k;
-  }
-  return m;
+  return finite_ && tri_.defocused ? overlapping(u_x_, px0, px1) : (1u << kLensBins) - 1;
 }
 
 std::uint32_t TriangleBounds::lens_v_mask(float py0, float py1) const {
-  if (!finite_ || !tri_.defocused) return (1u << kLensBins) - 1;
-  std::uint32_t m = 0;
-  for (int k = 0; k < kLensBins; ++k) {
-    const auto& b = v_boxes_[static_cast<std::size_t>(k)];
-    if (b.y0 <= py1 && py0 <= b.y1) m |= 1u << k;
-  }
-  return m;
+  return finite_ && tri_.defocused ? overlapping(v_y_, py0, py1) : (1u << kLensBins) - 1;
 }
 
 }  // namespace blursim::raster

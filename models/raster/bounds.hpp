@@ -24,9 +24,6 @@ struct PixelRect {
 // A box in pixel coordinates (floats), before snapping to pixels.
 struct ScreenBox {
   float x0, y0, x1, y1;
-  bool overlaps(float px0, float py0, float px1, float py1) const {
-    return x0 <= px1 && px0 <= x1 && y0 <= py1 && py0 <= y1;
-  }
 };
 
 inline constexpr int kTimeBins = 16;  // per-tile time intervals: the shutter in 16 equal bins
@@ -44,7 +41,14 @@ class TriangleBounds {
 
   // Bit k set: samples with time bin k (or lens bin k) may be covered somewhere in the tile.
   // All bits are set when the triangle has no such dimension or no finite bounds.
-  std::uint32_t time_mask(float px0, float py0, float px1, float py1) const;
+  std::uint32_t time_mask(float px0, float py0, float px1, float py1) const {
+    return time_mask_x(px0, px1) & time_mask_y(py0, py1);
+  }
+  // The time mask is separable, a box overlapping a rectangle iff their x and y extents both
+  // overlap: time_mask(x0, y0, x1, y1) = time_mask_x(x0, x1) & time_mask_y(y0, y1). So a tile's
+  // per-pixel masks come from one mask per pixel column and one per pixel row.
+  std::uint32_t time_mask_x(float px0, float px1) const;
+  std::uint32_t time_mask_y(float py0, float py1) const;
   std::uint32_t lens_u_mask(float px0, float px1) const;
   std::uint32_t lens_v_mask(float py0, float py1) const;
 
@@ -62,13 +66,23 @@ class TriangleBounds {
   ScreenBox near_clipped_box(float near) const;
   static PixelRect snap(const ScreenBox& b, int vw, int vh);
 
+  // The bins' extents along one axis, [lo[k], hi[k]] for bin k, apart so that several bins are
+  // compared at once.
+  template <std::size_t N>
+  struct Extents {
+    std::array<float, N> lo{}, hi{};
+  };
+  // Bit k set iff bin k's extent overlaps [a0, a1] (both ends included).
+  template <std::size_t N>
+  static std::uint32_t overlapping(const Extents<N>& e, float a0, float a1);
+
   const geometry::Triangle5D& tri_;
   geometry::Viewport viewport_;
   bool finite_ = false;
   PixelRect pixels_;
-  std::array<ScreenBox, kTimeBins> time_boxes_{};
-  std::array<ScreenBox, kLensBins> u_boxes_{};  // x extents per u bin (all t, all v); no y
-  std::array<ScreenBox, kLensBins> v_boxes_{};  // y extents per v bin (all t, all u); no x
+  Extents<kTimeBins> time_x_, time_y_;  // the time bins' boxes
+  Extents<kLensBins> u_x_;              // x extents per u bin (all t, all v)
+  Extents<kLensBins> v_y_;              // y extents per v bin (all t, all u)
 };
 
 }  // namespace blursim::raster

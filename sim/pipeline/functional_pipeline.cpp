@@ -111,6 +111,9 @@ void finish_statistics(const config::RunConfig& config, PipelineStats& stats) {
   require(s.lookups.value() == r.depth_passed.value(), "shading.lookups = depth.passed");
   require(r.sample_tests.value() + r.samples_skipped.value() >= r.samples_covered.value(),
           "covered samples were tested");
+  require(r.samples_covered.value() <= r.host_sample_tests.value() &&
+              r.host_sample_tests.value() <= r.sample_tests.value(),
+          "samples_covered <= sim.host_sample_tests <= raster.sample_tests");
   if (config.shading.mode != shading::kSupersampleMode) {
     require(s.cache_hits.value() + s.cache_misses.value() == s.lookups.value(),
             "cache.hits + cache.misses = shading.lookups");

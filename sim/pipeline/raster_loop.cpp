@@ -42,12 +42,22 @@ RasterStats::RasterStats(stats::Registry& r)
       depth_passed(
           r.counter("depth.passed", "samples", "covered samples nearer than the depth buffer")),
       depth_failed(
-          r.counter("depth.failed", "samples", "covered samples failing the LESS depth test")) {}
+          r.counter("depth.failed", "samples", "covered samples failing the LESS depth test")),
+      host_sample_tests(r.counter(
+          "sim.host_sample_tests", "tests",
+          "of raster.sample_tests, those the simulator ran: the rest lie in pixels whose "
+          "per-pixel intervals rule them out, so their outcome (outside) is known untested")),
+      host_ste(
+          r.value("sim.host_ste", "1",
+                  "the simulator's sample test efficiency: samples_covered / host_sample_tests")) {}
 
 void RasterStats::finish() {
   ste.set(sample_tests.value() ? static_cast<double>(samples_covered.value()) /
                                      static_cast<double>(sample_tests.value())
                                : std::numeric_limits<double>::quiet_NaN());
+  host_ste.set(host_sample_tests.value() ? static_cast<double>(samples_covered.value()) /
+                                               static_cast<double>(host_sample_tests.value())
+                                         : std::numeric_limits<double>::quiet_NaN());
 }
 
 namespace {
@@ -115,6 +125,9 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
     w.batch.resize(tile * tile * buffers.spp);
     w.entries.resize(tile * tile * buffers.spp);
     w.skip_words.resize((tile * buffers.spp + 63) / 64 + 1);
+    w.columns.resize(tile);
+    w.rows.resize(tile);
+    w.pixels.resize(tile);
   }
 }
 
@@ -311,20 +324,8 @@ void RasterLoop::cover_rows(Chunk& chunk, int thread) {
 
 RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::Tile& tile,
                                               Worker& w, std::vector<Hit>& hits) {
-  std::uint32_t tmask = ~0u, umask = ~0u, vmask = ~0u;
-  if (c_.raster.tile_bounds) {
-    const float x0 = static_cast<float>(tile.x0), y0 = static_cast<float>(tile.y0);
-    const float x1 = static_cast<float>(tile.x1), y1 = static_cast<float>(tile.y1);
-    tmask = p.bounds->time_mask(x0, y0, x1, y1);
-    umask = p.bounds->lens_u_mask(x0, x1);
-    vmask = p.bounds->lens_v_mask(y0, y1);
-  }
-  // Bit u + kLensBins·v: both lens bins of a sample may be covered, one shift per sample.
-  std::uint64_t uvmask = 0;
-  for (int v = 0; v < raster::kLensBins; ++v)
-    if ((vmask >> v) & 1u)
-      uvmask |= std::uint64_t{umask & ((1u << raster::kLensBins) - 1)} << (raster::kLensBins * v);
-  const std::uint32_t m = gather_tile(tile, tmask, uvmask, w);
+  const std::uint32_t tested = gather_tile(tile, tile_masks(p, tile, w), w);
+  const auto m = static_cast<std::uint32_t>(w.batch.size);
   const raster::SampleBatch& batch = w.batch;
   p.tester->test_batch(w.batch);
   // Counted in locals: the stores to the buffers may alias members, which the compiler would
@@ -350,14 +351,58 @@ RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::T
   }
   const std::uint32_t slots = static_cast<std::uint32_t>(tile.x1 - tile.x0) *
                               static_cast<std::uint32_t>(tile.y1 - tile.y0) * buf_.spp;
-  return {hit_begin,
-          0,
-          m,
-          slots - m,
-          covered,
-          backfacing,
-          depth_failed,
-          static_cast<std::uint32_t>(hits.size() - hit_begin)};
+  TileResult result{};
+  result.hit_begin = hit_begin;
+  result.sample_tests = tested;
+  result.skipped = slots - tested;
+  result.covered = covered;
+  result.backfacing = backfacing;
+  result.depth_failed = depth_failed;
+  result.depth_passed = static_cast<std::uint32_t>(hits.size() - hit_begin);
+  result.host_tests = m;
+  return result;
+}
+
+// The lens masks as bits u + kLensBins·v (SampleBins::uv): a sample is kept iff both its lens
+// bins are, in one shift.
+static_assert(raster::kLensBins == 8, "a lens mask holds one byte per v bin");
+namespace {
+std::uint64_t lens_bits(std::uint32_t u_mask, std::uint32_t v_mask) {
+  const std::uint64_t u_bytes = std::uint64_t{u_mask & 0xFFu} * 0x0101010101010101u;
+  std::uint64_t v_bytes = 0;
+  for (int v = 0; v < raster::kLensBins; ++v)
+    if ((v_mask >> v) & 1u) v_bytes |= std::uint64_t{0xFF} << (raster::kLensBins * v);
+  return u_bytes & v_bytes;
+}
+}  // namespace
+
+// The modelled per-tile intervals (raster.tile_bounds) and, for a triangle with motion or
+// defocus and finite bounds, the host's per-pixel ones: the same boxes against each pixel
+// instead of the whole tile. A pixel's masks are subsets of its tile's, so they only drop tests
+// whose outcome is known: the sample cannot be covered.
+RasterLoop::TileMasks RasterLoop::tile_masks(const Prepared& p, const raster::Tile& tile,
+                                             Worker& w) const {
+  const raster::TriangleBounds& b = *p.bounds;
+  TileMasks masks;
+  if (c_.raster.tile_bounds) {
+    const float x0 = static_cast<float>(tile.x0), y0 = static_cast<float>(tile.y0);
+    const float x1 = static_cast<float>(tile.x1), y1 = static_cast<float>(tile.y1);
+    masks.tile = {b.time_mask(x0, y0, x1, y1),
+                  lens_bits(b.lens_u_mask(x0, x1), b.lens_v_mask(y0, y1))};
+  }
+  masks.per_pixel = b.finite() && (p.tri.moves || p.tri.defocused);
+  if (!masks.per_pixel) return masks;
+  for (int x = tile.x0; x < tile.x1; ++x) {
+    const auto i = static_cast<std::size_t>(x - tile.x0);
+    const float x0 = static_cast<float>(x), x1 = static_cast<float>(x + 1);
+    w.columns[i] = {b.time_mask_x(x0, x1), lens_bits(b.lens_u_mask(x0, x1), ~0u)};
+  }
+  for (int y = tile.y0; y < tile.y1; ++y) {
+    const auto j = static_cast<std::size_t>(y - tile.y0);
+    const float y0 = static_cast<float>(y), y1 = static_cast<float>(y + 1);
+    w.rows[j] = {b.time_mask_y(y0, y1), lens_bits(~0u, b.lens_v_mask(y0, y1))};
+  }
+  return masks;
 }
 
 // Stage 3, on the calling thread: the chunk's segments in order, as a serial loop would.
@@ -407,6 +452,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
       }
       st_.samples_skipped.add(r.skipped);
       st_.sample_tests.add(r.sample_tests);
+      st_.host_sample_tests.add(r.host_tests);
       path_tests.add(r.sample_tests);
       st_.samples_backfacing.add(r.backfacing);
       st_.samples_covered.add(r.covered);
@@ -423,12 +469,12 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
   }
 }
 
-// Puts the tile's samples that pass the skip test into the worker's batch, in the order of the
-// walk (pixels row by row, samples in order), and returns how many. Out of line so that its few
-// values stay in registers (inlined, the masks were reloaded from the stack per sample).
+// Counts the tile's samples that pass the modelled skip test and puts those that also pass the
+// host's per-pixel one into the worker's batch, in the order of the walk (pixels row by row,
+// samples in order). Out of line so that its few values stay in registers (inlined, the masks
+// were reloaded from the stack per sample).
 [[gnu::noinline]] std::uint32_t RasterLoop::gather_tile(const raster::Tile& tile,
-                                                        std::uint32_t tmask, std::uint64_t uvmask,
-                                                        Worker& w) const {
+                                                        const TileMasks& masks, Worker& w) const {
   const SampleBins* const bins = buf_.bins.data();
   const raster::Sample5D* const samples = buf_.samples.data();
   Worker::Entry* const entries = w.entries.data();
@@ -441,16 +487,25 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
   const std::size_t width = buf_.width;
   std::uint64_t* const words = w.skip_words.data();
   std::size_t m = 0;
+  std::uint32_t modelled = 0;
   for (int py = tile.y0; py < tile.y1; ++py) {
     // The tile row's samples are consecutive: one skip test for all of them.
     const std::size_t row_first =
         (static_cast<std::size_t>(py) * width + static_cast<std::size_t>(tile.x0)) * spp;
-    skip_test(bins + row_first, static_cast<std::size_t>(tile.x1 - tile.x0) * spp, tmask, uvmask,
-              words);
+    const auto tile_width = static_cast<std::size_t>(tile.x1 - tile.x0);
+    const SkipMasks* pixel_masks = nullptr;
+    if (masks.per_pixel) {
+      const SkipMasks row = w.rows[static_cast<std::size_t>(py - tile.y0)];
+      for (std::size_t i = 0; i < tile_width; ++i)
+        w.pixels[i] = {w.columns[i].time & row.time, w.columns[i].lens & row.lens};
+      pixel_masks = w.pixels.data();
+    }
+    modelled += skip_test(bins + row_first, tile_width * spp, spp, masks.tile, pixel_masks, words);
     for (int px = tile.x0; px < tile.x1; ++px) {
       const std::size_t pixel = static_cast<std::size_t>(py) * width + static_cast<std::size_t>(px);
       const std::size_t first = pixel * spp;
-      std::uint64_t active = bit_range(words, static_cast<std::size_t>(px - tile.x0) * spp, spp);
+      const auto i = static_cast<std::size_t>(px - tile.x0);
+      std::uint64_t active = bit_range(words, i * spp, spp);
       const float fx = static_cast<float>(px), fy = static_cast<float>(py);
       for (; active; active &= active - 1) {
         const std::size_t si = first + static_cast<std::size_t>(std::countr_zero(active));
@@ -471,7 +526,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
     ys[j] = geometry::px_to_ndc_y(ys[j], height_f);
   }
   w.batch.size = m;
-  return static_cast<std::uint32_t>(m);
+  return modelled;
 }
 
 }  // namespace blursim::pipeline

@@ -31,6 +31,7 @@
 #include "sim/kernel/stats.hpp"
 #include "sim/pipeline/sample_buffers.hpp"
 #include "sim/pipeline/shading_mapper.hpp"
+#include "sim/pipeline/skip_test.hpp"
 #include "sim/pipeline/work_observer.hpp"
 #include "traces/format/trace.hpp"
 
@@ -58,6 +59,10 @@ struct RasterStats {
 
   stats::Counter& depth_passed;
   stats::Counter& depth_failed;
+
+  // What the simulator itself ran (MODEL.md §3, host culling): no result depends on these.
+  stats::Counter& host_sample_tests;
+  stats::Value& host_ste;
 };
 
 class RasterLoop {
@@ -102,6 +107,7 @@ class RasterLoop {
     std::size_t hit_begin;
     std::uint32_t thread;
     std::uint32_t sample_tests, skipped, covered, backfacing, depth_failed, depth_passed;
+    std::uint32_t host_tests;  // of sample_tests, those the simulator ran
   };
   // A tile of the chunk, as a tile row lists it.
   struct RowTile {
@@ -128,6 +134,15 @@ class RasterLoop {
     };
     std::vector<Entry> entries;             // where batch's samples are
     std::vector<std::uint64_t> skip_words;  // a tile row's skip-test bits (skip_test.hpp)
+    // The host's per-pixel masks of the tile (MODEL.md §3, host culling): pixel (x0 + i, y0 + j)
+    // keeps the bins of both columns[i] and rows[j]; `pixels` holds one tile row's.
+    std::vector<SkipMasks> columns, rows, pixels;
+  };
+  // The masks of a tile: the modelled rasterizer's per-tile intervals, and whether the host
+  // refines them per pixel.
+  struct TileMasks {
+    SkipMasks tile;
+    bool per_pixel = false;
   };
 
   Prepared& prepared(std::size_t triangle) { return prepared_[triangle % prepared_.size()]; }
@@ -137,8 +152,9 @@ class RasterLoop {
   void cover_rows(Chunk& chunk, int thread);
   TileResult cover_tile(const Prepared& p, const raster::Tile& tile, Worker& w,
                         std::vector<Hit>& hits);
-  std::uint32_t gather_tile(const raster::Tile& tile, std::uint32_t tmask, std::uint64_t uvmask,
-                            Worker& w) const;
+  TileMasks tile_masks(const Prepared& p, const raster::Tile& tile, Worker& w) const;
+  // Returns the samples the modelled rasterizer tests; w.batch.size of them are put in the batch.
+  std::uint32_t gather_tile(const raster::Tile& tile, const TileMasks& masks, Worker& w) const;
   void shade_chunk(const Chunk& chunk);
 
   const config::RunConfig& c_;

@@ -7,61 +7,123 @@
 namespace blursim::pipeline {
 namespace {
 
-// Samples [first, n) one at a time (first: where the AVX2 steps stopped, or 0).
-void skip_test_from(std::size_t first, const SampleBins* bins, std::size_t n, std::uint32_t tmask,
-                    std::uint64_t uvmask, std::uint64_t* words) {
-  for (std::size_t i = first; i < n; ++i) {
-    if (i % 64 == 0) words[i / 64] = 0;
-    words[i / 64] |= ((tmask >> bins[i].t) & (uvmask >> bins[i].uv) & 1u) << (i % 64);
-  }
+bool passes(SampleBins b, SkipMasks m) {
+  return ((m.time >> b.t) & (m.lens >> b.uv) & 1u) != 0;
 }
 
-// Eight samples per step: the two bins of each in a 32-bit lane (t in the low byte, uv in the
-// next, as SampleBins lays them out), shifted against the broadcast masks. A variable shift by 32
-// or more gives 0, so the lens bit is (lo >> uv) | (hi >> (uv − 32)) from the mask's halves.
-__attribute__((target("avx2"))) void skip_test_avx2(const SampleBins* bins, std::size_t n,
-                                                    std::uint32_t tmask, std::uint64_t uvmask,
-                                                    std::uint64_t* words) {
-  static_assert(sizeof(SampleBins) == 2);
-  const __m256i t_mask = _mm256_set1_epi32(static_cast<int>(tmask));
-  const __m256i uv_lo = _mm256_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(uvmask)));
-  const __m256i uv_hi =
-      _mm256_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(uvmask >> 32)));
-  const __m256i byte = _mm256_set1_epi32(0xff);
-  const __m256i thirty_two = _mm256_set1_epi32(32);
-  std::size_t i = 0;
-  for (; i + 8 <= n; i += 8) {
+// Samples [first, n) one at a time (first: where the AVX2 steps stopped, or 0).
+std::uint32_t skip_test_from(std::size_t first, const SampleBins* bins, std::size_t n,
+                             std::uint32_t spp, SkipMasks tile, const SkipMasks* pixels,
+                             std::uint64_t* words) {
+  std::uint32_t count = 0;
+  for (std::size_t i = first; i < n; ++i) {
+    if (i % 64 == 0) words[i / 64] = 0;
+    const bool modelled = passes(bins[i], tile);
+    count += modelled ? 1u : 0u;
+    const bool kept = modelled && (!pixels || passes(bins[i], pixels[i / spp]));
+    words[i / 64] |= std::uint64_t{kept} << (i % 64);
+  }
+  return count;
+}
+
+// The pass bits of eight samples (each lane: t in the low byte, uv in the next, as SampleBins
+// lays them out) against per-lane masks: time, and the lens mask's low and high halves. A variable
+// shift by 32 or more gives 0, so the lens bit is (lo >> uv) | (hi >> (uv − 32)).
+__attribute__((target("avx2"))) inline __m256i pass_lanes(__m256i t, __m256i uv, __m256i time,
+                                                          __m256i lens_lo, __m256i lens_hi) {
+  const __m256i t_bit = _mm256_srlv_epi32(time, t);
+  const __m256i uv_bit =
+      _mm256_or_si256(_mm256_srlv_epi32(lens_lo, uv),
+                      _mm256_srlv_epi32(lens_hi, _mm256_sub_epi32(uv, _mm256_set1_epi32(32))));
+  return _mm256_slli_epi32(_mm256_and_si256(t_bit, uv_bit), 31);
+}
+
+struct LaneMasks {
+  __m256i time, lens_lo, lens_hi;
+};
+
+__attribute__((target("avx2"))) inline LaneMasks broadcast(SkipMasks m) {
+  return {_mm256_set1_epi32(static_cast<int>(m.time)),
+          _mm256_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(m.lens))),
+          _mm256_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(m.lens >> 32)))};
+}
+
+// Eight samples from i: their bins, tested against the tile's masks (counted) and, if `own` is
+// given, against their pixels' too; the pass bits go to words.
+struct Step {
+  const SampleBins* bins;
+  LaneMasks tile;
+  std::uint64_t* words;
+  std::uint32_t count = 0;
+
+  __attribute__((target("avx2,popcnt"))) void operator()(std::size_t i, const LaneMasks* own) {
     __m128i packed;
     std::memcpy(&packed, bins + i, sizeof(packed));
     const __m256i lanes = _mm256_cvtepu16_epi32(packed);
-    const __m256i t = _mm256_and_si256(lanes, byte);
+    const __m256i t = _mm256_and_si256(lanes, _mm256_set1_epi32(0xff));
     const __m256i uv = _mm256_srli_epi32(lanes, 8);
-    const __m256i t_bit = _mm256_srlv_epi32(t_mask, t);
-    const __m256i uv_bit = _mm256_or_si256(
-        _mm256_srlv_epi32(uv_lo, uv), _mm256_srlv_epi32(uv_hi, _mm256_sub_epi32(uv, thirty_two)));
-    const __m256i pass = _mm256_slli_epi32(_mm256_and_si256(t_bit, uv_bit), 31);
+    __m256i pass = pass_lanes(t, uv, tile.time, tile.lens_lo, tile.lens_hi);
+    count += static_cast<std::uint32_t>(
+        __builtin_popcount(static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(pass)))));
+    if (own)
+      pass = _mm256_and_si256(pass, pass_lanes(t, uv, own->time, own->lens_lo, own->lens_hi));
     const auto bits = static_cast<std::uint64_t>(
         static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_castsi256_ps(pass))));
     if (i % 64 == 0) words[i / 64] = 0;
     words[i / 64] |= bits << (i % 64);
   }
-  skip_test_from(i, bins, n, tmask, uvmask, words);
+};
+
+__attribute__((target("avx2,popcnt"))) std::uint32_t skip_test_avx2(
+    const SampleBins* bins, std::size_t n, std::uint32_t spp, SkipMasks tile,
+    const SkipMasks* pixels, std::uint64_t* words) {
+  static_assert(sizeof(SampleBins) == 2);
+  Step step{bins, broadcast(tile), words};
+  std::size_t i = 0;
+  if (!pixels) {
+    for (; i + 8 <= n; i += 8) step(i, nullptr);
+  } else if (spp % 8 == 0) {
+    // A pixel's samples fill whole steps: one broadcast of its masks per pixel.
+    for (std::size_t p = 0; i < n; ++p) {
+      const LaneMasks own = broadcast(pixels[p]);
+      for (const std::size_t end = i + spp; i < end; i += 8) step(i, &own);
+    }
+  } else {
+    // Steps straddle pixels: each lane's pixel masks are laid out first, walking the pixels
+    // without a division.
+    alignas(32) std::uint32_t time[8], lo[8], hi[8];
+    std::size_t p = 0, s = 0;  // the pixel of sample i and its index in the pixel
+    for (; i + 8 <= n; i += 8) {
+      for (std::size_t k = 0; k < 8; ++k) {
+        time[k] = pixels[p].time;
+        lo[k] = static_cast<std::uint32_t>(pixels[p].lens);
+        hi[k] = static_cast<std::uint32_t>(pixels[p].lens >> 32);
+        if (++s == spp) s = 0, ++p;
+      }
+      const LaneMasks own{_mm256_load_si256(reinterpret_cast<const __m256i*>(time)),
+                          _mm256_load_si256(reinterpret_cast<const __m256i*>(lo)),
+                          _mm256_load_si256(reinterpret_cast<const __m256i*>(hi))};
+      step(i, &own);
+    }
+  }
+  // Back to SSE code with the upper halves clean (GCC leaves this one out here): without it
+  // the caller's scalar float code ran several times slower after every call.
+  _mm256_zeroupper();
+  return step.count + skip_test_from(i, bins, n, spp, tile, pixels, words);
 }
 
 }  // namespace
 
-void skip_test_scalar(const SampleBins* bins, std::size_t n, std::uint32_t tmask,
-                      std::uint64_t uvmask, std::uint64_t* words) {
-  skip_test_from(0, bins, n, tmask, uvmask, words);
+std::uint32_t skip_test_scalar(const SampleBins* bins, std::size_t n, std::uint32_t spp,
+                               SkipMasks tile, const SkipMasks* pixels, std::uint64_t* words) {
+  return skip_test_from(0, bins, n, spp, tile, pixels, words);
 }
 
-void skip_test(const SampleBins* bins, std::size_t n, std::uint32_t tmask, std::uint64_t uvmask,
-               std::uint64_t* words) {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2)
-    skip_test_avx2(bins, n, tmask, uvmask, words);
-  else
-    skip_test_scalar(bins, n, tmask, uvmask, words);
+std::uint32_t skip_test(const SampleBins* bins, std::size_t n, std::uint32_t spp, SkipMasks tile,
+                        const SkipMasks* pixels, std::uint64_t* words) {
+  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
+  return avx2 ? skip_test_avx2(bins, n, spp, tile, pixels, words)
+              : skip_test_scalar(bins, n, spp, tile, pixels, words);
 }
 
 }  // namespace blursim::pipeline

@@ -1,8 +1,10 @@
-// The per-tile skip test of the raster loop (MODEL.md §3, per-tile intervals) on a run of
-// consecutive samples: which of them have their time bin in the tile's time mask and their lens
-// bins in its lens mask. The samples of a row of tile pixels are consecutive in the sample
-// buffers, so the raster loop asks for a whole row at once; with AVX2 eight samples are tested
-// per instruction. Both paths give the same bits (tests/cpp/sim/pipeline/test_skip_test.cpp).
+// The per-tile skip test of the raster loop (MODEL.md §3, per-tile intervals and host culling) on
+// a run of consecutive samples: which of them have their time bin and lens bins in the tile's
+// masks (the modelled rasterizer's test) and also in their own pixel's masks (the simulator's
+// finer one, which only drops samples that cannot be covered). The samples of a row of tile
+// pixels are consecutive in the sample buffers, so the raster loop asks for a whole row at once;
+// with AVX2 eight samples are tested per instruction. Both paths give the same bits and counts
+// (tests/cpp/sim/pipeline/test_skip_test.cpp).
 #pragma once
 
 #include <cstdint>
@@ -11,14 +13,21 @@
 
 namespace blursim::pipeline {
 
-// Sets bit i of words (bit i % 64 of words[i / 64]) iff bit bins[i].t of tmask and bit
-// bins[i].uv of uvmask are set, for i < n; clears the rest of the last word. `words` holds
-// (n + 63) / 64 words.
-void skip_test(const SampleBins* bins, std::size_t n, std::uint32_t tmask, std::uint64_t uvmask,
-               std::uint64_t* words);
+// A sample passes iff bit bins.t of `time` and bit bins.uv of `lens` are set.
+struct SkipMasks {
+  std::uint32_t time = ~0u;
+  std::uint64_t lens = ~std::uint64_t{0};
+};
+
+// For the n samples of bins (pixel-major, spp per pixel): sets bit i of words (bit i % 64 of
+// words[i / 64]) iff sample i passes `tile` and, when `pixels` is not null, pixels[i / spp]; clears
+// the rest of the last word. Returns how many pass `tile` alone. `words` holds (n + 63) / 64
+// words.
+std::uint32_t skip_test(const SampleBins* bins, std::size_t n, std::uint32_t spp, SkipMasks tile,
+                        const SkipMasks* pixels, std::uint64_t* words);
 // The same, one sample at a time (the reference, and the path without AVX2).
-void skip_test_scalar(const SampleBins* bins, std::size_t n, std::uint32_t tmask,
-                      std::uint64_t uvmask, std::uint64_t* words);
+std::uint32_t skip_test_scalar(const SampleBins* bins, std::size_t n, std::uint32_t spp,
+                               SkipMasks tile, const SkipMasks* pixels, std::uint64_t* words);
 
 // Bits [first, first + count) of `words` (count <= 64), as the low bits of the result.
 inline std::uint64_t bit_range(const std::uint64_t* words, std::size_t first, unsigned count) {

@@ -1,5 +1,6 @@
 // The raster loop's skip test on a run of samples: the AVX2 path (when the CPU has it) and the
-// scalar one set exactly the bits of the definition, for every length and word boundary.
+// scalar one set exactly the bits and return the count of the definition, with and without
+// per-pixel masks, for several spp (pixels sharing an AVX2 step or not) and word boundaries.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -11,29 +12,51 @@
 namespace blursim::pipeline {
 namespace {
 
-TEST(SkipTest, BothPathsSetExactlyTheBitsOfTheDefinition) {
+bool passes(SampleBins b, SkipMasks m) {
+  return ((m.time >> b.t) & 1u) != 0 && ((m.lens >> b.uv) & 1u) != 0;
+}
+
+TEST(SkipTest, BothPathsSetExactlyTheBitsAndCountOfTheDefinition) {
   SplitMix64 rng(7);
-  for (std::size_t n : {0u, 1u, 7u, 8u, 9u, 63u, 64u, 65u, 128u, 200u, 512u}) {
-    for (int trial = 0; trial < 20; ++trial) {
-      std::vector<SampleBins> bins(n);
-      for (auto& b : bins)
-        b = {static_cast<std::uint8_t>(rng.next() % 16),
-             static_cast<std::uint8_t>(rng.next() % 64)};
-      const auto tmask = static_cast<std::uint32_t>(rng.next() & 0xffff);
-      const std::uint64_t uvmask = trial == 0 ? ~std::uint64_t{0} : rng.next() & rng.next();
-      const std::size_t words = (n + 63) / 64 + 1;
-      std::vector<std::uint64_t> fast(words, ~std::uint64_t{0}), slow(words, ~std::uint64_t{0});
-      skip_test(bins.data(), n, tmask, uvmask, fast.data());
-      skip_test_scalar(bins.data(), n, tmask, uvmask, slow.data());
-      for (std::size_t i = 0; i < n; ++i) {
-        const bool expected = ((tmask >> bins[i].t) & 1u) && ((uvmask >> bins[i].uv) & 1u);
-        ASSERT_EQ(((fast[i / 64] >> (i % 64)) & 1u) != 0, expected) << "n " << n << " i " << i;
-        ASSERT_EQ(((slow[i / 64] >> (i % 64)) & 1u) != 0, expected) << "n " << n << " i " << i;
-      }
-      // The rest of the last word is cleared.
-      if (n % 64 != 0) {
-        EXPECT_EQ(fast[n / 64] >> (n % 64), 0u);
-        EXPECT_EQ(slow[n / 64] >> (n % 64), 0u);
+  for (std::uint32_t spp : {1u, 3u, 4u, 8u, 16u, 24u, 64u}) {
+    for (std::size_t pixels_in_row : {1u, 2u, 5u, 8u}) {
+      for (int trial = 0; trial < 20; ++trial) {
+        const std::size_t n = pixels_in_row * spp;
+        std::vector<SampleBins> bins(n);
+        for (auto& b : bins)
+          b = {static_cast<std::uint8_t>(rng.next() % 16),
+               static_cast<std::uint8_t>(rng.next() % 64)};
+        const auto random_masks = [&] {
+          return SkipMasks{
+              static_cast<std::uint32_t>(rng.next() & 0xffff) | (trial == 0 ? ~0u : 0u),
+              trial == 0 ? ~std::uint64_t{0} : rng.next() | rng.next()};
+        };
+        const SkipMasks tile = random_masks();
+        std::vector<SkipMasks> pixels(pixels_in_row);
+        for (auto& m : pixels) m = random_masks();
+        const std::size_t words = (n + 63) / 64 + 1;
+        for (const SkipMasks* own : std::vector<const SkipMasks*>{nullptr, pixels.data()}) {
+          std::vector<std::uint64_t> fast(words, ~std::uint64_t{0}), slow(words, ~std::uint64_t{0});
+          const std::uint32_t fast_count = skip_test(bins.data(), n, spp, tile, own, fast.data());
+          const std::uint32_t slow_count =
+              skip_test_scalar(bins.data(), n, spp, tile, own, slow.data());
+          std::uint32_t count = 0;
+          for (std::size_t i = 0; i < n; ++i) {
+            count += passes(bins[i], tile) ? 1u : 0u;
+            const bool expected = passes(bins[i], tile) && (!own || passes(bins[i], own[i / spp]));
+            ASSERT_EQ(((fast[i / 64] >> (i % 64)) & 1u) != 0, expected)
+                << "spp " << spp << " n " << n << " i " << i;
+            ASSERT_EQ(((slow[i / 64] >> (i % 64)) & 1u) != 0, expected)
+                << "spp " << spp << " n " << n << " i " << i;
+          }
+          EXPECT_EQ(fast_count, count) << "spp " << spp << " n " << n;
+          EXPECT_EQ(slow_count, count) << "spp " << spp << " n " << n;
+          // The rest of the last word is cleared.
+          if (n % 64 != 0) {
+            EXPECT_EQ(fast[n / 64] >> (n % 64), 0u);
+            EXPECT_EQ(slow[n / 64] >> (n % 64), 0u);
+          }
+        }
       }
     }
   }
