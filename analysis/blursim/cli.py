@@ -57,6 +57,18 @@ def _add_execution(p: argparse.ArgumentParser, *, out: str, dry_run: str) -> Non
     p.add_argument("--out", metavar="DIR", help=out)
     p.add_argument("--dry-run", action="store_true", help=dry_run)
     p.add_argument("--no-progress", action="store_true", help="print only failures and the summary")
+    p.add_argument(
+        "--point-timeout",
+        type=_seconds,
+        metavar="SECONDS",
+        help="kill a point still running after SECONDS and report it failed (default: none); "
+        "running again re-runs it",
+    )
+    p.add_argument(
+        "--strict",
+        action="store_true",
+        help="pass --strict to blursim: a point that sets a key with no effect fails (exit 2)",
+    )
 
 
 def _add_sets(parser: argparse.ArgumentParser) -> None:
@@ -90,6 +102,17 @@ def cmd_run(args: argparse.Namespace) -> int:
     where = f" -> {result.out_dir}" if result.out_dir is not None else ""
     print(f"run finished in {result.wall_seconds:.2f} s{where}", file=sys.stderr)
     return 0
+
+
+def _seconds(text: str) -> float:
+    """argparse type for --point-timeout."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, found {text!r}") from None
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"must be more than 0 seconds, found {text}")
+    return value
 
 
 def _positive(text: str) -> int:
@@ -142,7 +165,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     return _execute(
         args,
-        dry_run=lambda: sweep_exec.dry_run(args.file, out=args.out, jobs=args.jobs),
+        dry_run=lambda: sweep_exec.dry_run(
+            args.file, out=args.out, jobs=args.jobs, strict=args.strict
+        ),
         run=lambda: sweep_exec.run_sweep(
             args.file,
             out=args.out,
@@ -150,6 +175,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             scheduler=args.scheduler,
             dask_local=args.dask_local,
             progress=not args.no_progress,
+            timeout=args.point_timeout,
+            strict=args.strict,
         ),
         summary=sweep_exec.summary,
     )
@@ -173,6 +200,8 @@ def cmd_study(args: argparse.Namespace) -> int:
             dask_local=args.dask_local,
             progress=not args.no_progress,
             report=not args.no_report,
+            timeout=args.point_timeout,
+            strict=args.strict,
         ),
         summary=study.summary,
     )

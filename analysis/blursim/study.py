@@ -190,6 +190,8 @@ def run_study(
     stream: TextIO | None = None,
     progress: bool = True,
     report: bool = True,
+    timeout: float | None = None,
+    strict: bool = False,
 ) -> StudyResult:
     """Run (or resume) a study; see the module docstring. Raises StudySpecError for an invalid
     study file (or --variant / --set) and SweepBusyError if the folder is in use."""
@@ -226,6 +228,8 @@ def run_study(
                 binary=exe,
                 stream=stream,
                 progress=progress,
+                timeout=timeout,
+                strict=strict,
             )
             result.sweeps[part.name] = sweep
             if sweep.interrupted:

@@ -6,8 +6,10 @@
    reported with its exit code and stderr tail; the others go on. Two points that resolve to the
    same config are an error of the sweep file.
 3. With the output folder locked against a second sweep, points whose folders are complete are
-   counted as done and never run again; the rest run on the pool (local or Dask), one ``blursim
-   run`` each (sweep_point.py says how a point is made atomic).
+   counted as done and never run again; a folder under a point's name that is damaged (a file
+   missing or cut off, sweep_point.point_problem) is removed and its point run again; the rest
+   run on the pool (local or Dask), one ``blursim run`` each (sweep_point.py says how a point is
+   made atomic), each killed after ``timeout`` seconds when one is given.
 4. ``results.parquet`` and ``results.csv`` get one row per finished point (results.py), and
    ``sweep.json`` every point's status, exit code and stderr tail. The sweep's exit code is 0 if
    every point finished, else the failed points' exit code if they share one, else 1.
@@ -47,7 +49,9 @@ from blursim.sweep_point import (
     POINTS_DIR,
     Outcome,
     PointTask,
+    discard,
     is_complete,
+    point_problem,
     remove_stale_temporaries,
 )
 from blursim.sweep_pool import DaskPool, LocalPool
@@ -64,6 +68,11 @@ PathLike = str | os.PathLike[str]
 
 class SweepBusyError(AnalysisError, RuntimeError):
     """Another sweep holds the output folder's lock."""
+
+
+class SweepOutputError(AnalysisError, OSError):
+    """The sweep could not write its own files (the table, the manifest): a full disk, a lost
+    mount. The finished points are kept; running the sweep again after the fix completes it."""
 
 
 @dataclass
@@ -132,7 +141,9 @@ def _point_json(spec: SweepSpec, planned: PlannedPoint) -> dict[str, Any]:
     }
 
 
-def _config_check(binary: Path, spec: SweepSpec, point: Point) -> PlannedPoint:
+def _config_check(
+    binary: Path, spec: SweepSpec, point: Point, strict: bool = False
+) -> PlannedPoint:
     command = [
         str(binary),
         "config",
@@ -140,6 +151,7 @@ def _config_check(binary: Path, spec: SweepSpec, point: Point) -> PlannedPoint:
         str(spec.base),
         *set_arguments(point.overrides()),
         "--json",
+        *(["--strict"] if strict else []),
     ]
     proc = subprocess.run(
         command,
@@ -168,10 +180,15 @@ def _config_check(binary: Path, spec: SweepSpec, point: Point) -> PlannedPoint:
 
 
 def plan(
-    spec_path: PathLike | SweepSpec, *, binary: PathLike | None = None, jobs: int | None = None
+    spec_path: PathLike | SweepSpec,
+    *,
+    binary: PathLike | None = None,
+    jobs: int | None = None,
+    strict: bool = False,
 ) -> tuple[SweepSpec, list[PlannedPoint]]:
     """Validate and expand a sweep file and resolve every point (no point is run). A SweepSpec
-    (already validated, e.g. a part of a study) is taken as it is."""
+    (already validated, e.g. a part of a study) is taken as it is. With ``strict``, a point
+    that sets a key with no effect is rejected (``config check --strict``)."""
     exe = binary_path(binary)
     if isinstance(spec_path, SweepSpec):
         spec = spec_path
@@ -179,7 +196,7 @@ def plan(
         spec = load_spec(spec_path, runner.config_key_paths(binary=exe))
     points = spec.expand()
     with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
-        planned = list(pool.map(lambda p: _config_check(exe, spec, p), points))
+        planned = list(pool.map(lambda p: _config_check(exe, spec, p, strict), points))
     by_hash: dict[str, PlannedPoint] = {}
     for p in planned:
         if p.hash is None:
@@ -301,7 +318,47 @@ def write_outputs(result: SweepResult) -> None:
     write_text_atomically(result.out_dir / MANIFEST, json.dumps(_manifest(result), indent=2) + "\n")
 
 
-def _tasks(result: SweepResult, exe: Path, timeout: float | None) -> list[PointTask]:
+@contextlib.contextmanager
+def _sweep_files(out_dir: Path) -> Iterator[None]:
+    """Turn a failure to write the sweep's own files into a SweepOutputError that says what
+    was kept and how to finish."""
+    try:
+        yield
+    except OSError as exc:
+        if isinstance(exc, AnalysisError):
+            raise
+        raise SweepOutputError(
+            f"cannot write the sweep's files in {out_dir}: {exc}; every finished point is kept "
+            f"in {POINTS_DIR}/: free some space (or fix the folder) and run the sweep again"
+        ) from exc
+
+
+def remove_untrusted(result: SweepResult, stream: TextIO | None) -> int:
+    """Remove every damaged folder under a planned point's name (only with the lock held), so
+    that its point runs again; the number removed."""
+    removed = 0
+    for p in result.planned:
+        folder = p.dir(result.out_dir)
+        if folder is None or not folder.exists():
+            continue
+        problem = point_problem(folder)
+        if problem is None:
+            continue
+        if stream is not None:
+            print(
+                f"{result.spec.name}: point {p.point.index} ({p.point.label()}): its folder "
+                f"{POINTS_DIR}/{p.hash} is not trusted ({problem}); it is removed and the point "
+                f"runs again",
+                file=stream,
+            )
+        discard(folder)
+        removed += 1
+    return removed
+
+
+def _tasks(
+    result: SweepResult, exe: Path, timeout: float | None, strict: bool = False
+) -> list[PointTask]:
     """Record rejected and finished points in ``result``; a task for each of the others."""
     spec, points_dir = result.spec, result.out_dir / POINTS_DIR
     tasks: list[PointTask] = []
@@ -322,6 +379,7 @@ def _tasks(result: SweepResult, exe: Path, timeout: float | None) -> list[PointT
                     points_dir=str(points_dir),
                     meta=_point_json(spec, p),
                     timeout=timeout,
+                    strict=strict,
                 )
             )
     return tasks
@@ -357,13 +415,17 @@ def run_sweep(
     stream: TextIO | None = None,
     progress: bool = True,
     timeout: float | None = None,
+    strict: bool = False,
 ) -> SweepResult:
-    """Run (or resume) a sweep; see the module docstring. Raises SweepSpecError for an invalid
-    sweep file and SweepBusyError if another sweep is writing to the same folder."""
+    """Run (or resume) a sweep; see the module docstring. ``timeout``: seconds a point may run
+    before it is killed and reported failed; ``strict``: a key with no effect fails its point
+    (``blursim config check/run --strict``). Raises SweepSpecError for an invalid sweep file,
+    SweepBusyError if another sweep is writing to the same folder, and SweepOutputError if the
+    sweep's own files cannot be written (a full disk)."""
     stream = stream if stream is not None else sys.stderr
     start = time.monotonic()
     exe = binary_path(binary).resolve()
-    spec, planned = plan(spec_path, binary=exe, jobs=jobs)
+    spec, planned = plan(spec_path, binary=exe, jobs=jobs, strict=strict)
     out_dir = default_out(spec, out)
     result = SweepResult(spec, out_dir, planned)
     pool: LocalPool | DaskPool
@@ -372,11 +434,12 @@ def run_sweep(
     else:
         pool = LocalPool(jobs)
 
-    with locked(out_dir):
+    with locked(out_dir), _sweep_files(out_dir):
         removed = remove_stale_temporaries(out_dir / POINTS_DIR)
         remove_leftovers(out_dir)  # a table or manifest cut off by a kill
+        removed += remove_untrusted(result, stream if progress else None)
         write_atomically(out_dir / SWEEP_COPY, lambda tmp: shutil.copyfile(spec.path, tmp))
-        tasks = _tasks(result, exe, timeout)
+        tasks = _tasks(result, exe, timeout, strict)
         threads = pool.threads_per_point(len(tasks))
         tasks = [dataclasses.replace(t, threads=threads) for t in tasks]
         bar = Progress(
@@ -482,10 +545,11 @@ def dry_run(
     out: PathLike | None = None,
     jobs: int | None = None,
     binary: PathLike | None = None,
+    strict: bool = False,
 ) -> tuple[str, int]:
     """What ``sweep --dry-run`` prints, and its exit code: the sweep's, were the points the
     simulator rejects its only failures. A SweepSpec is taken as it is (as plan does)."""
-    spec, planned = plan(spec_path, binary=binary, jobs=jobs)
+    spec, planned = plan(spec_path, binary=binary, jobs=jobs, strict=strict)
     out_dir = default_out(spec, out)
     rejected = {p.point.index: p.rejected() for p in planned if p.error}
     return (

@@ -31,6 +31,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import yaml
+
 from blursim.errors import exit_meaning, format_command, stderr_tail
 
 POINTS_DIR = "points"
@@ -54,8 +56,9 @@ class PointTask:
     cwd: str
     points_dir: str
     meta: dict[str, Any] = field(default_factory=dict)
-    timeout: float | None = None
+    timeout: float | None = None  # seconds; a point still running then is killed and failed
     threads: int = 1  # blursim run --threads: the pool's share of the cores per point
+    strict: bool = False  # blursim run --strict: a key that has no effect fails the point
 
     @property
     def final_dir(self) -> Path:
@@ -80,9 +83,76 @@ class Outcome:
         return "ok" if self.status != FAILED else exit_meaning(self.exit_code)
 
 
+# Optional outputs a finished run has when its resolved config asks for them (frame 0's names).
+OPTIONAL_OUTPUTS = (
+    ("output.image", "image.exr"),
+    ("output.heatmap", "shading_heatmap.exr"),
+    ("output.sample_count_map", "sample_counts.exr"),
+    ("output.cache_trace", "cache_trace.csv"),
+)
+
+
+def _resolved_flag(resolved: Any, key: str) -> bool:
+    node = resolved
+    for part in key.split("."):
+        node = node.get(part) if isinstance(node, dict) else None
+    return node is True
+
+
+def point_problem(folder: Path) -> str | None:
+    """Why ``folder`` (``points/<hash>/``) is not a finished point to trust, or None.
+
+    A folder under its final name was complete when it was renamed there, so a problem means it
+    was damaged since (a file deleted, cut off or overwritten, a copy gone wrong): the sweep
+    re-runs such a point rather than table what it holds."""
+    missing = [name for name in COMPLETE_FILES if not (folder / name).is_file()]
+    if missing:
+        return f"missing {', '.join(missing)}"
+    try:
+        stats = json.loads((folder / "stats.json").read_text(encoding="utf-8"))
+        got = stats["provenance"]["config_hash"]
+        if not isinstance(stats.get("stats"), dict):
+            raise KeyError("stats")
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        return f"stats.json is cut off or not a run's statistics ({type(exc).__name__}: {exc})"
+    if got != folder.name:
+        return f"stats.json belongs to config {got}, not to this folder's {folder.name}"
+    try:
+        if not isinstance(json.loads((folder / POINT_JSON).read_text(encoding="utf-8")), dict):
+            raise ValueError("not a mapping")
+        resolved = yaml.safe_load((folder / "config.resolved.yaml").read_text(encoding="utf-8"))
+        if not isinstance(resolved, dict):
+            raise ValueError("config.resolved.yaml is not a mapping")
+    except (OSError, ValueError, yaml.YAMLError) as exc:
+        return f"point.json or config.resolved.yaml is cut off ({type(exc).__name__}: {exc})"
+    if (folder / "stats.csv").stat().st_size == 0:
+        return "stats.csv is empty"
+    wanted = [name for key, name in OPTIONAL_OUTPUTS if _resolved_flag(resolved, key)]
+    if _resolved_flag(resolved, "timing.timeline") and (
+        isinstance(resolved.get("timing"), dict) and resolved["timing"].get("mode") == "cycle"
+    ):
+        wanted.append("timeline.json")
+    lost = [n for n in wanted if not (folder / n).is_file() or (folder / n).stat().st_size == 0]
+    if lost:
+        return f"missing or empty {', '.join(lost)}, which its config asks for"
+    return None
+
+
 def is_complete(folder: Path) -> bool:
-    """Whether ``folder`` holds a finished point (every file a run and the sweep write)."""
-    return all((folder / name).is_file() for name in COMPLETE_FILES)
+    """Whether ``folder`` holds a finished point to trust (every file a run and the sweep
+    write, each whole: see point_problem)."""
+    try:
+        return point_problem(folder) is None
+    except OSError:
+        return False
+
+
+def discard(folder: Path) -> None:
+    """Remove an untrusted point folder: renamed to a ``.tmp-*`` name first, so a kill during
+    the removal leaves only what the next sweep cleans up."""
+    doomed = folder.with_name(f"{TMP_PREFIX}{folder.name}-untrusted-{secrets.token_hex(3)}")
+    os.rename(folder, doomed)
+    shutil.rmtree(doomed, ignore_errors=True)
 
 
 def remove_stale_temporaries(points_dir: Path) -> int:
@@ -193,6 +263,29 @@ def _check_outputs(tmp: Path, want_hash: str) -> str | None:
     return None
 
 
+def _killed_message(signum: int) -> str:
+    try:
+        name = signal.Signals(signum).name
+    except ValueError:
+        name = f"signal {signum}"
+    return (
+        f"sweep: blursim was killed by {name} (signal {signum}) before it finished"
+        f"{' (the kernel kills with SIGKILL when memory runs out)' if name == 'SIGKILL' else ''}; "
+        f"nothing of the point was kept, and running the sweep again re-runs it"
+    )
+
+
+def os_error_message(exc: OSError, where: Path) -> str:
+    """A failure of the machine (a full disk, a lost mount) while making a point, for people."""
+    if exc.errno in (errno.ENOSPC, errno.EDQUOT):
+        return (
+            f"sweep: no space left on the device of {where} ({exc}); nothing of the point was "
+            f"kept: free some space (or give --out another disk) and run the sweep again, "
+            f"which keeps every finished point"
+        )
+    return f"sweep: {exc}"
+
+
 def _worker() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
 
@@ -209,11 +302,15 @@ def run_point(task: PointTask) -> Outcome:
     for assignment in task.sets:
         command += ["--set", assignment]
     command += ["--out", str(tmp), "--quiet", "--threads", str(task.threads)]
+    if task.strict:
+        command.append("--strict")
     shown = format_command(command)
     try:
         Path(task.points_dir).mkdir(parents=True, exist_ok=True)
         code, err = _run(command, task.cwd, task.timeout)
         seconds = time.monotonic() - start
+        if code is not None and code < 0:
+            err += "\n" + _killed_message(-code)
         if code != 0:
             return Outcome(
                 task.index, task.hash, FAILED, code, stderr_tail(err), seconds, shown, worker
@@ -230,7 +327,7 @@ def run_point(task: PointTask) -> Outcome:
             task.hash,
             FAILED,
             None,
-            f"sweep: {exc}",
+            os_error_message(exc, Path(task.points_dir)),
             time.monotonic() - start,
             shown,
             worker,

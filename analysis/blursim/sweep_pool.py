@@ -22,7 +22,13 @@ from blursim.sweep_point import FAILED, Outcome, PointTask, run_point, terminate
 
 def _crashed(task: PointTask, exc: BaseException) -> Outcome:
     """A task that raised instead of returning (a lost worker, a bug): a failed point."""
-    return Outcome(task.index, task.hash, FAILED, None, f"sweep: {type(exc).__name__}: {exc}")
+    message = f"sweep: {type(exc).__name__}: {exc}"
+    if type(exc).__name__ == "KilledWorker":
+        message += (
+            "\nsweep: every Dask worker that tried this point died (the scheduler retries a "
+            "point on another worker a few times first); running the sweep again re-runs it"
+        )
+    return Outcome(task.index, task.hash, FAILED, None, message)
 
 
 class LocalPool:

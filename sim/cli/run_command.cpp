@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "sim/cli/command_registry.hpp"
+#include "sim/config/ineffective_keys.hpp"
 #include "sim/config/run_config.hpp"
 #include "sim/config/scene_file.hpp"
 #include "sim/io/image.hpp"
@@ -38,6 +39,7 @@ struct RunArgs {
   std::string max_memory;
   int threads = -1;  // -1: not given, the config's host.threads
   bool quiet = false;
+  bool strict = false;  // a key that has no effect is an error (exit 2), not a warning
 };
 
 bool is_scene_yaml(const std::filesystem::path& p) {
@@ -46,14 +48,18 @@ bool is_scene_yaml(const std::filesystem::path& p) {
 
 // A scene YAML is built here, at the resolution and spp the run asks for, so the projection keeps
 // the right aspect ratio. A trace file is read as it is (frame.* then override its viewport).
-traces::Trace load_input(const config::RunConfig& c) {
+// The scene's keys that have no effect are added to `warnings`.
+traces::Trace load_input(const config::RunConfig& c, std::vector<config::KeyWarning>& warnings) {
   if (!is_scene_yaml(c.scene)) return traces::read_trace(c.scene);
   std::vector<std::string> scene_sets;
   if (c.frame.width > 0) scene_sets.push_back("camera.width=" + std::to_string(c.frame.width));
   if (c.frame.height > 0) scene_sets.push_back("camera.height=" + std::to_string(c.frame.height));
   if (c.frame.spp > 0) scene_sets.push_back("camera.spp=" + std::to_string(c.frame.spp));
   const auto description = config::load_scene(c.scene, scene_sets);
-  return traces::build_trace(description, c.scene.parent_path());
+  std::vector<std::string> scene_warnings;
+  auto trace = traces::build_trace(description, c.scene.parent_path(), &scene_warnings);
+  for (auto& w : scene_warnings) warnings.push_back({"", {}, std::move(w)});
+  return trace;
 }
 
 class Progress {
@@ -89,7 +95,10 @@ void run(const RunArgs& args) {
       args.max_memory.empty() ? "the memory available on this machine; --max-memory sets it"
                               : "--max-memory " + args.max_memory;
   Progress progress(args.quiet);
-  const config::RunConfig c = config::load_run_config(args.config, args.sets);
+  config::FlatValues given;
+  const config::RunConfig c = config::load_run_config(args.config, args.sets, &given);
+  // Keys that do nothing where they are set: warned about (or refused with --strict) first.
+  config::report_warnings(config::ineffective_keys(c, given), args.strict, std::cerr);
   kernel::set_threads(args.threads >= 0 ? args.threads : static_cast<int>(c.host.threads));
   const std::filesystem::path out =
       args.out.empty() ? std::filesystem::path("out") / std::filesystem::path(args.config).stem()
@@ -101,7 +110,9 @@ void run(const RunArgs& args) {
   std::filesystem::remove(out / "stats.json", ec);
   io::write_file_atomically(out / "config.resolved.yaml", config::resolved_yaml(c));
 
-  traces::Trace trace = load_input(c);
+  std::vector<config::KeyWarning> scene_warnings;
+  traces::Trace trace = load_input(c, scene_warnings);
+  config::report_warnings(scene_warnings, args.strict, std::cerr);
   pipeline::scale_blur(trace, c.effects.aperture_scale, c.effects.shutter_scale);
   // Refused before any frame is allocated (exit 2), naming the keys that drive the estimate.
   const pipeline::MemoryEstimate memory = pipeline::estimate_memory(c, trace);
@@ -197,6 +208,9 @@ void install(CLI::App& app) {
                   "same for any count")
       ->check(CLI::Range(0, 1024));
   cmd->add_flag("--quiet,-q", args->quiet, "No progress or summary on stderr");
+  cmd->add_flag("--strict", args->strict,
+                "A config or scene key that has no effect where it is set is an error (exit 2) "
+                "instead of a warning");
   cmd->callback([args] { run(*args); });
 }
 

@@ -34,7 +34,9 @@ void install(CLI::App& app) {
     const auto start = std::chrono::steady_clock::now();
     const std::filesystem::path scene_file(args->scene);
     const auto description = config::load_scene(scene_file, args->sets);
-    const auto trace = traces::build_trace(description, scene_file.parent_path());
+    std::vector<std::string> warnings;
+    const auto trace = traces::build_trace(description, scene_file.parent_path(), &warnings);
+    for (const auto& w : warnings) std::fprintf(stderr, "blursim: warning: %s\n", w.c_str());
     traces::WriteOptions options;
     options.compress = !args->no_compress;
     traces::write_trace(trace, args->out, options);

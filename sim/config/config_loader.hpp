@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/config/schema.hpp"
@@ -49,10 +50,12 @@ void collect_file(const Schema<Root>& schema, const std::filesystem::path& file,
 }
 
 // Loads `file` (with includes), applies `overrides` ("key.path=value"), validates, and returns
-// the typed result.
+// the typed result; `given`, when not null, receives every key the files and overrides gave,
+// with where (sim/config/ineffective_keys.hpp warns about those that do nothing).
 template <class Root>
 Root load_config(const Schema<Root>& schema, const std::filesystem::path& file,
-                 const std::vector<std::string>& overrides, const char* what, ExitCode code) {
+                 const std::vector<std::string>& overrides, const char* what, ExitCode code,
+                 FlatValues* given = nullptr) {
   FlatValues flat;
   std::vector<std::filesystem::path> stack;
   collect_file(schema, file, what, code, stack, flat);
@@ -68,7 +71,9 @@ Root load_config(const Schema<Root>& schema, const std::filesystem::path& file,
     }
     flat[key] = value;
   }
-  return schema.resolve(flat, {file.string()}, "", code);
+  Root root = schema.resolve(flat, {file.string()}, "", code);
+  if (given) *given = std::move(flat);
+  return root;
 }
 
 }  // namespace blursim::config

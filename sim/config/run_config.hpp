@@ -353,8 +353,10 @@ struct RunConfig {
 const Schema<RunConfig>& run_schema();
 
 // Loads a run config: `include:` bases, then the file, then --set overrides. Exit code 2 on error.
+// `given`, when not null, receives the keys the files and overrides gave (not the defaults).
 RunConfig load_run_config(const std::filesystem::path& file,
-                          const std::vector<std::string>& overrides = {});
+                          const std::vector<std::string>& overrides = {},
+                          FlatValues* given = nullptr);
 
 // Every key at its default (the required scene left empty): what the timed model's
 // parameters are when no config is given (`blursim info`).

@@ -117,8 +117,8 @@ const Schema<RunConfig>& run_schema() {
 }
 
 RunConfig load_run_config(const std::filesystem::path& file,
-                          const std::vector<std::string>& overrides) {
-  return load_config(run_schema(), file, overrides, "config", ExitCode::usage);
+                          const std::vector<std::string>& overrides, FlatValues* given) {
+  return load_config(run_schema(), file, overrides, "config", ExitCode::usage, given);
 }
 
 RunConfig default_run_config() {

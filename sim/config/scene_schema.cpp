@@ -109,6 +109,7 @@ struct InstanceFile {
   struct Material {
     BLURSIM_CONFIG_FIELDS(BLURSIM_INSTANCE_MATERIAL_KEYS)
   } material;
+  std::string base_color_where;  // where material.base_color was given; "" if it was not
 };
 
 Schema<InstanceFile> build_instance_schema() {
@@ -131,6 +132,10 @@ Schema<InstanceFile> build_instance_schema() {
                         has_gltf ? "an instance has either `gltf` or `shape.kind`, not both"
                                  : "an instance needs `gltf: model.glb` or `shape: {kind: grid}`");
     }
+  });
+  s.finish([](InstanceFile& i, const FlatValues& flat) {
+    if (auto it = flat.find("material.base_color"); it != flat.end())
+      i.base_color_where = it->second.where.str();
   });
   return s;
 }
@@ -320,6 +325,7 @@ traces::InstanceDescription to_description(const InstanceFile& f) {
   d.material.pattern_frequency = static_cast<float>(f.material.pattern_frequency);
   d.material.alu_ops_per_quad = static_cast<std::uint32_t>(f.material.alu_ops_per_quad);
   d.material.override_gltf = f.material.override_gltf;
+  d.material.base_color_given_at = f.base_color_where;
   return d;
 }
 

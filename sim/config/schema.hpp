@@ -105,6 +105,9 @@ class Schema {
   };
   // Cross-key validation after every key is parsed, e.g. "capacity must be a multiple of ways".
   using Check = std::function<void(const Root&, const FlatValues&, ExitCode)>;
+  // After the checks: lets the typed result remember which keys were given, and where (a field
+  // that is not a key, e.g. for a warning about a key that has no effect).
+  using Finish = std::function<void(Root&, const FlatValues&)>;
 
   template <class Acc>
   void integer(const std::string& path, Acc acc, IntOptions o) {
@@ -303,6 +306,7 @@ class Schema {
   }
 
   void check(Check c) { checks_.push_back(std::move(c)); }
+  void finish(Finish f) { finishes_.push_back(std::move(f)); }
 
   // Adds the values of one YAML map (keys relative to `prefix`) to `out`. Unknown keys are errors
   // with the closest known key; `shown` prefixes paths in messages (e.g. "instances[2].").
@@ -357,6 +361,7 @@ class Schema {
       }
     }
     for (const auto& c : checks_) c(r, flat, code);
+    for (const auto& f : finishes_) f(r, flat);
     return r;
   }
 
@@ -525,6 +530,7 @@ class Schema {
 
   std::vector<Key> keys_;
   std::vector<Check> checks_;
+  std::vector<Finish> finishes_;
 };
 
 }  // namespace blursim::config

@@ -228,7 +228,8 @@ bool moves(const glm::vec4& a, const glm::vec4& b) {
 
 }  // namespace
 
-Trace build_trace(const SceneDescription& scene, const std::filesystem::path& base_dir) {
+Trace build_trace(const SceneDescription& scene, const std::filesystem::path& base_dir,
+                  std::vector<std::string>* warnings) {
   validate(scene);
   const float open_time = scene.shutter.open_time;
   const float close_time = scene.shutter.close_time;
@@ -321,6 +322,18 @@ Trace build_trace(const SceneDescription& scene, const std::filesystem::path& ba
         offset->second = static_cast<std::int32_t>(frame.textures.size());
         frame.textures.insert(frame.textures.end(), model.textures.begin(), model.textures.end());
       }
+      // A base colour given for a model whose every primitive has its own material does nothing.
+      const bool own_materials =
+          std::all_of(model.meshes.begin(), model.meshes.end(),
+                      [](const PosedMesh& mesh) { return mesh.material >= 0; });
+      if (warnings && own_materials && !instance.material.override_gltf &&
+          !instance.material.base_color_given_at.empty())
+        warnings->push_back(instance.material.base_color_given_at + ": `instances[" +
+                            std::to_string(i) +
+                            "].material.base_color` has no effect: every primitive of " +
+                            instance.gltf.path +
+                            " has its own glTF material, which wins; add `override_gltf: true` "
+                            "to the instance's material to give every primitive this base colour");
       for (const PosedMesh& mesh : model.meshes) {
         meshes.push_back(&mesh);
         if (mesh.material < 0 || instance.material.override_gltf) {

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "traces/format/trace.hpp"
 #include "traces/import/scene_description.hpp"
@@ -16,7 +18,11 @@ namespace blursim::traces {
 inline constexpr float motion_tolerance = 1e-5f;
 
 // glTF paths in the description are relative to base_dir (the scene file's folder). Throws
-// ImportError for an invalid description or an unreadable / unsupported model.
-Trace build_trace(const SceneDescription& scene, const std::filesystem::path& base_dir);
+// ImportError for an invalid description or an unreadable / unsupported model. `warnings`, when
+// not null, receives one line per description key that has no effect ("file:line:column: ...":
+// a base_color for a glTF model whose every primitive has its own material, without
+// override_gltf).
+Trace build_trace(const SceneDescription& scene, const std::filesystem::path& base_dir,
+                  std::vector<std::string>* warnings = nullptr);
 
 }  // namespace blursim::traces

@@ -81,6 +81,9 @@ struct MaterialDescription {
   float pattern_frequency = 8.0f;                // pattern shader: cycles per unit of uv
   std::uint32_t alu_ops_per_quad = 64;
   bool override_gltf = false;
+  // Where the scene file gave base_color ("file:line:column"; "" if it did not): build_trace warns
+  // when it has no effect (a glTF model whose every primitive has its own material).
+  std::string base_color_given_at;
 };
 
 struct InstanceDescription {

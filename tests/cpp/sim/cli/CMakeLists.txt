@@ -1,1 +1,1 @@
-blursim_test(test_cli SOURCES test_cli_commands.cpp DEPS blursim_core)
+blursim_test(test_cli SOURCES test_cli_commands.cpp test_strict.cpp DEPS blursim_core)
