@@ -1,12 +1,10 @@
 # The base every bundled config and study includes: the defaults of MODEL.md, written out where a
-# study varies them, so a reader sees them in one place. `blursim info` documents every key.
+# study varies them, so a reader sees them in one place. `blursim info` documents every key. The
+# cache keys are left to the configs and points that use a cache (ds_1k.yaml, the sweeps): given
+# here they would warn in supersample mode, which has no cache (MODEL.md, Configuration).
 scene: ../traces/scenes/courtyard.yaml
 seed: 1
 frame:
   spp: 16
 shading:
   mode: ds
-cache:
-  capacity_quads: 1024
-  ways: 0
-  policy: lru

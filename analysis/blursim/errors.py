@@ -12,6 +12,7 @@ a failure is the user's config, bad input data, or a simulator bug, without pars
 
 from __future__ import annotations
 
+import signal
 from collections.abc import Sequence
 
 # The exit codes of the blursim command, as documented by `blursim --help`.
@@ -48,7 +49,10 @@ def exit_meaning(code: int | None) -> str:
     if code is None:
         return "did not finish"
     if code < 0:
-        return f"killed by signal {-code}"
+        try:
+            return f"killed by signal {-code} ({signal.Signals(-code).name})"
+        except ValueError:
+            return f"killed by signal {-code}"
     return EXIT_MEANINGS.get(code, "unknown exit code")
 
 

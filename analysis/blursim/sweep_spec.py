@@ -13,7 +13,7 @@ overrides, one scene and one seed. The file format (README, "Sweeps")::
     zip:                            # groups of keys varied together (lists of equal length);
       - {frame.width: [64, 128], frame.height: [36, 72]}   # each group is one axis of the product
     points:                         # explicit points, added after the product's
-      - {shading.mode: supersample}
+      - {shading.mode: supersample, cache.capacity_quads: null}   # null: the base's value
     # or named: a mapping of name -> point; the names become the table's `point.name` column
     # points: {reference: {shading.mode: supersample}, DS 1k: {cache.capacity_quads: 1024}}
     scenes:                         # scene YAMLs or traces; rows carry the stem or `name`
@@ -79,8 +79,12 @@ class Point:
     name: str | None = None  # the name of a named explicit point, else None
 
     def overrides(self) -> dict[str, Scalar]:
-        """Every ``--set`` of this point, in order: fixed, swept, scene, seed."""
-        out: dict[str, Scalar] = {**self.fixed, **self.values}
+        """Every ``--set`` of this point, in order: fixed, swept, scene, seed. A value of null
+        sets nothing: the key keeps the base config's value (for a key that means nothing in
+        this point, e.g. the cache of a supersample point, which would warn if it were set)."""
+        out: dict[str, Scalar] = {
+            k: v for k, v in {**self.fixed, **self.values}.items() if v is not None
+        }
         if self.scene is not None:
             out["scene"] = str(self.scene.path)
         if self.seed is not None:

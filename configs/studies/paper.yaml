@@ -30,8 +30,6 @@ set:
   frame.width: 1280
   frame.height: 720
   frame.spp: 16
-  cache.policy: lru
-  cache.ways: 0
   output.heatmap: true
 scenes:
   - ../../traces/scenes/courtyard.yaml

@@ -24,6 +24,6 @@ axes:
   aas.epsilon: [0.05, 0.1, 0.2, 0.3]
   aas.max_spacing: [4, 8, 16]
 points:
-  - {shading.mode: supersample, cache.capacity_quads: 64, sampling.shutter_shape: box, aas.epsilon: 0.1, aas.max_spacing: 8}
-  - {shading.mode: ds, sampling.shutter_shape: box, aas.epsilon: 0.1, aas.max_spacing: 8, cache.capacity_quads: 1024}
-  - {shading.mode: ds, sampling.shutter_shape: box, aas.epsilon: 0.1, aas.max_spacing: 8, cache.capacity_quads: 64}
+  - {shading.mode: supersample, cache.capacity_quads: null, sampling.shutter_shape: box, aas.epsilon: null, aas.max_spacing: null}
+  - {shading.mode: ds, sampling.shutter_shape: box, aas.epsilon: null, aas.max_spacing: null, cache.capacity_quads: 1024}
+  - {shading.mode: ds, sampling.shutter_shape: box, aas.epsilon: null, aas.max_spacing: null, cache.capacity_quads: 64}

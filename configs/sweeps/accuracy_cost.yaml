@@ -18,8 +18,6 @@ base: ../base.yaml
 set:
   frame.width: 320
   frame.height: 180
-  cache.policy: lru
-  cache.ways: 0
   output.heatmap: true
 scenes:
   - ../../traces/scenes/courtyard.yaml
@@ -29,4 +27,4 @@ axes:
   frame.spp: [1, 4, 16, 64]
   timing.mode: [functional, cycle]
 zip:
-  - {shading.mode: [supersample, ds, ds, aas], cache.capacity_quads: [1024, 1024, 64, 64]}
+  - {shading.mode: [supersample, ds, ds, aas], cache.capacity_quads: [null, 1024, 64, 64]}

@@ -18,17 +18,15 @@ base: ../base.yaml
 set:
   frame.width: 320
   frame.height: 180
-  cache.policy: lru
-  cache.ways: 0
 scenes:
   - ../../traces/scenes/courtyard.yaml
   - ../../traces/scenes/subd.yaml
   - ../../traces/scenes/arena.yaml
 points:
-  supersample, 1 spp: {shading.mode: supersample, cache.capacity_quads: 1024, frame.spp: 1}
-  supersample, 4 spp: {shading.mode: supersample, cache.capacity_quads: 1024, frame.spp: 4}
-  supersample, 16 spp: {shading.mode: supersample, cache.capacity_quads: 1024, frame.spp: 16}
-  supersample, 64 spp: {shading.mode: supersample, cache.capacity_quads: 1024, frame.spp: 64}
+  supersample, 1 spp: {shading.mode: supersample, cache.capacity_quads: null, frame.spp: 1}
+  supersample, 4 spp: {shading.mode: supersample, cache.capacity_quads: null, frame.spp: 4}
+  supersample, 16 spp: {shading.mode: supersample, cache.capacity_quads: null, frame.spp: 16}
+  supersample, 64 spp: {shading.mode: supersample, cache.capacity_quads: null, frame.spp: 64}
   DS 1k, 1 spp: {shading.mode: ds, cache.capacity_quads: 1024, frame.spp: 1}
   DS 1k, 4 spp: {shading.mode: ds, cache.capacity_quads: 1024, frame.spp: 4}
   DS 1k, 16 spp: {shading.mode: ds, cache.capacity_quads: 1024, frame.spp: 16}

@@ -41,10 +41,31 @@ def test_sweep_file_validates_and_expands(path: Path, real_blursim: Path) -> Non
     assert spec.name == path.stem  # the default output folder is out/sweeps/<file stem>
     points = spec.expand()
     assert points
-    _, planned = sweep_exec.plan(spec, binary=real_blursim, jobs=2)
+    # strict: no point sets a key that has no effect in it (`config check --strict`)
+    _, planned = sweep_exec.plan(spec, binary=real_blursim, jobs=2, strict=True)
     rejected = [f"{p.point.label()}: {p.error}" for p in planned if p.error is not None]
     assert not rejected, "\n".join(rejected)
     assert len({p.hash for p in planned}) == len(points)
+
+
+STUDIES = sorted((REPO / "configs" / "studies").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", STUDIES, ids=[p.stem for p in STUDIES])
+def test_study_points_set_no_key_without_effect(path: Path, real_blursim: Path) -> None:
+    from blursim import study
+
+    for variant in (None, *load_study_variants(path)):
+        for part in study.load(path, variant=variant, binary=real_blursim).parts:
+            _, planned = sweep_exec.plan(part.spec, binary=real_blursim, jobs=2, strict=True)
+            rejected = [f"{p.point.label()}: {p.error}" for p in planned if p.error is not None]
+            assert not rejected, f"{path.name} {variant} {part.name}:\n" + "\n".join(rejected)
+
+
+def load_study_variants(path: Path) -> list[str]:
+    import yaml
+
+    return list((yaml.safe_load(path.read_text(encoding="utf-8")) or {}).get("variants") or {})
 
 
 @pytest.mark.parametrize("path", SWEEPS, ids=[p.stem for p in SWEEPS])
