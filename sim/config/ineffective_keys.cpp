@@ -31,16 +31,14 @@ constexpr std::string_view kNotAas = "shading.mode is not aas";
 constexpr std::string_view kAas = "it counts with shading.mode: aas";
 
 constexpr std::array kRules = {
-    IneffectiveRule{
-        "effects.aperture_scale",
-        [](const RunConfig& c) { return c.effects.defocus == EffectMode::off; },
-        "effects.defocus is off, so every sample looks through the lens centre",
-        "it counts with effects.defocus auto or on"},
-    IneffectiveRule{
-        "effects.shutter_scale",
-        [](const RunConfig& c) { return c.effects.motion == EffectMode::off; },
-        "effects.motion is off, so every sample is at shading.t_ref",
-        "it counts with effects.motion auto or on"},
+    IneffectiveRule{"effects.aperture_scale",
+                    [](const RunConfig& c) { return c.effects.defocus == EffectMode::off; },
+                    "effects.defocus is off, so every sample looks through the lens centre",
+                    "it counts with effects.defocus auto or on"},
+    IneffectiveRule{"effects.shutter_scale",
+                    [](const RunConfig& c) { return c.effects.motion == EffectMode::off; },
+                    "effects.motion is off, so every sample is at shading.t_ref",
+                    "it counts with effects.motion auto or on"},
     IneffectiveRule{"sampling.shutter_taper",
                     [](const RunConfig& c) {
                       return c.sampling.shutter_shape != traces::ShutterShape::tapered_box;

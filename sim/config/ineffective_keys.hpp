@@ -2,7 +2,7 @@
 // it does nothing, what would make it count), a warning for each given key a rule matches, and
 // `--strict`, which turns the warnings into a configuration error (exit 2). "Given" means written
 // in the config file (or a file it includes) or with --set; a key left at its default is never
-// reported. MODEL.md (Configuration) documents the rule.
+// reported. MODEL.md §13 documents the rule and the table.
 #pragma once
 
 #include <iosfwd>

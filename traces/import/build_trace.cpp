@@ -328,12 +328,11 @@ Trace build_trace(const SceneDescription& scene, const std::filesystem::path& ba
                       [](const PosedMesh& mesh) { return mesh.material >= 0; });
       if (warnings && own_materials && !instance.material.override_gltf &&
           !instance.material.base_color_given_at.empty())
-        warnings->push_back(instance.material.base_color_given_at + ": `instances[" +
-                            std::to_string(i) +
-                            "].material.base_color` has no effect: every primitive of " +
-                            instance.gltf.path +
-                            " has its own glTF material, which wins; add `override_gltf: true` "
-                            "to the instance's material to give every primitive this base colour");
+        warnings->push_back(
+            instance.material.base_color_given_at + ": `instances[" + std::to_string(i) +
+            "].material.base_color` has no effect: every primitive of " + instance.gltf.path +
+            " has its own glTF material, which wins; add `override_gltf: true` "
+            "to the instance's material to give every primitive this base colour");
       for (const PosedMesh& mesh : model.meshes) {
         meshes.push_back(&mesh);
         if (mesh.material < 0 || instance.material.override_gltf) {

@@ -39,8 +39,8 @@ class Strict : public ::testing::Test {
 
 TEST_F(Strict, RunWarnsOnceNamingTheKeyAndStillRuns) {
   scene("{shader: lambert}");
-  const auto r = run_blursim("run -q " + config("shading: {mode: supersample}\ncache: {ways: 4}\n") +
-                             out());
+  const auto r =
+      run_blursim("run -q " + config("shading: {mode: supersample}\ncache: {ways: 4}\n") + out());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("c.yaml:3:16: `cache.ways` has no effect: shading.mode is "
                                "supersample"));
@@ -51,7 +51,8 @@ TEST_F(Strict, RunWarnsOnceNamingTheKeyAndStillRuns) {
 
 TEST_F(Strict, StrictRunExitsTwoBeforeWritingAnything) {
   scene("{shader: lambert}");
-  const auto r = run_blursim("run -q --strict " + config() + " --set timing.fifo.latency=3" + out());
+  const auto r =
+      run_blursim("run -q --strict " + config() + " --set timing.fifo.latency=3" + out());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr("--strict: 1 key has no effect"));
   EXPECT_THAT(r.err, HasSubstr("--set timing.fifo.latency=3: `timing.fifo.latency` has no effect"));
@@ -94,8 +95,8 @@ TEST_F(Strict, AGltfBaseColorWithoutOverrideWarnsPointingAtOverrideGltf) {
   const auto strict = run_blursim("run -q --strict " + config() + out());
   EXPECT_EQ(strict.exit_code, 2);
   EXPECT_THAT(strict.err, HasSubstr("override_gltf: true"));
-  const auto built = run_blursim("trace build " + scene("{base_color: [1, 0, 0, 1]}") +
-                                 " --out '" + (dir_ / "t.btrace").string() + "'");
+  const auto built = run_blursim("trace build " + scene("{base_color: [1, 0, 0, 1]}") + " --out '" +
+                                 (dir_ / "t.btrace").string() + "'");
   EXPECT_EQ(built.exit_code, 0) << built.err;
   EXPECT_THAT(built.err, HasSubstr("override_gltf: true"));
 }
@@ -138,9 +139,9 @@ TEST(StrictBundled, BundledScenesGiveNoWarning) {
   TempDir dir;
   for (const auto& entry : fs::directory_iterator(fs::path(BLURSIM_SOURCE_DIR) / "traces/scenes")) {
     if (entry.path().extension() != ".yaml") continue;
-    const auto r = run_blursim("trace build '" + entry.path().string() + "' --set camera.width=32 " +
-                               "--set camera.height=18 --set camera.spp=1 --out '" +
-                               (dir / "t.btrace").string() + "'");
+    const auto r = run_blursim(
+        "trace build '" + entry.path().string() + "' --set camera.width=32 " +
+        "--set camera.height=18 --set camera.spp=1 --out '" + (dir / "t.btrace").string() + "'");
     EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.err;
     EXPECT_THAT(r.err, Not(HasSubstr("warning"))) << entry.path() << "\n" << r.err;
   }
