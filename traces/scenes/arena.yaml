@@ -14,8 +14,8 @@ instances:
   - {gltf: ../assets/kenney/AlienCake/cakeBirthday.glb, transform: {translation: [-1, 0, -1], scale: [3, 3, 3]}, angular_velocity: {axis: [0, 1, 0], degrees_per_second: 900}}
   - {gltf: ../assets/kenney/AlienCake/alien.glb, transform: {translation: [1.5, 1.4, 0.5], scale: [2.5, 2.5, 2.5]}, velocity: [0, 12, 0], angular_velocity: {axis: [1, 0, 0], degrees_per_second: 600}}
   - {gltf: ../assets/kenney/AlienCake/alien.glb, transform: {translation: [-3, 1.4, 2], scale: [2.5, 2.5, 2.5]}, velocity: [8, 0, 8]}
-  - {gltf: ../assets/khronos-vulkan-samples/torusknot.gltf, transform: {translation: [4, 2.5, -5], scale: [0.05, 0.05, 0.05]}, angular_velocity: {axis: [1, 1, 0], degrees_per_second: 1200}, material: {shader: pattern, pattern_frequency: 20, base_color: [0.9, 0.6, 0.2, 1]}}
-  - {gltf: ../assets/khronos-vulkan-samples/teapot.gltf, transform: {translation: [-5, 1, -4], scale: [0.04, 0.04, 0.04]}, velocity: [0, 0, 20], angular_velocity: {axis: [0, 1, 0], degrees_per_second: -800}, material: {base_color: [0.3, 0.8, 0.4, 1]}}
+  - {gltf: ../assets/khronos-vulkan-samples/torusknot.gltf, transform: {translation: [4, 2.5, -5], scale: [0.05, 0.05, 0.05]}, angular_velocity: {axis: [1, 1, 0], degrees_per_second: 1200}, material: {shader: pattern, pattern_frequency: 20}}
+  - {gltf: ../assets/khronos-vulkan-samples/teapot.gltf, transform: {translation: [-5, 1, -4], scale: [0.04, 0.04, 0.04]}, velocity: [0, 0, 20], angular_velocity: {axis: [0, 1, 0], degrees_per_second: -800}}
   - {name: ball, shape: {kind: sphere, tessellation: 32, radius: 0.6}, transform: {translation: [2.5, 0.6, 3]}, velocity: [-18, 0, -6], material: {shader: pattern, pattern_frequency: 6, base_color: [0.7, 0.4, 0.8, 1]}}
   - {name: ring, shape: {kind: torus, tessellation: 32, major_radius: 0.8, minor_radius: 0.25}, transform: {translation: [0, 4, -8]}, velocity: [-12, -6, 0], angular_velocity: {axis: [0, 1, 1], degrees_per_second: 500}, material: {base_color: [0.9, 0.8, 0.3, 1]}}
 camera:
