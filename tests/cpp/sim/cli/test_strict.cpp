@@ -42,7 +42,7 @@ TEST_F(Strict, RunWarnsOnceNamingTheKeyAndStillRuns) {
   const auto r =
       run_blursim("run -q " + config("shading: {mode: supersample}\ncache: {ways: 4}\n") + out());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("c.yaml:3:16: `cache.ways` has no effect: shading.mode is "
+  EXPECT_THAT(r.err, HasSubstr("c.yaml:3:15: `cache.ways` has no effect: shading.mode is "
                                "supersample"));
   EXPECT_THAT(r.err, HasSubstr("it counts with shading.mode ds or aas"));
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -66,6 +66,7 @@ TEST_F(Strict, StrictRunExitsTwoBeforeWritingAnything) {
 }
 
 TEST_F(Strict, ConfigCheckWarnsListsInJsonAndFailsWithStrict) {
+  scene("{shader: lambert}");
   const std::string c = config("aas: {epsilon: 0.2}\n");
   const auto r = run_blursim("config check --json " + c);
   ASSERT_EQ(r.exit_code, 0) << r.err;

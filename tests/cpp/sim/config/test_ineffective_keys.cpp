@@ -27,7 +27,7 @@ class IneffectiveKeys : public ConfigTest {
 struct Case {
   std::string key_value;  // "cache.ways=4"
   std::string idle;       // the --set that makes it idle ("" when the default does)
-  std::string counts;     // the --set that makes it count
+  std::string counts;     // the --set(s), space-separated, that make it count
   std::string fix;        // what the warning must say would make it count
 };
 
@@ -63,17 +63,18 @@ const std::vector<Case>& cases() {
       {"timing.fifo.mapper_rop=4", "", "timing.mode=cycle", "timing.mode: cycle"},
       {"timing.fifo.latency=2", "", "timing.mode=cycle", "timing.mode: cycle"},
       {"timing.timeline=true", "", "timing.mode=cycle", "timing.mode: cycle"},
-      {"timing.timeline_start=10", "timing.mode=cycle", "timing.timeline=true",
+      {"timing.timeline_start=10", "timing.mode=cycle", "timing.mode=cycle timing.timeline=true",
        "timing.timeline: true"},
-      {"timing.timeline_end=100", "timing.mode=cycle", "timing.timeline=true",
+      {"timing.timeline_end=100", "timing.mode=cycle", "timing.mode=cycle timing.timeline=true",
        "timing.timeline: true"},
   };
   return all;
 }
 
-std::vector<std::string> sets_of(const std::string& a, const std::string& b) {
+std::vector<std::string> sets_of(const std::string& a, const std::string& more) {
   std::vector<std::string> out{a};
-  if (!b.empty()) out.push_back(b);
+  std::istringstream in(more);
+  for (std::string s; in >> s;) out.push_back(s);
   return out;
 }
 
