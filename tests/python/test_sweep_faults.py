@@ -231,7 +231,8 @@ def test_a_second_sweep_on_the_same_folder_is_refused(
     )
     try:
         deadline = time.monotonic() + 60
-        while not any(p.name.startswith(".tmp-") for p in (out / "points").glob("*")):
+        # the healthy points are finished while the hung one holds the sweep (and its lock)
+        while not (out / "points").is_dir() or len(finished(out)) < 2:
             assert time.monotonic() < deadline and first.poll() is None, "first sweep never ran"
             time.sleep(0.05)
         with pytest.raises(SweepBusyError, match=f"another sweep is writing to {out}"):
