@@ -80,7 +80,7 @@ MemoCache::MemoCache(const MemoCacheConfig& config)
       index_(config.capacity),
       policy_(make_policy(config)) {}
 
-Outcome MemoCache::lookup(const QuadKey& key) {
+MemoCache::Access MemoCache::access(const QuadKey& key) {
   const std::uint64_t hash = quad_key_hash(key);
   const std::uint32_t set = set_of_hash(hash);
   const std::size_t base = std::size_t{set} * ways_;
@@ -90,7 +90,7 @@ Outcome MemoCache::lookup(const QuadKey& key) {
   if (found != KeyIndex::none) {
     policy_->on_hit(set, static_cast<std::uint32_t>(found - base));
     ++counters_.hits;
-    return Outcome::hit;
+    return {Outcome::hit, found};
   }
 
   std::uint32_t way;
@@ -113,7 +113,7 @@ Outcome MemoCache::lookup(const QuadKey& key) {
   index_.insert(hash, entry);
   policy_->on_insert(set, way);
   ++counters_.misses;
-  return Outcome::miss;
+  return {Outcome::miss, entry};
 }
 
 bool MemoCache::contains(const QuadKey& key) const {

@@ -71,7 +71,15 @@ class MemoCache {
   // Throws MemoCacheConfigError as validate() does.
   explicit MemoCache(const MemoCacheConfig& config);
 
-  Outcome lookup(const QuadKey& key);
+  // The outcome, and the entry (set · ways + way, below the capacity) that holds the key after
+  // the lookup: the slot of the cache's data array where the quad's colours are, until the
+  // entry is evicted.
+  struct Access {
+    Outcome outcome;
+    std::uint32_t entry;
+  };
+  Access access(const QuadKey& key);
+  Outcome lookup(const QuadKey& key) { return access(key).outcome; }
 
   // Inspection, without touching replacement state.
   bool contains(const QuadKey& key) const;

@@ -1,6 +1,7 @@
 #include "sim/pipeline/memory_estimate.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "models/cache/quad_key.hpp"
 #include "models/common/errors.hpp"
 #include "models/raster/sample_pattern.hpp"
 #include "sim/pipeline/raster_loop.hpp"
@@ -25,6 +27,10 @@ constexpr std::uint64_t kPerPixel =
     2 * sizeof(float) + 5 * sizeof(double) + sizeof(glm::vec4) + 5 * sizeof(float);
 // A decoded texture: RGBA float texels, the mip chain adding a third.
 constexpr double kPerTexel = 4.0 / 3.0 * sizeof(glm::vec4);
+// A cache entry of each raster unit: its key, the shaded colours of its data array, and its key
+// index's slots (at most half full: two 8-byte slots per entry and more).
+constexpr std::uint64_t kPerCacheEntry =
+    sizeof(cache::QuadKey) + sizeof(std::array<glm::vec4, 4>) + 4 * sizeof(std::uint64_t);
 
 std::uint64_t saturating_mul(std::uint64_t a, std::uint64_t b) {
   if (a != 0 && b > std::numeric_limits<std::uint64_t>::max() / a)
@@ -85,7 +91,10 @@ MemoryEstimate estimate_memory(const config::RunConfig& config, const traces::Tr
         saturating_add(
             saturating_add(saturating_mul(samples, kPerSample), saturating_mul(pixels, kPerPixel)),
             static_cast<std::uint64_t>(static_cast<double>(texels) * kPerTexel)),
-        RasterLoop::working_set_bytes(samples));
+        saturating_add(RasterLoop::working_set_bytes(samples),
+                       saturating_mul(static_cast<std::uint64_t>(config.cache.raster_units) *
+                                          static_cast<std::uint64_t>(config.cache.capacity_quads),
+                                      kPerCacheEntry)));
     largest_frame = std::max(largest_frame, bytes);
     if (samples >= largest_samples) {
       largest_samples = samples;

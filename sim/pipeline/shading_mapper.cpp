@@ -77,30 +77,6 @@ void ShadingStats::finish(std::uint64_t pixels) {
   cache_hit_rate.set(ratio(cache_hits.value(), lookups.value()));
 }
 
-// The shaded colours of recently shaded quads, so that a cache hit can return the colour the
-// miss computed. It is only a speed-up of the simulator: shading is a pure function of the key,
-// so a quad not found here is shaded again without being counted.
-struct ShadingMapper::ColourMemo {
-  ColourMemo() : slots(1u << 16) {}
-  const std::array<glm::vec4, 4>* find(const cache::QuadKey& k) const {
-    const Slot& s = slots[index(k)];
-    return s.used && s.key == k ? &s.lanes : nullptr;
-  }
-  void put(const cache::QuadKey& k, const std::array<glm::vec4, 4>& lanes) {
-    slots[index(k)] = {k, lanes, true};
-  }
-
-  struct Slot {
-    cache::QuadKey key;
-    std::array<glm::vec4, 4> lanes;
-    bool used = false;
-  };
-  std::size_t index(const cache::QuadKey& k) const {
-    return cache::quad_key_hash(k) & (slots.size() - 1);
-  }
-  std::vector<Slot> slots;
-};
-
 // The distinct quads one triangle looked up (shading.unique_quads): an open-addressing set of
 // (qx, qy), emptied per triangle by a new generation rather than by clearing, so that a small
 // triangle costs what it inserts, not the table's size.
@@ -189,7 +165,7 @@ ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Fram
       t_ref_(static_cast<float>(config.shading.t_ref)),
       grids_(make_grids(config, frame, viewport, defocus)),
       caches_(cache_config(config)),
-      memo_(std::make_unique<ColourMemo>()),
+      quad_colours_(caches_.config().units),
       triangle_quads_(std::make_unique<QuadSet>()) {
   for (const auto& t : frame.textures) textures_.emplace_back(t);
 }
@@ -314,7 +290,7 @@ glm::vec4 ShadingMapper::shade_through_cache(const raster::SampleHit& hit, std::
   triangle_quads_->insert(key.qx, key.qy);
   // unit_of divides: once per lookup, not once per use.
   const std::uint32_t unit = caches_.unit_of(px, py);
-  const cache::Outcome outcome = caches_.unit_cache(unit).lookup(key);
+  const auto [outcome, entry] = caches_.unit_cache(unit).access(key);
   if (cache_trace_) {
     *cache_trace_ << key.draw << ',' << key.triangle << ',' << key.qx << ',' << key.qy << ','
                   << unit << ',' << caches_.unit_cache(unit).set_of(key) << ','
@@ -322,17 +298,17 @@ glm::vec4 ShadingMapper::shade_through_cache(const raster::SampleHit& hit, std::
   }
   if (observer_)
     observer_->lookup(LookupWork{unit, key, outcome, ctx_.material->alu_ops_per_quad, 4});
-  const std::array<glm::vec4, 4>* lanes = memo_->find(key);
+  std::vector<std::array<glm::vec4, 4>>& colours = quad_colours_[unit];
   if (outcome == cache::Outcome::miss) {
     st_.quads_shaded.add(1);
     st_.invocations.add(4);
     heat[pixel] += 4.0f;
+    if (entry >= colours.size())
+      colours.resize(std::min<std::size_t>(std::max<std::size_t>(2 * colours.size(), entry + 1),
+                                           caches_.unit_cache(unit).config().capacity));
+    colours[entry] = shade_quad_of(hit, key, true);
   }
-  if (outcome == cache::Outcome::miss || !lanes) {
-    memo_->put(key, shade_quad_of(hit, key, outcome == cache::Outcome::miss));
-    lanes = memo_->find(key);
-  }
-  return (*lanes)[static_cast<std::size_t>(shading::lane_of(cell))];
+  return colours[entry][static_cast<std::size_t>(shading::lane_of(cell))];
 }
 
 std::array<glm::vec4, 4> ShadingMapper::shade_quad_of(const raster::SampleHit& hit,

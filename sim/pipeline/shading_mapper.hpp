@@ -90,7 +90,6 @@ class ShadingMapper {
 
  private:
   struct QuadSet;
-  struct ColourMemo;
 
   // The lanes' attributes at barycentrics b of the current triangle.
   shaders::QuadLane lane_at(const std::array<float, 3>& b) const;
@@ -109,7 +108,9 @@ class ShadingMapper {
   float t_ref_;
   std::unique_ptr<shading::GridBuilder> grids_;  // null in supersample mode
   cache::SortLastCaches caches_;
-  std::unique_ptr<ColourMemo> memo_;
+  // Per raster unit, its cache's data array: the shaded colours of the quad each entry holds
+  // (MemoCache::Access::entry), grown as entries are first used.
+  std::vector<std::vector<std::array<glm::vec4, 4>>> quad_colours_;
   std::unique_ptr<QuadSet> triangle_quads_;  // this triangle's requests
   std::vector<shaders::MipTexture> textures_;
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "models/cache/memo_cache.hpp"
 
@@ -61,6 +62,28 @@ TEST(MemoCacheLookup, EvictionIsPerSet) {
   EXPECT_FALSE(cache.contains(a));
   EXPECT_TRUE(cache.contains(other));
   EXPECT_EQ(cache.counters().evictions, 1u);
+}
+
+// The entry of an access is where the key's data lives: a hit names the entry its miss
+// allocated (so no entry holds two keys at once) and every entry is below the capacity. Checked
+// against the keys the misses wrote, over a long random stream with evictions.
+TEST(MemoCacheLookup, AccessNamesTheEntryHoldingTheKey) {
+  for (const std::uint32_t ways : {0u, 1u, 4u}) {
+    cache::MemoCache memo(config(16, ways));
+    std::vector<int> holder(16, -1);  // entry -> the key (qx) it holds, from the misses
+    std::uint64_t x = 12345;
+    for (int n = 0; n < 5000; ++n) {
+      x = x * 6364136223846793005u + 1442695040888963407u;
+      const auto qx = static_cast<std::int32_t>((x >> 33) % 40);
+      const cache::MemoCache::Access got = memo.access({0, 0, qx, 0});
+      ASSERT_LT(got.entry, 16u);
+      if (got.outcome == cache::Outcome::hit) {
+        ASSERT_EQ(holder[got.entry], qx) << "ways " << ways << " access " << n;
+      } else {
+        holder[got.entry] = qx;
+      }
+    }
+  }
 }
 
 }  // namespace
