@@ -39,12 +39,11 @@ Next Mapper::work(Cycle now) {
     const Completion c = done_.pop();
     ++samples;
     if (c.keyed) {
-      auto it = pending_quads_.find(c.key);
-      if (it == pending_quads_.end())
-        throw InternalError("timed mapper: completion of a quad not in flight");
-      samples += it->second.waiting;
-      it->second.waiting = 0;
-      if (--it->second.shadings == 0) pending_quads_.erase(it);
+      Pending* const p = pending_quads_.find(c.key);
+      if (!p) throw InternalError("timed mapper: completion of a quad not in flight");
+      samples += p->waiting;
+      p->waiting = 0;
+      if (--p->shadings == 0) pending_quads_.erase(c.key);
     }
     --pending_;
   }
@@ -63,9 +62,9 @@ Next Mapper::work(Cycle now) {
         break;
       }
       // A hit on a quad still being shaded: its sample waits for the quad's completion.
-      const auto it = l.keyed ? pending_quads_.find(l.key) : pending_quads_.end();
-      if (it != pending_quads_.end()) {
-        ++it->second.waiting;
+      Pending* const p = l.keyed ? pending_quads_.find(l.key) : nullptr;
+      if (p) {
+        ++p->waiting;
         ++hits_on_pending_;
       } else {
         ++samples;

@@ -12,8 +12,8 @@
 
 #include <cstdint>
 #include <deque>
-#include <unordered_map>
 
+#include "sim/pipeline/timed/pending_quads.hpp"
 #include "sim/pipeline/timed/timed_unit.hpp"
 #include "sim/pipeline/timed/work_records.hpp"
 
@@ -36,12 +36,6 @@ class Mapper final : public TimedUnit {
  private:
   static constexpr std::uint32_t kHitRateWindow = 256;  // lookups per timeline hit-rate point
 
-  // A quad between its miss and its completion.
-  struct Pending {
-    std::uint32_t shadings = 0;  // more than one if the quad missed again while being shaded
-    std::uint32_t waiting = 0;   // samples of hits waiting for it
-  };
-
   const TimingParams& p_;
   std::uint32_t unit_;
   std::deque<LookupRecord>& lookups_;  // this raster unit's
@@ -49,8 +43,7 @@ class Mapper final : public TimedUnit {
   kernel::Fifo<Completion>& done_;
   kernel::Fifo<QuadItem>& to_shader_;
   kernel::Fifo<Samples>& to_rop_;
-  // Only found and erased by key, never iterated, so its order cannot reach any output.
-  std::unordered_map<cache::QuadKey, Pending> pending_quads_;
+  PendingQuads pending_quads_;
   std::uint64_t available_ = 0;  // lookups whose tile has reached the mapper
   std::uint32_t pending_ = 0;    // quads issued and not completed, keyed or not
   bool limited_ = false;
