@@ -52,8 +52,17 @@ SampleBuffers& SampleBuffers::for_frame(std::optional<SampleBuffers>& slot, cons
   }
   SampleBuffers& b = *slot;
   const std::size_t n = b.samples.size();
-  b.depth.assign(n, std::numeric_limits<float>::infinity());
-  b.colour.assign(n, background);
+  // Filled on every thread, rows apart: the pages are first touched in parallel too.
+  b.depth.resize(n);
+  b.colour.resize(n);
+  float* const depth = b.depth.data();
+  glm::vec4* const colour = b.colour.data();
+  const auto count = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < count; ++i) {
+    depth[i] = std::numeric_limits<float>::infinity();
+    colour[i] = background;
+  }
   b.heat.assign(std::size_t{b.width} * b.height, 0.0f);
   b.counts.assign(std::size_t{b.width} * b.height, 0.0f);
   stats.frames.add(1);

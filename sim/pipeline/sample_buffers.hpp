@@ -11,6 +11,7 @@
 
 #include "models/geometry/triangle5d.hpp"
 #include "models/raster/sample_pattern.hpp"
+#include "sim/kernel/frame_buffer_allocator.hpp"
 #include "sim/kernel/stats.hpp"
 
 namespace blursim::pipeline {
@@ -54,12 +55,12 @@ struct SampleBuffers {
 
   PatternKey key;
   std::uint32_t width, height, spp;
-  std::vector<raster::Sample5D> samples;  // pixel-major: (y·W + x)·spp + s
+  kernel::FrameVector<raster::Sample5D> samples;  // pixel-major: (y·W + x)·spp + s
   // The skip test of every triangle and tile reads only the bins, so they are found once and
   // kept apart from the samples: a skipped sample then costs two bytes of memory traffic.
-  std::vector<SampleBins> bins;
-  std::vector<float> depth;
-  std::vector<glm::vec4> colour;
+  kernel::FrameVector<SampleBins> bins;
+  kernel::FrameVector<float> depth;
+  kernel::FrameVector<glm::vec4> colour;
   std::vector<float> heat;    // per pixel: shader invocations attributed to the pixel that missed
   std::vector<float> counts;  // per pixel: covered samples
 };
