@@ -25,8 +25,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(zstd CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
-# Host threads for the order-independent parts of a run (sim/kernel/threads.hpp); GCC's libgomp.
-find_package(OpenMP REQUIRED COMPONENTS CXX)
+# Host threads for the order-independent parts of a run (sim/kernel/threads.hpp): std::thread.
+find_package(Threads REQUIRED)
 
 include(cmake/BlursimTargets.cmake)
 include(cmake/GitRevision.cmake)

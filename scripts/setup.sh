@@ -16,10 +16,8 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-# libomp-14-dev: clang's omp.h, so that clang-tidy (clang 14) reads the OpenMP sources; the
-# build itself uses GCC's libgomp.
 apt_packages=(
-  build-essential cmake ninja-build pkg-config git ccache clang-format clang-tidy libomp-14-dev
+  build-essential cmake ninja-build pkg-config git ccache clang-format clang-tidy
   libglm-dev libopenexr-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libyaml-cpp-dev
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libzstd-dev zlib1g-dev
   python3 python3-venv python3-pip

@@ -8,4 +8,4 @@ blursim_library(blursim_pipeline
           timed/setup_unit.cpp timed/rasterizer_unit.cpp timed/depth_unit.cpp timed/mapper.cpp
           timed/shader_array.cpp timed/rop.cpp timed/timed_pipeline.cpp
   DEPS blursim_kernel blursim_config blursim_io blursim_geometry blursim_raster blursim_shading
-       blursim_cache blursim_shaders blursim_resolve OpenMP::OpenMP_CXX)
+       blursim_cache blursim_shaders blursim_resolve)

@@ -6,6 +6,7 @@
 
 #include "models/common/errors.hpp"
 #include "models/resolve/framebuffer.hpp"
+#include "sim/kernel/threads.hpp"
 #include "sim/pipeline/memory_estimate.hpp"
 #include "sim/pipeline/model_settings.hpp"
 #include "sim/pipeline/raster_loop.hpp"
@@ -35,16 +36,14 @@ FrameImages resolve(const config::RunConfig& c, const traces::Frame& f, const Sa
     // Bands of output rows on any thread: a band's samples come from its rows and the one above
     // (whose samples can round into its first row), which is the only row read twice.
     constexpr std::uint32_t kBandRows = 16;
-    const auto bands = static_cast<std::int64_t>((b.height + kBandRows - 1) / kBandRows);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t band = 0; band < bands; ++band) {
+    kernel::parallel_for((b.height + kBandRows - 1) / kBandRows, [&](std::size_t band) {
       const auto first = static_cast<std::uint32_t>(band) * kBandRows;
       const std::uint32_t last = std::min(b.height, first + kBandRows);
       const auto add = [&](float x_px, float y_px, glm::vec4 rgba) {
         resolver.add_box_sample_to_rows(x_px, y_px, rgba, first, last);
       };
       for (std::uint32_t y = first > 0 ? first - 1 : 0; y < last; ++y) add_row(y, add);
-    }
+    });
   } else {
     for (std::uint32_t y = 0; y < b.height; ++y)
       add_row(y, [&](float x_px, float y_px, glm::vec4 rgba) {

@@ -1,7 +1,5 @@
 #include "sim/pipeline/raster_loop.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -169,16 +167,8 @@ void RasterLoop::run(const std::function<void(double)>& progress) {
     }
     std::barrier barrier(coverage_threads_);
     std::atomic<bool> planned{false};
-#pragma omp parallel num_threads(threads_)
-    {
-      const int t = omp_get_thread_num();
-      if (omp_get_num_threads() != threads_) {
-        // Fewer threads than asked for (nested or limited): the same work, in sequence.
-        if (t == 0) {
-          if (pending) error.run([&] { shade_chunk(previous); });
-          if (cover) cover_here();
-        }
-      } else if (t == 0) {
+    const auto on_thread = [&](int t) {
+      if (t == 0) {
         if (pending) error.run([&] { shade_chunk(previous); });
         if (cover) {
           planned.wait(false);
@@ -196,6 +186,11 @@ void RasterLoop::run(const std::function<void(double)>& progress) {
         barrier.arrive_and_wait();
         error.run([&] { cover_rows(current, t); });
       }
+    };
+    if (!kernel::run_on_threads(threads_, on_thread)) {
+      // Fewer threads than asked for (a nested run): the same work, in sequence.
+      if (pending) error.run([&] { shade_chunk(previous); });
+      if (cover) cover_here();
     }
     error.rethrow();
     if (pending) report(previous);

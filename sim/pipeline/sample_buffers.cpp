@@ -1,9 +1,11 @@
 #include "sim/pipeline/sample_buffers.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <span>
 
 #include "models/raster/bounds.hpp"
+#include "sim/kernel/threads.hpp"
 
 namespace blursim::pipeline {
 
@@ -27,10 +29,8 @@ SampleBuffers::SampleBuffers(const PatternKey& k)
   bins.resize(n);
   // A pixel's samples are a function of the pixel alone, so rows are drawn on every thread
   // (kernel::set_threads), each writing only its own rows: the same buffers for any thread count.
-  const auto rows = static_cast<std::int64_t>(height);
   const std::uint32_t w = width, n_spp = spp;
-#pragma omp parallel for schedule(static)
-  for (std::int64_t y = 0; y < rows; ++y) {
+  kernel::parallel_for(height, [&](std::size_t y) {
     const auto py = static_cast<std::uint32_t>(y);
     for (std::uint32_t x = 0; x < w; ++x) {
       const std::size_t first = index(x, py) * n_spp;
@@ -41,7 +41,7 @@ SampleBuffers::SampleBuffers(const PatternKey& k)
                                              raster::kLensBins *
                                                  raster::TriangleBounds::lens_bin(samples[i].v))};
     }
-  }
+  });
 }
 
 SampleBuffers& SampleBuffers::for_frame(std::optional<SampleBuffers>& slot, const PatternKey& key,
@@ -52,17 +52,15 @@ SampleBuffers& SampleBuffers::for_frame(std::optional<SampleBuffers>& slot, cons
   }
   SampleBuffers& b = *slot;
   const std::size_t n = b.samples.size();
-  // Filled on every thread, rows apart: the pages are first touched in parallel too.
+  // Filled on every thread, in blocks of rows: the pages are first touched in parallel too.
   b.depth.resize(n);
   b.colour.resize(n);
-  float* const depth = b.depth.data();
-  glm::vec4* const colour = b.colour.data();
-  const auto count = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < count; ++i) {
-    depth[i] = std::numeric_limits<float>::infinity();
-    colour[i] = background;
-  }
+  const std::size_t row = std::size_t{b.width} * b.spp;
+  kernel::parallel_for(b.height, [&](std::size_t y) {
+    std::fill_n(b.depth.begin() + static_cast<std::ptrdiff_t>(y * row), row,
+                std::numeric_limits<float>::infinity());
+    std::fill_n(b.colour.begin() + static_cast<std::ptrdiff_t>(y * row), row, background);
+  });
   b.heat.assign(std::size_t{b.width} * b.height, 0.0f);
   b.counts.assign(std::size_t{b.width} * b.height, 0.0f);
   stats.frames.add(1);

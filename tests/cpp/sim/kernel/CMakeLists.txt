@@ -6,4 +6,5 @@ blursim_test(test_kernel
     test_pipeline.cpp
     test_stats_registry.cpp
     test_unit.cpp
+    test_thread_pool.cpp
   DEPS blursim_core)
