@@ -15,6 +15,8 @@ endif()
 
 option(BLURSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BLURSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# libFuzzer harnesses (tests/fuzz); clang only, with the `fuzz` preset's sanitizer flags.
+option(BLURSIM_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
 
 # Every dependency comes from the system (Debian packages); nothing is downloaded.
 find_package(glm CONFIG REQUIRED)
@@ -25,7 +27,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(zstd CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
-# Host threads for the order-independent parts of a run (sim/kernel/threads.hpp); GCC's libgomp.
+# Host threads for the order-independent parts of a run (sim/kernel/threads.hpp): GCC's libgomp,
+# or with clang LLVM's libomp (Debian's libomp-14-dev).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 include(cmake/BlursimTargets.cmake)
@@ -44,4 +47,8 @@ endif()
 if(BLURSIM_BUILD_BENCHMARKS)
   find_package(benchmark CONFIG REQUIRED)
   add_subdirectory(tests/bench)
+endif()
+if(BLURSIM_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

@@ -58,7 +58,11 @@ class Node:
 
     def value(self) -> Any:
         """The plain Python value of this node (and everything under it)."""
-        return self.loader.construct_object(self.node, deep=True)
+        try:
+            return self.loader.construct_object(self.node, deep=True)
+        except yaml.YAMLError as exc:
+            problem = getattr(exc, "problem", None) or exc
+            raise self.error(f"this value cannot be read: {problem}") from None
 
     def is_mapping(self) -> bool:
         return isinstance(self.node, yaml.MappingNode)
@@ -115,9 +119,17 @@ def load(path: Path) -> Node:
         raise SpecError(f"{path}: no such file") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise SpecError(f"{path}: cannot be read ({exc})") from None
-    loader = yaml.SafeLoader(text)
     try:
+        # The loader's constructor already checks the characters (a NUL, a control character).
+        loader = yaml.SafeLoader(text)
         root = loader.get_single_node()
+    except yaml.reader.ReaderError as exc:
+        line = text.count("\n", 0, exc.position) + 1
+        column = exc.position - text.rfind("\n", 0, exc.position)
+        raise SpecError(
+            f"{path}:{line}:{column}: character #x{exc.character:04x} is not allowed in YAML; "
+            "remove it (the file should be plain text)"
+        ) from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark else str(path)

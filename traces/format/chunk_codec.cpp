@@ -9,6 +9,7 @@
 #include <zstd.h>
 
 #include "traces/format/format_spec.hpp"
+#include "traces/format/trace_error.hpp"
 
 namespace blursim::traces {
 namespace {
@@ -60,9 +61,10 @@ ZstdCompressor::ZstdCompressor(int level) : context_(ZSTD_createCCtx()), level_(
   if (context_ == nullptr) throw std::bad_alloc();
   if (level < ZSTD_minCLevel() || level > ZSTD_maxCLevel()) {
     ZSTD_freeCCtx(static_cast<ZSTD_CCtx*>(context_));
-    throw std::invalid_argument("zstd level " + std::to_string(level) + " is outside [" +
-                                std::to_string(ZSTD_minCLevel()) + ", " +
-                                std::to_string(ZSTD_maxCLevel()) + "]");
+    // A TraceError like every other refusal of the trace code, so it is never reported as a bug.
+    throw TraceError("zstd compression level " + std::to_string(level) + " is outside [" +
+                     std::to_string(ZSTD_minCLevel()) + ", " + std::to_string(ZSTD_maxCLevel()) +
+                     "]; choose a level in that range (3 is zstd's default)");
   }
 }
 

@@ -29,6 +29,7 @@ ChunkHeader decode_chunk_header(const std::uint8_t* in);
 // zstd contexts, reused across chunks (and across files by whoever keeps them).
 class ZstdCompressor {
  public:
+  // Throws TraceError for a level outside zstd's range.
   explicit ZstdCompressor(int level);
   ~ZstdCompressor();
   ZstdCompressor(const ZstdCompressor&) = delete;

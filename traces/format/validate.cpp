@@ -1,10 +1,14 @@
 #include "traces/format/validate.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <string>
+#include <string_view>
+#include <utility>
 
 #include "traces/format/format_spec.hpp"
 
@@ -48,6 +52,17 @@ void check_enum(Enum value, std::uint32_t count, const Location& where, std::uin
   check(raw < count, where, offset, field,
         "unknown value " + std::to_string(raw) + " (known: " + std::string(known) + ")",
         "the trace is damaged or comes from a newer blursim; upgrade blursim or rebuild the trace");
+}
+
+// An enumeration with a names table (trace.hpp): the count and the known values come from it.
+template <class Enum, std::size_t N>
+void check_enum(Enum value, const std::array<std::pair<std::string_view, Enum>, N>& names,
+                const Location& where, std::uint64_t offset, std::string_view field) {
+  std::string known;
+  for (const auto& [name, e] : names)
+    known += (known.empty() ? "" : ", ") + std::to_string(static_cast<std::uint32_t>(e)) + " " +
+             std::string(name);
+  check_enum(value, static_cast<std::uint32_t>(N), where, offset, field, known);
 }
 
 void check_range(float value, float low, float high, const Location& where, std::uint64_t offset,
@@ -113,11 +128,10 @@ void validate_frame_parameters(const Frame& frame, const Location& where) {
   check_finite(shutter.close_time, where, 40, "shutter.close_time");
   check(shutter.close_time >= shutter.open_time, where, 40, "shutter.close_time",
         "is " + show(shutter.close_time) + ", before open_time " + show(shutter.open_time));
-  check_enum(shutter.shape, 2, where, 44, "shutter.shape", "0 box, 1 tapered_box");
+  check_enum(shutter.shape, shutter_shape_names, where, 44, "shutter.shape");
   check_range(shutter.taper, 0.0f, static_cast<float>(max_shutter_taper), where, 48,
               "shutter.taper");
-  check_enum(shutter.aperture_shape, 2, where, 52, "shutter.aperture_shape",
-             "0 disk, 1 tapered_disk");
+  check_enum(shutter.aperture_shape, aperture_shape_names, where, 52, "shutter.aperture_shape");
   check_range(shutter.aperture_taper, 0.0f, static_cast<float>(max_aperture_taper), where, 56,
               "shutter.aperture_taper");
 
@@ -169,8 +183,7 @@ void validate_materials(const std::vector<Material>& materials, std::size_t text
   for (std::size_t m = 0; m < materials.size(); ++m) {
     const Material& material = materials[m];
     const std::string prefix = "materials[" + std::to_string(m) + "]";
-    check_enum(material.shader, static_cast<std::uint32_t>(shader_kind_names.size()), where, record,
-               prefix + ".shader", "0 unlit, 1 lambert, 2 pattern");
+    check_enum(material.shader, shader_kind_names, where, record, prefix + ".shader");
     check_finite(material.base_color, where, record + 4, prefix + ".base_color");
     const std::int32_t texture = material.base_color_texture;
     check(texture == -1 || (texture >= 0 && static_cast<std::size_t>(texture) < texture_count),

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <tuple>
 
 #include <zstd.h>
 
@@ -305,6 +307,21 @@ TEST(InvalidTrace, UnknownShaderKindAndEnums) {
   poke(bytes, find_chunk(bytes, "FRAM").payload + 44, std::uint32_t{7});
   reseal(bytes);
   EXPECT_MENTIONS(error_of(bytes), "field 'shutter.shape': unknown value 7");
+  EXPECT_MENTIONS(error_of(bytes), "(known: 0 box, 1 tapered_box)");
+  // The counts come from the enums' names tables: one past the last name is the first unknown.
+  for (const auto& [offset, count, field] :
+       {std::tuple{44u, shutter_shape_names.size(), "shutter.shape"},
+        std::tuple{52u, aperture_shape_names.size(), "shutter.aperture_shape"}}) {
+    Bytes last = raw_sample();
+    poke(last, find_chunk(last, "FRAM").payload + offset, static_cast<std::uint32_t>(count - 1));
+    reseal(last);
+    EXPECT_NO_THROW(decode_trace(last, "ok.btrace")) << field;
+    Bytes past = raw_sample();
+    poke(past, find_chunk(past, "FRAM").payload + offset, static_cast<std::uint32_t>(count));
+    reseal(past);
+    EXPECT_MENTIONS(error_of(past),
+                    std::string("field '") + field + "': unknown value " + std::to_string(count));
+  }
 }
 
 TEST(InvalidTrace, BadTextureReference) {

@@ -133,5 +133,22 @@ TEST(TraceWriter, RefusesAnInvalidTrace) {
   }
 }
 
+// A zstd level outside zstd's range is a TraceError naming the range, not std::invalid_argument
+// (which the command would report as a bug).
+TEST(TraceWriter, RefusesAZstdLevelOutsideZstdsRange) {
+  const Trace trace = make_sample_trace();
+  for (int level : {-1000000, 1000}) {
+    try {
+      encode_trace(trace, {true, level});
+      FAIL() << "expected a TraceError for level " << level;
+    } catch (const TraceError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("zstd compression level " + std::to_string(level)), std::string::npos)
+          << message;
+      EXPECT_NE(message.find("choose a level in that range"), std::string::npos) << message;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace blursim::traces::test

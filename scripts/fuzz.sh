@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (the `fuzz` preset: clang, ASan + UBSan), replays their seed
+# corpora and regression inputs (ctest --preset fuzz), then fuzzes every target in turn, one
+# process at a time, and prints per target: executions, coverage (libFuzzer's cov: and ft:), the
+# corpus size and the findings (crash-, leak-, timeout- and oom- files). Exits non-zero on any
+# finding. The Python sweep/study spec property test (hypothesis) runs last, with more examples.
+#   scripts/fuzz.sh [--smoke | --seconds N] [--target NAME ...]
+#     --smoke       about 30 s per target (CI)
+#     --seconds N   N seconds per target (default 600: the campaign)
+#     --target NAME only this target (repeatable): fuzz_trace, fuzz_config, fuzz_scene,
+#                   fuzz_gltf, fuzz_exr, spec_yaml
+# The working corpora grow in build/fuzz/corpus/<target> (seeded from tests/fuzz/corpus) and
+# findings land in build/fuzz/findings/<target>/. A finding is fixed in the parser and its input
+# kept in tests/fuzz/regressions/<target>/ (replayed by ctest --preset fuzz).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+
+seconds=600
+targets=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --smoke) seconds=30; shift ;;
+    --seconds) seconds=$2; shift 2 ;;
+    --target) targets+=("$2"); shift 2 ;;
+    *) echo "fuzz.sh: unknown option '$1' (known: --smoke, --seconds N, --target NAME)" >&2; exit 2 ;;
+  esac
+done
+all=(fuzz_trace fuzz_config fuzz_scene fuzz_gltf fuzz_exr spec_yaml)
+[ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
+for t in "${targets[@]}"; do
+  case " ${all[*]} " in *" $t "*) ;; *) echo "fuzz.sh: unknown target '$t' (known: ${all[*]})" >&2; exit 2 ;; esac
+done
+
+if [ ! -f build/fuzz/CMakeCache.txt ]; then
+  cmake --preset fuzz >/dev/null
+fi
+cmake --build --preset fuzz
+ctest --preset fuzz
+
+status=0
+rows=()
+for t in "${targets[@]}"; do
+  if [ "$t" = spec_yaml ]; then
+    # hypothesis: about as many examples as fit the time (a few hundred a second).
+    examples=$((seconds * 100))
+    log=build/fuzz/spec_yaml.log
+    echo "fuzz: $t for about ${seconds} s ($examples examples)"
+    if BLURSIM_FUZZ_EXAMPLES=$examples .venv/bin/python -m pytest -q -p no:cacheprovider \
+      tests/python/test_spec_fuzz.py >"$log" 2>&1; then
+      rows+=("$(printf '%-12s %12s %8s %8s %10s %9s' "$t" "$((examples * 2))" "-" "-" "-" 0)")
+    else
+      tail -40 "$log" >&2
+      rows+=("$(printf '%-12s %12s %8s %8s %10s %9s' "$t" "?" "-" "-" "-" 1)")
+      status=1
+    fi
+    continue
+  fi
+  corpus=build/fuzz/corpus/$t
+  findings=build/fuzz/findings/$t
+  mkdir -p "$corpus" "$findings"
+  cp -n tests/fuzz/corpus/"$t"/* "$corpus"/
+  regressions=()
+  [ -d tests/fuzz/regressions/"$t" ] && regressions=(tests/fuzz/regressions/"$t")
+  log=build/fuzz/$t.log
+  echo "fuzz: $t for ${seconds} s"
+  set +e
+  # The time limit per input (1 s) and the memory limits (1 GiB per allocation and in all) are
+  # findings, not skips. The first corpus folder receives the new inputs; the others are read only.
+  build/fuzz/bin/"$t" "$corpus" "${regressions[@]}" -dict=tests/fuzz/dict/"$t".dict \
+    -max_total_time="$seconds" -timeout=1 -rss_limit_mb=1024 -malloc_limit_mb=1024 \
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings"/ >"$log" 2>&1
+  rc=$?
+  set -e
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
+  cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<<"$last")
+  ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<<"$last")
+  corp=$(sed -n 's/.* corp: \([0-9]*\/[0-9A-Za-z]*\).*/\1/p' <<<"$last")
+  found=$(find "$findings" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'leak-*' -o \
+    -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
+  if [ "$rc" -ne 0 ] || [ "$found" -ne 0 ]; then
+    status=1
+    echo "fuzz: $t: finding (exit $rc); the report:" >&2
+    grep -E -A25 'ERROR: |==ERROR|runtime error|deadly signal|Timeout|out-of-memory|malloc\(' "$log" |
+      head -60 >&2 || tail -40 "$log" >&2
+    ls "$findings" >&2
+  fi
+  rows+=("$(printf '%-12s %12s %8s %8s %10s %9s' "$t" "${execs:-?}" "${cov:-?}" "${ft:-?}" \
+    "${corp:-?}" "$found")")
+done
+
+echo
+printf '%-12s %12s %8s %8s %10s %9s\n' target executions cov ft corpus findings
+for row in "${rows[@]}"; do echo "$row"; done
+if [ $status -ne 0 ]; then
+  echo "fuzz: FINDINGS (inputs in build/fuzz/findings/<target>/, logs in build/fuzz/<target>.log)" >&2
+fi
+exit $status
