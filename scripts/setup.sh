@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One idempotent set-up: Debian packages, the Python virtual environment, configure and build.
 # A second run only checks what is there and rebuilds what changed.
-#   scripts/setup.sh [--preset release|debug|asan] [--no-python]
+#   scripts/setup.sh [--preset release|debug|asan|clang-release|fuzz] [--no-python]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
@@ -16,10 +16,13 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-# libomp-14-dev: clang's omp.h, so that clang-tidy (clang 14) reads the OpenMP sources; the
-# build itself uses GCC's libgomp.
+# libomp-14-dev: clang's OpenMP (omp.h and libomp), for the clang-release and fuzz presets and
+# for clang-tidy (clang 14) reading the OpenMP sources; the GCC presets use GCC's libgomp.
+# clang (clang++; Debian 12: clang 14) and libclang-rt-14-dev (libFuzzer, the sanitizers): the
+# clang-release and fuzz presets.
 apt_packages=(
   build-essential cmake ninja-build pkg-config git ccache clang-format clang-tidy libomp-14-dev
+  clang libclang-rt-14-dev
   libglm-dev libopenexr-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libyaml-cpp-dev
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libzstd-dev zlib1g-dev
   python3 python3-venv python3-pip

@@ -3,10 +3,14 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <openexr.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <exception>
+#include <fstream>
 #include <limits>
+#include <string>
 #include <utility>
 
 #include "models/common/errors.hpp"
@@ -62,19 +66,125 @@ void write_exr(const std::filesystem::path& file, const Image& image) {
   }
 }
 
+namespace {
+
+// The limits a file must meet before OpenEXR (or we) allocate anything for it.
+constexpr long long kMaxSide = 65536;
+constexpr long long kMaxTileSide = 4096;
+constexpr long long kMaxOrigin = 1 << 24;  // |data window corner|: keeps slice offsets in range
+// The decoded planes (width × height × channels × 4 bytes) at most this many times the file:
+// above zlib's best ratio (1032:1), so ZIP images (what blursim writes) of any content pass.
+constexpr long long kMaxExpansion = 1100;
+
+[[noreturn]] void corrupt(const std::filesystem::path& file, const std::string& what) {
+  throw InputError(file.string() + ": " + what +
+                   "; the file is corrupt or truncated (re-create it, or check that it was fully "
+                   "written)");
+}
+
+// Checks the header with OpenEXR's C core before the C++ reader sees the file: the core checks
+// every attribute against its type and the file's size, while the C++ reader (OpenEXR 3.1)
+// allocates attribute values, previews and offset tables at the sizes the file claims, so a few
+// damaged bytes could make it allocate gigabytes. Also refuses what blursim does not read
+// (several parts, deep data) and data windows out of range. Returns the file's size.
+std::uintmax_t check_exr_header(const std::filesystem::path& file) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) throw InputError(file.string() + ": cannot read the image file (" + ec.message() + ")");
+  std::string problem;
+  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+  init.user_data = &problem;
+  init.error_handler_fn = [](exr_const_context_t context, exr_result_t, const char* message) {
+    void* user = nullptr;
+    if (context != nullptr && exr_get_user_data(context, &user) == EXR_ERR_SUCCESS &&
+        user != nullptr && static_cast<std::string*>(user)->empty())
+      *static_cast<std::string*>(user) = message;
+  };
+  init.max_image_width = static_cast<int>(kMaxSide);
+  init.max_image_height = static_cast<int>(kMaxSide);
+  init.max_tile_width = static_cast<int>(kMaxTileSide);
+  init.max_tile_height = static_cast<int>(kMaxTileSide);
+  exr_context_t context = nullptr;
+  const exr_result_t opened = exr_start_read(&context, file.c_str(), &init);
+  int parts = 0;
+  exr_storage_t storage = EXR_STORAGE_SCANLINE;
+  exr_attr_box2i_t window{};
+  const bool read = opened == EXR_ERR_SUCCESS && exr_get_count(context, &parts) == 0 &&
+                    exr_get_storage(context, 0, &storage) == 0 &&
+                    exr_get_data_window(context, 0, &window) == 0;
+  exr_finish(&context);
+  if (!read) {
+    if (problem.empty()) problem = exr_get_default_error_message(opened);
+    corrupt(file, "not a readable OpenEXR image (" + problem + ")");
+  }
+  if (parts != 1 || (storage != EXR_STORAGE_SCANLINE && storage != EXR_STORAGE_TILED))
+    throw InputError(file.string() +
+                     ": multi-part and deep OpenEXR images are not supported; save the image as "
+                     "a single-part scanline or tiled image");
+  // The core reads attributes of unknown types lazily, the C++ reader at once: each must fit.
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(8);  // after the magic number and the version
+  auto read_name = [&] {
+    std::string name;
+    for (char c; name.size() < 256 && in.get(c) && c != '\0';) name.push_back(c);
+    return name;
+  };
+  for (std::string name = read_name(); !name.empty() && in; name = read_name()) {
+    const std::string type = read_name();
+    unsigned char b[4] = {};
+    in.read(reinterpret_cast<char*>(b), 4);
+    const auto length =
+        static_cast<std::int32_t>(std::uint32_t{b[0]} | std::uint32_t{b[1]} << 8 |
+                                  std::uint32_t{b[2]} << 16 | std::uint32_t{b[3]} << 24);
+    const auto at = static_cast<std::uintmax_t>(in.tellg());
+    if (!in || length < 0 || static_cast<std::uintmax_t>(length) > size - at)
+      corrupt(file, "header attribute '" + name + "' claims " + std::to_string(length) +
+                        " bytes at byte " + std::to_string(at) + " of " + std::to_string(size));
+    if (type == "chlist") {
+      // The C++ reader reads channels up to the list's empty name, whatever the size says.
+      std::string channel = read_name();
+      for (; !channel.empty() && in; channel = read_name()) in.seekg(16, std::ios::cur);
+      const auto used = static_cast<std::uintmax_t>(in.tellg()) - at;
+      if (!in || used != static_cast<std::uintmax_t>(length))
+        corrupt(file, "the channel list at byte " + std::to_string(at) + " does not fill the " +
+                          std::to_string(length) + " bytes its header gives");
+    } else {
+      in.seekg(length, std::ios::cur);
+    }
+  }
+  for (long long v : {window.min.x, window.min.y, window.max.x, window.max.y})
+    if (v < -kMaxOrigin || v > kMaxOrigin)
+      corrupt(file, "the data window's corner coordinate " + std::to_string(v) + " is beyond +-" +
+                        std::to_string(kMaxOrigin));
+  return size;
+}
+
+}  // namespace
+
 Image read_exr(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw InputError(file.string() + ": image file not found");
+  const std::uintmax_t file_size = check_exr_header(file);
   try {
     Imf::InputFile in(file.c_str());
     const Imath::Box2i window = in.header().dataWindow();
     const long long w = static_cast<long long>(window.max.x) - window.min.x + 1;
     const long long h = static_cast<long long>(window.max.y) - window.min.y + 1;
     // Refuse absurd sizes from a corrupt header before allocating.
-    if (w <= 0 || h <= 0 || w > 65536 || h > 65536)
+    if (w <= 0 || h <= 0 || w > kMaxSide || h > kMaxSide)
       throw InputError(file.string() + ": OpenEXR data window of " + std::to_string(w) + "x" +
                        std::to_string(h) + " pixels is out of range (1 to 65536 per side)");
+    long long channels = 0;
+    for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it)
+      ++channels;
+    const long long decoded = w * h * channels * static_cast<long long>(sizeof(float));
+    if (decoded / kMaxExpansion > static_cast<long long>(file_size))
+      corrupt(file, "its " + std::to_string(channels) + " channels of " + std::to_string(w) + "x" +
+                        std::to_string(h) + " pixels would decode to " + std::to_string(decoded) +
+                        " bytes, more than " + std::to_string(kMaxExpansion) +
+                        " times the file's " + std::to_string(file_size) +
+                        " bytes (save the image with ZIP compression if it is genuine)");
     Image image(static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h));
     Imf::FrameBuffer frame;
     for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it) {

@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "models/common/errors.hpp"
@@ -94,6 +95,39 @@ TEST(Exr, FlippedBytesInTheHeaderNeverCrash) {
     } catch (const InputError&) {
     }
   }
+}
+
+// Every compression OpenEXR writes, tiled files and an offset data window read (the fuzzer's seed
+// images, tests/fuzz/corpus/fuzz_exr): the header checks refuse none of them.
+TEST(Exr, SeedImagesOfEveryCompressionRead) {
+  const std::filesystem::path folder = BLURSIM_SOURCE_DIR "/tests/fuzz/corpus/fuzz_exr";
+  std::size_t read = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const Image img = read_exr(entry.path());
+    EXPECT_EQ(img.width(), 6u) << entry.path();
+    EXPECT_EQ(img.height(), 4u) << entry.path();
+    ++read;
+  }
+  EXPECT_EQ(read, 10u);
+}
+
+// Inputs the fuzzer found (tests/fuzz/regressions/fuzz_exr): header attributes whose sizes
+// disagree with their contents or the file made OpenEXR allocate gigabytes. Each is bad input now,
+// named in the message.
+TEST(Exr, FuzzerFindingsAreBadInputNamingTheFile) {
+  const std::filesystem::path folder = BLURSIM_SOURCE_DIR "/tests/fuzz/regressions/fuzz_exr";
+  std::size_t seen = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    try {
+      read_exr(entry.path());
+      ADD_FAILURE() << entry.path() << " was read";
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(entry.path().filename().string()));
+      EXPECT_THAT(e.what(), HasSubstr("corrupt or truncated"));
+    }
+    ++seen;
+  }
+  EXPECT_GE(seen, 3u);
 }
 
 }  // namespace
