@@ -90,9 +90,13 @@ class ExtremeRng {
       case 0:
         pos[2] = 0.5 * (pos[0] + pos[1]);
         break;  // collinear
-      case 1:
-        pos[2] = 0.5 * (pos[0] + pos[1]) + log_uniform(1e-9, 1e-3) * direction();
+      case 1: {
+        // Each draw a statement of its own: the operands of * are unsequenced, and GCC and clang
+        // would draw them in different orders (different cases). The direction is drawn first.
+        const glm::dvec2 off = direction();
+        pos[2] = 0.5 * (pos[0] + pos[1]) + log_uniform(1e-9, 1e-3) * off;
         break;
+      }
       case 2:
         pos[2] = pos[1];
         break;  // coincident
@@ -131,7 +135,10 @@ class ExtremeRng {
         break;
       }
       default:
-        for (auto& m : mu) m = log_uniform(1e-8, 1e7) * direction();
+        for (auto& m : mu) {
+          const glm::dvec2 dir = direction();  // first, as above
+          m = log_uniform(1e-8, 1e7) * dir;
+        }
         break;
     }
     std::array<double, 3> w0, w1;

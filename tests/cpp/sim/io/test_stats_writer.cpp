@@ -36,7 +36,7 @@ TEST(StatsJson, NestsByDottedNameWithProvenance) {
   EXPECT_DOUBLE_EQ(j["stats"]["cache"]["hit_rate"].get<double>(), 0.8);
   EXPECT_EQ(j["stats"]["aas"]["spacing_par"]["count"], 2);
   EXPECT_DOUBLE_EQ(j["stats"]["aas"]["spacing_par"]["mean"].get<double>(), 2.0);
-  EXPECT_EQ(j["stats"]["aas"]["spacing_perp"]["buckets"], nlohmann::json::array({1, 0}));
+  EXPECT_EQ(j["stats"]["aas"]["spacing_perp"]["buckets"], nlohmann::ordered_json::array({1, 0}));
   EXPECT_TRUE(j["stats"]["image"]["psnr"].is_null());  // JSON has no infinity
   EXPECT_EQ(j["provenance"]["config_hash"], "00112233aabbccdd");
   EXPECT_EQ(j["provenance"]["seed"], 7);

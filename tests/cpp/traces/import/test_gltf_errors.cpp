@@ -87,7 +87,8 @@ test::GltfBuilder textured_triangle(nlohmann::json texture) {
   test::GltfBuilder b = test::one_triangle();
   b.json()["meshes"][0]["primitives"][0]["material"] = 0;
   b.json()["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
-  b.json()["textures"] = {texture};
+  // json::array: clang reads a one-element brace list of a json as a copy, not as an array.
+  b.json()["textures"] = nlohmann::json::array({texture});
   return b;
 }
 
