@@ -32,9 +32,8 @@ for t in "${targets[@]}"; do
   case " ${all[*]} " in *" $t "*) ;; *) echo "fuzz.sh: unknown target '$t' (known: ${all[*]})" >&2; exit 2 ;; esac
 done
 
-if [ ! -f build/fuzz/CMakeCache.txt ]; then
-  cmake --preset fuzz >/dev/null
-fi
+# Configured every time (cheap): CTest then sees every regression folder, new ones too.
+cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz
 ctest --preset fuzz
 
@@ -42,8 +41,8 @@ status=0
 rows=()
 for t in "${targets[@]}"; do
   if [ "$t" = spec_yaml ]; then
-    # hypothesis: about as many examples as fit the time (a few hundred a second).
-    examples=$((seconds * 100))
+    # hypothesis: about as many examples as fit the time (some twenty a second per test).
+    examples=$((seconds * 10))
     log=build/fuzz/spec_yaml.log
     echo "fuzz: $t for about ${seconds} s ($examples examples)"
     if BLURSIM_FUZZ_EXAMPLES=$examples .venv/bin/python -m pytest -q -p no:cacheprovider \

@@ -82,6 +82,23 @@ constexpr long long kMaxExpansion = 1100;
                    "written)");
 }
 
+// The value sizes of OpenEXR 3.1's attribute types that the C++ reader reads at a fixed size,
+// whatever the header says; -1 for the others (read at the header's size, or parsed).
+int fixed_attribute_size(const std::string& type) {
+  static const std::pair<const char*, int> sizes[] = {
+      {"box2i", 16},      {"box2f", 16},   {"chromaticities", 32},
+      {"compression", 1}, {"double", 8},   {"envmap", 1},
+      {"float", 4},       {"int", 4},      {"keycode", 28},
+      {"lineOrder", 1},   {"m33f", 36},    {"m33d", 72},
+      {"m44f", 64},       {"m44d", 128},   {"rational", 8},
+      {"tiledesc", 9},    {"timecode", 8}, {"v2i", 8},
+      {"v2f", 8},         {"v2d", 16},     {"v3i", 12},
+      {"v3f", 12},        {"v3d", 24},     {"deepImageState", 1}};
+  for (const auto& [name, size] : sizes)
+    if (type == name) return size;
+  return -1;
+}
+
 // Checks the header with OpenEXR's C core before the C++ reader sees the file: the core checks
 // every attribute against its type and the file's size, while the C++ reader (OpenEXR 3.1)
 // allocates attribute values, previews and offset tables at the sizes the file claims, so a few
@@ -121,7 +138,9 @@ std::uintmax_t check_exr_header(const std::filesystem::path& file) {
     throw InputError(file.string() +
                      ": multi-part and deep OpenEXR images are not supported; save the image as "
                      "a single-part scanline or tiled image");
-  // The core reads attributes of unknown types lazily, the C++ reader at once: each must fit.
+  // The core reads attributes of unknown types lazily and tolerates sizes the C++ reader ignores:
+  // walk the header as the C++ reader will, and check that each attribute fits its type and the
+  // file.
   std::ifstream in(file, std::ios::binary);
   in.seekg(8);  // after the magic number and the version
   auto read_name = [&] {
@@ -140,7 +159,23 @@ std::uintmax_t check_exr_header(const std::filesystem::path& file) {
     if (!in || length < 0 || static_cast<std::uintmax_t>(length) > size - at)
       corrupt(file, "header attribute '" + name + "' claims " + std::to_string(length) +
                         " bytes at byte " + std::to_string(at) + " of " + std::to_string(size));
-    if (type == "chlist") {
+    if (const int fixed = fixed_attribute_size(type); fixed >= 0 && length != fixed)
+      corrupt(file, "header attribute '" + name + "' of type " + type + " has " +
+                        std::to_string(length) + " bytes at byte " + std::to_string(at) +
+                        " instead of " + std::to_string(fixed));
+    if (type == "preview") {
+      // Width and height, then 4 bytes a pixel: the C++ reader allocates what they say.
+      unsigned char wh[8] = {};
+      in.read(reinterpret_cast<char*>(wh), 8);
+      auto u32 = [&](int i) {
+        return std::uint64_t{wh[i]} | std::uint64_t{wh[i + 1]} << 8 |
+               std::uint64_t{wh[i + 2]} << 16 | std::uint64_t{wh[i + 3]} << 24;
+      };
+      if (!in || 8 + 4 * u32(0) * u32(4) != static_cast<std::uint64_t>(length))
+        corrupt(file, "the preview image at byte " + std::to_string(at) + " does not fill the " +
+                          std::to_string(length) + " bytes its header gives");
+      in.seekg(length - 8, std::ios::cur);
+    } else if (type == "chlist") {
       // The C++ reader reads channels up to the list's empty name, whatever the size says.
       std::string channel = read_name();
       for (; !channel.empty() && in; channel = read_name()) in.seekg(16, std::ios::cur);
