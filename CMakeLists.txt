@@ -15,6 +15,8 @@ endif()
 
 option(BLURSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BLURSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# libFuzzer harnesses (tests/fuzz); clang only, with the `fuzz` preset's sanitizer flags.
+option(BLURSIM_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
 
 # Every dependency comes from the system (Debian packages); nothing is downloaded.
 find_package(glm CONFIG REQUIRED)
@@ -44,4 +46,8 @@ endif()
 if(BLURSIM_BUILD_BENCHMARKS)
   find_package(benchmark CONFIG REQUIRED)
   add_subdirectory(tests/bench)
+endif()
+if(BLURSIM_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
