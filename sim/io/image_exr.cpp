@@ -10,6 +10,7 @@
 #include <exception>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -160,9 +161,10 @@ std::uintmax_t check_exr_header(const std::filesystem::path& file) {
       corrupt(file, "header attribute '" + name + "' claims " + std::to_string(length) +
                         " bytes at byte " + std::to_string(at) + " of " + std::to_string(size));
     if (const int fixed = fixed_attribute_size(type); fixed >= 0 && length != fixed)
-      corrupt(file, "header attribute '" + name + "' of type " + type + " has " +
-                        std::to_string(length) + " bytes at byte " + std::to_string(at) +
-                        " instead of " + std::to_string(fixed));
+      corrupt(file, (std::ostringstream{} << "header attribute '" << name << "' of type " << type
+                                          << " has " << length << " bytes at byte " << at
+                                          << " instead of " << fixed)
+                        .str());
     if (type == "preview") {
       // Width and height, then 4 bytes a pixel: the C++ reader allocates what they say.
       unsigned char wh[8] = {};
