@@ -11,7 +11,6 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
-#include <utility>
 #include <vector>
 
 namespace blursim::kernel {
@@ -32,14 +31,11 @@ struct FrameBufferAllocator {
   }
   void deallocate(T* p, std::size_t /*n*/) noexcept { std::free(p); }
 
-  // Default-initialise: resize leaves trivial values unset instead of zeroing them.
+  // Default-initialise: resize leaves trivial values unset instead of zeroing them. Construction
+  // from arguments falls back to std::allocator_traits' placement new.
   template <typename U>
   void construct(U* p) noexcept {
     ::new (static_cast<void*>(p)) U;
-  }
-  template <typename U, typename... Args>
-  void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
 
   template <typename U>

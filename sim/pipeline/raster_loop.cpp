@@ -499,8 +499,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
     for (int px = tile.x0; px < tile.x1; ++px) {
       const std::size_t pixel = static_cast<std::size_t>(py) * width + static_cast<std::size_t>(px);
       const std::size_t first = pixel * spp;
-      const auto i = static_cast<std::size_t>(px - tile.x0);
-      std::uint64_t active = bit_range(words, i * spp, spp);
+      std::uint64_t active = bit_range(words, static_cast<std::size_t>(px - tile.x0) * spp, spp);
       const float fx = static_cast<float>(px), fy = static_cast<float>(py);
       for (; active; active &= active - 1) {
         const std::size_t si = first + static_cast<std::size_t>(std::countr_zero(active));
