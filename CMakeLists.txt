@@ -27,6 +27,13 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(zstd CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
+# stb_image (libstb-dev), which tinygltf decodes textures with: the importer reads an image's
+# header with it first, to refuse a size it would not allocate (traces/import/gltf_load.cpp).
+find_library(STB_LIBRARY stb REQUIRED)
+find_path(STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
+add_library(stb::stb UNKNOWN IMPORTED)
+set_target_properties(stb::stb PROPERTIES IMPORTED_LOCATION "${STB_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${STB_INCLUDE_DIR}")
 # Host threads for the order-independent parts of a run (sim/kernel/threads.hpp): std::thread.
 find_package(Threads REQUIRED)
 

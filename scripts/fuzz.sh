@@ -4,9 +4,11 @@
 # process at a time, and prints per target: executions, coverage (libFuzzer's cov: and ft:), the
 # corpus size and the findings (crash-, leak-, timeout- and oom- files). Exits non-zero on any
 # finding. The Python sweep/study spec property test (hypothesis) runs last, with more examples.
-#   scripts/fuzz.sh [--smoke | --seconds N] [--target NAME ...]
-#     --smoke       about 30 s per target (CI)
-#     --seconds N   N seconds per target (default 600: the campaign)
+#   scripts/fuzz.sh [--smoke | --seconds N | --runs N] [--target NAME ...]
+#     --smoke       about 30 s per target, from a fixed random seed (CI): a finding CI reports is
+#                   found again by the same command here (given the time to reach it)
+#     --seconds N   N seconds per target (default 600: the campaign), from a random seed
+#     --runs N      N executions per target (the campaign's 10^6), however long they take
 #     --target NAME only this target (repeatable): fuzz_trace, fuzz_config, fuzz_scene,
 #                   fuzz_gltf, fuzz_exr, spec_yaml
 # The working corpora grow in build/fuzz/corpus/<target> (seeded from tests/fuzz/corpus) and
@@ -17,13 +19,16 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 
 seconds=600
+runs=0
+seed=0  # libFuzzer's 0: a seed of its own
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
-    --smoke) seconds=30; shift ;;
+    --smoke) seconds=30; seed=1; shift ;;
     --seconds) seconds=$2; shift 2 ;;
+    --runs) runs=$2; seconds=0; shift 2 ;;
     --target) targets+=("$2"); shift 2 ;;
-    *) echo "fuzz.sh: unknown option '$1' (known: --smoke, --seconds N, --target NAME)" >&2; exit 2 ;;
+    *) echo "fuzz.sh: unknown option '$1' (known: --smoke, --seconds N, --runs N, --target NAME)" >&2; exit 2 ;;
   esac
 done
 all=(fuzz_trace fuzz_config fuzz_scene fuzz_gltf fuzz_exr spec_yaml)
@@ -42,9 +47,10 @@ rows=()
 for t in "${targets[@]}"; do
   if [ "$t" = spec_yaml ]; then
     # hypothesis: about as many examples as fit the time (some twenty a second per test).
-    examples=$((seconds * 10))
+    # With --runs, a hundredth of N examples: each one validates whole sweep and study files.
+    examples=$((runs > 0 ? runs / 100 : seconds * 10))
     log=build/fuzz/spec_yaml.log
-    echo "fuzz: $t for about ${seconds} s ($examples examples)"
+    echo "fuzz: $t: $examples examples"
     if BLURSIM_FUZZ_EXAMPLES=$examples .venv/bin/python -m pytest -q -p no:cacheprovider \
       tests/python/test_spec_fuzz.py >"$log" 2>&1; then
       rows+=("$(printf '%-12s %12s %8s %8s %10s %9s' "$t" "$((examples * 2))" "-" "-" "-" 0)")
@@ -62,12 +68,18 @@ for t in "${targets[@]}"; do
   regressions=()
   [ -d tests/fuzz/regressions/"$t" ] && regressions=(tests/fuzz/regressions/"$t")
   log=build/fuzz/$t.log
-  echo "fuzz: $t for ${seconds} s"
+  if [ "$runs" -gt 0 ]; then
+    echo "fuzz: $t for $runs executions"
+    limit=(-runs="$runs")
+  else
+    echo "fuzz: $t for ${seconds} s"
+    limit=(-max_total_time="$seconds")
+  fi
   set +e
   # The time limit per input (1 s) and the memory limits (1 GiB per allocation and in all) are
   # findings, not skips. The first corpus folder receives the new inputs; the others are read only.
   build/fuzz/bin/"$t" "$corpus" "${regressions[@]}" -dict=tests/fuzz/dict/"$t".dict \
-    -max_total_time="$seconds" -timeout=1 -rss_limit_mb=1024 -malloc_limit_mb=1024 \
+    "${limit[@]}" -seed="$seed" -timeout=1 -rss_limit_mb=1024 -malloc_limit_mb=1024 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings"/ >"$log" 2>&1
   rc=$?
   set -e

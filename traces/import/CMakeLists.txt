@@ -14,4 +14,4 @@ blursim_library(blursim_import
     posed_mesh.cpp
     procedural.cpp
     topology.cpp
-  DEPS blursim_traces TinyGLTF::TinyGLTF glm::glm)
+  DEPS blursim_traces TinyGLTF::TinyGLTF stb::stb glm::glm)

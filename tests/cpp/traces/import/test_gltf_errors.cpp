@@ -1,6 +1,8 @@
 // What the importer refuses, and how it says so: the file and the element are named, and a
 // damaged file is an ImportError, never a crash or a wild read (run these under ASan too).
+#include <cstdint>
 #include <fstream>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -146,6 +148,38 @@ TEST(GltfErrors, UndecodableOrMissingImagesAreNamedWhenUsed) {
   test::GltfBuilder unused = test::one_triangle();
   unused.json()["images"] = {{{"uri", "noise.png"}}};
   EXPECT_NO_THROW((void)import_gltf(unused.write(dir.path(), "unused"), {}));
+}
+
+// A PNG of a signature and an IHDR chunk claiming width x height pixels (16-bit RGBA), and an
+// empty IDAT: what stb_image would allocate its output for before reading a pixel.
+std::vector<std::uint8_t> png_header_claiming(const std::uint32_t width,
+                                              const std::uint32_t height) {
+  std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A,
+                                   0,    0,   0,   13,  'I',  'H',  'D',  'R'};
+  for (const std::uint32_t side : {width, height})
+    for (const int shift : {24, 16, 8, 0}) png.push_back(static_cast<std::uint8_t>(side >> shift));
+  png.insert(png.end(), {16, 6, 0, 0, 0, /*CRC*/ 0, 0, 0, 0});
+  png.insert(png.end(), {0, 0, 0, 0, 'I', 'D', 'A', 'T', 0, 0, 0, 0});
+  png.insert(png.end(), {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82});
+  return png;
+}
+
+TEST(GltfErrors, ImagesClaimingHugeSizesAreRefusedBeforeDecoding) {
+  test::TempDir dir;
+  // 16000 x 16000 x 8 bytes: 2 GB, over the importer's 256 MiB
+  test::write_bytes(dir.path() / "huge.png", png_header_claiming(16000, 16000));
+  test::GltfBuilder huge = textured_triangle({{"source", 0}});
+  huge.json()["images"] = {{{"uri", "huge.png"}}};
+  EXPECT_THAT(import_error(huge.write(dir.path(), "huge")),
+              AllOf(HasSubstr("huge.gltf"), HasSubstr("image 0 'huge.png'"),
+                    HasSubstr("16000 x 16000"), HasSubstr("256 MiB")));
+  // 2000 x 2000 x 8 bytes: 30 MiB, within the limit but not from 57 bytes
+  test::write_bytes(dir.path() / "inflated.png", png_header_claiming(2000, 2000));
+  test::GltfBuilder inflated = textured_triangle({{"source", 0}});
+  inflated.json()["images"] = {{{"uri", "inflated.png"}}};
+  EXPECT_THAT(import_error(inflated.write(dir.path(), "inflated")),
+              AllOf(HasSubstr("image 0 'inflated.png'"), HasSubstr("2000 x 2000"),
+                    HasSubstr("corrupt or truncated")));
 }
 
 TEST(GltfErrors, ImageBufferViewOutsideTheBufferIsCaughtBeforeReading) {
