@@ -30,6 +30,7 @@ RESULTS_PARQUET = "results.parquet"
 # table, left out when comparing two tables for equality.
 VOLATILE_COLUMNS = (
     "provenance.host",
+    "provenance.isa",
     "provenance.started_utc",
     "provenance.wall_seconds",
     "provenance.peak_rss_bytes",

@@ -89,6 +89,7 @@ class Provenance:
     config_hash: str | None = None
     seed: int | None = None
     host: str | None = None
+    isa: str | None = None
     wall_seconds: float | None = None
     peak_rss_bytes: int | None = None
     started_utc: str | None = None

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "models/common/isa.hpp"
+
 namespace blursim::raster {
 namespace {
 
@@ -55,8 +57,7 @@ void CoverageTester::test_batch(SampleBatch& batch) const {
   // The last group's unused lanes compute on zeros, whatever the previous batch left there.
   for (std::size_t i = batch.size; i % 8 != 0; ++i)
     batch.x[i] = batch.y[i] = batch.u[i] = batch.v[i] = batch.t[i] = 0.0f;
-  static const bool avx = __builtin_cpu_supports("avx");
-  if (avx)
+  if (active_isa() >= Isa::avx)
     test_batch_avx(batch);
   else
     test_batch_sse2(batch);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "models/common/errors.hpp"
+#include "models/common/isa.hpp"
 #include "models/raster/sample_hash.hpp"
 
 namespace blursim::raster {
@@ -144,11 +145,27 @@ void fill_samples(const PatternSettings& s, SampleDims dims, std::span<Sample5D>
 }
 
 // Dimension d's scrambled values of samples 0 .. n−1, in one pass per dimension so that the
-// integer hash runs on several samples at once (AVX2 where the CPU has it: the same integers).
-[[gnu::target_clones("avx2", "default")]] void scrambled_values(const std::uint32_t* points,
-                                                                std::uint32_t seed, std::uint32_t n,
-                                                                float* out) {
+// integer hash runs on several samples at once (AVX2 where the CPU has it and active_isa allows
+// it: the same integers, so the same floats).
+inline void scrambled_values_of(const std::uint32_t* points, std::uint32_t seed, std::uint32_t n,
+                                float* out) {
   for (std::uint32_t i = 0; i < n; ++i) out[i] = sample_unit_float(owen_scramble(points[i], seed));
+}
+__attribute__((target("avx2"))) void scrambled_values_avx2(const std::uint32_t* points,
+                                                           std::uint32_t seed, std::uint32_t n,
+                                                           float* out) {
+  scrambled_values_of(points, seed, n, out);
+}
+void scrambled_values_sse2(const std::uint32_t* points, std::uint32_t seed, std::uint32_t n,
+                           float* out) {
+  scrambled_values_of(points, seed, n, out);
+}
+void scrambled_values(const std::uint32_t* points, std::uint32_t seed, std::uint32_t n,
+                      float* out) {
+  if (active_isa() >= Isa::avx2)
+    scrambled_values_avx2(points, seed, n, out);
+  else
+    scrambled_values_sse2(points, seed, n, out);
 }
 
 }  // namespace

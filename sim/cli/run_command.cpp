@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 
+#include "models/common/isa.hpp"
 #include "sim/cli/command_registry.hpp"
 #include "sim/config/ineffective_keys.hpp"
 #include "sim/config/run_config.hpp"
@@ -38,6 +39,7 @@ struct RunArgs {
   std::string out;
   std::string max_memory;
   int threads = -1;  // -1: not given, the config's host.threads
+  std::string isa;   // empty: the widest this CPU has
   bool quiet = false;
   bool strict = false;  // a key that has no effect is an error (exit 2), not a warning
 };
@@ -100,6 +102,7 @@ void run(const RunArgs& args) {
   // Keys that do nothing where they are set: warned about (or refused with --strict) first.
   config::report_warnings(config::ineffective_keys(c, given), args.strict, std::cerr);
   kernel::set_threads(args.threads >= 0 ? args.threads : static_cast<int>(c.host.threads));
+  if (!args.isa.empty()) limit_isa(*parse_isa(args.isa));
   const std::filesystem::path out =
       args.out.empty() ? std::filesystem::path("out") / std::filesystem::path(args.config).stem()
                        : std::filesystem::path(args.out);
@@ -207,6 +210,11 @@ void install(CLI::App& app) {
                   "config's host.threads, itself one per core by default); every result is the "
                   "same for any count")
       ->check(CLI::Range(0, 1024));
+  cmd->add_option("--isa", args->isa,
+                  "The widest vectorised paths to run: sse2, avx or avx2 (default: the widest "
+                  "this CPU has; a wider one than it has runs the CPU's); every result is the "
+                  "same for each")
+      ->check(CLI::IsMember({"sse2", "avx", "avx2"}));
   cmd->add_flag("--quiet,-q", args->quiet, "No progress or summary on stderr");
   cmd->add_flag("--strict", args->strict,
                 "A config or scene key that has no effect where it is set is an error (exit 2) "

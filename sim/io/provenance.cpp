@@ -5,6 +5,7 @@
 
 #include <ctime>
 
+#include "models/common/isa.hpp"
 #include "sim/kernel/build_info.hpp"
 
 namespace blursim::io {
@@ -23,6 +24,7 @@ Provenance current_provenance(std::string config_hash, std::uint64_t seed) {
   p.seed = seed;
   char host[256] = {};
   if (gethostname(host, sizeof host - 1) == 0) p.host = host;
+  p.isa = std::string(isa_name(active_isa()));
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
   gmtime_r(&now, &utc);

@@ -29,6 +29,7 @@ nlohmann::ordered_json provenance_json(const Provenance& p) {
           {"config_hash", p.config_hash},
           {"seed", p.seed},
           {"host", p.host},
+          {"isa", p.isa},
           {"started_utc", p.started_utc},
           {"wall_seconds", number(p.wall_seconds)},
           {"peak_rss_bytes", p.peak_rss_bytes}};
@@ -97,6 +98,7 @@ std::vector<std::pair<std::string, std::string>> stats_columns(const stats::Regi
       {"provenance.config_hash", p.config_hash},
       {"provenance.seed", std::to_string(p.seed)},
       {"provenance.host", p.host},
+      {"provenance.isa", p.isa},
       {"provenance.started_utc", p.started_utc},
       {"provenance.wall_seconds", csv_number(p.wall_seconds)},
       {"provenance.peak_rss_bytes", std::to_string(p.peak_rss_bytes)}};

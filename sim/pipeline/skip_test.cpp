@@ -4,6 +4,8 @@
 
 #include <cstring>
 
+#include "models/common/isa.hpp"
+
 namespace blursim::pipeline {
 namespace {
 
@@ -121,9 +123,8 @@ std::uint32_t skip_test_scalar(const SampleBins* bins, std::size_t n, std::uint3
 
 std::uint32_t skip_test(const SampleBins* bins, std::size_t n, std::uint32_t spp, SkipMasks tile,
                         const SkipMasks* pixels, std::uint64_t* words) {
-  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
-  return avx2 ? skip_test_avx2(bins, n, spp, tile, pixels, words)
-              : skip_test_scalar(bins, n, spp, tile, pixels, words);
+  return active_isa() >= Isa::avx2 ? skip_test_avx2(bins, n, spp, tile, pixels, words)
+                                   : skip_test_scalar(bins, n, spp, tile, pixels, words);
 }
 
 }  // namespace blursim::pipeline

@@ -18,6 +18,7 @@ PROVENANCE = {
     "config_hash": "ab12cd34",
     "seed": 42,
     "host": "node-1",
+    "isa": "avx2",
     "wall_seconds": 1.5,
     "peak_rss_bytes": 123456789,
     "started_utc": "2024-01-02T03:04:05Z",
@@ -158,6 +159,7 @@ def test_provenance(stats: Stats) -> None:
     assert p.config_hash == "ab12cd34"
     assert p.seed == 42
     assert p.host == "node-1"
+    assert p.isa == "avx2"
     assert p.wall_seconds == 1.5
     assert p.peak_rss_bytes == 123456789
     assert p.started_utc == "2024-01-02T03:04:05Z"

@@ -9,6 +9,7 @@ blursim_library(blursim_import
     gltf_materials.cpp
     gltf_pose.cpp
     gltf_primitive.cpp
+    image_check.cpp
     instance_motion.cpp
     keyframes.cpp
     posed_mesh.cpp

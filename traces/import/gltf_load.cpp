@@ -1,55 +1,15 @@
 #include "traces/import/gltf_load.hpp"
 
-#include <array>
-#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <memory>
 #include <utility>
 
-#include <stb/stb_image.h>
-
+#include "traces/import/image_check.hpp"
 #include "traces/import/import_error.hpp"
 
 namespace blursim::traces::gltf {
 namespace {
-
-// The 12-byte file identifier of KTX 2.0 («KTX 20»\r\n\x1A\n).
-constexpr std::array<unsigned char, 12> ktx2_identifier = {0xAB, 0x4B, 0x54, 0x58, 0x20, 0x32,
-                                                           0x30, 0xBB, 0x0D, 0x0A, 0x1A, 0x0A};
-
-// The largest image the importer decodes: 256 MiB of pixels (8192 x 8192 RGBA at 8 bits).
-constexpr std::uint64_t kMaxDecodedImageBytes = std::uint64_t{256} << 20;
-// Decoded pixels at most this many times the image's bytes: above deflate's best ratio (1032:1),
-// which bounds PNG, and above baseline and progressive JPEG's (one Huffman bit at least per 8x8
-// block and component: at most 1024:1 with 4:2:0 chroma), so no real image is refused by it.
-constexpr std::uint64_t kMaxImageExpansion = 1100;
-
-// Why an image's header rules it out before decoding, or empty. stb_image allocates its output
-// (and its inflate buffer) at the size the header claims before it reads a pixel, so a few bytes
-// claiming 20000 x 20000 pixels would have it allocate gigabytes, and a truncated JPEG would be
-// decoded in full from zeros.
-std::string oversized_image(const unsigned char* bytes, const int size) {
-  int width = 0;
-  int height = 0;
-  int channels = 0;
-  if (stbi_info_from_memory(bytes, size, &width, &height, &channels) != 1) return {};
-  const std::uint64_t channel_bytes = stbi_is_16_bit_from_memory(bytes, size) == 1 ? 2 : 1;
-  const std::uint64_t decoded = static_cast<std::uint64_t>(width) *
-                                static_cast<std::uint64_t>(height) *
-                                static_cast<std::uint64_t>(channels) * channel_bytes;
-  const std::string claim = "its header claims " + std::to_string(width) + " x " +
-                            std::to_string(height) + " pixels of " + std::to_string(channels) +
-                            " channels (" + std::to_string(decoded >> 20) + " MiB decoded)";
-  if (decoded > kMaxDecodedImageBytes) {
-    return claim + ", more than the importer decodes (256 MiB); scale the texture down";
-  }
-  if (decoded > kMaxImageExpansion * static_cast<std::uint64_t>(size)) {
-    return claim + " from " + std::to_string(size) +
-           " bytes, more than any PNG or JPEG expands to; the image is corrupt or truncated";
-  }
-  return {};
-}
 
 struct ImageLoadContext {
   tinygltf::Model* model = nullptr;  // the model tinygltf is filling in (buffers come first)
@@ -84,14 +44,7 @@ bool load_image(tinygltf::Image* image, const int index, std::string* /*err*/, s
     problems[index] = "it has no data";
     return true;
   }
-  if (static_cast<std::size_t>(size) >= ktx2_identifier.size() &&
-      std::memcmp(bytes, ktx2_identifier.data(), ktx2_identifier.size()) == 0) {
-    problems[index] =
-        "it is a KTX2 image (KHR_texture_basisu), which this importer cannot decode; re-export "
-        "the model with PNG or JPEG textures";
-    return true;
-  }
-  if (std::string why = oversized_image(bytes, size); !why.empty()) {
+  if (std::string why = image_problem({bytes, static_cast<std::size_t>(size)}); !why.empty()) {
     problems[index] = std::move(why);
     return true;
   }

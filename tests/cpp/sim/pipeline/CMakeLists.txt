@@ -8,5 +8,5 @@ blursim_test(test_pipeline
     test_run_cache.cpp
     test_run_effects.cpp
     test_skip_test.cpp
-    test_threads.cpp
+    test_host_independence.cpp
   DEPS blursim_core nlohmann_json::nlohmann_json)

@@ -7,6 +7,7 @@
 
 #include "models/raster/sample_pattern.hpp"
 #include "pipeline_support.hpp"
+#include "sim/io/provenance.hpp"
 #include "tests/cpp/support/command.hpp"
 
 namespace blursim::test {
@@ -175,7 +176,7 @@ TEST(RunDeterminism, TwoRunsAreByteIdentical) {
     EXPECT_TRUE(read_text(a / "cache_trace.csv") == read_text(b / "cache_trace.csv")) << scene;
     auto ja = read_json(a / "stats.json"), jb = read_json(b / "stats.json");
     // Provenance: only the fields documented as volatile may differ.
-    for (const char* k : {"host", "started_utc", "wall_seconds", "peak_rss_bytes"}) {
+    for (const char* k : io::kVolatileProvenanceFields) {
       ja["provenance"].erase(k);
       jb["provenance"].erase(k);
     }

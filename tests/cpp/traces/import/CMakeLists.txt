@@ -3,6 +3,7 @@ blursim_test(test_import
     test_build_trace.cpp
     test_gltf_animation.cpp
     test_gltf_errors.cpp
+    test_image_check.cpp
     test_gltf_models.cpp
     test_gltf_skin_morph.cpp
     test_keyframes.cpp

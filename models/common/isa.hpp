@@ -1,0 +1,62 @@
+// The instruction sets of blursim's hand-vectorised paths (the batch coverage test, the skip
+// test, the sample pattern's hash), narrowest first. A run uses the widest its CPU has, or a
+// narrower one when asked (`blursim run --isa`), so that a test can check what every path is
+// built to give: the same integers and the same float operations, hence bit-identical results.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace blursim {
+
+enum class Isa : std::uint8_t { sse2, avx, avx2 };
+
+inline constexpr Isa kAllIsas[] = {Isa::sse2, Isa::avx, Isa::avx2};
+
+constexpr std::string_view isa_name(const Isa isa) {
+  switch (isa) {
+    case Isa::sse2:
+      return "sse2";
+    case Isa::avx:
+      return "avx";
+    case Isa::avx2:
+      return "avx2";
+  }
+  return "?";
+}
+
+constexpr std::optional<Isa> parse_isa(const std::string_view name) {
+  for (const Isa isa : kAllIsas)
+    if (isa_name(isa) == name) return isa;
+  return std::nullopt;
+}
+
+// The widest this CPU runs (x86-64 always has SSE2; the AVX2 paths also use popcnt).
+inline Isa detected_isa() {
+  static const Isa detected = [] {
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt")) return Isa::avx2;
+    if (__builtin_cpu_supports("avx")) return Isa::avx;
+    return Isa::sse2;
+  }();
+  return detected;
+}
+
+namespace detail {
+inline std::atomic<Isa> isa_limit{Isa::avx2};
+}  // namespace detail
+
+// The paths at most `isa` from now on (a limit above the CPU's is the CPU's).
+inline void limit_isa(const Isa isa) {
+  detail::isa_limit.store(isa, std::memory_order_relaxed);
+}
+
+// What the vectorised paths run: the CPU's widest within the limit.
+inline Isa active_isa() {
+  const Isa limit = detail::isa_limit.load(std::memory_order_relaxed);
+  const Isa cpu = detected_isa();
+  return limit < cpu ? limit : cpu;
+}
+
+}  // namespace blursim
