@@ -10,8 +10,8 @@
 # straddle), while the units rasterize in parallel, so cycles.total falls until a shared unit
 # (setup for AAS, the ROP or input assembler for DS) or the imbalance between the units limits it
 # (large tiles balance the load worse). DS with a 1,024-quad and AAS with a 64-quad cache per
-# unit, timing.mode: cycle, on the three benchmark scenes at 640x360 and 16 spp: 4 x 2 x 2 x 3 =
-# 48 points of 10-25 s. DS on courtyard with eight units on 16-px tiles shades 53% more quads than
+# unit, timing.mode: cycle, on the three benchmark scenes at 640x360 and 16 spp: (1 + 3 x 2) x 2
+# x 3 = 42 points of 10-25 s. DS on courtyard with eight units on 16-px tiles shades 53% more quads than
 # with one (285,975 against 187,420) in 2.4 times fewer cycles (0.86M against 2.03M); on 64-px
 # tiles 7% more quads in 1.4 times fewer cycles.
 #
@@ -30,8 +30,7 @@ scenes:
   - ../../traces/scenes/courtyard.yaml
   - ../../traces/scenes/subd.yaml
   - ../../traces/scenes/arena.yaml
-axes:
-  cache.raster_units: [1, 2, 4, 8]
-  cache.unit_tile_px: [16, 64]
 zip:
+  # one unit owns every tile, so it has no tile size (null: the base's, which means nothing there)
+  - {cache.raster_units: [1, 2, 2, 4, 4, 8, 8], cache.unit_tile_px: [null, 16, 64, 16, 64, 16, 64]}
   - {shading.mode: [ds, aas], cache.capacity_quads: [1024, 64]}
