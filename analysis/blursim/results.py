@@ -37,6 +37,7 @@ VOLATILE_COLUMNS = (
     "sim.wall_seconds",
     "sim.peak_rss_bytes",
     "sim.samples_per_second",
+    "sim.cycles_per_second",
     "sim.threads",
 )
 

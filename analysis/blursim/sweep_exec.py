@@ -385,6 +385,48 @@ def _tasks(
     return tasks
 
 
+# The keys a cache variant may change (sim/config/cache_variant.hpp).
+CACHE_VARIANT_KEYS = ("capacity_quads", "ways", "policy")
+
+
+def _variant_group(resolved: dict[str, Any]) -> str | None:
+    """What points must share to run as cache variants of one another: their resolved config
+    without the cache keys; None for a point that cannot be one (supersample, cycle mode)."""
+    if _lookup(resolved, "shading.mode") == "supersample":
+        return None
+    if _lookup(resolved, "timing.mode") == "cycle":
+        return None
+    rest = {k: v for k, v in resolved.items() if k != "cache"}
+    cache = resolved.get("cache")
+    if isinstance(cache, dict):
+        rest["cache"] = {k: v for k, v in cache.items() if k not in CACHE_VARIANT_KEYS}
+    return json.dumps(rest, sort_keys=True, default=str)
+
+
+def group_cache_variants(
+    tasks: list[PointTask], planned: Sequence[PlannedPoint], jobs: int
+) -> list[PointTask]:
+    """The tasks with the points that differ only in their caches gathered into one task each
+    (PointTask.variants), in point order; a group is split in halves while there are fewer
+    tasks than ``jobs``, so that grouping never leaves a core idle that the points would use."""
+    groups: dict[str | None, list[PointTask]] = {}
+    singles: list[list[PointTask]] = []
+    for t in tasks:
+        resolved = planned[t.index].resolved
+        key = _variant_group(resolved) if resolved is not None else None
+        if key is None:
+            singles.append([t])
+        else:
+            groups.setdefault(key, []).append(t)
+    lists = singles + list(groups.values())
+    while len(lists) < jobs and any(len(g) > 1 for g in lists):
+        largest = max(range(len(lists)), key=lambda i: len(lists[i]))
+        g = lists.pop(largest)
+        lists += [g[: len(g) // 2], g[len(g) // 2 :]]
+    lists.sort(key=lambda g: g[0].index)
+    return [dataclasses.replace(g[0], variants=tuple(g[1:])) for g in lists]
+
+
 def _announce(result: SweepResult, to_run: int, where: str, removed: int, stream: TextIO) -> None:
     """The sweep's first lines: what is done, what was rejected, what will run where."""
     name = result.spec.name
@@ -440,6 +482,9 @@ def run_sweep(
         removed += remove_untrusted(result, stream if progress else None)
         write_atomically(out_dir / SWEEP_COPY, lambda tmp: shutil.copyfile(spec.path, tmp))
         tasks = _tasks(result, exe, timeout, strict)
+        to_run = len(tasks)
+        if spec.group_cache_variants:
+            tasks = group_cache_variants(tasks, planned, pool.parallelism())
         threads = pool.threads_per_point(len(tasks))
         tasks = [dataclasses.replace(t, threads=threads) for t in tasks]
         bar = Progress(
@@ -451,7 +496,7 @@ def run_sweep(
             enabled=progress,
         )
         if progress:
-            _announce(result, len(tasks), pool.describe(), removed, stream)
+            _announce(result, to_run, pool.describe(), removed, stream)
         labels = {p.point.index: p.point.label() for p in planned}
         try:
             if tasks:

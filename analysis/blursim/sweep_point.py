@@ -7,14 +7,16 @@ finished run: a killed sweep leaves at most a ``.tmp-*`` folder, which the next 
 The token keeps two attempts at one point (an orphan of a killed sweep, a resumed sweep) from
 writing into the same folder; whichever renames first wins and the other discards its copy.
 
-Everything a worker needs is in the PointTask, and run_point never raises for a failing run
+Everything a worker needs is in the PointTask, and run_task never raises for a failing run
 (it returns the exit code and stderr tail), so the pool that calls it needs no error handling
-of its own.
+of its own. A task with variants (points that differ only in their caches) runs them all from
+one rasterization (run_group).
 """
 
 from __future__ import annotations
 
 import ctypes
+import dataclasses
 import errno
 import json
 import os
@@ -59,6 +61,9 @@ class PointTask:
     timeout: float | None = None  # seconds; a point still running then is killed and failed
     threads: int = 1  # blursim run --threads: the pool's share of the cores per point
     strict: bool = False  # blursim run --strict: a key that has no effect fails the point
+    # Points shaded alongside this one from its rasterization (blursim run --variants): they
+    # differ from it only in their caches (sweep_exec.group_cache_variants).
+    variants: tuple[PointTask, ...] = ()
 
     @property
     def final_dir(self) -> Path:
@@ -290,6 +295,85 @@ def _worker() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
 
 
+def run_task(task: PointTask) -> list[Outcome]:
+    """The outcomes of a task: its point's, then its variants' (run_group)."""
+    return run_group(task) if task.variants else [run_point(task)]
+
+
+def _command(task: PointTask, out: Path) -> list[str]:
+    command = [task.binary, "run", task.config]
+    for assignment in task.sets:
+        command += ["--set", assignment]
+    command += ["--out", str(out), "--quiet", "--threads", str(task.threads)]
+    if task.strict:
+        command.append("--strict")
+    return command
+
+
+def run_group(task: PointTask) -> list[Outcome]:
+    """Run a point and its variants as one ``blursim run --variants``: each point's folder is
+    made and published as run_point makes one, so the group is atomic point by point. Points
+    finished before are skipped; a failing run fails every point it was making. The group may
+    run for the sum of its points' timeouts. Never raises for a failing run."""
+    start = time.monotonic()
+    worker = _worker()
+    members = (task, *task.variants)
+    outcomes = [Outcome(m.index, m.hash, DONE) for m in members if is_complete(m.final_dir)]
+    todo = [dataclasses.replace(m, variants=()) for m in members if not is_complete(m.final_dir)]
+    if len(todo) <= 1:
+        return outcomes + [run_point(m) for m in todo]
+    points_dir = Path(task.points_dir)
+    token = secrets.token_hex(4)
+    tmps = [points_dir / f"{TMP_PREFIX}{m.hash}-{token}" for m in todo]
+    group_dir = points_dir / f"{TMP_PREFIX}group-{token}"
+    command = _command(todo[0], tmps[0]) + ["--variants", str(group_dir / "variants.json")]
+    shown = format_command(command)
+    timeout = None if task.timeout is None else task.timeout * len(todo)
+
+    def failed_all(code: int | None, message: str) -> list[Outcome]:
+        seconds = time.monotonic() - start
+        return outcomes + [
+            Outcome(m.index, m.hash, FAILED, code, message, seconds, shown, worker) for m in todo
+        ]
+
+    try:
+        group_dir.mkdir(parents=True, exist_ok=True)
+        variants = [
+            {"out": str(tmp), "set": list(m.sets)}
+            for m, tmp in zip(todo[1:], tmps[1:], strict=True)
+        ]
+        (group_dir / "variants.json").write_text(json.dumps(variants), encoding="utf-8")
+        code, err = _run(command, task.cwd, timeout)
+        if code is not None and code < 0:
+            err += "\n" + _killed_message(-code)
+        if code != 0:
+            return failed_all(code, stderr_tail(err))
+        seconds = time.monotonic() - start
+        for m, tmp in zip(todo, tmps, strict=True):
+            problem = _check_outputs(tmp, m.hash)
+            if problem is not None:
+                failed = Outcome(m.index, m.hash, FAILED, 1, problem, seconds, shown, worker)
+                outcomes.append(failed)
+                continue
+            (tmp / POINT_JSON).write_text(json.dumps(m.meta, indent=2) + "\n", encoding="utf-8")
+            _publish(tmp, m.final_dir)
+            outcomes.append(Outcome(m.index, m.hash, OK, 0, "", seconds, shown, worker))
+        return outcomes
+    except OSError as exc:
+        done = {o.index for o in outcomes}
+        message = os_error_message(exc, points_dir)
+        seconds = time.monotonic() - start
+        return outcomes + [
+            Outcome(m.index, m.hash, FAILED, None, message, seconds, shown, worker)
+            for m in todo
+            if m.index not in done
+        ]
+    finally:
+        for tmp in (*tmps, group_dir):
+            if tmp.exists():
+                shutil.rmtree(tmp, ignore_errors=True)
+
+
 def run_point(task: PointTask) -> Outcome:
     """Run one point unless it is finished already; never raises for a failing run."""
     start = time.monotonic()
@@ -298,12 +382,7 @@ def run_point(task: PointTask) -> Outcome:
     if is_complete(final):
         return Outcome(task.index, task.hash, DONE)
     tmp = Path(task.points_dir) / f"{TMP_PREFIX}{task.hash}-{secrets.token_hex(4)}"
-    command = [task.binary, "run", task.config]
-    for assignment in task.sets:
-        command += ["--set", assignment]
-    command += ["--out", str(tmp), "--quiet", "--threads", str(task.threads)]
-    if task.strict:
-        command.append("--strict")
+    command = _command(task, tmp)
     shown = format_command(command)
     try:
         Path(task.points_dir).mkdir(parents=True, exist_ok=True)

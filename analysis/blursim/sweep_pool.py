@@ -1,11 +1,12 @@
 """Where a sweep's points run: a local pool, or a Dask distributed cluster.
 
-Both run ``sweep_point.run_point`` on PointTasks and yield outcomes as points finish, in
-whatever order they finish. The local pool is threads, each waiting on its own ``blursim run``
-process, so N jobs means N simulator processes at once (Python does no work worth a process of
-its own). On Dask each task runs in a worker's thread; ``threads_per_worker=1`` for a
-LocalCluster so a worker runs one simulator at a time. Remote workers must see the same paths
-(the binary, configs, scenes and the output folder) through a shared filesystem.
+Both run ``sweep_point.run_task`` on PointTasks and yield outcomes as points finish, in
+whatever order they finish (a task with variants yields one outcome per point of it). The
+local pool is threads, each waiting on its own ``blursim run`` process, so N jobs means N
+simulator processes at once (Python does no work worth a process of its own). On Dask each task
+runs in a worker's thread; ``threads_per_worker=1`` for a LocalCluster so a worker runs one
+simulator at a time. Remote workers must see the same paths (the binary, configs, scenes and
+the output folder) through a shared filesystem.
 """
 
 from __future__ import annotations
@@ -17,18 +18,18 @@ from collections.abc import Iterator, Sequence
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from typing import Any
 
-from blursim.sweep_point import FAILED, Outcome, PointTask, run_point, terminate_running
+from blursim.sweep_point import FAILED, Outcome, PointTask, run_task, terminate_running
 
 
-def _crashed(task: PointTask, exc: BaseException) -> Outcome:
-    """A task that raised instead of returning (a lost worker, a bug): a failed point."""
+def _crashed(task: PointTask, exc: BaseException) -> list[Outcome]:
+    """A task that raised instead of returning (a lost worker, a bug): its points failed."""
     message = f"sweep: {type(exc).__name__}: {exc}"
     if type(exc).__name__ == "KilledWorker":
         message += (
             "\nsweep: every Dask worker that tried this point died (the scheduler retries a "
             "point on another worker a few times first); running the sweep again re-runs it"
         )
-    return Outcome(task.index, task.hash, FAILED, None, message)
+    return [Outcome(t.index, t.hash, FAILED, None, message) for t in (task, *task.variants)]
 
 
 class LocalPool:
@@ -39,6 +40,10 @@ class LocalPool:
 
     def describe(self) -> str:
         return f"local pool of {self.jobs} job{'s' if self.jobs != 1 else ''}"
+
+    def parallelism(self) -> int:
+        """How many tasks run at once."""
+        return self.jobs
 
     def threads_per_point(self, points: int) -> int:
         """The cores shared out among the points that run at once, so that points times threads
@@ -53,12 +58,12 @@ class LocalPool:
 
     def run(self, tasks: Sequence[PointTask]) -> Iterator[Outcome]:
         pool = ThreadPoolExecutor(max_workers=self.jobs, thread_name_prefix="blursim-point")
-        futures = {pool.submit(run_point, task): task for task in tasks}
+        futures = {pool.submit(run_task, task): task for task in tasks}
         finished = False
         try:
             for future in as_completed(futures):
                 exc = future.exception()
-                yield _crashed(futures[future], exc) if exc else future.result()
+                yield from _crashed(futures[future], exc) if exc else future.result()
             finished = True
         finally:
             if not finished:  # interrupted: do not start more, stop what is running
@@ -84,6 +89,11 @@ class DaskPool:
         if self.scheduler is not None:
             return f"Dask scheduler {self.scheduler}"
         return f"Dask LocalCluster of {self.local_workers} workers"
+
+    def parallelism(self) -> int:
+        """How many tasks run at once: a local cluster's workers; a remote cluster's are not
+        known before it is reached, so this machine's cores stand in for them."""
+        return self.local_workers or os.cpu_count() or 1
 
     def threads_per_point(self, points: int) -> int:
         """A local cluster shares this machine's cores out among its workers; on a remote
@@ -126,7 +136,7 @@ class DaskPool:
         futures = {}
         for task in tasks:
             future = self.client.submit(
-                run_point,
+                run_task,
                 task,
                 pure=False,
                 key=f"blursim-point-{task.index}-{task.hash}-{os.urandom(4).hex()}",
@@ -137,9 +147,10 @@ class DaskPool:
             for future in dask_as_completed([f for f, _ in futures.values()]):
                 task = futures[future.key][1]
                 try:
-                    yield future.result()
+                    outcomes = future.result()
                 except Exception as exc:  # a worker died or the task could not run
-                    yield _crashed(task, exc)
+                    outcomes = _crashed(task, exc)
+                yield from outcomes
             finished = True
         finally:
             if not finished:

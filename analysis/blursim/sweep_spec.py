@@ -20,6 +20,8 @@ overrides, one scene and one seed. The file format (README, "Sweeps")::
       - ../../traces/scenes/courtyard.yaml
       - {name: arena, path: ../../traces/scenes/arena.yaml}
     seeds: 3                        # seeds 1, 2, 3; or a list such as [1, 7, 42]
+    group_cache_variants: true      # optional: points that differ only in cache.capacity_quads,
+                                    # cache.ways and cache.policy share one rasterization
 
 Paths are relative to the sweep file. Points are ordered scene, then combination, then seed.
 Unknown keys (of the file, or config keys that ``blursim info`` does not declare) are errors
@@ -37,7 +39,18 @@ from pathlib import Path
 
 from blursim.strict_yaml import Node, SpecError, check_keys, did_you_mean, load
 
-TOP_LEVEL_KEYS = ("name", "description", "base", "set", "axes", "zip", "points", "scenes", "seeds")
+TOP_LEVEL_KEYS = (
+    "name",
+    "description",
+    "base",
+    "set",
+    "axes",
+    "zip",
+    "points",
+    "scenes",
+    "seeds",
+    "group_cache_variants",
+)
 # Keys only a study file (study_spec.py) has; a sweep file naming one is pointed at `study`.
 STUDY_ONLY_KEYS = ("reference", "ratios", "parts", "variants")
 SCENE_KEYS = ("name", "path")
@@ -117,6 +130,8 @@ class SweepSpec:
     scenes: tuple[Scene, ...] | None
     seeds: tuple[int, ...] | None
     point_names: tuple[str, ...] = ()  # names of the explicit points, when they are named
+    # Points that differ only in their caches run as one `blursim run --variants` (sweep_exec).
+    group_cache_variants: bool = False
 
     @property
     def folder(self) -> Path:
@@ -181,6 +196,13 @@ def _file(value: Node, folder: Path, what: str) -> Path:
             f"are relative to the sweep file)"
         )
     return path
+
+
+def _bool(value: Node, what: str) -> bool:
+    flag = value.value()
+    if not isinstance(flag, bool):
+        raise value.error(f"{what} must be true or false, found {flag!r}")
+    return flag
 
 
 def _scalar(value: Node, key: str) -> Scalar:
@@ -430,4 +452,9 @@ def _parse(
         scenes=_scenes(entries["scenes"][1], folder) if "scenes" in entries else None,
         seeds=_seeds(entries["seeds"][1]) if "seeds" in entries else None,
         point_names=tuple(point_names),
+        group_cache_variants=(
+            _bool(entries["group_cache_variants"][1], "`group_cache_variants`")
+            if "group_cache_variants" in entries
+            else False
+        ),
     )

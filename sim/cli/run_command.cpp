@@ -1,7 +1,8 @@
-// `blursim run CONFIG.yaml [--set key=value ...] [--out DIR]`: one simulation. Loads the trace
-// (or builds it from a scene YAML), renders every frame, and writes config.resolved.yaml,
-// image.exr, the optional per-pixel maps and cache trace, then stats.json and stats.csv last,
-// so a folder with stats.json is a finished run.
+// `blursim run CONFIG.yaml [--set key=value ...] [--out DIR] [--variants FILE]`: one simulation
+// (and any cache variants of it, from the same rasterization). Loads the trace (or builds it
+// from a scene YAML), renders every frame, and writes config.resolved.yaml, image.exr, the
+// optional per-pixel maps and cache trace, then stats.json and stats.csv last, so a folder with
+// stats.json is a finished run.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -14,6 +15,8 @@
 
 #include "models/common/isa.hpp"
 #include "sim/cli/command_registry.hpp"
+#include "sim/cli/run_variants.hpp"
+#include "sim/config/cache_variant.hpp"
 #include "sim/config/ineffective_keys.hpp"
 #include "sim/config/run_config.hpp"
 #include "sim/config/scene_file.hpp"
@@ -38,8 +41,9 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::string out;
   std::string max_memory;
-  int threads = -1;  // -1: not given, the config's host.threads
-  std::string isa;   // empty: the widest this CPU has
+  int threads = -1;      // -1: not given, the config's host.threads
+  std::string isa;       // empty: the widest this CPU has
+  std::string variants;  // --variants FILE (run_variants.hpp), or empty
   bool quiet = false;
   bool strict = false;  // a key that has no effect is an error (exit 2), not a warning
 };
@@ -88,6 +92,73 @@ std::filesystem::path frame_file(const std::filesystem::path& dir, const std::st
   return dir / (frame == 0 ? stem + ".exr" : stem + "_" + std::to_string(frame) + ".exr");
 }
 
+// One run's own state: its config, folder, statistics, cache trace and functional timing
+// estimate. A process makes the main run and any cache variants (--variants) together.
+struct RunState {
+  config::RunConfig config;
+  std::filesystem::path out;
+  stats::Registry registry;
+  pipeline::PipelineStats stats{registry};
+  pipeline::SimStats sim = pipeline::declare_sim_stats(registry);
+  std::unique_ptr<std::ofstream> cache_trace;
+  pipeline::timed::TimingParams timing;
+  pipeline::timed::EstimateObserver estimate{timing};
+
+  RunState(config::RunConfig c, std::filesystem::path folder)
+      : config(std::move(c)), out(std::move(folder)), timing(config) {}
+
+  // The folder, with a stale stats.json removed (it would mark a half-rewritten folder as
+  // finished) and the resolved config written first.
+  void prepare_folder() {
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec)
+      throw UsageError("cannot create the output folder " + out.string() + ": " + ec.message());
+    std::filesystem::remove(out / "stats.json", ec);
+    io::write_file_atomically(out / "config.resolved.yaml", config::resolved_yaml(config));
+    if (config.output.cache_trace) {
+      cache_trace = std::make_unique<std::ofstream>(out / "cache_trace.csv.tmp");
+      *cache_trace << "draw,triangle,qx,qy,unit,set,outcome\n";
+    }
+  }
+  void finish_cache_trace() {
+    if (!cache_trace) return;
+    cache_trace->close();
+    std::filesystem::rename(out / "cache_trace.csv.tmp", out / "cache_trace.csv");
+  }
+};
+
+// Loads the variants of --variants, each checked against the main run and warned about as a run
+// of its own would be (a warning the main run gave already is not repeated).
+std::vector<std::unique_ptr<RunState>> load_variants(const RunArgs& args,
+                                                     const config::RunConfig& main,
+                                                     std::vector<config::KeyWarning> reported) {
+  std::vector<std::unique_ptr<RunState>> variants;
+  if (args.variants.empty()) return variants;
+  const std::vector<VariantSpec> specs = read_variant_specs(args.variants);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    config::FlatValues given;
+    config::RunConfig c = config::load_run_config(args.config, specs[i].sets, &given);
+    if (const std::string why = config::cache_variant_mismatch(main, c); !why.empty()) {
+      throw UsageError("--variants " + args.variants + ": entry " + std::to_string(i) + " (" +
+                       specs[i].out.string() + ") cannot share this run's rasterization: " + why +
+                       "; run it on its own");
+    }
+    std::vector<config::KeyWarning> fresh;
+    for (config::KeyWarning& w : config::ineffective_keys(c, given)) {
+      bool seen = false;
+      for (const config::KeyWarning& r : reported) seen = seen || r.str() == w.str();
+      if (!seen) {
+        fresh.push_back(w);
+        reported.push_back(std::move(w));
+      }
+    }
+    config::report_warnings(fresh, args.strict, std::cerr);
+    variants.push_back(std::make_unique<RunState>(std::move(c), specs[i].out));
+  }
+  return variants;
+}
+
 void run(const RunArgs& args) {
   // The memory limit, read before anything slow; checked once the trace is loaded.
   const std::optional<std::uint64_t> memory_limit =
@@ -98,99 +169,120 @@ void run(const RunArgs& args) {
                               : "--max-memory " + args.max_memory;
   Progress progress(args.quiet);
   config::FlatValues given;
-  const config::RunConfig c = config::load_run_config(args.config, args.sets, &given);
+  RunState main(config::load_run_config(args.config, args.sets, &given),
+                args.out.empty()
+                    ? std::filesystem::path("out") / std::filesystem::path(args.config).stem()
+                    : std::filesystem::path(args.out));
+  const config::RunConfig& c = main.config;
   // Keys that do nothing where they are set: warned about (or refused with --strict) first.
-  config::report_warnings(config::ineffective_keys(c, given), args.strict, std::cerr);
+  std::vector<config::KeyWarning> warnings = config::ineffective_keys(c, given);
+  config::report_warnings(warnings, args.strict, std::cerr);
+  std::vector<std::unique_ptr<RunState>> variants = load_variants(args, c, std::move(warnings));
   kernel::set_threads(args.threads >= 0 ? args.threads : static_cast<int>(c.host.threads));
   if (!args.isa.empty()) limit_isa(*parse_isa(args.isa));
-  const std::filesystem::path out =
-      args.out.empty() ? std::filesystem::path("out") / std::filesystem::path(args.config).stem()
-                       : std::filesystem::path(args.out);
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw UsageError("cannot create the output folder " + out.string() + ": " + ec.message());
-  // A stale stats.json would mark a half-rewritten folder as finished.
-  std::filesystem::remove(out / "stats.json", ec);
-  io::write_file_atomically(out / "config.resolved.yaml", config::resolved_yaml(c));
+  main.prepare_folder();
+  for (auto& v : variants) v->prepare_folder();
 
   std::vector<config::KeyWarning> scene_warnings;
   traces::Trace trace = load_input(c, scene_warnings);
   config::report_warnings(scene_warnings, args.strict, std::cerr);
   pipeline::scale_blur(trace, c.effects.aperture_scale, c.effects.shutter_scale);
   // Refused before any frame is allocated (exit 2), naming the keys that drive the estimate.
-  const pipeline::MemoryEstimate memory = pipeline::estimate_memory(c, trace);
+  pipeline::MemoryEstimate memory = pipeline::estimate_memory(c, trace);
+  for (const auto& v : variants) memory.bytes += pipeline::cache_variant_bytes(v->config, trace);
   if (memory_limit) pipeline::refuse_if_too_big(memory, *memory_limit, limit_source);
-  stats::Registry registry;
-  pipeline::PipelineStats st(registry);
-  const pipeline::SimStats sim = pipeline::declare_sim_stats(registry);
 
-  std::unique_ptr<std::ofstream> cache_trace;
-  if (c.output.cache_trace) {
-    cache_trace = std::make_unique<std::ofstream>(out / "cache_trace.csv.tmp");
-    *cache_trace << "draw,triangle,qx,qy,unit,set,outcome\n";
-  }
   // Trace-driven timing (sim/pipeline/timed/): in cycle mode the timed model observes the
   // functional work and attaches cycles to it; in functional mode only cycles.estimate's totals.
-  const pipeline::timed::TimingParams timing(c);
-  pipeline::timed::EstimateObserver estimate(timing);
   std::unique_ptr<pipeline::timed::TimedPipeline> timed;
-  pipeline::WorkObserver* observer = &estimate;
+  pipeline::WorkObserver* observer = &main.estimate;
   if (c.timing.mode == config::TimingMode::cycle) {
-    timed = std::make_unique<pipeline::timed::TimedPipeline>(timing);
+    timed = std::make_unique<pipeline::timed::TimedPipeline>(main.timing);
     observer = timed.get();
   }
-  io::Image first_image;
+  std::vector<pipeline::CacheVariant> shaded_alongside;
+  shaded_alongside.reserve(variants.size());
+  for (auto& v : variants)
+    shaded_alongside.push_back({&v->config, &v->stats, v->cache_trace.get(), &v->estimate, {}, {}});
+  // Frame 0's image of each run, for output.reference_image (a variant's only if its own).
+  std::vector<io::Image> first_images(variants.size() + 1);
   pipeline::FrameCarry carry;
   for (std::size_t f = 0; f < trace.frames.size(); ++f) {
     auto images = pipeline::render_frame(
-        c, trace.frames[f], st, cache_trace.get(),
+        c, trace.frames[f], main.stats, main.cache_trace.get(),
         [&](double fraction) { progress.report(f, trace.frames.size(), fraction); }, observer,
-        &carry);
-    if (c.output.image) io::write_exr(frame_file(out, "image", f), images.image);
-    if (c.output.heatmap) io::write_exr(frame_file(out, "shading_heatmap", f), images.heatmap);
-    if (c.output.sample_count_map)
-      io::write_exr(frame_file(out, "sample_counts", f), images.sample_counts);
-    if (f == 0) first_image = std::move(images.image);
+        &carry, shaded_alongside);
+    for (std::size_t v = 0; v <= variants.size(); ++v) {
+      const RunState& run = v == 0 ? main : *variants[v - 1];
+      const io::Image& heatmap = v == 0 ? images.heatmap : shaded_alongside[v - 1].heatmap;
+      io::Image& own = v == 0 ? images.image : shaded_alongside[v - 1].image;
+      const io::Image& image = own.width() > 0 ? own : images.image;
+      if (run.config.output.image) io::write_exr(frame_file(run.out, "image", f), image);
+      if (run.config.output.heatmap)
+        io::write_exr(frame_file(run.out, "shading_heatmap", f), heatmap);
+      if (run.config.output.sample_count_map)
+        io::write_exr(frame_file(run.out, "sample_counts", f), images.sample_counts);
+    }
+    if (f == 0)
+      for (std::size_t v = variants.size() + 1; v-- > 0;)
+        if (v == 0 || shaded_alongside[v - 1].image.width() > 0)
+          first_images[v] = std::move(v == 0 ? images.image : shaded_alongside[v - 1].image);
   }
-  if (cache_trace) {
-    cache_trace->close();
-    std::filesystem::rename(out / "cache_trace.csv.tmp", out / "cache_trace.csv");
-  }
-  pipeline::finish_statistics(c, st);
+  // Against output.reference_image: a variant with the main run's image has its error too.
+  std::vector<std::optional<io::ImageError>> errors(variants.size() + 1);
   if (!c.output.reference_image.empty()) {
-    const auto error = io::compare_rgb(first_image, io::read_exr(c.output.reference_image),
-                                       c.output.reference_image.string());
-    st.image.rmse.set(error.rmse);
-    st.image.psnr.set(error.psnr);
+    const io::Image reference = io::read_exr(c.output.reference_image);
+    for (std::size_t v = 0; v <= variants.size(); ++v)
+      if (v == 0 || first_images[v].width() > 0)
+        errors[v] = io::compare_rgb(first_images[v], reference, c.output.reference_image.string());
+      else
+        errors[v] = errors[0];
   }
-  pipeline::timed::record_estimate(registry, timed ? timed->totals() : estimate.totals());
-  if (timed && c.timing.timeline) timed->write_timeline(out / "timeline.json");
+  if (timed && c.timing.timeline) timed->write_timeline(main.out / "timeline.json");
   const double seconds = progress.seconds();
-  if (timed) timed->record_stats(registry, seconds);
-  sim.wall_seconds.set(seconds);
-  sim.peak_rss_bytes.add(io::peak_rss_bytes());
-  sim.memory_estimate_bytes.add(memory.bytes);
-  sim.threads.add(static_cast<std::uint64_t>(kernel::threads()));
-  sim.samples_per_second.set(static_cast<double>(st.frame.samples.value()) / seconds);
+  for (std::size_t v = 0; v <= variants.size(); ++v) {
+    RunState& run = v == 0 ? main : *variants[v - 1];
+    pipeline::PipelineStats& st = run.stats;
+    run.finish_cache_trace();
+    // A variant's frames, samples, tests, depth tests and distinct quads are the main run's.
+    if (v > 0)
+      for (const char* group :
+           {"frame", "raster", "depth", "sim.host_sample_tests", "shading.unique_quads"})
+        run.registry.add_counters_from(main.registry, group);
+    pipeline::finish_statistics(run.config, st);
+    if (errors[v]) {
+      st.image.rmse.set(errors[v]->rmse);
+      st.image.psnr.set(errors[v]->psnr);
+    }
+    // A timed run has no variants (config::cache_variant_mismatch).
+    pipeline::timed::record_estimate(run.registry, timed ? timed->totals() : run.estimate.totals());
+    if (timed) timed->record_stats(run.registry, seconds);
+    run.sim.wall_seconds.set(seconds);
+    run.sim.peak_rss_bytes.add(io::peak_rss_bytes());
+    run.sim.memory_estimate_bytes.add(memory.bytes);
+    run.sim.threads.add(static_cast<std::uint64_t>(kernel::threads()));
+    run.sim.runs_in_process.add(variants.size() + 1);
+    run.sim.samples_per_second.set(static_cast<double>(st.frame.samples.value()) / seconds);
 
-  io::Provenance prov = io::current_provenance(config::config_hash(c), c.seed);
-  prov.wall_seconds = seconds;
-  prov.peak_rss_bytes = io::peak_rss_bytes();
-  io::write_stats_csv(out / "stats.csv", registry, prov);
-  io::write_stats_json(out / "stats.json", registry, prov);
-  if (!args.quiet && timed) {
-    std::fprintf(stderr,
-                 "blursim: %s done in %.2f s: shading rate %.3f, cache hit rate %.3f, %llu cycles "
-                 "(%.4f ms at %.0f MHz), bottleneck %s (%.0f%% busy)\n",
-                 out.string().c_str(), seconds, st.shading.rate.value(),
-                 st.shading.cache_hit_rate.value(),
-                 static_cast<unsigned long long>(timed->cycles()), timed->frame_time_ms(),
-                 c.timing.clock_mhz, pipeline::timed::stage_name(timed->bottleneck()),
-                 100.0 * timed->bottleneck_share());
-  } else if (!args.quiet) {
-    std::fprintf(stderr, "blursim: %s done in %.2f s: shading rate %.3f, cache hit rate %.3f\n",
-                 out.string().c_str(), seconds, st.shading.rate.value(),
-                 st.shading.cache_hit_rate.value());
+    io::Provenance prov = io::current_provenance(config::config_hash(run.config), run.config.seed);
+    prov.wall_seconds = seconds;
+    prov.peak_rss_bytes = io::peak_rss_bytes();
+    io::write_stats_csv(run.out / "stats.csv", run.registry, prov);
+    io::write_stats_json(run.out / "stats.json", run.registry, prov);
+    if (!args.quiet && timed) {
+      std::fprintf(stderr,
+                   "blursim: %s done in %.2f s: shading rate %.3f, cache hit rate %.3f, %llu "
+                   "cycles (%.4f ms at %.0f MHz), bottleneck %s (%.0f%% busy)\n",
+                   run.out.string().c_str(), seconds, st.shading.rate.value(),
+                   st.shading.cache_hit_rate.value(),
+                   static_cast<unsigned long long>(timed->cycles()), timed->frame_time_ms(),
+                   c.timing.clock_mhz, pipeline::timed::stage_name(timed->bottleneck()),
+                   100.0 * timed->bottleneck_share());
+    } else if (!args.quiet) {
+      std::fprintf(stderr, "blursim: %s done in %.2f s: shading rate %.3f, cache hit rate %.3f\n",
+                   run.out.string().c_str(), seconds, st.shading.rate.value(),
+                   st.shading.cache_hit_rate.value());
+    }
   }
 }
 
@@ -215,6 +307,12 @@ void install(CLI::App& app) {
                   "this CPU has; a wider one than it has runs the CPU's); every result is the "
                   "same for each")
       ->check(CLI::IsMember({"sse2", "avx", "avx2"}));
+  cmd->add_option("--variants", args->variants,
+                  "A JSON list of more runs of CONFIG, [{\"out\": DIR, \"set\": [\"key=value\", "
+                  "...]}, ...], that differ from this one only in cache.capacity_quads, "
+                  "cache.ways and cache.policy (functional, not supersample): the frames are "
+                  "rasterized once and each run's caches see the same lookups; every DIR gets "
+                  "what a run of its own would write");
   cmd->add_flag("--quiet,-q", args->quiet, "No progress or summary on stderr");
   cmd->add_flag("--strict", args->strict,
                 "A config or scene key that has no effect where it is set is an error (exit 2) "

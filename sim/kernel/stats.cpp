@@ -111,6 +111,15 @@ const Registry::Slot& Registry::find(std::string_view name, Kind kind) const {
   return it->second;
 }
 
+void Registry::add_counters_from(const Registry& other, const std::string_view group) {
+  for (const Descriptor& d : descriptors_) {
+    const bool in_group = d.name.compare(0, group.size(), group) == 0 &&
+                          (d.name.size() == group.size() || d.name[group.size()] == '.');
+    if (d.kind != Kind::counter || !in_group) continue;
+    counters_[find(d.name, Kind::counter).index].add(other.get_counter(d.name).value());
+  }
+}
+
 const Counter& Registry::get_counter(std::string_view name) const {
   return counters_[find(name, Kind::counter).index];
 }

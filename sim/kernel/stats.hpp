@@ -110,6 +110,11 @@ class Registry {
   const Distribution& get_distribution(std::string_view name) const;
   const Histogram& get_histogram(std::string_view name) const;
 
+  // Adds to each counter of this registry in `group` ("raster": raster.*; a counter's own name:
+  // that one) the same counter of `other` (for runs that share the work those counters count:
+  // sim/pipeline/cache_variants.hpp). Throws InternalError if `other` lacks one.
+  void add_counters_from(const Registry& other, std::string_view group);
+
  private:
   struct Slot {
     Kind kind;

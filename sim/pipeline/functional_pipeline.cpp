@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "models/common/errors.hpp"
@@ -67,7 +68,8 @@ FrameImages resolve(const config::RunConfig& c, const traces::Frame& f, const Sa
 
 FrameImages render_frame(const config::RunConfig& config, const traces::Frame& frame,
                          PipelineStats& stats, std::ostream* cache_trace,
-                         const ProgressFn& progress, WorkObserver* observer, FrameCarry* carry) {
+                         const ProgressFn& progress, WorkObserver* observer, FrameCarry* carry,
+                         std::span<CacheVariant> variants) {
   const std::uint64_t invocations_before = stats.shading.invocations.value();
   const auto [width, height, spp] = frame_size(config, frame);
   if (spp < 1 || spp > 64)
@@ -82,11 +84,43 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
       (carry ? carry : &own)->buffers,
       {width, height, spp, pattern_settings(config, frame, spp), effects.motion, effects.defocus},
       glm::vec4(frame.background, 1.0f), stats.frame);
-  RasterLoop raster(config, frame, effects, buffers, stats.raster, mapper, observer);
+  std::vector<ShadingLane> lanes = {{&mapper, observer, &buffers.heat}};
+  std::vector<std::unique_ptr<ShadingMapper>> variant_mappers;
+  std::vector<std::vector<float>> variant_heat;  // per variant: its heat map, as buffers.heat
+  variant_heat.reserve(variants.size());
+  std::vector<ColourOverrides> overrides(variants.size());
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    const CacheVariant& variant = variants[v];
+    if (variant.config->shading.mode == shading::kSupersampleMode)
+      throw InternalError("a cache variant in supersample mode, which has no cache");
+    variant_mappers.push_back(std::make_unique<ShadingMapper>(
+        *variant.config, frame, viewport, effects.defocus, variant.stats->shading,
+        variant.cache_trace, variant.observer, ColourWork::cache_dependent));
+    variant_heat.emplace_back(buffers.heat.size(), 0.0f);
+    lanes.push_back(
+        {variant_mappers.back().get(), variant.observer, &variant_heat.back(), &overrides[v]});
+  }
+  RasterLoop raster(config, frame, effects, buffers, stats.raster, lanes);
 
   raster.run(progress);
   mapper.end_frame();
   if (observer) observer->frame_done();
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    variant_mappers[v]->end_frame();
+    if (variants[v].observer) variants[v].observer->frame_done();
+    variants[v].heatmap = io::Image(width, height);
+    variants[v].heatmap.add_channel("invocations") = std::move(variant_heat[v]);
+    variants[v].image = io::Image();
+    if (overrides[v].empty()) continue;
+    // Its own image: its colours in place of the main run's for the resolve, then put back.
+    std::vector<std::pair<std::size_t, glm::vec4>> saved;
+    for (auto& [sample, colour] : overrides[v]) {
+      saved.push_back({sample, buffers.colour[sample]});
+      buffers.colour[sample] = colour;
+    }
+    variants[v].image = resolve(*variants[v].config, frame, buffers).image;
+    for (const auto& [sample, colour] : saved) buffers.colour[sample] = colour;
+  }
   if (mapper.supersample())  // one invocation per sample
     stats.shading.quads_shaded.add((stats.shading.invocations.value() - invocations_before + 3) /
                                    4);

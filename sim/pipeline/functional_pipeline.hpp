@@ -8,6 +8,7 @@
 #include <iosfwd>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "sim/config/run_config.hpp"
@@ -34,14 +35,31 @@ struct FrameCarry {
   std::optional<SampleBuffers> buffers;
 };
 
+// Another run of the same frames that differs from the main one only in its memoization caches
+// (cache.capacity_quads, cache.ways, cache.policy: config::cache_variant_mismatch checks): its
+// mapper sees the same lookups in the same order as the main run's and counts its own shading.*,
+// cache.* and aas.* statistics, heat map and cache trace. Its image is the main run's unless a
+// triangle with no shading space made a colour depend on the cache (ColourWork), and its
+// frame.*, raster.*, depth.* and shading.unique_quads are the main run's
+// (Registry::add_counters_from copies them once all frames are rendered).
+struct CacheVariant {
+  const config::RunConfig* config = nullptr;
+  PipelineStats* stats = nullptr;
+  std::ostream* cache_trace = nullptr;
+  WorkObserver* observer = nullptr;
+  io::Image heatmap;  // out: the frame's, as FrameImages::heatmap
+  io::Image image;    // out: the frame's if it differs from the main run's, else empty
+};
+
 // Renders `frame` as `config` asks. `cache_trace`, when given, receives one CSV line per cache
 // access; `observer`, when given, is told the work of every unit in order (work_observer.hpp);
-// `carry`, when given, keeps the sample pattern for the next frame.
+// `carry`, when given, keeps the sample pattern for the next frame; each of `variants` is shaded
+// alongside (the frame is rasterized once for all).
 // Throws InternalError when an invariant of MODEL.md §8 fails.
 FrameImages render_frame(const config::RunConfig& config, const traces::Frame& frame,
                          PipelineStats& stats, std::ostream* cache_trace,
                          const ProgressFn& progress, WorkObserver* observer = nullptr,
-                         FrameCarry* carry = nullptr);
+                         FrameCarry* carry = nullptr, std::span<CacheVariant> variants = {});
 
 // Final derived statistics (rates) and the invariants, once all frames are rendered.
 void finish_statistics(const config::RunConfig& config, PipelineStats& stats);

@@ -110,6 +110,18 @@ MemoryEstimate estimate_memory(const config::RunConfig& config, const traces::Tr
   return e;
 }
 
+std::uint64_t cache_variant_bytes(const config::RunConfig& variant, const traces::Trace& trace) {
+  std::uint64_t pixels = 0;
+  for (const traces::Frame& frame : trace.frames) {
+    const FrameSize s = frame_size(variant, frame);
+    pixels = std::max(pixels, std::uint64_t{s.width} * s.height);
+  }
+  return saturating_add(saturating_mul(pixels, 2 * sizeof(float)),
+                        saturating_mul(static_cast<std::uint64_t>(variant.cache.raster_units) *
+                                           static_cast<std::uint64_t>(variant.cache.capacity_quads),
+                                       kPerCacheEntry));
+}
+
 std::optional<std::uint64_t> available_memory_bytes() {
   const auto available = read_meminfo_available();
   const auto cgroup = read_cgroup_limit();

@@ -33,6 +33,9 @@ struct MemoryEstimate {
   FrameSize largest;                   // the frame with the most visibility samples
 };
 MemoryEstimate estimate_memory(const config::RunConfig& config, const traces::Trace& trace);
+// What a cache variant (functional_pipeline.hpp) adds to the run it is shaded alongside: its
+// caches and its heat map (and the image of it) of the largest frame.
+std::uint64_t cache_variant_bytes(const config::RunConfig& variant, const traces::Trace& trace);
 
 // The memory this process may use: the smaller of the available memory (MemAvailable of
 // /proc/meminfo) and a cgroup limit (/sys/fs/cgroup/memory.max); nullopt if neither is readable.

@@ -96,13 +96,12 @@ class FirstError {
 
 RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& frame,
                        const geometry::EffectSwitches& effects, SampleBuffers& buffers,
-                       RasterStats& stats, ShadingMapper& mapper, WorkObserver* observer)
+                       RasterStats& stats, std::span<const ShadingLane> lanes)
     : c_(config),
       f_(frame),
       buf_(buffers),
       st_(stats),
-      mapper_(mapper),
-      observer_(observer),
+      lanes_(lanes),
       viewport_{static_cast<float>(buffers.width), static_cast<float>(buffers.height)},
       effects_(effects),
       lens_(geometry::make_lens_shear(frame.camera.proj_x, frame.camera.proj_y,
@@ -369,6 +368,13 @@ std::uint64_t lens_bits(std::uint32_t u_mask, std::uint32_t v_mask) {
     if ((v_mask >> v) & 1u) v_bytes |= std::uint64_t{0xFF} << (raster::kLensBins * v);
   return u_bytes & v_bytes;
 }
+
+// Bit for bit: a variant's colour against the main run's (ColourWork).
+bool same_bits(const glm::vec4 a, const glm::vec4 b) {
+  for (int i = 0; i < 4; ++i)
+    if (std::bit_cast<std::uint32_t>(a[i]) != std::bit_cast<std::uint32_t>(b[i])) return false;
+  return true;
+}
 }  // namespace
 
 // The modelled per-tile intervals (raster.tile_bounds) and, for a triangle with motion or
@@ -412,16 +418,19 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
          : p.cull == Cull::degenerate ? st_.culled_degenerate
                                       : st_.culled_offscreen)
             .add(1);
-        if (observer_) observer_->triangle(work);
+        for (const ShadingLane& lane : lanes_)
+          if (lane.observer) lane.observer->triangle(work);
         continue;
       }
-      const std::uint64_t setup_ops =
-          mapper_.begin_triangle(p.draw, p.triangle, p.tri, f_.camera.near);
-      if (observer_) {
-        work.culled = false;
-        work.aas_setup_ops = setup_ops;
-        work.tiles = static_cast<std::uint32_t>(p.tiles.size());
-        observer_->triangle(work);
+      for (const ShadingLane& lane : lanes_) {
+        const std::uint64_t setup_ops =
+            lane.mapper->begin_triangle(p.draw, p.triangle, p.tri, f_.camera.near);
+        if (lane.observer) {
+          work.culled = false;
+          work.aas_setup_ops = setup_ops;
+          work.tiles = static_cast<std::uint32_t>(p.tiles.size());
+          lane.observer->triangle(work);
+        }
       }
     }
     const geometry::TestPath path = p.tri.path();
@@ -434,16 +443,30 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
       const TileResult& r = chunk.results[seg.result_begin + (k - seg.tile_begin)];
       const std::vector<Hit>& hits = chunk.hits[r.thread];
       st_.tiles.add(1);
-      for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
-        const Hit& hit = hits[h];
-        raster::SampleHit sample_hit;
-        sample_hit.b = {hit.b0, hit.b1, hit.b2};
-        sample_hit.depth = hit.depth;
-        const raster::Sample5D& smp = buf_.samples[hit.sample];
-        buf_.colour[hit.sample] = mapper_.shade(
-            sample_hit, hit.px, hit.py,
-            {static_cast<float>(hit.px) + smp.sx, static_cast<float>(hit.py) + smp.sy},
-            buf_.index(hit.px, hit.py), buf_.heat);
+      // Lane by lane: each mapper sees the tile's hits in the walk's order; the first one's
+      // colours are the samples', a variant's differ only where it says so (ColourWork).
+      for (std::size_t l = 0; l < lanes_.size(); ++l) {
+        ShadingMapper& mapper = *lanes_[l].mapper;
+        std::vector<float>& heat = *lanes_[l].heat;
+        const bool compare = l > 0 && mapper.shades_colour();
+        for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
+          const Hit& hit = hits[h];
+          raster::SampleHit sample_hit;
+          sample_hit.b = {hit.b0, hit.b1, hit.b2};
+          sample_hit.depth = hit.depth;
+          const raster::Sample5D& smp = buf_.samples[hit.sample];
+          const glm::vec4 colour = mapper.shade(
+              sample_hit, hit.px, hit.py,
+              {static_cast<float>(hit.px) + smp.sx, static_cast<float>(hit.py) + smp.sy},
+              buf_.index(hit.px, hit.py), heat);
+          if (l == 0) {
+            buf_.colour[hit.sample] = colour;
+          } else if (compare && !same_bits(colour, buf_.colour[hit.sample])) {
+            (*lanes_[l].overrides)[hit.sample] = colour;
+          } else if (!lanes_[l].overrides->empty()) {
+            lanes_[l].overrides->erase(hit.sample);
+          }
+        }
       }
       st_.samples_skipped.add(r.skipped);
       st_.sample_tests.add(r.sample_tests);
@@ -453,14 +476,17 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
       st_.samples_covered.add(r.covered);
       st_.depth_failed.add(r.depth_failed);
       st_.depth_passed.add(r.depth_passed);
-      mapper_.count_lookups(r.depth_passed);
-      if (observer_)
-        observer_->tile({mapper_.unit_of(static_cast<std::uint32_t>(tile.x0),
-                                         static_cast<std::uint32_t>(tile.y0)),
-                         tile.x0, tile.y0, tile.x1, tile.y1, r.sample_tests, r.covered,
-                         r.depth_passed});
+      for (const ShadingLane& lane : lanes_) {
+        lane.mapper->count_lookups(r.depth_passed);
+        if (lane.observer)
+          lane.observer->tile({lane.mapper->unit_of(static_cast<std::uint32_t>(tile.x0),
+                                                    static_cast<std::uint32_t>(tile.y0)),
+                               tile.x0, tile.y0, tile.x1, tile.y1, r.sample_tests, r.covered,
+                               r.depth_passed});
+      }
     }
-    if (seg.tile_end == p.tiles.size()) mapper_.end_triangle();
+    if (seg.tile_end == p.tiles.size())
+      for (const ShadingLane& lane : lanes_) lane.mapper->end_triangle();
   }
 }
 

@@ -20,8 +20,12 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
+#include <unordered_map>
 #include <utility>
 #include <vector>
+
+#include <glm/vec4.hpp>
 
 #include "models/geometry/triangle5d.hpp"
 #include "models/raster/bounds.hpp"
@@ -65,11 +69,29 @@ struct RasterStats {
   stats::Value& host_ste;
 };
 
+// The samples whose final colour in a cache variant differs from the main run's (ColourWork),
+// by sample index: a later triangle that shades a sample alike in both removes its entry. Keys
+// are unique, so applying them in any order gives the same colours.
+using ColourOverrides = std::unordered_map<std::size_t, glm::vec4>;
+
+// Where stage 3 sends the samples that passed the depth test: a shading mapper, the observer of
+// its work (or null) and the heat map it counts into. The first lane's colours are the frame's;
+// any other is a cache variant (functional_pipeline.hpp) that sees the same lookups in the same
+// order with caches of its own, and lists in `overrides` the samples whose colour it shaded
+// differently.
+struct ShadingLane {
+  ShadingMapper* mapper = nullptr;
+  WorkObserver* observer = nullptr;
+  std::vector<float>* heat = nullptr;
+  ColourOverrides* overrides = nullptr;  // null for the first lane
+};
+
 class RasterLoop {
  public:
+  // `lanes` holds one lane at least; the loop refers to it, so it must outlive the loop.
   RasterLoop(const config::RunConfig& config, const traces::Frame& frame,
              const geometry::EffectSwitches& effects, SampleBuffers& buffers, RasterStats& stats,
-             ShadingMapper& mapper, WorkObserver* observer);
+             std::span<const ShadingLane> lanes);
 
   // Rasterizes every triangle of the frame, draw by draw, shading the samples that pass the
   // depth test through the mapper; `progress` (if set) gets the fraction of triangles done.
@@ -161,8 +183,7 @@ class RasterLoop {
   const traces::Frame& f_;
   SampleBuffers& buf_;
   RasterStats& st_;
-  ShadingMapper& mapper_;
-  WorkObserver* observer_;
+  std::span<const ShadingLane> lanes_;
   geometry::Viewport viewport_;
   geometry::EffectSwitches effects_;
   geometry::LensShear lens_;

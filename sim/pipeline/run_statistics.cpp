@@ -18,6 +18,10 @@ SimStats declare_sim_stats(stats::Registry& r) {
       r.counter("sim.threads", "threads",
                 "host threads of the order-independent work (run --threads; no result depends on "
                 "it)"),
+      r.counter("sim.runs_in_process", "runs",
+                "runs made from this process's one rasterization: 1, or more with run --variants, "
+                "whose runs share sim.wall_seconds, sim.peak_rss_bytes and "
+                "sim.memory_estimate_bytes"),
   };
 }
 

@@ -13,6 +13,7 @@ struct SimStats {
   stats::Value& samples_per_second;
   stats::Counter& memory_estimate_bytes;
   stats::Counter& threads;
+  stats::Counter& runs_in_process;
 };
 SimStats declare_sim_stats(stats::Registry& registry);
 

@@ -156,11 +156,13 @@ std::unique_ptr<shading::GridBuilder> make_grids(const config::RunConfig& c, con
 
 ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Frame& frame,
                              geometry::Viewport viewport, bool defocus, ShadingStats& stats,
-                             std::ostream* cache_trace, WorkObserver* observer)
+                             std::ostream* cache_trace, WorkObserver* observer,
+                             const ColourWork colours)
     : f_(frame),
       st_(stats),
       cache_trace_(cache_trace),
       observer_(observer),
+      colours_(colours),
       viewport_(viewport),
       t_ref_(static_cast<float>(config.shading.t_ref)),
       grids_(make_grids(config, frame, viewport, defocus)),
@@ -287,7 +289,8 @@ glm::vec4 ShadingMapper::shade_through_cache(const raster::SampleHit& hit, std::
   const glm::vec2 x0 = ref_ ? ref_->shading_position(hit.b) : own_position;
   const shading::Cell cell = grid_->cell_of(x0);
   const cache::QuadKey key = shading::quad_key(draw_index_, triangle_, cell);
-  triangle_quads_->insert(key.qx, key.qy);
+  const bool colour = shades_colour();
+  if (colours_ == ColourWork::all) triangle_quads_->insert(key.qx, key.qy);
   // unit_of divides: once per lookup, not once per use.
   const std::uint32_t unit = caches_.unit_of(px, py);
   const auto [outcome, entry] = caches_.unit_cache(unit).access(key);
@@ -303,12 +306,27 @@ glm::vec4 ShadingMapper::shade_through_cache(const raster::SampleHit& hit, std::
     st_.quads_shaded.add(1);
     st_.invocations.add(4);
     heat[pixel] += 4.0f;
+    if (!colour) {
+      count_helper_lanes(key);
+      return {};
+    }
     if (entry >= colours.size())
       colours.resize(std::min<std::size_t>(std::max<std::size_t>(2 * colours.size(), entry + 1),
                                            caches_.unit_cache(unit).config().capacity));
     colours[entry] = shade_quad_of(hit, key, true);
   }
+  // A hit of a quad whose colours were not shaded (ColourWork) is one of a triangle with a
+  // shading space too: keys name their triangle.
+  if (!colour) return {};
   return colours[entry][static_cast<std::size_t>(shading::lane_of(cell))];
+}
+
+void ShadingMapper::count_helper_lanes(const cache::QuadKey& key) {
+  for (int l = 0; l < 4; ++l) {
+    bool inside = false;
+    (void)ref_->barycentrics_at(grid_->cell_center(shading::lane_cell(key.qx, key.qy, l)), inside);
+    if (!inside) st_.helper_lanes.add(1);
+  }
 }
 
 std::array<glm::vec4, 4> ShadingMapper::shade_quad_of(const raster::SampleHit& hit,

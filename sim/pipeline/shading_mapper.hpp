@@ -59,15 +59,26 @@ struct ShadingStats {
   stats::Value& aas_setup_ops_per_triangle;
 };
 
+// What a mapper shades: every colour (the run's own mapper), or, for a cache variant's
+// (functional_pipeline.hpp), only the colours that can depend on the cache: those of a triangle
+// with no shading space, whose quads take the attributes of the sample that missed. Elsewhere a
+// quad's colour is a function of its key, the same in every variant, so the variant's mapper
+// counts what shading would (quads, invocations, helper lanes, heat) and returns no colour; its
+// shading.unique_quads, which no cache changes, is not counted either (the main run's is copied).
+enum class ColourWork : std::uint8_t { all, cache_dependent };
+
 class ShadingMapper {
  public:
   // Throws UsageError when shading.mode names no registered grid.
   ShadingMapper(const config::RunConfig& config, const traces::Frame& frame,
                 geometry::Viewport viewport, bool defocus, ShadingStats& stats,
-                std::ostream* cache_trace, WorkObserver* observer);
+                std::ostream* cache_trace, WorkObserver* observer,
+                ColourWork colours = ColourWork::all);
   ~ShadingMapper();
 
   bool supersample() const { return !grids_; }
+  // Whether shade() returns the sample's colour for the current triangle (ColourWork).
+  bool shades_colour() const { return colours_ == ColourWork::all || !ref_; }
   // The raster unit of pixel (px, py) (sort-last: screen tiles interleaved over the units).
   std::uint32_t unit_of(std::uint32_t px, std::uint32_t py) const {
     return caches_.unit_of(px, py);
@@ -99,11 +110,14 @@ class ShadingMapper {
                                 std::vector<float>& heat);
   std::array<glm::vec4, 4> shade_quad_of(const raster::SampleHit& hit, const cache::QuadKey& key,
                                          bool count);
+  // What shade_quad_of counts, without the colours: the lanes outside the triangle.
+  void count_helper_lanes(const cache::QuadKey& key);
 
   const traces::Frame& f_;
   ShadingStats& st_;
   std::ostream* cache_trace_;
   WorkObserver* observer_;
+  ColourWork colours_;
   geometry::Viewport viewport_;
   float t_ref_;
   std::unique_ptr<shading::GridBuilder> grids_;  // null in supersample mode

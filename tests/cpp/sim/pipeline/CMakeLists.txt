@@ -1,6 +1,7 @@
 blursim_test(test_pipeline
   SOURCES
     test_blur_scale.cpp
+    test_cache_variants.cpp
     test_ds_quads.cpp
     test_frame_carry.cpp
     test_golden.cpp

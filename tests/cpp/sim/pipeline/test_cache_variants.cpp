@@ -1,0 +1,167 @@
+// run --variants (sim/pipeline/functional_pipeline.hpp, CacheVariant): runs that differ only in
+// their memoization caches, shaded alongside one rasterization, give exactly what runs of their
+// own give: every statistic but the host's (sim.*), image, heat map, cache trace and resolved
+// config. And what cannot share a rasterization is refused.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tests/cpp/support/command.hpp"
+
+namespace blursim::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json stats_of(const fs::path& folder) {
+  return nlohmann::json::parse(test::read_text(folder / "stats.json"));
+}
+
+std::string sets_argument(const std::vector<std::string>& sets) {
+  std::string out;
+  for (const std::string& s : sets) out += " --set '" + s + "'";
+  return out;
+}
+
+// Writes the variants file: one entry per extra list of sets, each on top of `common`.
+fs::path write_variants(const fs::path& dir, const std::vector<std::string>& common,
+                        const std::vector<std::vector<std::string>>& extras) {
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t i = 0; i < extras.size(); ++i) {
+    std::vector<std::string> sets = common;
+    sets.insert(sets.end(), extras[i].begin(), extras[i].end());
+    list.push_back({{"out", (dir / ("variant" + std::to_string(i))).string()}, {"set", sets}});
+  }
+  test::write_text(dir / "variants.json", list.dump());
+  return dir / "variants.json";
+}
+
+const char* const kFiles[] = {"image.exr", "shading_heatmap.exr", "cache_trace.csv",
+                              "config.resolved.yaml"};
+
+// Runs `common` with `extras[0]` as the main run and the rest as its variants, then each alone,
+// and expects every pair to agree. Returns the folders of the grouped runs.
+std::vector<fs::path> expect_variants_match_lone_runs(
+    const fs::path& dir, const std::vector<std::string>& common,
+    const std::vector<std::vector<std::string>>& extras) {
+  const std::string base = std::string("run ") + BLURSIM_SOURCE_DIR + "/configs/quick.yaml -q";
+  std::vector<std::vector<std::string>> rest(extras.begin() + 1, extras.end());
+  const fs::path variants = write_variants(dir, common, rest);
+  std::vector<std::string> main_sets = common;
+  main_sets.insert(main_sets.end(), extras[0].begin(), extras[0].end());
+  const auto grouped =
+      test::run_blursim(base + sets_argument(main_sets) + " --out '" + (dir / "main").string() +
+                        "' --variants '" + variants.string() + "'");
+  EXPECT_EQ(grouped.exit_code, 0) << grouped.err;
+  std::vector<fs::path> folders = {dir / "main"};
+  for (std::size_t i = 0; i < rest.size(); ++i)
+    folders.push_back(dir / ("variant" + std::to_string(i)));
+  for (std::size_t i = 0; i < extras.size(); ++i) {
+    std::vector<std::string> sets = common;
+    sets.insert(sets.end(), extras[i].begin(), extras[i].end());
+    const fs::path alone = dir / ("alone" + std::to_string(i));
+    const auto r =
+        test::run_blursim(base + sets_argument(sets) + " --out '" + alone.string() + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    nlohmann::json a = stats_of(folders[i]), b = stats_of(alone);
+    EXPECT_EQ(a["stats"]["sim"]["runs_in_process"], extras.size());
+    EXPECT_EQ(b["stats"]["sim"]["runs_in_process"], 1);
+    a["stats"].erase("sim");
+    b["stats"].erase("sim");
+    EXPECT_EQ(a["stats"], b["stats"]) << folders[i];
+    EXPECT_EQ(a["provenance"]["config_hash"], b["provenance"]["config_hash"]);
+    for (const char* file : kFiles)
+      EXPECT_TRUE(test::read_text(folders[i] / file) == test::read_text(alone / file))
+          << file << " of " << folders[i] << " differs from its run alone";
+  }
+  return folders;
+}
+
+const std::vector<std::string> kOutputs = {"output.heatmap=true", "output.cache_trace=true"};
+
+std::vector<std::string> with(std::vector<std::string> sets, const std::vector<std::string>& more) {
+  sets.insert(sets.end(), more.begin(), more.end());
+  return sets;
+}
+
+// Motion, defocus and several raster units: every test path, units sharing tiles.
+TEST(CacheVariants, GiveWhatTheirOwnRunsGiveWithMotionDefocusAndUnits) {
+  for (const char* mode : {"shading.mode=ds", "shading.mode=aas"}) {
+    const test::TempDir dir;
+    test::write_text(dir / "scene.yaml", R"(instances:
+  - {shape: {kind: grid, tessellation: 12, size: [3, 3]}, velocity: [1.5, 0, 0],
+     transform: {translation: [0, 0, 1], rotation: [90, 0, 0]}}
+  - {shape: {kind: plane, size: [20, 20]}, transform: {translation: [0, 0, -1], rotation: [90, 0, 0]}}
+camera: {position: [0, 0, 4], target: [0, 0, 0], width: 96, height: 64, spp: 8}
+lens: {aperture_radius: 0.08, focus_distance: 4}
+)");
+    const auto common = with(kOutputs, {mode, "scene=" + (dir / "scene.yaml").string(),
+                                        "cache.raster_units=2", "cache.unit_tile_px=16"});
+    expect_variants_match_lone_runs(dir.path(), common,
+                                    {{"cache.capacity_quads=256"},
+                                     {"cache.capacity_quads=8"},
+                                     {"cache.capacity_quads=64", "cache.ways=4"},
+                                     {"cache.capacity_quads=4096", "cache.policy=fifo"}});
+  }
+}
+
+// A ground plane through the camera's near plane has no shading space: its quads take the
+// colour of the sample that missed, so a one-quad cache changes the image, and the variant
+// must resolve its own.
+TEST(CacheVariants, AVariantWhoseColoursDependOnItsCacheHasItsOwnImage) {
+  const test::TempDir dir;
+  test::write_text(dir / "scene.yaml", R"(instances:
+  - {shape: {kind: grid, tessellation: 2, size: [40, 40]},
+     material: {shader: pattern, pattern_frequency: 400}, transform: {translation: [0, -0.3, 0]}}
+camera: {position: [0, 0, 4], target: [0, -1, 0], width: 96, height: 64, spp: 4}
+)");
+  const auto common = with(kOutputs, {"scene=" + (dir / "scene.yaml").string()});
+  const auto folders = expect_variants_match_lone_runs(
+      dir.path(), common, {{"cache.capacity_quads=4096"}, {"cache.capacity_quads=1"}});
+  EXPECT_GT(stats_of(folders[0])["stats"]["shading"]["ref_fallbacks"].template get<int>(), 0);
+  EXPECT_FALSE(test::read_text(folders[0] / "image.exr") ==
+               test::read_text(folders[1] / "image.exr"))
+      << "the scene no longer makes a colour depend on the cache: the test tests nothing";
+}
+
+TEST(CacheVariants, WhatCannotShareARasterizationIsRefused) {
+  const test::TempDir dir;
+  const std::string base = std::string("run ") + BLURSIM_SOURCE_DIR + "/configs/quick.yaml -q";
+  const auto refused = [&](const std::string& main_sets, const std::string& file_text) {
+    test::write_text(dir / "v.json", file_text);
+    const auto r = test::run_blursim(base + main_sets + " --out '" + (dir / "m").string() +
+                                     "' --variants '" + (dir / "v.json").string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << file_text;
+    return r.err;
+  };
+  const std::string out = (dir / "v").string();
+  EXPECT_NE(refused("", R"([{"out": ")" + out + R"(", "set": ["frame.spp=8"]}])")
+                .find("entry 0 (" + out + ") cannot share this run's rasterization"),
+            std::string::npos);
+  EXPECT_NE(refused("", R"([{"out": ")" + out + R"(", "set": ["frame.spp=8"]}])").find("spp"),
+            std::string::npos);
+  EXPECT_NE(refused(" --set timing.mode=cycle",
+                    R"([{"out": ")" + out + R"(", "set": ["timing.mode=cycle"]}])")
+                .find("timing.mode is cycle"),
+            std::string::npos);
+  EXPECT_NE(refused(" --set shading.mode=supersample",
+                    R"([{"out": ")" + out + R"(", "set": ["shading.mode=supersample"]}])")
+                .find("supersample"),
+            std::string::npos);
+  EXPECT_NE(refused("", "[{\"out\": 3}]").find("has no \"out\" folder"), std::string::npos);
+  EXPECT_NE(refused("", "{not json").find("not JSON"), std::string::npos);
+  EXPECT_NE(refused("", R"([{"out": "x", "sets": []}])").find("unknown key \"sets\""),
+            std::string::npos);
+  const auto missing = test::run_blursim(base + " --out '" + (dir / "m").string() +
+                                         "' --variants '" + (dir / "absent.json").string() + "'");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("absent.json: cannot read the file"), std::string::npos)
+      << missing.err;
+}
+
+}  // namespace
+}  // namespace blursim::pipeline
