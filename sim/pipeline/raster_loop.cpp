@@ -444,27 +444,47 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
       const std::vector<Hit>& hits = chunk.hits[r.thread];
       st_.tiles.add(1);
       // Lane by lane: each mapper sees the tile's hits in the walk's order; the first one's
-      // colours are the samples', a variant's differ only where it says so (ColourWork).
-      for (std::size_t l = 0; l < lanes_.size(); ++l) {
-        ShadingMapper& mapper = *lanes_[l].mapper;
-        std::vector<float>& heat = *lanes_[l].heat;
-        const bool compare = l > 0 && mapper.shades_colour();
+      // colours are the samples', a variant's differ only where it says so (ColourWork). With
+      // variants, each hit's lookup is found once for all (ShadingMapper::Lookup).
+      const auto sample_hit_of = [](const Hit& hit) {
+        raster::SampleHit sample_hit;
+        sample_hit.b = {hit.b0, hit.b1, hit.b2};
+        sample_hit.depth = hit.depth;
+        return sample_hit;
+      };
+      const auto own_position = [&](const Hit& hit) {
+        const raster::Sample5D& smp = buf_.samples[hit.sample];
+        return glm::vec2(static_cast<float>(hit.px) + smp.sx, static_cast<float>(hit.py) + smp.sy);
+      };
+      if (lanes_.size() == 1) {
         for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
           const Hit& hit = hits[h];
-          raster::SampleHit sample_hit;
-          sample_hit.b = {hit.b0, hit.b1, hit.b2};
-          sample_hit.depth = hit.depth;
-          const raster::Sample5D& smp = buf_.samples[hit.sample];
-          const glm::vec4 colour = mapper.shade(
-              sample_hit, hit.px, hit.py,
-              {static_cast<float>(hit.px) + smp.sx, static_cast<float>(hit.py) + smp.sy},
-              buf_.index(hit.px, hit.py), heat);
-          if (l == 0) {
-            buf_.colour[hit.sample] = colour;
-          } else if (compare && !same_bits(colour, buf_.colour[hit.sample])) {
-            (*lanes_[l].overrides)[hit.sample] = colour;
-          } else if (!lanes_[l].overrides->empty()) {
-            lanes_[l].overrides->erase(hit.sample);
+          buf_.colour[hit.sample] =
+              lanes_[0].mapper->shade(sample_hit_of(hit), hit.px, hit.py, own_position(hit),
+                                      buf_.index(hit.px, hit.py), *lanes_[0].heat);
+        }
+      } else {
+        lookups_.clear();
+        for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
+          const Hit& hit = hits[h];
+          lookups_.push_back(
+              lanes_[0].mapper->lookup_of(sample_hit_of(hit), hit.px, hit.py, own_position(hit)));
+        }
+        for (std::size_t l = 0; l < lanes_.size(); ++l) {
+          const ShadingLane& lane = lanes_[l];
+          const bool compare = l > 0 && lane.mapper->shades_colour();
+          for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
+            const Hit& hit = hits[h];
+            const glm::vec4 colour =
+                lane.mapper->shade(lookups_[h - r.hit_begin], sample_hit_of(hit),
+                                   buf_.index(hit.px, hit.py), *lane.heat);
+            if (l == 0) {
+              buf_.colour[hit.sample] = colour;
+            } else if (compare && !same_bits(colour, buf_.colour[hit.sample])) {
+              (*lane.overrides)[hit.sample] = colour;
+            } else if (!lane.overrides->empty()) {
+              lane.overrides->erase(hit.sample);
+            }
           }
         }
       }

@@ -198,6 +198,7 @@ class RasterLoop {
   std::size_t next_triangle_ = 0, next_tile_ = 0;  // where the next chunk starts
   std::size_t prepared_end_ = 0;  // triangles set up so far, or being set up by the chunk
   std::vector<Worker> workers_;   // per thread
+  std::vector<ShadingMapper::Lookup> lookups_;  // stage 3: a tile's, shared by the lanes
 };
 
 }  // namespace blursim::pipeline

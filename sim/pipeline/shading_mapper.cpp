@@ -249,11 +249,18 @@ shaders::QuadLane ShadingMapper::lane_at(const std::array<float, 3>& b) const {
 glm::vec4 ShadingMapper::shade(const raster::SampleHit& hit, std::uint32_t px, std::uint32_t py,
                                glm::vec2 own_position, std::size_t pixel,
                                std::vector<float>& heat) {
+  if (!grids_) {
+    count_fallback();
+    return shade_sample(hit);
+  }
+  return shade(lookup_of(hit, px, py, own_position), hit, pixel, heat);
+}
+
+void ShadingMapper::count_fallback() {
   if (!ref_ && !counted_fallback_) {
     st_.ref_fallbacks.add(1);
     counted_fallback_ = true;
   }
-  return grids_ ? shade_through_cache(hit, px, py, own_position, pixel, heat) : shade_sample(hit);
 }
 
 // Supersampled shading (the reference): the sample's own surface point, 1-px derivatives.
@@ -283,16 +290,22 @@ glm::vec4 ShadingMapper::shade_sample(const raster::SampleHit& hit) {
 
 // Decoupled sampling: the sample's shading-space point picks a cell of the primitive's grid;
 // its quad is looked up in the memoization cache and shaded on a miss.
-glm::vec4 ShadingMapper::shade_through_cache(const raster::SampleHit& hit, std::uint32_t px,
-                                             std::uint32_t py, glm::vec2 own_position,
-                                             std::size_t pixel, std::vector<float>& heat) {
+ShadingMapper::Lookup ShadingMapper::lookup_of(const raster::SampleHit& hit, std::uint32_t px,
+                                               std::uint32_t py, glm::vec2 own_position) const {
   const glm::vec2 x0 = ref_ ? ref_->shading_position(hit.b) : own_position;
   const shading::Cell cell = grid_->cell_of(x0);
-  const cache::QuadKey key = shading::quad_key(draw_index_, triangle_, cell);
+  // unit_of divides: once per lookup, not once per use.
+  return {shading::quad_key(draw_index_, triangle_, cell),
+          static_cast<std::uint32_t>(shading::lane_of(cell)), caches_.unit_of(px, py)};
+}
+
+glm::vec4 ShadingMapper::shade(const Lookup& lookup, const raster::SampleHit& hit,
+                               std::size_t pixel, std::vector<float>& heat) {
+  count_fallback();
+  const cache::QuadKey& key = lookup.key;
+  const std::uint32_t unit = lookup.unit;
   const bool colour = shades_colour();
   if (colours_ == ColourWork::all) triangle_quads_->insert(key.qx, key.qy);
-  // unit_of divides: once per lookup, not once per use.
-  const std::uint32_t unit = caches_.unit_of(px, py);
   const auto [outcome, entry] = caches_.unit_cache(unit).access(key);
   if (cache_trace_) {
     *cache_trace_ << key.draw << ',' << key.triangle << ',' << key.qx << ',' << key.qy << ','
@@ -318,7 +331,7 @@ glm::vec4 ShadingMapper::shade_through_cache(const raster::SampleHit& hit, std::
   // A hit of a quad whose colours were not shaded (ColourWork) is one of a triangle with a
   // shading space too: keys name their triangle.
   if (!colour) return {};
-  return colours[entry][static_cast<std::size_t>(shading::lane_of(cell))];
+  return colours[entry][lookup.lane];
 }
 
 void ShadingMapper::count_helper_lanes(const cache::QuadKey& key) {

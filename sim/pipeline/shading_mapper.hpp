@@ -92,6 +92,18 @@ class ShadingMapper {
   // `heat`; `own_position` is the sample's screen position (for a triangle with no shading space).
   glm::vec4 shade(const raster::SampleHit& hit, std::uint32_t px, std::uint32_t py,
                   glm::vec2 own_position, std::size_t pixel, std::vector<float>& heat);
+
+  // shade() in two steps, for mappers that share a grid (a run and its cache variants): where a
+  // sample's lookup goes, the same for each of them, then the lookup. Not in supersample mode.
+  struct Lookup {
+    cache::QuadKey key;
+    std::uint32_t lane = 0;  // the sample's lane in the quad (shading::lane_of)
+    std::uint32_t unit = 0;  // the raster unit whose cache it goes to
+  };
+  Lookup lookup_of(const raster::SampleHit& hit, std::uint32_t px, std::uint32_t py,
+                   glm::vec2 own_position) const;
+  glm::vec4 shade(const Lookup& lookup, const raster::SampleHit& hit, std::size_t pixel,
+                  std::vector<float>& heat);
   // Samples that passed the depth test in a tile (shading.lookups), counted once per tile.
   void count_lookups(std::uint32_t n) { st_.lookups.add(n); }
   // The current triangle's distinct quads (shading.unique_quads).
@@ -105,9 +117,7 @@ class ShadingMapper {
   // The lanes' attributes at barycentrics b of the current triangle.
   shaders::QuadLane lane_at(const std::array<float, 3>& b) const;
   glm::vec4 shade_sample(const raster::SampleHit& hit);
-  glm::vec4 shade_through_cache(const raster::SampleHit& hit, std::uint32_t px, std::uint32_t py,
-                                glm::vec2 own_position, std::size_t pixel,
-                                std::vector<float>& heat);
+  void count_fallback();
   std::array<glm::vec4, 4> shade_quad_of(const raster::SampleHit& hit, const cache::QuadKey& key,
                                          bool count);
   // What shade_quad_of counts, without the colours: the lanes outside the triangle.
