@@ -30,8 +30,8 @@ printf '%s\n' "${sources[@]}" |
   status=1
 
 echo "style: ruff"
-.venv/bin/ruff check analysis tests/python scripts || status=1
-.venv/bin/ruff format --check analysis tests/python scripts || status=1
+.venv/bin/ruff check analysis tests/python tests/fuzz scripts || status=1
+.venv/bin/ruff format --check analysis tests/python tests/fuzz scripts || status=1
 
 if [ $status -ne 0 ]; then
   echo "style: FAILED (clang-format -i FILE fixes formatting; ruff format fixes Python)" >&2

@@ -3,7 +3,8 @@
 # corpora and regression inputs (ctest --preset fuzz), then fuzzes every target in turn, one
 # process at a time, and prints per target: executions, coverage (libFuzzer's cov: and ft:), the
 # corpus size and the findings (crash-, leak-, timeout- and oom- files). Exits non-zero on any
-# finding. The Python sweep/study spec property test (hypothesis) runs last, with more examples.
+# finding. The sweep and study files (Python) are fuzzed last, by atheris (target spec_yaml,
+# tests/fuzz/fuzz_spec_yaml.py; PyYAML's pure-Python scanner keeps it at some 50 inputs a second).
 #   scripts/fuzz.sh [--smoke | --seconds N | --runs N] [--target NAME ...]
 #     --smoke       about 30 s per target, from a fixed random seed (CI): a finding CI reports is
 #                   found again by the same command here (given the time to reach it)
@@ -45,22 +46,6 @@ ctest --preset fuzz
 status=0
 rows=()
 for t in "${targets[@]}"; do
-  if [ "$t" = spec_yaml ]; then
-    # hypothesis: about as many examples as fit the time (some twenty a second per test).
-    # With --runs, a hundredth of N examples: each one validates whole sweep and study files.
-    examples=$((runs > 0 ? runs / 100 : seconds * 10))
-    log=build/fuzz/spec_yaml.log
-    echo "fuzz: $t: $examples examples"
-    if BLURSIM_FUZZ_EXAMPLES=$examples .venv/bin/python -m pytest -q -p no:cacheprovider \
-      tests/python/test_spec_fuzz.py >"$log" 2>&1; then
-      rows+=("$(printf '%-12s %12s %8s %8s %10s %9s' "$t" "$((examples * 2))" "-" "-" "-" 0)")
-    else
-      tail -40 "$log" >&2
-      rows+=("$(printf '%-12s %12s %8s %8s %10s %9s' "$t" "?" "-" "-" "-" 1)")
-      status=1
-    fi
-    continue
-  fi
   corpus=build/fuzz/corpus/$t
   findings=build/fuzz/findings/$t
   mkdir -p "$corpus" "$findings"
@@ -78,7 +63,16 @@ for t in "${targets[@]}"; do
   set +e
   # The time limit per input (1 s) and the memory limits (1 GiB per allocation and in all) are
   # findings, not skips. The first corpus folder receives the new inputs; the others are read only.
-  build/fuzz/bin/"$t" "$corpus" "${regressions[@]}" -dict=tests/fuzz/dict/"$t".dict \
+  fuzzer=(build/fuzz/bin/"$t")
+  dict=(-dict=tests/fuzz/dict/"$t".dict)
+  if [ "$t" = spec_yaml ]; then
+    # atheris (libFuzzer for Python), installed into .venv on first use
+    .venv/bin/python -c "import atheris" 2>/dev/null ||
+      .venv/bin/python -m pip install -q -e "analysis[fuzz]"
+    fuzzer=(.venv/bin/python tests/fuzz/fuzz_spec_yaml.py)
+    dict=()
+  fi
+  "${fuzzer[@]}" "$corpus" "${regressions[@]}" "${dict[@]}" \
     "${limit[@]}" -seed="$seed" -timeout=1 -rss_limit_mb=1024 -malloc_limit_mb=1024 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings"/ >"$log" 2>&1
   rc=$?
