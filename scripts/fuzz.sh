@@ -60,21 +60,23 @@ for t in "${targets[@]}"; do
     echo "fuzz: $t for ${seconds} s"
     limit=(-max_total_time="$seconds")
   fi
-  set +e
-  # The time limit per input (1 s) and the memory limits (1 GiB per allocation and in all) are
-  # findings, not skips. The first corpus folder receives the new inputs; the others are read only.
   fuzzer=(build/fuzz/bin/"$t")
   dict=(-dict=tests/fuzz/dict/"$t".dict)
+  max_len=65536
   if [ "$t" = spec_yaml ]; then
     # atheris (libFuzzer for Python), installed into .venv on first use
     .venv/bin/python -c "import atheris" 2>/dev/null ||
       .venv/bin/python -m pip install -q -e "analysis[fuzz]"
     fuzzer=(.venv/bin/python tests/fuzz/fuzz_spec_yaml.py)
     dict=()
+    max_len=8192  # a sweep file is a few KB; the pure-Python scanner takes 1 s for some 100 KB
   fi
+  set +e
+  # The time limit per input (1 s) and the memory limits (1 GiB per allocation and in all) are
+  # findings, not skips. The first corpus folder receives the new inputs; the others are read only.
   "${fuzzer[@]}" "$corpus" "${regressions[@]}" "${dict[@]}" \
     "${limit[@]}" -seed="$seed" -timeout=1 -rss_limit_mb=1024 -malloc_limit_mb=1024 \
-    -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings"/ >"$log" 2>&1
+    -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$findings"/ >"$log" 2>&1
   rc=$?
   set -e
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
