@@ -1,6 +1,7 @@
 #include "sim/config/suggest.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
 
 namespace blursim::config {
@@ -30,18 +31,27 @@ std::optional<std::string> closest_key(std::string_view unknown,
                                        const std::vector<std::string>& known) {
   for (const auto& k : known)
     if (last_component(k) == last_component(unknown)) return k;
+  const std::string_view leaf = last_component(unknown);
+  const std::size_t limit = std::max<std::size_t>(2, leaf.size() / 3);
+  // A distance is at least the difference of the lengths, so a comparison that could not come
+  // within `limit` is skipped: the answer is the same, and a long unknown key (the fuzzers' 64 KB
+  // ones) costs its length, not its length times every key's.
+  const auto within = [&](std::string_view a, std::string_view b) {
+    return (a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) <= limit;
+  };
   std::optional<std::string> best;
   std::size_t best_distance = 0;
   for (const auto& k : known) {
     // Compare whole paths, and the last components alone (a typo in the leaf name).
-    const std::size_t d = std::min(edit_distance(unknown, k),
-                                   edit_distance(last_component(unknown), last_component(k)));
-    if (!best || d < best_distance) {
+    std::optional<std::size_t> d;
+    if (within(unknown, k)) d = edit_distance(unknown, k);
+    if (within(leaf, last_component(k)))
+      d = std::min(d.value_or(SIZE_MAX), edit_distance(leaf, last_component(k)));
+    if (d && (!best || *d < best_distance)) {
       best = k;
-      best_distance = d;
+      best_distance = *d;
     }
   }
-  const std::size_t limit = std::max<std::size_t>(2, last_component(unknown).size() / 3);
   if (best && best_distance <= limit) return best;
   return std::nullopt;
 }
