@@ -1,5 +1,6 @@
 #include "traces/import/gltf_load.hpp"
 
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <memory>
@@ -56,6 +57,31 @@ bool load_image(tinygltf::Image* image, const int index, std::string* /*err*/, s
   return true;
 }
 
+// Our file reader for tinygltf (the model, its buffers and images): only regular files, read at
+// their size on disk. tinygltf's own reader takes the size from seeking to the end, which for a
+// folder ("uri": "/") is 2^63 − 1 bytes, and allocates that.
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                     void* /*user_data*/) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    if (err) *err += "'" + path + "' is not a regular file\n";
+    return false;
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  std::ifstream in(path, std::ios::binary);
+  if (ec || !in) {
+    if (err) *err += "cannot read '" + path + "'\n";
+    return false;
+  }
+  out->resize(static_cast<std::size_t>(size));
+  in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size)) {
+    if (err) *err += "'" + path + "' was cut short while it was read\n";
+    return false;
+  }
+  return true;
+}
+
 bool starts_with_glb_magic(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   char magic[4] = {};
@@ -101,6 +127,8 @@ LoadedModel load_gltf(const std::filesystem::path& file) {
   ImageLoadContext context{&loaded.model, &loaded.image_problems};
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&load_image, &context);
+  loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_whole_file,
+                         &tinygltf::WriteWholeFile, nullptr});
   std::string error;
   std::string warning;
   const bool binary = starts_with_glb_magic(file);

@@ -7,6 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "gltf_fixture.hpp"
 #include "tests/cpp/support/command.hpp"
 #include "traces/import/gltf_import.hpp"
@@ -180,6 +182,26 @@ TEST(GltfErrors, ImagesClaimingHugeSizesAreRefusedBeforeDecoding) {
   EXPECT_THAT(import_error(inflated.write(dir.path(), "inflated")),
               AllOf(HasSubstr("image 0 'inflated.png'"), HasSubstr("2000 x 2000"),
                     HasSubstr("corrupt or truncated")));
+}
+
+// A buffer or image whose uri names a folder, or a device: tinygltf's own reader would size it
+// by seeking to its end (2^63 − 1 bytes for a folder) and allocate that.
+TEST(GltfErrors, UrisThatAreNotRegularFilesAreRefused) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.path() / "folder");
+  for (const char* uri : {"folder", "/", "/dev/zero"}) {
+    test::GltfBuilder b = test::one_triangle();
+    const auto file = b.write(dir.path(), "odd_uri");
+    auto json = nlohmann::json::parse(test::read_text(file));  // write() sets "buffers" itself
+    json["buffers"].push_back({{"uri", uri}, {"byteLength", 240}});
+    test::write_text(file, json.dump());
+    // (tinygltf finds no /dev/zero before reading: "File not found")
+    EXPECT_THAT(
+        import_error(file),
+        AllOf(HasSubstr("odd_uri.gltf"), HasSubstr(uri),
+              HasSubstr(std::string(uri) == "/dev/zero" ? "not found" : "is not a regular file")))
+        << uri;
+  }
 }
 
 TEST(GltfErrors, ImageBufferViewOutsideTheBufferIsCaughtBeforeReading) {
