@@ -223,10 +223,11 @@ void run(const RunArgs& args) {
       if (run.config.output.sample_count_map)
         io::write_exr(frame_file(run.out, "sample_counts", f), images.sample_counts);
     }
-    if (f == 0)
-      for (std::size_t v = variants.size() + 1; v-- > 0;)
-        if (v == 0 || shaded_alongside[v - 1].image.width() > 0)
-          first_images[v] = std::move(v == 0 ? images.image : shaded_alongside[v - 1].image);
+    if (f == 0) {
+      first_images[0] = std::move(images.image);
+      for (std::size_t v = 1; v <= variants.size(); ++v)
+        first_images[v] = std::move(shaded_alongside[v - 1].image);  // empty: the main run's
+    }
   }
   // Against output.reference_image: a variant with the main run's image has its error too.
   std::vector<std::optional<io::ImageError>> errors(variants.size() + 1);
