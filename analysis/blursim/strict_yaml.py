@@ -18,6 +18,11 @@ import yaml
 
 from blursim.errors import EXIT_USAGE, AnalysisError
 
+# libyaml's parser (PyYAML's C binding, in its wheels) where PyYAML has it: the same documents and
+# the same Python constructor as the pure-Python one, some ten times faster, which is what lets
+# the spec fuzzer (tests/fuzz/fuzz_spec_yaml.py) reach its 10^6 inputs.
+Loader: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 
 class SpecError(AnalysisError, ValueError):
     """A file that does not follow its schema; the message starts with ``file:line:column``.
@@ -33,7 +38,7 @@ class Node:
 
     node: yaml.Node
     source: Path
-    loader: yaml.SafeLoader
+    loader: yaml.SafeLoader  # or CSafeLoader: both construct through SafeConstructor
 
     @property
     def where(self) -> str:
@@ -121,11 +126,15 @@ def load(path: Path) -> Node:
         raise SpecError(f"{path}: cannot be read ({exc})") from None
     try:
         # The loader's constructor already checks the characters (a NUL, a control character).
-        loader = yaml.SafeLoader(text)
+        loader = Loader(text)
         root = loader.get_single_node()
     except yaml.reader.ReaderError as exc:
-        line = text.count("\n", 0, exc.position) + 1
-        column = exc.position - text.rfind("\n", 0, exc.position)
+        # libyaml counts the position in bytes of the UTF-8 text, PyYAML's reader in characters.
+        before = text[: exc.position]
+        if Loader is not yaml.SafeLoader:
+            before = text.encode("utf-8")[: exc.position].decode("utf-8", "ignore")
+        line = before.count("\n") + 1
+        column = len(before) - before.rfind("\n")
         raise SpecError(
             f"{path}:{line}:{column}: character #x{exc.character:04x} is not allowed in YAML; "
             "remove it (the file should be plain text)"

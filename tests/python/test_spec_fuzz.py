@@ -93,23 +93,31 @@ def mutated(draw: st.DrawFn) -> bytes:
     return bytes(data)
 
 
-def check_loads(text: bytes, *, study: bool) -> None:
-    with tempfile.TemporaryDirectory(prefix="blursim-spec-fuzz-") as tmp:
-        folder = Path(tmp)
-        (folder / "base.yaml").write_text("frame: {width: 8}\n")
-        (folder / "part.yaml").write_text("base: base.yaml\naxes: {frame.spp: [1, 2]}\n")
-        path = folder / ("study.yaml" if study else "sweep.yaml")
-        path.write_bytes(text)
-        try:
-            if study:
-                spec = load_study(path, CONFIG_KEYS)
-                for part in spec.parts:
-                    expand(part.spec)
-            else:
-                expand(load_spec(path, CONFIG_KEYS))
-        except AnalysisError as exc:
-            assert exc.exit_status == 2, exc
-            assert folder.name in str(exc), exc  # names the file (the study's or a part's)
+def spec_folder(folder: Path) -> Path:
+    """A folder with the base config and the part sweep the documents may name."""
+    (folder / "base.yaml").write_text("frame: {width: 8}\n")
+    (folder / "part.yaml").write_text("base: base.yaml\naxes: {frame.spp: [1, 2]}\n")
+    return folder
+
+
+def check_loads(text: bytes, *, study: bool, folder: Path | None = None) -> None:
+    """``text`` as a sweep (or study) file in ``folder`` (from spec_folder; a new one if None)."""
+    if folder is None:
+        with tempfile.TemporaryDirectory(prefix="blursim-spec-fuzz-") as tmp:
+            check_loads(text, study=study, folder=spec_folder(Path(tmp)))
+        return
+    path = folder / ("study.yaml" if study else "sweep.yaml")
+    path.write_bytes(text)
+    try:
+        if study:
+            spec = load_study(path, CONFIG_KEYS)
+            for part in spec.parts:
+                expand(part.spec)
+        else:
+            expand(load_spec(path, CONFIG_KEYS))
+    except AnalysisError as exc:
+        assert exc.exit_status == 2, exc
+        assert folder.name in str(exc), exc  # names the file (the study's or a part's)
 
 
 def expand(spec) -> None:

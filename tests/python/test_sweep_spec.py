@@ -275,6 +275,8 @@ INVALID = [
     ("- base.yaml\n", 1, ["a sweep file is a mapping"]),
     ("base: base.yaml\naxes: {cache.ways: [1, 2]\n", 3, ["YAML syntax error"]),
     ("", 1, ["empty"]),
+    # libyaml counts a bad character's place in bytes: the column is still in characters.
+    ("name: é\nbase: b\x01.yaml\n", 2, [":2:8: character #x0001 is not allowed"]),
 ]
 
 
