@@ -3,6 +3,7 @@ blursim_library(blursim_raster
   SOURCES
     sample_pattern.cpp
     shape_warp.cpp
+    concentric_disk_avx2.cpp
     coverage.cpp
     bounds.cpp
     traversal.cpp

@@ -126,19 +126,28 @@ void SamplePattern::pixel_samples(std::uint32_t px, std::uint32_t py, SampleDims
 namespace {
 
 // Samples i = 0 .. spp−1 from value(dimension, i) in [0, 1): pixel position, then the warped
-// lens and time only where drawn (undrawn ones keep their reference values).
+// lens and time only where drawn (undrawn ones keep their reference values). The lens points are
+// warped together (warp_apertures: several at once).
 template <class Value>
 void fill_samples(const PatternSettings& s, SampleDims dims, std::span<Sample5D> out,
                   const Value& value) {
+  float lens_u[PatternSettings::max_spp], lens_v[PatternSettings::max_spp];
+  if (dims.lens) {
+    float xi_u[PatternSettings::max_spp], xi_v[PatternSettings::max_spp];
+    for (std::uint32_t i = 0; i < s.spp; ++i) {
+      xi_u[i] = value(dim_lu, i);
+      xi_v[i] = value(dim_lv, i);
+    }
+    warp_apertures({xi_u, s.spp}, {xi_v, s.spp}, s.aperture, s.aperture_taper, {lens_u, s.spp},
+                   {lens_v, s.spp});
+  }
   for (std::uint32_t i = 0; i < s.spp; ++i) {
     Sample5D& o = out[i];
     o.sx = value(dim_sx, i);
     o.sy = value(dim_sy, i);
     if (dims.lens) {
-      const glm::vec2 uv =
-          warp_aperture({value(dim_lu, i), value(dim_lv, i)}, s.aperture, s.aperture_taper);
-      o.u = uv.x;
-      o.v = uv.y;
+      o.u = lens_u[i];
+      o.v = lens_v[i];
     }
     if (dims.time) o.t = warp_shutter(value(dim_t, i), s.shutter, s.shutter_taper);
   }

@@ -1,5 +1,9 @@
 #include "models/raster/shape_warp.hpp"
 
+#include "models/common/errors.hpp"
+#include "models/common/isa.hpp"
+#include "models/raster/concentric_series.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -112,23 +116,65 @@ float warp_shutter(float xi, traces::ShutterShape shape, float taper) {
 
 // ---- Aperture
 
-glm::dvec2 concentric_disk(glm::dvec2 xi) {
+namespace {
+
+using concentric::quarter_pi;
+
+// sin x and cos x for |x| ≤ π/4 (concentric_series.hpp).
+void sincos_quarter(double x, double& sin_x, double& cos_x) {
+  const double z = x * x;
+  double s = 0.0, c = 0.0;
+  for (const double k : concentric::sin_coefficients) s = s * z + k;
+  for (const double k : concentric::cos_coefficients) c = c * z + k;
+  sin_x = x + x * z * s;
+  cos_x = 1.0 + z * c;
+}
+
+// The concentric map's polar form: radius r and angle φ of the square's point (2ξ − 1).
+struct Polar {
+  double r, phi;
+};
+
+Polar concentric_polar(glm::dvec2 xi) {
   // Shirley & Chiu 1997, "A low distortion map between disk and square": the square's concentric
   // rings go to the disk's circles, the position along a ring to the angle.
   const double a = 2.0 * xi.x - 1.0;
   const double b = 2.0 * xi.y - 1.0;
-  if (a == 0.0 && b == 0.0) return {0.0, 0.0};
-  constexpr double quarter_pi = 0.25 * std::numbers::pi;
-  double r = 0.0;
-  double phi = 0.0;
-  if (std::abs(a) > std::abs(b)) {
-    r = a;
-    phi = quarter_pi * (b / a);
+  if (a == 0.0 && b == 0.0) return {0.0, 0.0};  // the centre (r = 0 nowhere else): no angle
+  if (std::abs(a) > std::abs(b)) return {a, quarter_pi * (b / a)};  // φ ∈ (−π/4, π/4)
+  return {b, 2.0 * quarter_pi - quarter_pi * (a / b)};              // φ ∈ [π/4, 3π/4]
+}
+
+// glm::vec2(concentric_disk(xi)) without the library's sin and cos, one point.
+glm::vec2 concentric_disk_float(glm::vec2 xi) {
+  const glm::dvec2 xd(xi);
+  const Polar p = concentric_polar(xd);
+  if (p.r == 0.0) return {0.0f, 0.0f};
+  double c = 0.0, s = 0.0;
+  if (p.phi <= quarter_pi && p.phi >= -quarter_pi) {
+    sincos_quarter(p.phi, s, c);
   } else {
-    r = b;
-    phi = 2.0 * quarter_pi - quarter_pi * (a / b);
+    // φ − π/2 ∈ [−π/4, π/4]: exact in double for φ ∈ [π/4, 3π/4] (Sterbenz), the low part of π/2
+    // within an ulp.
+    const double y = (p.phi - concentric::half_pi_hi) - concentric::half_pi_lo;
+    double sin_y = 0.0, cos_y = 0.0;
+    sincos_quarter(y, sin_y, cos_y);
+    c = -sin_y;  // cos(y + π/2)
+    s = cos_y;   // sin(y + π/2)
   }
-  return {r * std::cos(phi), r * std::sin(phi)};
+  glm::vec2 out;
+  if (concentric::round_to_float_surely(p.r * c, out.x) &&
+      concentric::round_to_float_surely(p.r * s, out.y))
+    return out;
+  return glm::vec2(concentric_disk(xd));
+}
+
+}  // namespace
+
+glm::dvec2 concentric_disk(glm::dvec2 xi) {
+  const Polar p = concentric_polar(xi);
+  if (p.r == 0.0) return {0.0, 0.0};
+  return {p.r * std::cos(p.phi), p.r * std::sin(p.phi)};
 }
 
 double aperture_density(glm::dvec2 uv, traces::ApertureShape shape, double taper) {
@@ -148,14 +194,34 @@ double aperture_radial_cdf(double r, traces::ApertureShape shape, double taper) 
 }
 
 glm::vec2 warp_aperture(glm::vec2 xi, traces::ApertureShape shape, float taper) {
-  const glm::dvec2 p = concentric_disk(glm::dvec2(xi));
   const double tau = clamp_taper(taper, traces::max_aperture_taper);
-  if (shape == traces::ApertureShape::disk || tau == 0.0) return glm::vec2(p);
+  if (shape == traces::ApertureShape::disk || tau == 0.0) return concentric_disk_float(xi);
+  const glm::dvec2 p = concentric_disk(glm::dvec2(xi));
   const double r = std::sqrt(p.x * p.x + p.y * p.y);
   if (r == 0.0) return {0.0f, 0.0f};
   // The concentric radius has CDF r²: feed that uniform value to the tapered radial inverse CDF.
   const double warped = tapered_disk_inverse_radial_cdf(r * r, tau);
   return glm::vec2(p * (warped / r));
+}
+
+void warp_apertures(std::span<const float> xu, std::span<const float> xv,
+                    traces::ApertureShape shape, float taper, std::span<float> u,
+                    std::span<float> v) {
+  const std::size_t n = xu.size();
+  if (xv.size() != n || u.size() != n || v.size() != n)
+    throw InternalError("warp_apertures: the four spans differ in length");
+  const double tau = clamp_taper(taper, traces::max_aperture_taper);
+  std::size_t done = 0;
+  static const bool fma = __builtin_cpu_supports("fma");
+  if ((shape == traces::ApertureShape::disk || tau == 0.0) && active_isa() >= Isa::avx2 && fma) {
+    done = n - n % 4;
+    concentric::disks_avx2_fma(xu.data(), xv.data(), done, u.data(), v.data());
+  }
+  for (std::size_t i = done; i < n; ++i) {
+    const glm::vec2 p = warp_aperture({xu[i], xv[i]}, shape, taper);
+    u[i] = p.x;
+    v[i] = p.y;
+  }
 }
 
 }  // namespace blursim::raster

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <glm/vec2.hpp>
+#include <span>
 
 #include "traces/format/trace.hpp"
 
@@ -32,6 +33,13 @@ float warp_shutter(float xi, traces::ShutterShape shape, float taper);
 // radial inverse CDF of the tapered density (the concentric map's radius r has CDF r², independent
 // of the angle, so remapping r alone gives the tapered density). |result| ≤ 1 up to float rounding.
 glm::vec2 warp_aperture(glm::vec2 xi, traces::ApertureShape shape, float taper);
+
+// warp_aperture of every point (xu[i], xv[i]) into (u[i], v[i]), bit-identical to it; the disk's
+// map runs four points at a time where the CPU has AVX2 and FMA (and active_isa allows AVX2). The
+// four spans have one length.
+void warp_apertures(std::span<const float> xu, std::span<const float> xv,
+                    traces::ApertureShape shape, float taper, std::span<float> u,
+                    std::span<float> v);
 
 // The concentric (Shirley–Chiu 1997) map from [0,1)² to the unit disk: area-preserving, so a
 // uniform input gives a uniform disk; squares map to annular sectors, keeping stratification.

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <vector>
 
+#include "models/common/isa.hpp"
 #include "models/raster/sample_hash.hpp"
 #include "models/raster/shape_warp.hpp"
 
@@ -154,6 +155,61 @@ TEST(ShapeWarp, DiskApertureIsTheConcentricMap) {
     EXPECT_EQ(raster::warp_aperture(xi, traces::ApertureShape::disk, 0.5f), expected);
     EXPECT_EQ(raster::warp_aperture(xi, traces::ApertureShape::tapered_disk, 0.0f), expected);
   }
+}
+
+// The disk's warp evaluates sin and cos by series instead of the library, and must still round to
+// the very floats the library gives, one point at a time and in batches on every instruction set:
+// on 2^21 random points, and where the map turns: the centre and its neighbours, the square's
+// diagonals (the branch changes), its edges and corners.
+TEST(ShapeWarp, DiskApertureWithoutTheLibraryGivesTheLibrarysFloats) {
+  std::vector<float> xu, xv;
+  for (std::uint64_t i = 0; i < (1u << 21); ++i) {
+    xu.push_back(uniform(i, 4));
+    xv.push_back(uniform(i, 5));
+  }
+  const float edges[] = {
+      0.0f,  0x1p-24f,      0.25f, std::nextafter(0.5f, 0.0f), 0.5f, std::nextafter(0.5f, 1.0f),
+      0.75f, 0x1.fffffep-1f};
+  for (float x : edges) {
+    for (float y : edges) {
+      xu.push_back(x);
+      xv.push_back(y);
+    }
+  }
+  for (std::uint64_t i = 0; i < 4096; ++i) {
+    const float x = uniform(i, 6);
+    for (const float y : {x, 1.0f - x, std::nextafter(x, 1.0f)}) {  // a = b, a = −b, beside a = b
+      xu.push_back(x);
+      xv.push_back(y);
+    }
+  }
+  xu.push_back(0.5f);  // an odd count: the batch's scalar tail
+  xv.push_back(0.3f);
+  const std::size_t n = xu.size();
+  std::vector<glm::vec2> expected(n);
+  for (std::size_t i = 0; i < n; ++i)
+    expected[i] = glm::vec2(raster::concentric_disk(glm::dvec2(xu[i], xv[i])));
+  const auto count_differences = [&](const char* what, auto&& warped) {
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::vec2 got = warped(i);
+      if (got != expected[i] && differ++ < 5) {
+        ADD_FAILURE() << what << ", xi = (" << xu[i] << ", " << xv[i] << "): (" << got.x << ", "
+                      << got.y << ") instead of (" << expected[i].x << ", " << expected[i].y << ")";
+      }
+    }
+    EXPECT_EQ(differ, 0u) << what << ", of " << n << " points";
+  };
+  count_differences("one at a time", [&](std::size_t i) {
+    return raster::warp_aperture({xu[i], xv[i]}, traces::ApertureShape::disk, 0.0f);
+  });
+  std::vector<float> u(n), v(n);
+  for (const Isa isa : kAllIsas) {
+    limit_isa(isa);
+    raster::warp_apertures(xu, xv, traces::ApertureShape::disk, 0.0f, u, v);
+    count_differences(isa_name(isa).data(), [&](std::size_t i) { return glm::vec2(u[i], v[i]); });
+  }
+  limit_isa(Isa::avx2);
 }
 
 TEST(ShapeWarp, ConcentricMapLandmarks) {
