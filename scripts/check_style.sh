@@ -15,7 +15,7 @@ while [ $# -gt 0 ]; do
 done
 
 status=0
-mapfile -t cxx < <(git ls-files '*.cpp' '*.hpp')
+mapfile -t cxx < <(git ls-files '*.cpp' '*.hpp' '*.inl')
 mapfile -t sources < <(git ls-files 'models/*.cpp' 'sim/*.cpp' 'traces/*.cpp')
 
 echo "style: clang-format on ${#cxx[@]} files"

@@ -4,7 +4,7 @@
 # process at a time, and prints per target: executions, coverage (libFuzzer's cov: and ft:), the
 # corpus size and the findings (crash-, leak-, timeout- and oom- files). Exits non-zero on any
 # finding. The sweep and study files (Python) are fuzzed last, by atheris (target spec_yaml,
-# tests/fuzz/fuzz_spec_yaml.py; PyYAML's pure-Python scanner keeps it at some 50 inputs a second).
+# tests/fuzz/fuzz_spec_yaml.py; some 2,500 inputs a second with libyaml reading the YAML).
 #   scripts/fuzz.sh [--smoke | --seconds N | --runs N] [--target NAME ...]
 #     --smoke       about 30 s per target, from a fixed random seed (CI): a finding CI reports is
 #                   found again by the same command here (given the time to reach it)
@@ -69,7 +69,7 @@ for t in "${targets[@]}"; do
       .venv/bin/python -m pip install -q -e "analysis[fuzz]"
     fuzzer=(.venv/bin/python tests/fuzz/fuzz_spec_yaml.py)
     dict=()
-    max_len=8192  # a sweep file is a few KB; the pure-Python scanner takes 1 s for some 100 KB
+    max_len=8192  # a sweep file is a few KB
   fi
   set +e
   # The time limit per input (1 s) and the memory limits (1 GiB per allocation and in all) are

@@ -1,7 +1,8 @@
 // The instruction sets of blursim's hand-vectorised paths (the batch coverage test, the skip
-// test, the sample pattern's hash), narrowest first. A run uses the widest its CPU has, or a
-// narrower one when asked (`blursim run --isa`), so that a test can check what every path is
-// built to give: the same integers and the same float operations, hence bit-identical results.
+// test, the sample pattern's hash and lens warp), narrowest first; a path for a narrower level
+// also runs at every wider one (the AVX2 skip test at avx512, say). A run uses the widest its CPU
+// has, or a narrower one when asked (`blursim run --isa`), so that a test can check what every path
+// is built to give: the same integers and the same float operations, hence bit-identical results.
 #pragma once
 
 #include <atomic>
@@ -11,9 +12,10 @@
 
 namespace blursim {
 
-enum class Isa : std::uint8_t { sse2, avx, avx2 };
+enum class Isa : std::uint8_t { sse2, avx, avx2, avx512 };
 
-inline constexpr Isa kAllIsas[] = {Isa::sse2, Isa::avx, Isa::avx2};
+inline constexpr Isa kAllIsas[] = {Isa::sse2, Isa::avx, Isa::avx2, Isa::avx512};
+inline constexpr Isa kWidestIsa = Isa::avx512;
 
 constexpr std::string_view isa_name(const Isa isa) {
   switch (isa) {
@@ -23,6 +25,8 @@ constexpr std::string_view isa_name(const Isa isa) {
       return "avx";
     case Isa::avx2:
       return "avx2";
+    case Isa::avx512:
+      return "avx512";
   }
   return "?";
 }
@@ -33,10 +37,13 @@ constexpr std::optional<Isa> parse_isa(const std::string_view name) {
   return std::nullopt;
 }
 
-// The widest this CPU runs (x86-64 always has SSE2; the AVX2 paths also use popcnt).
+// The widest this CPU runs (x86-64 always has SSE2; the AVX2 paths also use popcnt; avx512 is
+// AVX-512 Foundation on top of those).
 inline Isa detected_isa() {
   static const Isa detected = [] {
-    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt")) return Isa::avx2;
+    const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
+    if (avx2 && __builtin_cpu_supports("avx512f")) return Isa::avx512;
+    if (avx2) return Isa::avx2;
     if (__builtin_cpu_supports("avx")) return Isa::avx;
     return Isa::sse2;
   }();
@@ -44,7 +51,7 @@ inline Isa detected_isa() {
 }
 
 namespace detail {
-inline std::atomic<Isa> isa_limit{Isa::avx2};
+inline std::atomic<Isa> isa_limit{kWidestIsa};
 }  // namespace detail
 
 // The paths at most `isa` from now on (a limit above the CPU's is the CPU's).

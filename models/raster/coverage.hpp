@@ -87,10 +87,6 @@ class CoverageTester {
 
  private:
   TestResult test_edges(const Edges& e, float x, float y, SampleHit& hit) const;
-  void test_batch_sse2(SampleBatch& batch) const;
-  void test_batch_avx(SampleBatch& batch) const;
-  template <int Lanes, bool Moves, bool Sheared>
-  [[gnu::always_inline]] inline void test_batch_of(SampleBatch& batch) const;
 
   geometry::Triangle5D tri_;
   std::array<glm::vec4, 3> delta_;       // close − open: p(t) = open + t·delta (MODEL.md §1)

@@ -1,5 +1,11 @@
-// 5D coverage tests per second (CoverageTester::test), per test path (2d, time, lens, 5d) and for a
-// mix, on random on-screen triangles and samples aimed near them, reported as items_per_second.
+// 5D coverage tests per second, per test path (2d, time, lens, 5d) and for a mix, on random
+// on-screen triangles and samples aimed near them, reported as items_per_second:
+//   BM_CoverageTests   the scalar CoverageTester::test, one sample at a time (it stops at the first
+//                      edge a sample fails);
+//   BM_CoverageBatch   CoverageTester::test_batch, what the rasterizer runs: batches of
+//                      kBatchSamples samples per triangle on each vectorised path the CPU has
+//                      (isa: 0 sse2, 1 avx, 2 avx2, 3 avx512), every operation of the test on
+//                      every lane, so ops_per_test is exact there.
 //
 // Counters:
 //   ops_per_test      float operations one test performs on its path, counted from the algorithm
@@ -26,8 +32,10 @@
 #include <cstdint>
 #include <ctime>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "models/common/isa.hpp"
 #include "models/raster/coverage.hpp"
 
 namespace {
@@ -35,17 +43,19 @@ namespace {
 using blursim::geometry::EffectSwitches;
 using blursim::geometry::TestPath;
 using blursim::raster::CoverageTester;
+using blursim::raster::SampleBatch;
 using blursim::raster::SampleHit;
 
 constexpr int kTriangles = 256;
 constexpr int kSamplesPerTriangle = 16;
+constexpr int kBatchSamples = 128;  // about what a tile's walk hands the batch test
 
 struct Work {
   std::vector<CoverageTester> testers;
   std::vector<float> samples;  // x, y, u, v, t per sample
 };
 
-Work make_work(int path, std::uint64_t seed) {
+Work make_work(int path, std::uint64_t seed, int samples_per_triangle = kSamplesPerTriangle) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<float> U(0.0f, 1.0f);
   Work w;
@@ -71,7 +81,7 @@ Work make_work(int path, std::uint64_t seed) {
   for (int n = 0; n < kTriangles; ++n) {
     const glm::vec4 c = w.testers[static_cast<std::size_t>(n)].triangle().open[0];
     const float cx = c.x / c.w, cy = c.y / c.w;
-    for (int s = 0; s < kSamplesPerTriangle; ++s) {
+    for (int s = 0; s < samples_per_triangle; ++s) {
       float u, v;
       do {
         u = 2 * U(rng) - 1;
@@ -195,6 +205,53 @@ void BM_CoverageTests(benchmark::State& state) {
 }
 
 BENCHMARK(BM_CoverageTests)->ArgName("path")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(-1);
+
+void BM_CoverageBatch(benchmark::State& state) {
+  const int path = static_cast<int>(state.range(0));
+  const auto isa = static_cast<blursim::Isa>(state.range(1));
+  if (isa > blursim::detected_isa()) {
+    state.SkipWithError("this CPU lacks the instruction set");
+    return;
+  }
+  blursim::limit_isa(isa);
+  const Work w = make_work(path, 42, kBatchSamples);
+  std::vector<SampleBatch> batches(w.testers.size());
+  for (std::size_t n = 0; n < batches.size(); ++n) {
+    SampleBatch& b = batches[n];
+    b.resize(kBatchSamples);
+    b.size = kBatchSamples;
+    for (std::size_t i = 0; i < kBatchSamples; ++i) {
+      const float* p = &w.samples[5 * (n * kBatchSamples + i)];
+      b.x[i] = p[0], b.y[i] = p[1], b.u[i] = p[2], b.v[i] = p[3], b.t[i] = p[4];
+    }
+  }
+  std::uint64_t covered = 0;
+  for (auto _ : state) {
+    for (std::size_t n = 0; n < batches.size(); ++n) {
+      w.testers[n].test_batch(batches[n]);
+      covered += batches[n].covered[n % kBatchSamples];
+    }
+    benchmark::DoNotOptimize(covered);
+  }
+  blursim::limit_isa(blursim::kWidestIsa);
+  const double tests =
+      static_cast<double>(state.iterations()) * static_cast<double>(batches.size()) * kBatchSamples;
+  state.SetItemsProcessed(static_cast<std::int64_t>(tests));
+  double ops = 0;
+  for (int p = 0; p < 4; ++p) ops += ops_per_test(p) / 4;
+  if (path >= 0) ops = ops_per_test(path);
+  state.counters["ops_per_test"] = ops;
+  const double fma_limit = host_fma_lanes() / ops;
+  state.counters["fma_limit_per_s"] = fma_limit;
+  state.counters["of_fma_limit"] =
+      benchmark::Counter(fma_limit > 0 ? tests / fma_limit : 0.0, benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(path < 0
+                                 ? "mix"
+                                 : blursim::geometry::test_path_name(static_cast<TestPath>(path))) +
+                 " " + std::string(blursim::isa_name(isa)));
+}
+
+BENCHMARK(BM_CoverageBatch)->ArgNames({"path", "isa"})->ArgsProduct({{0, 3, -1}, {0, 1, 2, 3}});
 
 }  // namespace
 

@@ -2,11 +2,13 @@
 // batch path must decide coverage, back-facing, barycentrics and depth exactly as the scalar test
 // does, on every triangle family (static, moving, defocused, behind the camera, crossing w = 0,
 // degenerate) and for every batch length (so the lanes past a multiple of the vector width are
-// exercised too).
+// exercised too), on every vectorised path this CPU has (SSE2 4, AVX 8, AVX-512 16 lanes).
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <string>
 
+#include "models/common/isa.hpp"
 #include "models/raster/coverage.hpp"
 #include "random_geometry.hpp"
 
@@ -17,7 +19,16 @@ bool same_bits(float a, float b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-TEST(BatchCoverage, EverySampleAsTheScalarTestDecidesIt) {
+class BatchCoverage : public ::testing::TestWithParam<Isa> {
+ protected:
+  void SetUp() override {
+    if (GetParam() > detected_isa()) GTEST_SKIP() << "this CPU lacks " << isa_name(GetParam());
+    limit_isa(GetParam());
+  }
+  void TearDown() override { limit_isa(kWidestIsa); }
+};
+
+TEST_P(BatchCoverage, EverySampleAsTheScalarTestDecidesIt) {
   GeometryRng rng(2026);
   raster::SampleBatch batch;
   std::size_t covered = 0, back = 0, total = 0;
@@ -25,7 +36,7 @@ TEST(BatchCoverage, EverySampleAsTheScalarTestDecidesIt) {
     const geometry::Triangle5D tri = rng.triangle();
     const bool cull = rng.chance(0.5);
     const raster::CoverageTester tester(tri, 0.05f, cull);
-    const std::size_t size = static_cast<std::size_t>(rng.integer(1, 37));
+    const std::size_t size = static_cast<std::size_t>(rng.integer(1, 53));
     batch.resize(size);
     batch.size = size;
     for (std::size_t i = 0; i < size; ++i)
@@ -51,6 +62,9 @@ TEST(BatchCoverage, EverySampleAsTheScalarTestDecidesIt) {
   EXPECT_GT(covered, total / 10);
   EXPECT_GT(back, 0u);
 }
+
+INSTANTIATE_TEST_SUITE_P(Isas, BatchCoverage, ::testing::ValuesIn(kAllIsas),
+                         [](const auto& p) { return std::string(isa_name(p.param)); });
 
 }  // namespace
 }  // namespace blursim::test

@@ -209,7 +209,7 @@ TEST(ShapeWarp, DiskApertureWithoutTheLibraryGivesTheLibrarysFloats) {
     raster::warp_apertures(xu, xv, traces::ApertureShape::disk, 0.0f, u, v);
     count_differences(isa_name(isa).data(), [&](std::size_t i) { return glm::vec2(u[i], v[i]); });
   }
-  limit_isa(Isa::avx2);
+  limit_isa(kWidestIsa);
 }
 
 TEST(ShapeWarp, ConcentricMapLandmarks) {

@@ -120,9 +120,9 @@ TEST_P(ChunkedThreads, ChunkedAndSplitTrianglesGiveTheSameRun) {
   EXPECT_GT(one["raster"]["tests_by_path"]["5d"].get<double>(), 0.0);
 }
 
-// The vectorised paths (SSE2, AVX, AVX2: the batch coverage test, the skip test, the pattern's
-// hash) on a scene that takes every test path, in every mode; the ones this CPU lacks are
-// skipped, since asking for them runs the CPU's widest.
+// The vectorised paths (SSE2, AVX, AVX2, AVX-512: the batch coverage test, the skip test, the
+// pattern's hash and lens warp) on a scene that takes every test path, in every mode; the ones this
+// CPU lacks are skipped, since asking for them runs the CPU's widest.
 class IsaPaths : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(IsaPaths, EveryVectorisedPathGivesTheSameRun) {
@@ -140,9 +140,9 @@ TEST(IsaPaths, AnUnknownPathIsRefused) {
   const test::TempDir dir;
   const auto r =
       test::run_blursim(std::string("run ") + BLURSIM_SOURCE_DIR +
-                        "/configs/quick.yaml -q --isa avx512 --out '" + (dir / "x").string() + "'");
+                        "/configs/quick.yaml -q --isa neon --out '" + (dir / "x").string() + "'");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("avx512"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("neon"), std::string::npos) << r.err;
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, Threads,
