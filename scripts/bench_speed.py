@@ -81,7 +81,9 @@ def measure(binary: Path, trace: Path, sets: list[str], out: Path) -> dict:
 
 
 def kernel_row(binary: Path) -> dict | None:
-    """The 5D path of bench_coverage, if the build tree next to the binary has it."""
+    """The 5D path of bench_coverage, if the build tree next to the binary has it: the scalar
+    test (`scalar`) and, where the build has it, the batch test the rasterizer runs, on the
+    widest instruction set the CPU has (`batch`)."""
     bench = binary.resolve().parent.parent / "bench" / "bench_coverage"
     if not bench.is_file():
         return None
@@ -93,12 +95,18 @@ def kernel_row(binary: Path) -> dict | None:
     )
     if done.returncode != 0:
         return None
-    b = json.loads(done.stdout)["benchmarks"][0]
-    return {
-        "tests_per_s": b["items_per_second"],
-        "fma_limit_per_s": b.get("fma_limit_per_s", 0.0),
-        "of_fma_limit": b.get("of_fma_limit", 0.0),
-    }
+    row = {}
+    for b in json.loads(done.stdout)["benchmarks"]:
+        if b.get("error_occurred"):
+            continue  # an instruction set this CPU lacks
+        kind = "batch" if b["name"].startswith("BM_CoverageBatch") else "scalar"
+        row[kind] = {  # the batch rows come narrowest first: the widest is kept
+            "label": b.get("label", ""),
+            "tests_per_s": b["items_per_second"],
+            "fma_limit_per_s": b.get("fma_limit_per_s", 0.0),
+            "of_fma_limit": b.get("of_fma_limit", 0.0),
+        }
+    return row or None
 
 
 COLUMNS = [
@@ -192,11 +200,11 @@ def main() -> int:
 
     kernels = {name: kernel_row(b) for name, b in binaries.items()}
     for name, k in kernels.items():
-        if k is not None:
+        for kind, r in (k or {}).items():
             print(
-                f"5D kernel ({name}, bench_coverage path 5d): "
-                f"{k['tests_per_s'] / 1e6:.1f} M tests/s, {k['of_fma_limit']:.3f} of the measured "
-                f"FMA limit ({k['fma_limit_per_s'] / 1e6:.0f} M tests/s)"
+                f"5D kernel ({name}, bench_coverage {kind}, {r['label']}): "
+                f"{r['tests_per_s'] / 1e6:.1f} M tests/s, {r['of_fma_limit']:.3f} of the measured "
+                f"FMA limit ({r['fma_limit_per_s'] / 1e6:.0f} M tests/s)"
             )
     if a.json:
         a.json.parent.mkdir(parents=True, exist_ok=True)

@@ -18,9 +18,11 @@
 //                     it);
 //   of_arith_limit    items_per_second / arith_limit_per_s;
 //   fma_limit_per_s   the tests per second at this host's measured vector FMA throughput (a
-//                     calibration loop of independent 8-wide AVX2 fused multiply-adds, each lane
-//                     counted as one operation) and ops_per_test operations per test: the limit a
-//                     kernel vectorised over samples could approach (0 on a CPU without AVX2);
+//                     calibration loop of independent 8-wide AVX2 fused multiply-adds, each lane's
+//                     counted as two operations, a multiply and an add, as ops_per_test counts
+//                     them) and ops_per_test operations per test: the limit of a kernel
+//                     vectorised over samples that pairs every multiply with an add (0 on a CPU
+//                     without AVX2; a CPU with adders beside its FMA units can pass it);
 //   of_fma_limit      items_per_second / fma_limit_per_s (the kernel's target is 0.25);
 //   covered_fraction  share of the tests that cover their sample.
 // ops_per_test counts a test that runs to the end (covered); a sample rejected at its first or
@@ -191,7 +193,7 @@ void BM_CoverageTests(benchmark::State& state) {
   state.counters["of_arith_limit"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * static_cast<double>(w.testers.size()) / limit,
       benchmark::Counter::kIsRate);
-  const double fma_limit = host_fma_lanes() / ops;
+  const double fma_limit = 2.0 * host_fma_lanes() / ops;
   state.counters["fma_limit_per_s"] = fma_limit;
   state.counters["of_fma_limit"] =
       benchmark::Counter(fma_limit > 0 ? static_cast<double>(state.iterations()) *
@@ -241,7 +243,7 @@ void BM_CoverageBatch(benchmark::State& state) {
   for (int p = 0; p < 4; ++p) ops += ops_per_test(p) / 4;
   if (path >= 0) ops = ops_per_test(path);
   state.counters["ops_per_test"] = ops;
-  const double fma_limit = host_fma_lanes() / ops;
+  const double fma_limit = 2.0 * host_fma_lanes() / ops;
   state.counters["fma_limit_per_s"] = fma_limit;
   state.counters["of_fma_limit"] =
       benchmark::Counter(fma_limit > 0 ? tests / fma_limit : 0.0, benchmark::Counter::kIsRate);
