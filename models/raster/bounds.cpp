@@ -1,7 +1,9 @@
 #include "models/raster/bounds.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -13,6 +15,90 @@ namespace {
 // Float rounding of the projection: widen every box by this much (pixels, relative).
 float margin(float v) {
   return 1e-3f + 1e-5f * std::fabs(v);
+}
+
+// The screen position of a vertex (pixels) at N points of the shutter or of the lens, computed
+// four at a time with the expressions of box() (clip_at, the shear, ndc_to_px), lane for lane
+// the same floats: x and y seen from two lens positions (lo, hi), or along the lens (lo only).
+template <std::size_t N>
+struct Projections {
+  static constexpr std::size_t padded = (N + 3) / 4 * 4;
+  std::array<float, padded> x_lo, x_hi, y_lo, y_hi;
+};
+
+using F4 = float __attribute__((vector_size(16)));
+
+F4 splat(float s) {
+  return F4{s, s, s, s};
+}
+
+F4 load(const float* p) {
+  F4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+void store(float* p, F4 v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// The shutter times of the time bins' ends, j / kTimeBins, padded with more of them.
+constexpr std::array<float, Projections<kTimeBins + 1>::padded> kShutterTimes = [] {
+  std::array<float, Projections<kTimeBins + 1>::padded> t{};
+  for (std::size_t j = 0; j < t.size(); ++j) t[j] = static_cast<float>(j) / kTimeBins;
+  return t;
+}();
+
+// The lens positions of the lens bins' ends, -1 + 2j / kLensBins, padded likewise.
+constexpr std::array<float, Projections<kLensBins + 1>::padded> kLensPositions = [] {
+  std::array<float, Projections<kLensBins + 1>::padded> a{};
+  for (std::size_t j = 0; j < a.size(); ++j)
+    a[j] = -1.0f + 2.0f * static_cast<float>(j) / kLensBins;
+  return a;
+}();
+
+// Vertex clip_at(open, close, t) at each time of `times`, seen from lens positions (u, v) =
+// (lo, lo) and (hi, hi).
+template <std::size_t N>
+Projections<N> projections_at(const glm::vec4& open, const glm::vec4& close,
+                              const std::array<float, Projections<N>::padded>& times, float lo,
+                              float hi, const geometry::LensShear& lens,
+                              geometry::Viewport viewport) {
+  Projections<N> out;
+  const F4 half = splat(0.5f), width = splat(viewport.width), height = splat(viewport.height);
+  for (std::size_t j = 0; j < Projections<N>::padded; j += 4) {
+    const F4 t = load(&times[j]);
+    const F4 x = splat(open.x) + t * (splat(close.x) - splat(open.x));
+    const F4 y = splat(open.y) + t * (splat(close.y) - splat(open.y));
+    const F4 w = splat(open.w) + t * (splat(close.w) - splat(open.w));
+    const F4 d = w - splat(lens.focus);
+    const auto px = [&](float u) {
+      return ((x + splat(u * lens.kx) * d) / w * half + half) * width;
+    };
+    const auto py = [&](float v) {
+      return (half - (y + splat(v * lens.ky) * d) / w * half) * height;
+    };
+    store(&out.x_lo[j], px(lo));
+    store(&out.x_hi[j], px(hi));
+    store(&out.y_lo[j], py(lo));
+    store(&out.y_hi[j], py(hi));
+  }
+  return out;
+}
+
+// Vertex p seen from each lens position a of kLensPositions: x from (a, ·), y from (·, a), in
+// x_lo and y_lo.
+Projections<kLensBins + 1> lens_projections(const glm::vec4& p, const geometry::LensShear& lens,
+                                            geometry::Viewport viewport) {
+  Projections<kLensBins + 1> out;
+  const F4 half = splat(0.5f), width = splat(viewport.width), height = splat(viewport.height);
+  const F4 x = splat(p.x), y = splat(p.y), w = splat(p.w), d = splat(p.w - lens.focus);
+  for (std::size_t j = 0; j < Projections<kLensBins + 1>::padded; j += 4) {
+    const F4 a = load(&kLensPositions[j]);
+    store(&out.x_lo[j], ((x + a * splat(lens.kx) * d) / w * half + half) * width);
+    store(&out.y_lo[j], (half - (y + a * splat(lens.ky) * d) / w * half) * height);
+  }
+  return out;
 }
 
 }  // namespace
@@ -57,14 +143,6 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
   // bounded per bin. Min and max over the same values in another order can differ only in the
   // sign of a zero, which the margin removes.
   const float lens_lo = tri.defocused ? -1.0f : 0.0f, lens_hi = tri.defocused ? 1.0f : 0.0f;
-  const auto x_at = [&](const glm::vec4& p, float u) {
-    const float d = p.w - tri_.lens.focus;
-    return geometry::ndc_to_px_x((p.x + u * tri_.lens.kx * d) / p.w, viewport_.width);
-  };
-  const auto y_at = [&](const glm::vec4& p, float v) {
-    const float d = p.w - tri_.lens.focus;
-    return geometry::ndc_to_px_y((p.y + v * tri_.lens.ky * d) / p.w, viewport_.height);
-  };
   const auto widen_x = [](ScreenBox& b) {
     b.x0 -= margin(b.x0);
     b.x1 += margin(b.x1);
@@ -88,12 +166,18 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
   std::array<ScreenBox, kTimeBins> time_boxes;
   time_boxes.fill(none);
   if (tri.moves) {
+    // The projections first, four shutter times at a time (projections_at), then the boxes in
+    // the scalar order.
+    std::array<Projections<kTimeBins + 1>, 3> at;
+    for (std::size_t i = 0; i < 3; ++i) {
+      at[i] = projections_at<kTimeBins + 1>(tri_.open[i], tri_.close[i], kShutterTimes, lens_lo,
+                                            lens_hi, tri_.lens, viewport_);
+    }
     for (int j = 0; j <= kTimeBins; ++j) {
-      const float t = static_cast<float>(j) / kTimeBins;
-      for (int i = 0; i < 3; ++i) {
-        const glm::vec4 p = tri.vertex_at(i, t);
-        const float xs[2] = {x_at(p, lens_lo), x_at(p, lens_hi)};
-        const float ys[2] = {y_at(p, lens_lo), y_at(p, lens_hi)};
+      for (std::size_t i = 0; i < 3; ++i) {
+        const auto jj = static_cast<std::size_t>(j);
+        const float xs[2] = {at[i].x_lo[jj], at[i].x_hi[jj]};
+        const float ys[2] = {at[i].y_lo[jj], at[i].y_hi[jj]};
         for (int k : {j - 1, j}) {
           if (k < 0 || k >= kTimeBins) continue;
           ScreenBox& b = time_boxes[static_cast<std::size_t>(k)];
@@ -113,9 +197,10 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
     for (float t : {0.0f, 1.0f})
       for (int i = 0; i < 3; ++i) {
         const glm::vec4 p = tri.vertex_at(i, t);
+        const Projections<kLensBins + 1> at = lens_projections(p, tri_.lens, viewport_);
         for (int j = 0; j <= kLensBins; ++j) {
-          const float a = -1.0f + 2.0f * static_cast<float>(j) / kLensBins;
-          const float x = x_at(p, a), y = y_at(p, a);
+          const auto jj = static_cast<std::size_t>(j);
+          const float x = at.x_lo[jj], y = at.y_lo[jj];
           for (int k : {j - 1, j}) {
             if (k < 0 || k >= kLensBins) continue;
             add_x(u_boxes[static_cast<std::size_t>(k)], x);
