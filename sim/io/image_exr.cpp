@@ -10,6 +10,7 @@
 #include <exception>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -149,7 +150,15 @@ std::uintmax_t check_exr_header(const std::filesystem::path& file) {
     for (char c; name.size() < 256 && in.get(c) && c != '\0';) name.push_back(c);
     return name;
   };
+  // Names seen, with where: the C core reads the first of two attributes of one name and the C++
+  // reader keeps the last, so a header naming one twice (a fuzzer's dataWindow made the C++
+  // reader allocate 1.5 GiB for line buffers the core never checked) is refused.
+  std::map<std::string, std::uintmax_t> seen;
   for (std::string name = read_name(); !name.empty() && in; name = read_name()) {
+    const auto named_at = static_cast<std::uintmax_t>(in.tellg()) - name.size() - 1;
+    if (const auto [it, fresh] = seen.emplace(name, named_at); !fresh)
+      corrupt(file, "header attribute '" + name + "' is given twice (at bytes " +
+                        std::to_string(it->second) + " and " + std::to_string(named_at) + ")");
     const std::string type = read_name();
     unsigned char b[4] = {};
     in.read(reinterpret_cast<char*>(b), 4);
@@ -203,6 +212,14 @@ Image read_exr(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file, ec))
     throw InputError(file.string() + ": image file not found");
   const std::uintmax_t file_size = check_exr_header(file);
+  // The C++ reader's own limits as well (its header check then refuses larger windows and tiles
+  // before it sizes its line buffers); process-wide, set once.
+  static const bool limited = [] {
+    Imf::Header::setMaxImageSize(static_cast<int>(kMaxSide), static_cast<int>(kMaxSide));
+    Imf::Header::setMaxTileSize(static_cast<int>(kMaxTileSide), static_cast<int>(kMaxTileSide));
+    return true;
+  }();
+  (void)limited;
   try {
     Imf::InputFile in(file.c_str());
     const Imath::Box2i window = in.header().dataWindow();

@@ -127,7 +127,20 @@ TEST(Exr, FuzzerFindingsAreBadInputNamingTheFile) {
     }
     ++seen;
   }
-  EXPECT_GE(seen, 3u);
+  EXPECT_GE(seen, 5u);
+}
+
+// The C core checks the first of two attributes of one name, the C++ reader uses the last: the
+// fuzzer's second dataWindow made it allocate 1.5 GiB of line buffers. Two of a name are refused.
+TEST(Exr, AnAttributeGivenTwiceIsRefused) {
+  const std::filesystem::path file =
+      BLURSIM_SOURCE_DIR "/tests/fuzz/regressions/fuzz_exr/data_window_given_twice.exr";
+  try {
+    read_exr(file);
+    ADD_FAILURE() << file << " was read";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("header attribute 'dataWindow' is given twice"));
+  }
 }
 
 }  // namespace
