@@ -101,6 +101,62 @@ Projections<kLensBins + 1> lens_projections(const glm::vec4& p, const geometry::
   return out;
 }
 
+// The three half-planes of every time bin k, four bins at a time, from the vertices' positions
+// at its ends, at[i] at k and k + `step` (0: one time for all bins). The normals are the
+// triangle's through the centroids of each vertex's corners; each plane's constant is the largest
+// value over the 24 corners, so the plane holds them whatever the normal. The corners' x and y
+// are separable (x from u, y from v), so the largest over a vertex's four corners at one time is
+// max(n.x·x_lo, n.x·x_hi) + max(n.y·y_lo, n.y·y_hi). The margin covers the float rounding of the
+// corners, of the coverage test and of the planes' evaluation (some 1e-7 of the coordinates'
+// size each; a thousand times that, plus twice the boxes' own 1e-3 px, scaled by |n|).
+// False (no planes) when the positions overflow.
+using Planes = std::array<std::array<float, kTimeBins>, 3>;
+bool edge_planes_of(const std::array<Projections<kTimeBins + 1>, 3>& at, std::size_t step,
+                    Planes& plane_x, Planes& plane_y, Planes& plane_c) {
+  float extent = 0.0f;
+  for (const auto& a : at)
+    for (std::size_t j = 0; j <= kTimeBins; ++j)
+      extent = std::max({extent, std::fabs(a.x_lo[j]), std::fabs(a.x_hi[j]), std::fabs(a.y_lo[j]),
+                         std::fabs(a.y_hi[j])});
+  if (!(extent < 1e30f)) return false;
+  const F4 quarter = splat(0.25f), zero = splat(0.0f);
+  const F4 margin = splat(2e-3f + 1e-4f * extent);
+  const auto vmax = [](F4 a, F4 b) { return a > b ? a : b; };
+  const auto vabs = [](F4 a) { return a < F4{} ? -a : a; };
+  for (std::size_t k = 0; k < kTimeBins; k += 4) {
+    F4 cx[3], cy[3];
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto& a = at[i];
+      cx[i] = (load(&a.x_lo[k]) + load(&a.x_hi[k]) + load(&a.x_lo[k + step]) +
+               load(&a.x_hi[k + step])) *
+              quarter;
+      cy[i] = (load(&a.y_lo[k]) + load(&a.y_hi[k]) + load(&a.y_lo[k + step]) +
+               load(&a.y_hi[k + step])) *
+              quarter;
+    }
+    for (std::size_t e = 0; e < 3; ++e) {
+      const std::size_t a = (e + 1) % 3, b = (e + 2) % 3;
+      F4 nx = cy[b] - cy[a], ny = cx[a] - cx[b];
+      // Outward: away from the third vertex.
+      const auto inward = nx * (cx[e] - cx[a]) + ny * (cy[e] - cy[a]) > zero;
+      nx = inward ? -nx : nx;
+      ny = inward ? -ny : ny;
+      F4 c = splat(-INFINITY);
+      for (std::size_t i = 0; i < 3; ++i)
+        for (const std::size_t j : {k, k + step}) {
+          const auto& v = at[i];
+          c = vmax(c, vmax(nx * load(&v.x_lo[j]), nx * load(&v.x_hi[j])) +
+                          vmax(ny * load(&v.y_lo[j]), ny * load(&v.y_hi[j])));
+        }
+      c = c + margin * (vabs(nx) + vabs(ny));
+      store(&plane_x[e][k], nx);
+      store(&plane_y[e][k], ny);
+      store(&plane_c[e][k], c);
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 template <std::size_t N>
@@ -123,7 +179,7 @@ std::uint32_t TriangleBounds::overlapping(const Extents<N>& e, float a0, float a
 }
 
 TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
-                               geometry::Viewport viewport)
+                               geometry::Viewport viewport, bool edge_planes)
     : tri_(tri), viewport_(viewport) {
   const int vw = static_cast<int>(viewport.width), vh = static_cast<int>(viewport.height);
   finite_ = true;
@@ -187,6 +243,7 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
       }
     }
     for (auto& b : time_boxes) widen_x(b), widen_y(b);
+    if (edge_planes) edges_ = edge_planes_of(at, 1, plane_x_, plane_y_, plane_c_);
   }
   // Lens bin k spans positions k and k + 1 of kLensBins + 1 on [-1, 1], over the whole shutter;
   // the u bins keep only x extents and the v bins only y, as their masks read.
@@ -211,6 +268,17 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
     for (auto& b : u_boxes) widen_x(b);
     for (auto& b : v_boxes) widen_y(b);
   }
+  if (edge_planes && !tri.moves) {
+    // One time, t_fixed, for every bin: the planes of its lens corners.
+    std::array<Projections<kTimeBins + 1>, 3> at;
+    std::array<float, Projections<kTimeBins + 1>::padded> times;
+    times.fill(tri_.t_fixed);
+    for (std::size_t i = 0; i < 3; ++i) {
+      at[i] = projections_at<kTimeBins + 1>(tri_.open[i], tri_.close[i], times, lens_lo, lens_hi,
+                                            tri_.lens, viewport_);
+    }
+    edges_ = edge_planes_of(at, 0, plane_x_, plane_y_, plane_c_);
+  }
   for (std::size_t k = 0; k < kTimeBins; ++k) {
     time_x_.lo[k] = time_boxes[k].x0, time_x_.hi[k] = time_boxes[k].x1;
     time_y_.lo[k] = time_boxes[k].y0, time_y_.hi[k] = time_boxes[k].y1;
@@ -219,6 +287,22 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
     u_x_.lo[k] = u_boxes[k].x0, u_x_.hi[k] = u_boxes[k].x1;
     v_y_.lo[k] = v_boxes[k].y0, v_y_.hi[k] = v_boxes[k].y1;
   }
+}
+
+std::uint32_t TriangleBounds::edge_time_mask(float px0, float py0, float px1, float py1) const {
+  if (!edges_ || !finite_) return (1u << kTimeBins) - 1;
+  std::uint32_t m = 0;
+  for (std::size_t k = 0; k < kTimeBins; ++k) {
+    bool reach = true;
+    for (std::size_t e = 0; e < 3; ++e) {
+      // The rectangle's corner furthest inside the half-plane.
+      const float nx = plane_x_[e][k], ny = plane_y_[e][k];
+      const float low = nx * (nx > 0.0f ? px0 : px1) + ny * (ny > 0.0f ? py0 : py1);
+      reach = reach && low <= plane_c_[e][k];
+    }
+    m |= static_cast<std::uint32_t>(reach) << k;
+  }
+  return m;
 }
 
 PixelRect TriangleBounds::snap(const ScreenBox& b, int vw, int vh) {

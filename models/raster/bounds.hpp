@@ -6,6 +6,12 @@
 // vertex's screen position over [t_a, t_b] × [u_a, u_b] lies in the box of its corners, and the
 // triangle in the box of its vertices'. A vertex at or behind the near plane at either end breaks
 // this: such triangles are bounded by the projection of their hull cut at the near plane.
+//
+// Edge planes (raster.edge_bounds): over a time bin, each corner position of a vertex (lens u,
+// v = ±1) moves along a straight screen segment (a line in homogeneous clip space projects to a
+// line), and the lens square maps to the rectangle of the four corners; so the triangle stays in
+// the hull of its vertices' 3 × 2 × 4 corner positions at the bin's ends, and any half-plane
+// holding those 24 points holds every sample the triangle covers in the bin.
 #pragma once
 
 #include <array>
@@ -31,7 +37,9 @@ inline constexpr int kLensBins = 8;   // per-tile lens intervals: u and v each i
 
 class TriangleBounds {
  public:
-  TriangleBounds(const geometry::Triangle5D& tri, float near, geometry::Viewport viewport);
+  // With edge_planes, also the three half-planes per time bin of edge_time_mask.
+  TriangleBounds(const geometry::Triangle5D& tri, float near, geometry::Viewport viewport,
+                 bool edge_planes = false);
 
   // Pixels any sample of the triangle may cover, clipped to the viewport.
   const PixelRect& pixels() const { return pixels_; }
@@ -51,6 +59,13 @@ class TriangleBounds {
   std::uint32_t time_mask_y(float py0, float py1) const;
   std::uint32_t lens_u_mask(float px0, float px1) const;
   std::uint32_t lens_v_mask(float py0, float py1) const;
+
+  // The time bins in which the triangle may cover a sample in [px0, px1] × [py0, py1] at some
+  // lens position, by its edges rather than its boxes: bit k is clear only where one of three
+  // half-planes that hold the whole triangle over bin k and the whole lens misses the rectangle
+  // (a triangle without motion has the same planes in every bin). All bits are set without
+  // finite bounds or unless constructed with edge_planes.
+  std::uint32_t edge_time_mask(float px0, float py0, float px1, float py1) const;
 
   static int time_bin(float t) {
     const int k = static_cast<int>(t * kTimeBins);
@@ -83,6 +98,11 @@ class TriangleBounds {
   Extents<kTimeBins> time_x_, time_y_;  // the time bins' boxes
   Extents<kLensBins> u_x_;              // x extents per u bin (all t, all v)
   Extents<kLensBins> v_y_;              // y extents per v bin (all t, all u)
+  // Per edge e and time bin k: every point the triangle reaches in bin k has
+  // plane_x_·x + plane_y_·y <= plane_c_ (pixels); a bin without a plane has 0, 0, +inf.
+  bool edges_ = false;
+  using Planes = std::array<std::array<float, kTimeBins>, 3>;
+  Planes plane_x_{}, plane_y_{}, plane_c_{};
 };
 
 }  // namespace blursim::raster

@@ -115,6 +115,11 @@ enum class TimingMode { functional, cycle };
       .doc =                                                                                \
           "use per-tile time and lens intervals to skip samples that cannot be covered "    \
           "(raises raster.ste; never changes coverage)")                                    \
+  KEY(boolean, bool, edge_bounds, "raster.edge_bounds", .def = false,                       \
+      .doc =                                                                                \
+          "also skip, per tile and time bin, the samples that one of three half-planes "    \
+          "holding the triangle over the bin and the whole lens rules out (hyperplane "     \
+          "culling; raises raster.ste; never changes coverage)")                            \
   KEY(boolean, bool, backface_cull, "raster.backface_cull", .def = false,                   \
       .doc =                                                                                \
           "cull back-facing samples; decided per sample since orientation changes during "  \

@@ -237,7 +237,7 @@ void RasterLoop::prepare(Prepared& p) const {
     p.cull = Cull::degenerate;
     return;
   }
-  p.bounds.emplace(tri, near, viewport_);
+  p.bounds.emplace(tri, near, viewport_, c_.raster.edge_bounds);
   if (p.bounds->pixels().empty()) {
     p.cull = Cull::offscreen;
     return;
@@ -377,20 +377,21 @@ bool same_bits(const glm::vec4 a, const glm::vec4 b) {
 }
 }  // namespace
 
-// The modelled per-tile intervals (raster.tile_bounds) and, for a triangle with motion or
-// defocus and finite bounds, the host's per-pixel ones: the same boxes against each pixel
-// instead of the whole tile. A pixel's masks are subsets of its tile's, so they only drop tests
-// whose outcome is known: the sample cannot be covered.
+// The modelled per-tile intervals (raster.tile_bounds) and edge planes (raster.edge_bounds)
+// and, for a triangle with motion or defocus and finite bounds, the host's per-pixel ones: the
+// same boxes against each pixel instead of the whole tile. A pixel's masks are subsets of its
+// tile's, so they only drop tests whose outcome is known: the sample cannot be covered.
 RasterLoop::TileMasks RasterLoop::tile_masks(const Prepared& p, const raster::Tile& tile,
                                              Worker& w) const {
   const raster::TriangleBounds& b = *p.bounds;
   TileMasks masks;
+  const float tx0 = static_cast<float>(tile.x0), ty0 = static_cast<float>(tile.y0);
+  const float tx1 = static_cast<float>(tile.x1), ty1 = static_cast<float>(tile.y1);
   if (c_.raster.tile_bounds) {
-    const float x0 = static_cast<float>(tile.x0), y0 = static_cast<float>(tile.y0);
-    const float x1 = static_cast<float>(tile.x1), y1 = static_cast<float>(tile.y1);
-    masks.tile = {b.time_mask(x0, y0, x1, y1),
-                  lens_bits(b.lens_u_mask(x0, x1), b.lens_v_mask(y0, y1))};
+    masks.tile = {b.time_mask(tx0, ty0, tx1, ty1),
+                  lens_bits(b.lens_u_mask(tx0, tx1), b.lens_v_mask(ty0, ty1))};
   }
+  if (c_.raster.edge_bounds) masks.tile.time &= b.edge_time_mask(tx0, ty0, tx1, ty1);
   masks.per_pixel = b.finite() && (p.tri.moves || p.tri.defocused);
   if (!masks.per_pixel) return masks;
   for (int x = tile.x0; x < tile.x1; ++x) {

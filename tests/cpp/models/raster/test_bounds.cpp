@@ -29,14 +29,32 @@ int lens_bin(double u) {
 }
 constexpr std::uint32_t kAllTime = (1u << kT) - 1, kAllLens = (1u << kL) - 1;
 
+// Huge motion and huge circles of confusion for a share of the random triangles: their motion
+// (close − open) scaled up to 200 times, their lens shear up to 40 times.
+geometry::Triangle5D exaggerated(GeometryRng& rng, geometry::Triangle5D tri) {
+  if (rng.chance(0.25)) {
+    const auto scale = static_cast<float>(rng.uniform(2.0, 200.0));
+    for (std::size_t i = 0; i < 3; ++i)
+      tri.close[i] = tri.open[i] + scale * (tri.close[i] - tri.open[i]);
+  }
+  if (tri.defocused && rng.chance(0.25)) {
+    const auto scale = static_cast<float>(rng.uniform(2.0, 40.0));
+    tri.lens.kx *= scale;
+    tri.lens.ky *= scale;
+  }
+  return tri;
+}
+
 TEST(Bounds, NoCoveredSampleOutsideTheBoundsOrAMaskedTile) {
   GeometryRng rng(31337);
   const float W = 96, H = 64;
-  long covered = 0, masked_tests = 0, skippable = 0, total = 0;
-  for (int n = 0; n < 3000; ++n) {
-    const auto tri = rng.triangle();
+  long covered = 0, masked_tests = 0, skippable = 0, edge_skippable = 0, total = 0;
+  for (int n = 0; n < 4000; ++n) {
+    const auto tri = exaggerated(rng, rng.triangle());
     const float near = 0.05f;
     const raster::TriangleBounds bounds(tri, near, {W, H});
+    // raster.edge_bounds: the same boxes, and the edge planes.
+    const raster::TriangleBounds edged(tri, near, {W, H}, true);
     const raster::CoverageTester tester(tri, near, false);
     const auto& r = bounds.pixels();
     ASSERT_GE(r.x0, 0);
@@ -80,6 +98,11 @@ TEST(Bounds, NoCoveredSampleOutsideTheBoundsOrAMaskedTile) {
         ASSERT_TRUE((bounds.time_mask(x0, y0, x1, y1) >> time_bin(t)) & 1u)
             << "time bin " << time_bin(t) << " (t " << t << ") masked in tile [" << x0 << ", " << x1
             << ") x [" << y0 << ", " << y1 << "), triangle " << n;
+        ASSERT_TRUE((edged.edge_time_mask(x0, y0, x1, y1) >> time_bin(t)) & 1u)
+            << "time bin " << time_bin(t) << " (t " << t << ") cut by an edge plane in tile [" << x0
+            << ", " << x1 << ") x [" << y0 << ", " << y1 << "), triangle " << n << " path "
+            << geometry::test_path_name(tri.path());
+        ASSERT_EQ(edged.time_mask(x0, y0, x1, y1), bounds.time_mask(x0, y0, x1, y1));
         ASSERT_TRUE((bounds.lens_u_mask(x0, x1) >> lens_bin(u)) & 1u)
             << "lens u bin " << lens_bin(u) << " (u " << u << ") masked, triangle " << n;
         ASSERT_TRUE((bounds.lens_v_mask(y0, y1) >> lens_bin(v)) & 1u)
@@ -96,13 +119,25 @@ TEST(Bounds, NoCoveredSampleOutsideTheBoundsOrAMaskedTile) {
                            static_cast<float>(r.x0 + 1), static_cast<float>(r.y0 + 1));
       if (m != kAllTime) ++skippable;
     }
+    // The planes cut something the boxes keep: a pixel of the bounds, in a bin its box keeps.
+    if (bounds.finite() && !r.empty()) {
+      bool cuts = false;
+      for (int py = r.y0; py < r.y1 && !cuts; ++py)
+        for (int px = r.x0; px < r.x1 && !cuts; ++px) {
+          const float x0 = static_cast<float>(px), y0 = static_cast<float>(py);
+          const std::uint32_t boxes = bounds.time_mask(x0, y0, x0 + 1, y0 + 1);
+          cuts = (boxes & ~edged.edge_time_mask(x0, y0, x0 + 1, y0 + 1)) != 0;
+        }
+      if (cuts) ++edge_skippable;
+    }
   }
   std::printf(
       "bounds: %ld in-viewport samples, %ld covered, %ld tile masks checked, %ld triangles with a "
-      "partial time mask at a corner\n",
-      total, covered, masked_tests, skippable);
+      "partial time mask at a corner, %ld where the edge planes cut a pixel's bins\n",
+      total, covered, masked_tests, skippable, edge_skippable);
   EXPECT_GT(covered, 20000);
   EXPECT_GT(skippable, 10);
+  EXPECT_GT(edge_skippable, 100);
 }
 
 TEST(Bounds, BehindTheNearPlaneGivesFullMasksAndStaysInTheViewport) {
@@ -122,6 +157,8 @@ TEST(Bounds, BehindTheNearPlaneGivesFullMasksAndStaysInTheViewport) {
   EXPECT_EQ(bounds.time_mask(0, 0, 1, 1), kAllTime);
   EXPECT_EQ(bounds.lens_u_mask(0, 1), kAllLens);
   EXPECT_EQ(bounds.lens_v_mask(0, 1), kAllLens);
+  EXPECT_EQ(raster::TriangleBounds(tri, 0.05f, {64, 32}, true).edge_time_mask(0, 0, 1, 1),
+            kAllTime);
   // Entirely behind the near plane: nothing can be covered; the bounds must not crash.
   const glm::vec4 d(0, 0, 0, -1), e(0.5f, 0, 0, -1), f(0, 0.5f, 0, -2);
   const auto behind = geometry::make_triangle(d, e, f, d, e, f, {}, {}, 0.5f);

@@ -3,6 +3,7 @@ blursim_test(test_pipeline
     test_blur_scale.cpp
     test_cache_variants.cpp
     test_ds_quads.cpp
+    test_edge_bounds.cpp
     test_frame_carry.cpp
     test_golden.cpp
     test_memory_estimate.cpp
