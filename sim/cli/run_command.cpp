@@ -304,9 +304,9 @@ void install(CLI::App& app) {
                   "same for any count")
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--isa", args->isa,
-                  "The widest vectorised paths to run: sse2, avx, avx2 or avx512 (default: the widest "
-                  "this CPU has; a wider one than it has runs the CPU's); every result is the "
-                  "same for each")
+                  "The widest vectorised paths to run: sse2, avx, avx2 or avx512 (default: the "
+                  "widest this CPU has; a wider one than it has runs the CPU's); every result is "
+                  "the same for each")
       ->check(CLI::IsMember({"sse2", "avx", "avx2", "avx512"}));
   cmd->add_option("--variants", args->variants,
                   "A JSON list of more runs of CONFIG, [{\"out\": DIR, \"set\": [\"key=value\", "
