@@ -37,12 +37,16 @@ constexpr std::optional<Isa> parse_isa(const std::string_view name) {
   return std::nullopt;
 }
 
-// The widest this CPU runs (x86-64 always has SSE2; the AVX2 paths also use popcnt; avx512 is
-// AVX-512 Foundation on top of those).
+// The widest this CPU runs: a level holds every feature its paths are compiled for. x86-64 always
+// has SSE2; avx2 is AVX2 with popcnt (the skip test) and FMA (the lens warp); avx512 is AVX-512
+// F, DQ, BW and VL (the batch coverage test) on top of that.
 inline Isa detected_isa() {
   static const Isa detected = [] {
-    const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
-    if (avx2 && __builtin_cpu_supports("avx512f")) return Isa::avx512;
+    const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt") &&
+                      __builtin_cpu_supports("fma");
+    if (avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+        __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl"))
+      return Isa::avx512;
     if (avx2) return Isa::avx2;
     if (__builtin_cpu_supports("avx")) return Isa::avx;
     return Isa::sse2;

@@ -110,9 +110,8 @@ Projections<kLensBins + 1> lens_projections(const glm::vec4& p, const geometry::
 // corners, of the coverage test and of the planes' evaluation (some 1e-7 of the coordinates'
 // size each; a thousand times that, plus twice the boxes' own 1e-3 px, scaled by |n|).
 // False (no planes) when the positions overflow.
-using Planes = std::array<std::array<float, kTimeBins>, 3>;
 bool edge_planes_of(const std::array<Projections<kTimeBins + 1>, 3>& at, std::size_t step,
-                    Planes& plane_x, Planes& plane_y, Planes& plane_c) {
+                    EdgePlanes& plane_x, EdgePlanes& plane_y, EdgePlanes& plane_c) {
   float extent = 0.0f;
   for (const auto& a : at)
     for (std::size_t j = 0; j <= kTimeBins; ++j)
@@ -290,7 +289,7 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
 }
 
 std::uint32_t TriangleBounds::edge_time_mask(float px0, float py0, float px1, float py1) const {
-  if (!edges_ || !finite_) return (1u << kTimeBins) - 1;
+  if (!edges_) return (1u << kTimeBins) - 1;  // also for bounds that are not finite
   std::uint32_t m = 0;
   for (std::size_t k = 0; k < kTimeBins; ++k) {
     bool reach = true;

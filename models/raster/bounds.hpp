@@ -35,6 +35,9 @@ struct ScreenBox {
 inline constexpr int kTimeBins = 16;  // per-tile time intervals: the shutter in 16 equal bins
 inline constexpr int kLensBins = 8;   // per-tile lens intervals: u and v each in 8 bins on [-1, 1]
 
+// One number per edge (3) and time bin: a coefficient or the constant of the edge planes.
+using EdgePlanes = std::array<std::array<float, kTimeBins>, 3>;
+
 class TriangleBounds {
  public:
   // With edge_planes, also the three half-planes per time bin of edge_time_mask.
@@ -101,8 +104,7 @@ class TriangleBounds {
   // Per edge e and time bin k: every point the triangle reaches in bin k has
   // plane_x_·x + plane_y_·y <= plane_c_ (pixels); a bin without a plane has 0, 0, +inf.
   bool edges_ = false;
-  using Planes = std::array<std::array<float, kTimeBins>, 3>;
-  Planes plane_x_{}, plane_y_{}, plane_c_{};
+  EdgePlanes plane_x_{}, plane_y_{}, plane_c_{};
 };
 
 }  // namespace blursim::raster

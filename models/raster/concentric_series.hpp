@@ -42,8 +42,8 @@ inline bool round_to_float_surely(double d, float& out) {
 
 // The concentric map of n points (n a multiple of 4), four at a time in AVX2 doubles with fused
 // multiply-adds (which change the doubles, not the floats the check lets through): the floats
-// glm::vec2(concentric_disk({xu[i], xv[i]})) gives (concentric_disk_avx2.cpp). Call only where
-// the CPU has AVX2 and FMA.
+// glm::vec2(concentric_disk({xu[i], xv[i]})) gives (concentric_disk_avx2.cpp). Call only at the
+// avx2 level or above (models/common/isa.hpp), which includes FMA.
 void disks_avx2_fma(const float* xu, const float* xv, std::size_t n, float* u, float* v);
 
 }  // namespace blursim::raster::concentric

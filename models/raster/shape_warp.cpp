@@ -212,8 +212,7 @@ void warp_apertures(std::span<const float> xu, std::span<const float> xv,
     throw InternalError("warp_apertures: the four spans differ in length");
   const double tau = clamp_taper(taper, traces::max_aperture_taper);
   std::size_t done = 0;
-  static const bool fma = __builtin_cpu_supports("fma");
-  if ((shape == traces::ApertureShape::disk || tau == 0.0) && active_isa() >= Isa::avx2 && fma) {
+  if ((shape == traces::ApertureShape::disk || tau == 0.0) && active_isa() >= Isa::avx2) {
     done = n - n % 4;
     concentric::disks_avx2_fma(xu.data(), xv.data(), done, u.data(), v.data());
   }

@@ -35,7 +35,7 @@ float warp_shutter(float xi, traces::ShutterShape shape, float taper);
 glm::vec2 warp_aperture(glm::vec2 xi, traces::ApertureShape shape, float taper);
 
 // warp_aperture of every point (xu[i], xv[i]) into (u[i], v[i]), bit-identical to it; the disk's
-// map runs four points at a time where the CPU has AVX2 and FMA (and active_isa allows AVX2). The
+// map runs four points at a time at the avx2 level (AVX2 with FMA, models/common/isa.hpp). The
 // four spans have one length.
 void warp_apertures(std::span<const float> xu, std::span<const float> xv,
                     traces::ApertureShape shape, float taper, std::span<float> u,

@@ -391,7 +391,7 @@ RasterLoop::TileMasks RasterLoop::tile_masks(const Prepared& p, const raster::Ti
     masks.tile = {b.time_mask(tx0, ty0, tx1, ty1),
                   lens_bits(b.lens_u_mask(tx0, tx1), b.lens_v_mask(ty0, ty1))};
   }
-  if (c_.raster.edge_bounds) masks.tile.time &= b.edge_time_mask(tx0, ty0, tx1, ty1);
+  masks.tile.time &= b.edge_time_mask(tx0, ty0, tx1, ty1);  // all bits without edge_bounds
   masks.per_pixel = b.finite() && (p.tri.moves || p.tri.defocused);
   if (!masks.per_pixel) return masks;
   for (int x = tile.x0; x < tile.x1; ++x) {

@@ -167,6 +167,29 @@ double host_fma_lanes() {
   return lanes;
 }
 
+// The mean operations of a test on `path` (-1: the mix of all four).
+double mean_ops_per_test(int path) {
+  if (path >= 0) return ops_per_test(path);
+  double ops = 0;
+  for (int p = 0; p < 4; ++p) ops += ops_per_test(p) / 4;
+  return ops;
+}
+
+std::string path_label(int path) {
+  return path < 0 ? "mix" : blursim::geometry::test_path_name(static_cast<TestPath>(path));
+}
+
+// items_per_second from `tests` tests, ops_per_test, and the FMA limit with the share reached.
+void count_tests(benchmark::State& state, int path, double tests) {
+  state.SetItemsProcessed(static_cast<std::int64_t>(tests));
+  const double ops = mean_ops_per_test(path);
+  state.counters["ops_per_test"] = ops;
+  const double fma_limit = 2.0 * host_fma_lanes() / ops;
+  state.counters["fma_limit_per_s"] = fma_limit;
+  state.counters["of_fma_limit"] =
+      benchmark::Counter(fma_limit > 0 ? tests / fma_limit : 0.0, benchmark::Counter::kIsRate);
+}
+
 void BM_CoverageTests(benchmark::State& state) {
   const int path = static_cast<int>(state.range(0));  // -1: a mix of all paths
   const Work w = make_work(path, 42);
@@ -182,28 +205,14 @@ void BM_CoverageTests(benchmark::State& state) {
     benchmark::DoNotOptimize(covered);
     benchmark::DoNotOptimize(hit);
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
-                          static_cast<std::int64_t>(w.testers.size()));
-  double ops = 0;
-  for (int p = 0; p < 4; ++p) ops += ops_per_test(p) / 4;
-  if (path >= 0) ops = ops_per_test(path);
-  const double limit = host_flops() / ops;
-  state.counters["ops_per_test"] = ops;
+  const double tests =
+      static_cast<double>(state.iterations()) * static_cast<double>(w.testers.size());
+  count_tests(state, path, tests);
+  const double limit = host_flops() / mean_ops_per_test(path);
   state.counters["arith_limit_per_s"] = limit;
-  state.counters["of_arith_limit"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(w.testers.size()) / limit,
-      benchmark::Counter::kIsRate);
-  const double fma_limit = 2.0 * host_fma_lanes() / ops;
-  state.counters["fma_limit_per_s"] = fma_limit;
-  state.counters["of_fma_limit"] =
-      benchmark::Counter(fma_limit > 0 ? static_cast<double>(state.iterations()) *
-                                             static_cast<double>(w.testers.size()) / fma_limit
-                                       : 0.0,
-                         benchmark::Counter::kIsRate);
-  state.counters["covered_fraction"] =
-      static_cast<double>(covered) /
-      (static_cast<double>(state.iterations()) * static_cast<double>(w.testers.size()));
-  state.SetLabel(path < 0 ? "mix" : blursim::geometry::test_path_name(static_cast<TestPath>(path)));
+  state.counters["of_arith_limit"] = benchmark::Counter(tests / limit, benchmark::Counter::kIsRate);
+  state.counters["covered_fraction"] = static_cast<double>(covered) / tests;
+  state.SetLabel(path_label(path));
 }
 
 BENCHMARK(BM_CoverageTests)->ArgName("path")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(-1);
@@ -236,21 +245,10 @@ void BM_CoverageBatch(benchmark::State& state) {
     benchmark::DoNotOptimize(covered);
   }
   blursim::limit_isa(blursim::kWidestIsa);
-  const double tests =
-      static_cast<double>(state.iterations()) * static_cast<double>(batches.size()) * kBatchSamples;
-  state.SetItemsProcessed(static_cast<std::int64_t>(tests));
-  double ops = 0;
-  for (int p = 0; p < 4; ++p) ops += ops_per_test(p) / 4;
-  if (path >= 0) ops = ops_per_test(path);
-  state.counters["ops_per_test"] = ops;
-  const double fma_limit = 2.0 * host_fma_lanes() / ops;
-  state.counters["fma_limit_per_s"] = fma_limit;
-  state.counters["of_fma_limit"] =
-      benchmark::Counter(fma_limit > 0 ? tests / fma_limit : 0.0, benchmark::Counter::kIsRate);
-  state.SetLabel(std::string(path < 0
-                                 ? "mix"
-                                 : blursim::geometry::test_path_name(static_cast<TestPath>(path))) +
-                 " " + std::string(blursim::isa_name(isa)));
+  count_tests(state, path,
+              static_cast<double>(state.iterations()) * static_cast<double>(batches.size()) *
+                  kBatchSamples);
+  state.SetLabel(path_label(path) + " " + std::string(blursim::isa_name(isa)));
 }
 
 BENCHMARK(BM_CoverageBatch)->ArgNames({"path", "isa"})->ArgsProduct({{0, 3, -1}, {0, 1, 2, 3}});

@@ -6,18 +6,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <filesystem>
 #include <string>
 
+#include "pipeline_support.hpp"
 #include "tests/cpp/support/command.hpp"
 
 namespace blursim::pipeline {
 namespace {
-
-nlohmann::json stats_of(const std::filesystem::path& folder) {
-  return nlohmann::json::parse(test::read_text(folder / "stats.json"))["stats"];
-}
 
 // The statistics raster.edge_bounds may change, removed.
 nlohmann::json unaffected(nlohmann::json stats) {
@@ -56,7 +52,8 @@ lens: {aperture_radius: 0.1, focus_distance: 4}
                                      (dir / on).string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  const nlohmann::json off = stats_of(dir / "false"), on = stats_of(dir / "true");
+  const nlohmann::json off = test::read_json(dir / "false" / "stats.json")["stats"];
+  const nlohmann::json on = test::read_json(dir / "true" / "stats.json")["stats"];
   EXPECT_EQ(unaffected(on), unaffected(off));
   for (const char* file : {"image.exr", "shading_heatmap.exr", "cache_trace.csv"}) {
     EXPECT_TRUE(test::read_text(dir / "true" / file) == test::read_text(dir / "false" / file))
