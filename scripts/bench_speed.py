@@ -1,18 +1,20 @@
 #!/usr/bin/env python3
 """End-to-end speed of the simulator, printed, not asserted (the speed issue's yardstick).
 
-For each benchmark scene (courtyard, subd, arena) at one size, in DS with a 1,024-quad cache,
-AAS with a 64-quad cache and supersampled shading (functional mode), and DS 1k in cycle mode,
-runs `blursim run` and prints, from the run's own statistics: visibility samples per second
-(frame.samples / sim.wall_seconds), sample tests per second (raster.sample_tests /
-sim.wall_seconds), STE (raster.ste), the tests the simulator itself ran and its STE
-(sim.host_sample_tests, sim.host_ste: the modelled tests less those it proves outside), peak
-resident bytes per visibility sample (peak_rss_bytes / frame.samples) and, in cycle mode,
-simulated cycles per second.
+For each benchmark scene (courtyard, subd, arena) at one size, in DS with a 1,024-quad cache, AAS
+with a 64-quad cache and supersampled shading (functional mode), DS 1k in binned rendering (bins
+of 16 rows: one bin's samples held at a time) and DS 1k in cycle mode, runs `blursim run` and
+prints, from the run's own statistics: visibility samples per second (frame.samples /
+sim.wall_seconds), sample tests per second (raster.sample_tests / sim.wall_seconds), STE
+(raster.ste), the tests the simulator itself ran and its STE (sim.host_sample_tests,
+sim.host_ste: the modelled tests less those it proves outside), peak resident bytes per
+visibility sample (peak_rss_bytes / frame.samples) and, in cycle mode, simulated cycles per
+second.
 
 With --baseline BINARY (a build of the commit a change started from) every run is made with
 both binaries, one after the other, so that both rows see the same machine load, and the
-new : old ratios are printed beside them. The traces are built once, by the new binary.
+new : old ratios are printed beside them (binned DS 1k against the baseline's immediate mode,
+which a baseline without raster.bin_rows can run too). The traces are built once, by the new binary.
 With a build tree's bench_coverage beside the binary, the 5D kernel's tests per second and its
 share of the measured vector FMA limit are printed too.
 
@@ -35,8 +37,11 @@ MODES = {
     "DS 1k": ["shading.mode=ds", "cache.capacity_quads=1024"],
     "AAS 64": ["shading.mode=aas", "cache.capacity_quads=64"],
     "supersample": ["shading.mode=supersample"],
+    "DS 1k bins16": ["shading.mode=ds", "cache.capacity_quads=1024", "raster.bin_rows=16"],
     "DS 1k cycle": ["shading.mode=ds", "cache.capacity_quads=1024", "timing.mode=cycle"],
 }
+# What the baseline runs for a mode, when not the mode itself: immediate mode for binned.
+BASELINE_MODES = {"DS 1k bins16": "DS 1k"}
 
 
 def stat(stats: dict, dotted: str) -> float:
@@ -167,7 +172,7 @@ def main() -> int:
                     r = measure(
                         b,
                         trace,
-                        frame + MODES[mode],
+                        frame + MODES[BASELINE_MODES.get(mode, mode) if name == "old" else mode],
                         work / f"{scene}-{mode}-{name}".replace(" ", "_"),
                     )
                     rows.append({"scene": scene, "mode": mode, "binary": name, **r})

@@ -70,7 +70,7 @@ class Framebuffer {
 
   std::uint32_t width_;
   std::uint32_t height_;
-  std::unique_ptr<const PixelFilter> filter_;
+  std::shared_ptr<const PixelFilter> filter_;  // immutable: copies of the framebuffer share it
   glm::vec4 background_;
   bool unit_box_;
   std::vector<Accumulator> pixels_;

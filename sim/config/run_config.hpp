@@ -100,30 +100,38 @@ enum class TimingMode { functional, cycle };
           "[choice] width of the fall-off of the tapered disk, as a fraction of the "             \
           "radius")
 
-#define BLURSIM_RASTER_KEYS(KEY)                                                            \
-  KEY(integer, std::int64_t, tile_size, "raster.tile_size", .def = 8, .min = 1, .max = 256, \
-      .unit = "px",                                                                         \
-      .doc =                                                                                \
-          "[choice] side of the square screen tiles the rasterizer walks (a power of "      \
-          "two); cache reuse depends on it")                                                \
-  KEY(choice, raster::TileOrder, traversal, "raster.traversal",                             \
-      .names = choice_names(raster::tile_order_names), .def = "row_major",                  \
-      .doc =                                                                                \
-          "order of tiles within a triangle's bounds: row by row, or along a Morton "       \
-          "(Z-order) curve")                                                                \
-  KEY(boolean, bool, tile_bounds, "raster.tile_bounds", .def = true,                        \
-      .doc =                                                                                \
-          "use per-tile time and lens intervals to skip samples that cannot be covered "    \
-          "(raises raster.ste; never changes coverage)")                                    \
-  KEY(boolean, bool, edge_bounds, "raster.edge_bounds", .def = false,                       \
-      .doc =                                                                                \
-          "also skip, per tile and time bin, the samples that one of three half-planes "    \
-          "holding the triangle over the bin and the whole lens rules out (hyperplane "     \
-          "culling; raises raster.ste; never changes coverage)")                            \
-  KEY(boolean, bool, backface_cull, "raster.backface_cull", .def = false,                   \
-      .doc =                                                                                \
-          "cull back-facing samples; decided per sample since orientation changes during "  \
-          "the shutter (MODEL.md §3)")
+#define BLURSIM_RASTER_KEYS(KEY)                                                              \
+  KEY(integer, std::int64_t, tile_size, "raster.tile_size", .def = 8, .min = 1, .max = 256,   \
+      .unit = "px",                                                                           \
+      .doc =                                                                                  \
+          "[choice] side of the square screen tiles the rasterizer walks (a power of "        \
+          "two); cache reuse depends on it")                                                  \
+  KEY(choice, raster::TileOrder, traversal, "raster.traversal",                               \
+      .names = choice_names(raster::tile_order_names), .def = "row_major",                    \
+      .doc =                                                                                  \
+          "order of tiles within a triangle's bounds: row by row, or along a Morton "         \
+          "(Z-order) curve")                                                                  \
+  KEY(boolean, bool, tile_bounds, "raster.tile_bounds", .def = true,                          \
+      .doc =                                                                                  \
+          "use per-tile time and lens intervals to skip samples that cannot be covered "      \
+          "(raises raster.ste; never changes coverage)")                                      \
+  KEY(boolean, bool, edge_bounds, "raster.edge_bounds", .def = false,                         \
+      .doc =                                                                                  \
+          "also skip, per tile and time bin, the samples that one of three half-planes "      \
+          "holding the triangle over the bin and the whole lens rules out (hyperplane "       \
+          "culling; raises raster.ste; never changes coverage)")                              \
+  KEY(boolean, bool, backface_cull, "raster.backface_cull", .def = false,                     \
+      .doc =                                                                                  \
+          "cull back-facing samples; decided per sample since orientation changes during "    \
+          "the shutter (MODEL.md §3)")                                                        \
+  KEY(integer, std::int64_t, bin_rows, "raster.bin_rows", .def = 0, .min = 0, .max = 1 << 20, \
+      .unit = "px",                                                                           \
+      .doc =                                                                                  \
+          "binned rendering: the frame in full-width bins of this many rows (a multiple "     \
+          "of raster.tile_size), each rasterized, shaded and resolved before the next "       \
+          "with the triangles that overlap it in draw order, so that only one bin's "         \
+          "samples are held (MODEL.md §3); the caches see the lookups bin by bin. 0: the "   \
+          "whole frame at once (immediate mode)")
 
 #define BLURSIM_SHADING_KEYS(KEY)                                                                  \
   KEY(choice, std::string, mode, "shading.mode", .names = shading_mode_names(), .def = "ds",       \

@@ -96,6 +96,12 @@ Schema<RunConfig> build() {
     if ((t & (t - 1)) != 0)
       throw ConfigError(code, where("raster.tile_size"), "raster.tile_size",
                         "expected a power of two, found " + std::to_string(t));
+    if (c.raster.bin_rows % t != 0)
+      throw ConfigError(code, where("raster.bin_rows"), "raster.bin_rows",
+                        "a bin holds whole raster tiles, so raster.bin_rows (" +
+                            std::to_string(c.raster.bin_rows) +
+                            ") must be a multiple of raster.tile_size (" + std::to_string(t) +
+                            "); e.g. raster.bin_rows: " + std::to_string(t * 4));
     // Sort-last: a raster unit walks raster tiles inside the screen tiles it owns, so a raster
     // tile may not span two units' tiles (raster tiles are aligned to multiples of their size).
     if (c.cache.raster_units > 1 && c.cache.unit_tile_px % t != 0)

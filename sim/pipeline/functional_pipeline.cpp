@@ -3,68 +3,18 @@
 #include <algorithm>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "models/common/errors.hpp"
-#include "models/resolve/framebuffer.hpp"
-#include "sim/kernel/threads.hpp"
 #include "sim/pipeline/memory_estimate.hpp"
 #include "sim/pipeline/model_settings.hpp"
 #include "sim/pipeline/raster_loop.hpp"
 #include "sim/pipeline/sample_buffers.hpp"
 #include "sim/pipeline/shading_mapper.hpp"
+#include "sim/pipeline/streamed_resolve.hpp"
 
 namespace blursim::pipeline {
-namespace {
-
-// The resolve (MODEL.md §7): every sample's colour through the pixel filter.
-FrameImages resolve(const config::RunConfig& c, const traces::Frame& f, const SampleBuffers& b) {
-  FrameImages out;
-  out.image = io::Image(b.width, b.height);
-  auto& r = out.image.add_channel("R");
-  auto& g = out.image.add_channel("G");
-  auto& bl = out.image.add_channel("B");
-  resolve::Framebuffer resolver(b.width, b.height, filter_spec(c), glm::vec4(f.background, 1.0f));
-  const auto add_row = [&](std::uint32_t y, const auto& add) {
-    for (std::uint32_t x = 0; x < b.width; ++x)
-      for (std::uint32_t s = 0; s < b.spp; ++s) {
-        const std::size_t i = b.index(x, y) * b.spp + s;
-        add(static_cast<float>(x) + b.samples[i].sx, static_cast<float>(y) + b.samples[i].sy,
-            b.colour[i]);
-      }
-  };
-  if (resolver.uses_box_fast_path()) {
-    // Bands of output rows on any thread: a band's samples come from its rows and the one above
-    // (whose samples can round into its first row), which is the only row read twice.
-    constexpr std::uint32_t kBandRows = 16;
-    kernel::parallel_for((b.height + kBandRows - 1) / kBandRows, [&](std::size_t band) {
-      const auto first = static_cast<std::uint32_t>(band) * kBandRows;
-      const std::uint32_t last = std::min(b.height, first + kBandRows);
-      const auto add = [&](float x_px, float y_px, glm::vec4 rgba) {
-        resolver.add_box_sample_to_rows(x_px, y_px, rgba, first, last);
-      };
-      for (std::uint32_t y = first > 0 ? first - 1 : 0; y < last; ++y) add_row(y, add);
-    });
-  } else {
-    for (std::uint32_t y = 0; y < b.height; ++y)
-      add_row(y, [&](float x_px, float y_px, glm::vec4 rgba) {
-        resolver.add_sample(x_px, y_px, rgba);
-      });
-  }
-  const auto pixels = resolver.resolve();
-  for (std::size_t p = 0; p < pixels.size(); ++p) {
-    r[p] = pixels[p].r;
-    g[p] = pixels[p].g;
-    bl[p] = pixels[p].b;
-  }
-  out.heatmap = io::Image(b.width, b.height);
-  out.heatmap.add_channel("invocations") = b.heat;
-  out.sample_counts = io::Image(b.width, b.height);
-  out.sample_counts.add_channel("samples") = b.counts;
-  return out;
-}
-
-}  // namespace
 
 FrameImages render_frame(const config::RunConfig& config, const traces::Frame& frame,
                          PipelineStats& stats, std::ostream* cache_trace,
@@ -80,10 +30,15 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
   ShadingMapper mapper(config, frame, viewport, effects.defocus, stats.shading, cache_trace,
                        observer);
   FrameCarry own;
+  // Binned rendering holds one band of rows at a time; immediate mode the whole frame.
+  const std::uint32_t band_rows =
+      config.raster.bin_rows > 0
+          ? static_cast<std::uint32_t>(std::min<std::int64_t>(config.raster.bin_rows, height))
+          : height;
   SampleBuffers& buffers = SampleBuffers::for_frame(
       (carry ? carry : &own)->buffers,
       {width, height, spp, pattern_settings(config, frame, spp), effects.motion, effects.defocus},
-      glm::vec4(frame.background, 1.0f), stats.frame);
+      band_rows, stats.frame);
   std::vector<ShadingLane> lanes = {{&mapper, observer, &buffers.heat}};
   std::vector<std::unique_ptr<ShadingMapper>> variant_mappers;
   std::vector<std::vector<float>> variant_heat;  // per variant: its heat map, as buffers.heat
@@ -101,8 +56,32 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
         {variant_mappers.back().get(), variant.observer, &variant_heat.back(), &overrides[v]});
   }
   RasterLoop raster(config, frame, effects, buffers, stats.raster, lanes);
-
-  raster.run(progress);
+  StreamedResolve resolve(config, frame, width, height);
+  // A variant's own resolve, from the first band in which one of its colours differs: until
+  // then it has added the same samples as the main run's, so it starts as a copy of that.
+  std::vector<std::optional<StreamedResolve>> variant_resolve(variants.size());
+  const glm::vec4 background(frame.background, 1.0f);
+  const std::uint32_t bands = raster.bands();
+  for (std::uint32_t band = 0; band < bands; ++band) {
+    buffers.hold_rows(raster.band_first_row(band), background);
+    raster.run_band(band, [&](double fraction) {
+      if (progress) progress((band + fraction) / bands);
+    });
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      if (!variant_resolve[v] && !overrides[v].empty()) variant_resolve[v].emplace(resolve);
+      if (!variant_resolve[v]) continue;
+      // Its colours in place of the main run's for its resolve, then put back.
+      std::vector<std::pair<std::size_t, glm::vec4>> saved;
+      for (auto& [sample, colour] : overrides[v]) {
+        saved.push_back({sample, buffers.colour[sample]});
+        buffers.colour[sample] = colour;
+      }
+      variant_resolve[v]->add_rows(buffers);
+      for (const auto& [sample, colour] : saved) buffers.colour[sample] = colour;
+      overrides[v].clear();
+    }
+    resolve.add_rows(buffers);
+  }
   mapper.end_frame();
   if (observer) observer->frame_done();
   for (std::size_t v = 0; v < variants.size(); ++v) {
@@ -110,21 +89,18 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
     if (variants[v].observer) variants[v].observer->frame_done();
     variants[v].heatmap = io::Image(width, height);
     variants[v].heatmap.add_channel("invocations") = std::move(variant_heat[v]);
-    variants[v].image = io::Image();
-    if (overrides[v].empty()) continue;
-    // Its own image: its colours in place of the main run's for the resolve, then put back.
-    std::vector<std::pair<std::size_t, glm::vec4>> saved;
-    for (auto& [sample, colour] : overrides[v]) {
-      saved.push_back({sample, buffers.colour[sample]});
-      buffers.colour[sample] = colour;
-    }
-    variants[v].image = resolve(*variants[v].config, frame, buffers).image;
-    for (const auto& [sample, colour] : saved) buffers.colour[sample] = colour;
+    variants[v].image = variant_resolve[v] ? variant_resolve[v]->image() : io::Image();
   }
   if (mapper.supersample())  // one invocation per sample
     stats.shading.quads_shaded.add((stats.shading.invocations.value() - invocations_before + 3) /
                                    4);
-  return resolve(config, frame, buffers);
+  FrameImages out;
+  out.image = resolve.image();
+  out.heatmap = io::Image(width, height);
+  out.heatmap.add_channel("invocations") = buffers.heat;
+  out.sample_counts = io::Image(width, height);
+  out.sample_counts.add_channel("samples") = buffers.counts;
+  return out;
 }
 
 void finish_statistics(const config::RunConfig& config, PipelineStats& stats) {

@@ -18,7 +18,8 @@
 namespace blursim::pipeline {
 namespace {
 
-// What render_frame keeps per visibility sample (SampleBuffers).
+// What render_frame keeps per visibility sample it holds (SampleBuffers: the whole frame's, or
+// one band's in binned rendering).
 constexpr std::uint64_t kPerSample =
     sizeof(raster::Sample5D) + sizeof(SampleBins) + sizeof(float) + sizeof(glm::vec4);
 // Per pixel: SampleBuffers' heat and counts; the resolve's accumulators (five doubles) and its
@@ -31,6 +32,8 @@ constexpr double kPerTexel = 4.0 / 3.0 * sizeof(glm::vec4);
 // index's slots (at most half full: two 8-byte slots per entry and more).
 constexpr std::uint64_t kPerCacheEntry =
     sizeof(cache::QuadKey) + sizeof(std::array<glm::vec4, 4>) + 4 * sizeof(std::uint64_t);
+// A cache variant's own resolve, should one of its colours differ: five doubles per pixel.
+constexpr std::uint64_t kPerVariantPixel = 5 * sizeof(double);
 
 std::uint64_t saturating_mul(std::uint64_t a, std::uint64_t b) {
   if (a != 0 && b > std::numeric_limits<std::uint64_t>::max() / a)
@@ -85,13 +88,21 @@ MemoryEstimate estimate_memory(const config::RunConfig& config, const traces::Tr
     const FrameSize s = frame_size(config, frame);
     const std::uint64_t pixels = std::uint64_t{s.width} * s.height;
     const std::uint64_t samples = saturating_mul(pixels, s.spp);
+    const std::uint64_t held_rows =
+        config.raster.bin_rows > 0
+            ? std::min<std::uint64_t>(static_cast<std::uint64_t>(config.raster.bin_rows), s.height)
+            : s.height;
+    const std::uint64_t held = saturating_mul(std::uint64_t{s.width} * held_rows, s.spp);
     std::uint64_t texels = 0;
     for (const traces::Texture& t : frame.textures) texels += std::uint64_t{t.width} * t.height;
+    std::uint64_t triangles = 0;
+    for (const traces::Draw& d : frame.draws) triangles += d.indices.size() / 3;
     const std::uint64_t bytes = saturating_add(
         saturating_add(
-            saturating_add(saturating_mul(samples, kPerSample), saturating_mul(pixels, kPerPixel)),
+            saturating_add(saturating_mul(held, kPerSample), saturating_mul(pixels, kPerPixel)),
             static_cast<std::uint64_t>(static_cast<double>(texels) * kPerTexel)),
-        saturating_add(RasterLoop::working_set_bytes(samples),
+        saturating_add(saturating_add(RasterLoop::working_set_bytes(held),
+                                      saturating_mul(triangles, RasterLoop::kBytesPerTriangle)),
                        saturating_mul(static_cast<std::uint64_t>(config.cache.raster_units) *
                                           static_cast<std::uint64_t>(config.cache.capacity_quads),
                                       kPerCacheEntry)));
@@ -99,6 +110,7 @@ MemoryEstimate estimate_memory(const config::RunConfig& config, const traces::Tr
     if (samples >= largest_samples) {
       largest_samples = samples;
       e.largest = s;
+      e.held_samples = held;
     }
     for (const traces::Draw& d : frame.draws) {
       e.trace_bytes +=
@@ -116,7 +128,7 @@ std::uint64_t cache_variant_bytes(const config::RunConfig& variant, const traces
     const FrameSize s = frame_size(variant, frame);
     pixels = std::max(pixels, std::uint64_t{s.width} * s.height);
   }
-  return saturating_add(saturating_mul(pixels, 2 * sizeof(float)),
+  return saturating_add(saturating_mul(pixels, 2 * sizeof(float) + kPerVariantPixel),
                         saturating_mul(static_cast<std::uint64_t>(variant.cache.raster_units) *
                                            static_cast<std::uint64_t>(variant.cache.capacity_quads),
                                        kPerCacheEntry));
@@ -138,10 +150,14 @@ void refuse_if_too_big(const MemoryEstimate& e, std::uint64_t limit,
   m << "this run needs about " << format_bytes(e.bytes) << " of memory, more than the "
     << format_bytes(limit) << " it may use (" << limit_source << "): frame.width " << s.width
     << " x frame.height " << s.height << " x frame.spp " << s.spp << " = " << samples
-    << " visibility samples at " << e.bytes_per_sample
-    << " bytes each, plus the per-pixel images and the trace (" << format_bytes(e.trace_bytes)
-    << "); lower frame.width, frame.height or frame.spp, or raise the limit with "
-       "--max-memory SIZE (e.g. --max-memory 64G)";
+    << " visibility samples";
+  if (e.held_samples < samples)
+    m << ", " << e.held_samples << " of them held at once (raster.bin_rows),";
+  m << " at " << e.bytes_per_sample << " bytes each, plus the per-pixel images and the trace ("
+    << format_bytes(e.trace_bytes)
+    << "); lower frame.width, frame.height or frame.spp, render in bins of fewer rows "
+       "(e.g. --set raster.bin_rows=32), or raise the limit with --max-memory SIZE (e.g. "
+       "--max-memory 64G)";
   throw UsageError(m.str());
 }
 

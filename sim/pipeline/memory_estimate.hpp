@@ -2,7 +2,9 @@
 // that a run too big for the machine is refused with the keys that drive it (exit 2) instead of
 // ending in std::bad_alloc or the kernel's out-of-memory killer. The estimate counts the
 // containers render_frame allocates (sizeof of the very types it stores), so it follows the code:
-//   per visibility sample   Sample5D + SampleBins + depth + colour         (sample_buffers.hpp)
+//   per visibility sample   Sample5D + SampleBins + depth + colour         (sample_buffers.hpp),
+//                           of those held at once: all, or one band of raster.bin_rows
+//   per triangle            the raster loop's lists of the frame's and the band's triangles
 //   per pixel               heat and count maps, the resolve's accumulators and result, the images
 //   per texel               the decoded mip chain (4/3 of level 0, RGBA float)
 //   the raster loop         its chunks in flight, at most about 33 MB  (raster_loop.hpp)
@@ -28,7 +30,8 @@ FrameSize frame_size(const config::RunConfig& config, const traces::Frame& frame
 
 struct MemoryEstimate {
   std::uint64_t bytes = 0;             // the whole run's peak, estimated
-  std::uint64_t bytes_per_sample = 0;  // the per-sample part, per visibility sample
+  std::uint64_t bytes_per_sample = 0;  // the per-sample part, per visibility sample held
+  std::uint64_t held_samples = 0;      // of the largest frame, those held at once
   std::uint64_t trace_bytes = 0;       // the trace's vertices, indices and texels
   FrameSize largest;                   // the frame with the most visibility samples
 };

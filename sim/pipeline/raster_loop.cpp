@@ -113,9 +113,15 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
       coverage_threads_(std::max(1, threads_ - 1)) {
   for (std::uint32_t di = 0; di < frame.draws.size(); ++di)
     for (std::uint32_t ti = 0; std::size_t{ti} * 3 + 2 < frame.draws[di].indices.size(); ++ti)
-      triangles_.emplace_back(di, ti);
+      all_triangles_.emplace_back(di, ti);
+  if (bands() == 1) {  // immediate mode: every triangle, once
+    band_triangles_.reserve(all_triangles_.size());
+    for (std::size_t i = 0; i < all_triangles_.size(); ++i)
+      band_triangles_.push_back({static_cast<std::uint32_t>(i), all_triangles_[i].first,
+                                 all_triangles_[i].second, true, true});
+  }
   // Live at once: the chunk being shaded and the one being set up, each within kChunkTriangles.
-  prepared_.resize(std::min(triangles_.size(), 2 * kChunkTriangles + 2));
+  prepared_.resize(std::min(all_triangles_.size(), 2 * kChunkTriangles + 2));
   workers_.resize(static_cast<std::size_t>(threads_));
   const auto tile = static_cast<std::size_t>(config.raster.tile_size);
   for (auto& w : workers_) {
@@ -133,8 +139,15 @@ std::uint64_t RasterLoop::working_set_bytes(std::uint64_t samples) {
          (2 * kChunkTriangles + 2) * sizeof(Prepared);
 }
 
-void RasterLoop::run(const std::function<void(double)>& progress) {
-  const std::size_t n = triangles_.size();
+void RasterLoop::run_band(std::uint32_t band, const std::function<void(double)>& progress) {
+  row_begin_ = band_first_row(band);
+  row_end_ = std::min(buf_.height, row_begin_ + buf_.band_rows);
+  if (bands() > 1) {
+    if (band == 0) bin_triangles();
+    list_band(band);
+  }
+  next_triangle_ = next_tile_ = prepared_end_ = 0;
+  const std::size_t n = band_triangles_.size();
   std::array<Chunk, 2> chunks;
   for (auto& c : chunks) c.hits.resize(workers_.size());
   const auto report = [&](const Chunk& c) {
@@ -202,24 +215,20 @@ void RasterLoop::prepare_stride(int c, std::size_t from) {
   for (std::size_t i = from + static_cast<std::size_t>(c); i < prepared_end_;
        i += static_cast<std::size_t>(coverage_threads_)) {
     Prepared& p = prepared(i);
-    p.draw = triangles_[i].first;
-    p.triangle = triangles_[i].second;
+    p.in_band = band_triangles_[i];
     prepare(p);
   }
 }
 
-// Culling, bounds, the coverage tester and the tiles of one triangle.
-void RasterLoop::prepare(Prepared& p) const {
-  const auto& draw = f_.draws[p.draw];
+bool RasterLoop::set_up(Prepared& p) const {
+  const auto& draw = f_.draws[p.in_band.draw];
   const auto& vs = draw.vertices;
   const auto& ix = draw.indices;
-  const std::size_t first = std::size_t{p.triangle} * 3;
+  const std::size_t first = std::size_t{p.in_band.triangle} * 3;
   const auto& a = vs[ix[first]];
   const auto& b = vs[ix[first + 1]];
   const auto& c = vs[ix[first + 2]];
   p.bounds.reset();
-  p.tester.reset();
-  p.tiles.clear();
   p.tri = geometry::make_triangle(a.clip_open, b.clip_open, c.clip_open, a.clip_close, b.clip_close,
                                   c.clip_close, lens_, effects_, t_ref_);
   const geometry::Triangle5D& tri = p.tri;
@@ -230,21 +239,85 @@ void RasterLoop::prepare(Prepared& p) const {
                  !(tri.close[static_cast<std::size_t>(i)].w > near);
   if (all_behind) {
     p.cull = Cull::near;
-    return;
+    return false;
   }
   if (tri.open[0] == tri.open[1] && tri.open[1] == tri.open[2] && tri.close[0] == tri.close[1] &&
       tri.close[1] == tri.close[2]) {
     p.cull = Cull::degenerate;
-    return;
+    return false;
   }
   p.bounds.emplace(tri, near, viewport_, c_.raster.edge_bounds);
   if (p.bounds->pixels().empty()) {
     p.cull = Cull::offscreen;
-    return;
+    return false;
   }
   p.cull = Cull::none;
-  p.tester.emplace(tri, near, c_.raster.backface_cull);
+  return true;
+}
+
+// Culling, bounds, the coverage tester and the tiles of one triangle in the band.
+void RasterLoop::prepare(Prepared& p) const {
+  p.tester.reset();
+  p.tiles.clear();
+  if (!set_up(p)) return;
+  p.tester.emplace(p.tri, f_.camera.near, c_.raster.backface_cull);
   raster::tiles_in_order(p.bounds->pixels(), tile_size_, order_, p.tiles);
+  if (bands() > 1)  // a tile lies in one band: bin_rows is a multiple of the tile size
+    std::erase_if(p.tiles, [&](const raster::Tile& t) {
+      return t.y0 < static_cast<int>(row_begin_) || t.y0 >= static_cast<int>(row_end_);
+    });
+}
+
+void RasterLoop::bin_triangles() {
+  static_assert(kBytesPerTriangle >=
+                sizeof(all_triangles_[0]) + 3 * sizeof(std::uint32_t) + 2 * sizeof(BandTriangle));
+  const std::size_t n = all_triangles_.size();
+  const std::uint32_t band_rows = buf_.band_rows;
+  first_band_.assign(n, 0);
+  last_band_.assign(n, 0);
+  // Each triangle writes only its own entries: the same bands for any thread count.
+  kernel::parallel_for(n, [&](std::size_t i) {
+    Prepared p;
+    p.in_band.draw = all_triangles_[i].first;
+    p.in_band.triangle = all_triangles_[i].second;
+    if (!set_up(p)) return;  // culled: listed in band 0, where its culling is counted
+    const raster::PixelRect& r = p.bounds->pixels();
+    first_band_[i] = static_cast<std::uint32_t>(r.y0) / band_rows;
+    last_band_[i] = static_cast<std::uint32_t>(r.y1 - 1) / band_rows;
+  });
+  // A stable counting sort by first band: each band's newcomers in draw order.
+  band_starts_.assign(std::size_t{bands()} + 2, 0);
+  for (std::size_t i = 0; i < n; ++i) ++band_starts_[first_band_[i] + 2];
+  for (std::size_t b = 2; b < band_starts_.size(); ++b) band_starts_[b] += band_starts_[b - 1];
+  by_first_band_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    by_first_band_[band_starts_[first_band_[i] + 1]++] = static_cast<std::uint32_t>(i);
+  band_starts_.pop_back();  // band b's newcomers now start at band_starts_[b]
+  band_triangles_.clear();
+}
+
+// The band's triangles in draw order: the previous band's that reach it, merged with those
+// that start in it.
+void RasterLoop::list_band(std::uint32_t band) {
+  std::vector<BandTriangle> next;
+  next.reserve(band_triangles_.size() + (band_starts_[band + 1] - band_starts_[band]));
+  const auto entry = [&](std::uint32_t i) {
+    return BandTriangle{i, all_triangles_[i].first, all_triangles_[i].second,
+                        first_band_[i] == band, last_band_[i] == band};
+  };
+  auto old = band_triangles_.begin();
+  const auto skip_finished = [&] {
+    while (old != band_triangles_.end() && last_band_[old->index] < band) ++old;
+  };
+  skip_finished();
+  for (std::uint32_t k = band_starts_[band]; k < band_starts_[band + 1]; ++k) {
+    const std::uint32_t i = by_first_band_[k];
+    for (; old != band_triangles_.end() && old->index < i; ++old, skip_finished())
+      next.push_back(entry(old->index));
+    next.push_back(entry(i));
+  }
+  for (; old != band_triangles_.end(); ++old, skip_finished()) next.push_back(entry(old->index));
+  band_triangles_.swap(next);
 }
 
 // The chunk's segments: from where the last chunk stopped, the set-up triangles' tiles in order,
@@ -412,8 +485,8 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
   for (const Segment& seg : chunk.segments) {
     const Prepared& p = prepared(seg.triangle);
     if (seg.tile_begin == 0) {
-      st_.triangles.add(1);
-      TriangleWork work{p.draw, p.triangle, true, 0, 0};
+      if (p.in_band.first) st_.triangles.add(1);
+      TriangleWork work{p.in_band.draw, p.in_band.triangle, true, 0, 0};
       if (p.cull != Cull::none) {
         (p.cull == Cull::near         ? st_.culled_near
          : p.cull == Cull::degenerate ? st_.culled_degenerate
@@ -425,7 +498,8 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
       }
       for (const ShadingLane& lane : lanes_) {
         const std::uint64_t setup_ops =
-            lane.mapper->begin_triangle(p.draw, p.triangle, p.tri, f_.camera.near);
+            lane.mapper->begin_triangle(p.in_band.draw, p.in_band.triangle, p.tri, f_.camera.near,
+                                        {p.in_band.index, p.in_band.first, p.in_band.last});
         if (lane.observer) {
           work.culled = false;
           work.aas_setup_ops = setup_ops;
@@ -462,7 +536,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
           const Hit& hit = hits[h];
           buf_.colour[hit.sample] =
               lanes_[0].mapper->shade(sample_hit_of(hit), hit.px, hit.py, own_position(hit),
-                                      buf_.index(hit.px, hit.py), *lanes_[0].heat);
+                                      buf_.pixel_index(hit.px, hit.py), *lanes_[0].heat);
         }
       } else {
         lookups_.clear();
@@ -478,7 +552,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
             const Hit& hit = hits[h];
             const glm::vec4 colour =
                 lane.mapper->shade(lookups_[h - r.hit_begin], sample_hit_of(hit),
-                                   buf_.index(hit.px, hit.py), *lane.heat);
+                                   buf_.pixel_index(hit.px, hit.py), *lane.heat);
             if (l == 0) {
               buf_.colour[hit.sample] = colour;
             } else if (compare && !same_bits(colour, buf_.colour[hit.sample])) {
@@ -533,7 +607,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
   for (int py = tile.y0; py < tile.y1; ++py) {
     // The tile row's samples are consecutive: one skip test for all of them.
     const std::size_t row_first =
-        (static_cast<std::size_t>(py) * width + static_cast<std::size_t>(tile.x0)) * spp;
+        buf_.first_sample(static_cast<std::uint32_t>(tile.x0), static_cast<std::uint32_t>(py));
     const auto tile_width = static_cast<std::size_t>(tile.x1 - tile.x0);
     const SkipMasks* pixel_masks = nullptr;
     if (masks.per_pixel) {
@@ -545,7 +619,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
     modelled += skip_test(bins + row_first, tile_width * spp, spp, masks.tile, pixel_masks, words);
     for (int px = tile.x0; px < tile.x1; ++px) {
       const std::size_t pixel = static_cast<std::size_t>(py) * width + static_cast<std::size_t>(px);
-      const std::size_t first = pixel * spp;
+      const std::size_t first = row_first + static_cast<std::size_t>(px - tile.x0) * spp;
       std::uint64_t active = bit_range(words, static_cast<std::size_t>(px - tile.x0) * spp, spp);
       const float fx = static_cast<float>(px), fy = static_cast<float>(py);
       for (; active; active &= active - 1) {

@@ -14,6 +14,12 @@
 // With T > 1 threads, the calling thread shades chunk k while the other T − 1 set up and cover
 // chunk k + 1 (stages 1 and 2 write depth and counts, stage 3 colour and heat), then claims rows
 // of chunk k + 1 too. So every statistic, image and cache trace is identical for any thread count.
+//
+// Binned rendering (raster.bin_rows > 0) runs this band by band of full-width rows: a binning
+// pass sets up every triangle once to find the bands its bounds reach, then each band sees those
+// triangles in draw order, each set up again and walking only its tiles in the band (a binned GPU
+// sets a triangle up again per bin). Each triangle is counted once (raster.triangles, culling,
+// its grid's setup, shading.unique_quads) however many bands it reaches.
 #pragma once
 
 #include <atomic>
@@ -93,24 +99,38 @@ class RasterLoop {
              const geometry::EffectSwitches& effects, SampleBuffers& buffers, RasterStats& stats,
              std::span<const ShadingLane> lanes);
 
-  // Rasterizes every triangle of the frame, draw by draw, shading the samples that pass the
-  // depth test through the mapper; `progress` (if set) gets the fraction of triangles done.
-  void run(const std::function<void(double)>& progress);
+  // The bands of buffers.band_rows rows the frame is rendered in: one in immediate mode.
+  std::uint32_t bands() const { return (buf_.height + buf_.band_rows - 1) / buf_.band_rows; }
+  std::uint32_t band_first_row(std::uint32_t band) const { return band * buf_.band_rows; }
+  // Rasterizes the triangles that reach band `band` (all of them in immediate mode), draw by
+  // draw, shading the samples that pass the depth test through the mappers. Bands go in order,
+  // each once, with the buffers holding its rows (SampleBuffers::hold_rows). `progress` (if set)
+  // gets the fraction of the band's triangles done.
+  void run_band(std::uint32_t band, const std::function<void(double)>& progress);
 
   // The most the loop holds besides the sample buffers, for a frame of `samples` visibility
   // samples: the hits of the two chunks in flight and the set-up triangles (memory_estimate.hpp).
   static std::uint64_t working_set_bytes(std::uint64_t samples);
+  // The most the loop keeps per triangle of the frame: its entry in the frame's list and, in
+  // binned rendering, its bands and its entries in two band lists.
+  static constexpr std::uint64_t kBytesPerTriangle = 64;  // checked in bin_triangles
 
  private:
   enum class Cull : std::uint8_t { none, near, degenerate, offscreen };
+  // A triangle of the band: `index` counts over the frame; `first`/`last`: the band is the first
+  // or the last it reaches (both in immediate mode).
+  struct BandTriangle {
+    std::uint32_t index = 0, draw = 0, triangle = 0;
+    bool first = true, last = true;
+  };
   // A triangle after setup (stage 1).
   struct Prepared {
-    std::uint32_t draw = 0, triangle = 0;
+    BandTriangle in_band;
     Cull cull = Cull::none;
     geometry::Triangle5D tri;
     std::optional<raster::TriangleBounds> bounds;  // refers to `tri`: Prepared never moves
     std::optional<raster::CoverageTester> tester;
-    std::vector<raster::Tile> tiles;  // in traversal order
+    std::vector<raster::Tile> tiles;  // in traversal order, those in the band
   };
   // A run of one triangle's tiles, [tile_begin, tile_end); `triangle` counts over the frame.
   // Their results are the chunk's results[result_begin, result_begin + tile_end − tile_begin).
@@ -168,7 +188,13 @@ class RasterLoop {
   };
 
   Prepared& prepared(std::size_t triangle) { return prepared_[triangle % prepared_.size()]; }
+  // Culling and bounds; false when the triangle is culled.
+  bool set_up(Prepared& p) const;
   void prepare(Prepared& p) const;
+  // Binned rendering: the bands each triangle reaches, found once (first_band_, last_band_), and
+  // band `band`'s triangles from the previous band's (band_triangles_).
+  void bin_triangles();
+  void list_band(std::uint32_t band);
   void prepare_stride(int c, std::size_t from);
   void plan_chunk(Chunk& chunk);
   void cover_rows(Chunk& chunk, int thread);
@@ -193,7 +219,12 @@ class RasterLoop {
   int threads_;           // all threads: the calling thread shades while the others cover
   int coverage_threads_;  // those that set up the next chunk meanwhile: threads_ − 1, at least 1
 
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> triangles_;  // (draw, triangle) in order
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> all_triangles_;  // (draw, triangle)
+  std::vector<BandTriangle> band_triangles_;                            // the band's, in draw order
+  std::uint32_t row_begin_ = 0, row_end_ = 0;                           // the band's rows
+  // Binned rendering: per triangle, the bands its bounds reach (culled ones: band 0 only), and
+  // the triangles in order of their first band, band b's at [band_starts_[b], band_starts_[b+1]).
+  std::vector<std::uint32_t> first_band_, last_band_, by_first_band_, band_starts_;
   std::vector<Prepared> prepared_;                 // a ring: triangle i at i mod its size
   std::size_t next_triangle_ = 0, next_tile_ = 0;  // where the next chunk starts
   std::size_t prepared_end_ = 0;  // triangles set up so far, or being set up by the chunk

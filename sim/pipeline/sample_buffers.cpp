@@ -20,56 +20,62 @@ FrameStats::FrameStats(stats::Registry& r)
           r.counter("frame.effects.defocus", "frames",
                     "frames in which defocus blur is simulated (the lens is sampled)")) {}
 
-SampleBuffers::SampleBuffers(const PatternKey& k)
-    : key(k), width(k.width), height(k.height), spp(k.spp) {
-  const std::size_t n = std::size_t{width} * height * spp;
+SampleBuffers::SampleBuffers(const PatternKey& k, std::uint32_t held_rows)
+    : key(k), width(k.width), height(k.height), spp(k.spp), band_rows(held_rows) {
+  const std::size_t n = std::size_t{width} * band_rows * spp;
   samples.resize(n);
-  const raster::SamplePattern pattern(k.pattern);
-  const raster::SampleDims dims{k.motion, k.defocus};
   bins.resize(n);
-  // A pixel's samples are a function of the pixel alone, so rows are drawn on every thread
-  // (kernel::set_threads), each writing only its own rows: the same buffers for any thread count.
-  const std::uint32_t w = width, n_spp = spp;
-  kernel::parallel_for(height, [&](std::size_t y) {
-    const auto py = static_cast<std::uint32_t>(y);
-    for (std::uint32_t x = 0; x < w; ++x) {
-      const std::size_t first = index(x, py) * n_spp;
-      pattern.pixel_samples(x, py, dims, std::span<raster::Sample5D>(&samples[first], n_spp));
-      for (std::size_t i = first; i < first + n_spp; ++i)
-        bins[i] = {static_cast<std::uint8_t>(raster::TriangleBounds::time_bin(samples[i].t)),
-                   static_cast<std::uint8_t>(raster::TriangleBounds::lens_bin(samples[i].u) +
-                                             raster::kLensBins *
-                                                 raster::TriangleBounds::lens_bin(samples[i].v))};
-    }
-  });
+  depth.resize(n);
+  colour.resize(n);
 }
 
 SampleBuffers& SampleBuffers::for_frame(std::optional<SampleBuffers>& slot, const PatternKey& key,
-                                        const glm::vec4& background, FrameStats& stats) {
-  if (!slot || slot->key != key) {
+                                        std::uint32_t band_rows, FrameStats& stats) {
+  if (!slot || slot->key != key || slot->band_rows != band_rows) {
     slot.reset();  // the old frame's memory first
-    slot.emplace(key);
+    slot.emplace(key, band_rows);
   }
   SampleBuffers& b = *slot;
-  const std::size_t n = b.samples.size();
-  // Filled on every thread, in blocks of rows: the pages are first touched in parallel too.
-  b.depth.resize(n);
-  b.colour.resize(n);
-  const std::size_t row = std::size_t{b.width} * b.spp;
-  kernel::parallel_for(b.height, [&](std::size_t y) {
-    std::fill_n(b.depth.begin() + static_cast<std::ptrdiff_t>(y * row), row,
-                std::numeric_limits<float>::infinity());
-    std::fill_n(b.colour.begin() + static_cast<std::ptrdiff_t>(y * row), row, background);
-  });
   b.heat.assign(std::size_t{b.width} * b.height, 0.0f);
   b.counts.assign(std::size_t{b.width} * b.height, 0.0f);
   stats.frames.add(1);
   if (stats.frames.value() == 1) stats.spp.add(b.spp);
   stats.pixels.add(std::uint64_t{b.width} * b.height);
-  stats.samples.add(n);
+  stats.samples.add(std::uint64_t{b.width} * b.height * b.spp);
   stats.effects_motion.add(key.motion ? 1 : 0);
   stats.effects_defocus.add(key.defocus ? 1 : 0);
   return b;
+}
+
+void SampleBuffers::hold_rows(std::uint32_t first_row, const glm::vec4& background) {
+  const std::uint32_t n_rows = std::min(band_rows, height - first_row);
+  const bool draw = !drawn || row0 != first_row || rows != n_rows;
+  row0 = first_row;
+  rows = n_rows;
+  const raster::SamplePattern pattern(key.pattern);
+  const raster::SampleDims dims{key.motion, key.defocus};
+  const std::size_t row = std::size_t{width} * spp;
+  // A pixel's samples are a function of the pixel alone, so rows are drawn on every thread
+  // (kernel::set_threads), each writing only its own rows: the same buffers for any thread count.
+  // The pages are first touched in parallel too.
+  kernel::parallel_for(rows, [&](std::size_t y) {
+    const auto py = static_cast<std::uint32_t>(row0 + y);
+    if (draw) {
+      for (std::uint32_t x = 0; x < width; ++x) {
+        const std::size_t first = first_sample(x, py);
+        pattern.pixel_samples(x, py, dims, std::span<raster::Sample5D>(&samples[first], spp));
+        for (std::size_t i = first; i < first + spp; ++i)
+          bins[i] = {static_cast<std::uint8_t>(raster::TriangleBounds::time_bin(samples[i].t)),
+                     static_cast<std::uint8_t>(raster::TriangleBounds::lens_bin(samples[i].u) +
+                                               raster::kLensBins *
+                                                   raster::TriangleBounds::lens_bin(samples[i].v))};
+      }
+    }
+    std::fill_n(depth.begin() + static_cast<std::ptrdiff_t>(y * row), row,
+                std::numeric_limits<float>::infinity());
+    std::fill_n(colour.begin() + static_cast<std::ptrdiff_t>(y * row), row, background);
+  });
+  drawn = true;
 }
 
 }  // namespace blursim::pipeline

@@ -40,22 +40,37 @@ struct PatternKey {
   bool operator==(const PatternKey&) const = default;
 };
 
+// The samples of one band of full-width pixel rows (the whole frame in immediate mode, one bin of
+// raster.bin_rows in binned rendering): their pattern, skip bins, depth and colours; and the
+// per-pixel maps of the whole frame.
 struct SampleBuffers {
-  // Draws the pattern of every pixel (only the dimensions the key draws); depth, colours and maps
-  // are left for for_frame to clear.
-  explicit SampleBuffers(const PatternKey& key);
-  // The buffers of a frame of `key`: these, cleared, when the pattern is the same (it is not
-  // drawn again: frames of a sequence share it), else `slot` built anew. Counts the frame.
+  // Room for `band_rows` rows of `key`'s frame; hold_rows draws them.
+  SampleBuffers(const PatternKey& key, std::uint32_t band_rows);
+  // The buffers of a frame of `key` held `band_rows` rows at a time: these when their key and
+  // band are the same (their pattern is kept: frames of a sequence share it), else `slot` built
+  // anew. Clears the maps and counts the frame.
   static SampleBuffers& for_frame(std::optional<SampleBuffers>& slot, const PatternKey& key,
-                                  const glm::vec4& background, FrameStats& stats);
+                                  std::uint32_t band_rows, FrameStats& stats);
+  // Holds rows [first_row, first_row + band_rows) (fewer at the bottom): draws their pattern
+  // unless it is held already, and clears depth and colours.
+  void hold_rows(std::uint32_t first_row, const glm::vec4& background);
 
-  std::size_t index(std::uint32_t px, std::uint32_t py) const {
+  // Of the frame's pixel (px, py): its index in the per-pixel maps; the index of its first
+  // sample in the band's buffers (py must be a held row).
+  std::size_t pixel_index(std::uint32_t px, std::uint32_t py) const {
     return std::size_t{py} * width + px;
+  }
+  std::size_t first_sample(std::uint32_t px, std::uint32_t py) const {
+    return (std::size_t{py - row0} * width + px) * spp;
   }
 
   PatternKey key;
   std::uint32_t width, height, spp;
-  kernel::FrameVector<raster::Sample5D> samples;  // pixel-major: (y·W + x)·spp + s
+  std::uint32_t band_rows;  // rows held at most
+  std::uint32_t row0 = 0;   // the held rows: [row0, row0 + rows)
+  std::uint32_t rows = 0;
+  bool drawn = false;  // whether samples and bins hold those rows' pattern
+  kernel::FrameVector<raster::Sample5D> samples;  // pixel-major: ((y − row0)·W + x)·spp + s
   // The skip test of every triangle and tile reads only the bins, so they are found once and
   // kept apart from the samples: a skipped sample then costs two bytes of memory traffic.
   kernel::FrameVector<SampleBins> bins;

@@ -175,12 +175,24 @@ ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Fram
 ShadingMapper::~ShadingMapper() = default;
 
 std::uint64_t ShadingMapper::begin_triangle(std::uint32_t di, std::uint32_t ti,
-                                            const geometry::Triangle5D& tri, float near) {
+                                            const geometry::Triangle5D& tri, float near,
+                                            TriangleVisit visit) {
   draw_ = &f_.draws[di];
   draw_index_ = di;
   triangle_ = ti;
-  counted_fallback_ = false;
-  triangle_quads_->clear();
+  visit_ = visit;
+  if (visit.first) {
+    counted_fallback_ = false;
+    triangle_quads_->clear();
+  } else {
+    const auto it = parked_.find(visit.index);
+    if (it == parked_.end())
+      throw InternalError("a triangle visited again that was never left for later");
+    spare_quads_ = std::move(triangle_quads_);
+    triangle_quads_ = std::move(it->second.quads);
+    counted_fallback_ = it->second.counted_fallback;
+    parked_.erase(it);
+  }
   // The reference projection of MODEL.md §4: at t_ref, else at a shutter end where every vertex
   // is beyond the near plane (moving triangles only), else none (fallback).
   ref_.emplace(tri, t_ref_, near, viewport_);
@@ -188,7 +200,7 @@ std::uint64_t ShadingMapper::begin_triangle(std::uint32_t di, std::uint32_t ti,
     for (float t : {0.0f, 1.0f}) {
       shading::ReferenceTriangle alt(tri, t, near, viewport_);
       if (alt.valid()) {
-        st_.ref_time_moved.add(1);
+        if (visit.first) st_.ref_time_moved.add(1);
         ref_.emplace(alt);
         break;
       }
@@ -199,7 +211,7 @@ std::uint64_t ShadingMapper::begin_triangle(std::uint32_t di, std::uint32_t ti,
   if (grids_) {
     shading::GridSetupReport report;
     grid_ = &grids_->grid_for(tri, ref_ ? &*ref_ : nullptr, report);
-    if (report.ran) {
+    if (report.ran && visit.first) {
       ops = report.ops;
       st_.aas_setup_ops.add(report.ops);
       st_.aas_primitives.add(1);
@@ -219,6 +231,11 @@ std::uint64_t ShadingMapper::begin_triangle(std::uint32_t di, std::uint32_t ti,
 }
 
 void ShadingMapper::end_triangle() {
+  if (!visit_.last) {
+    parked_[visit_.index] = {std::move(triangle_quads_), counted_fallback_};
+    triangle_quads_ = spare_quads_ ? std::move(spare_quads_) : std::make_unique<QuadSet>();
+    return;
+  }
   // Keys name their primitive, so the frame's distinct keys are the sum over triangles.
   st_.unique_quads.add(triangle_quads_->size);
 }

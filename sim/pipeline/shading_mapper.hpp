@@ -9,6 +9,7 @@
 #include <iosfwd>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -67,6 +68,15 @@ struct ShadingStats {
 // shading.unique_quads, which no cache changes, is not counted either (the main run's is copied).
 enum class ColourWork : std::uint8_t { all, cache_dependent };
 
+// Which visit of a triangle a begin_triangle is: binned rendering (raster.bin_rows) visits a
+// triangle once per band it reaches, and what is counted per triangle is counted once: its
+// grid's setup at the first visit, its distinct quads after the last. `index` counts over the
+// frame.
+struct TriangleVisit {
+  std::uint32_t index = 0;
+  bool first = true, last = true;
+};
+
 class ShadingMapper {
  public:
   // Throws UsageError when shading.mode names no registered grid.
@@ -85,9 +95,10 @@ class ShadingMapper {
   }
 
   // A triangle that will be rasterized: finds its shading space and grid. Returns the counted
-  // operations of its grid setup (0 for grids without one).
+  // operations of its grid setup (0 for grids without one, and at a visit but the first).
   std::uint64_t begin_triangle(std::uint32_t draw, std::uint32_t triangle,
-                               const geometry::Triangle5D& tri, float near);
+                               const geometry::Triangle5D& tri, float near,
+                               TriangleVisit visit = {});
   // The colour of a sample of the current triangle that passed the depth test. `pixel` indexes
   // `heat`; `own_position` is the sample's screen position (for a triangle with no shading space).
   glm::vec4 shade(const raster::SampleHit& hit, std::uint32_t px, std::uint32_t py,
@@ -106,7 +117,7 @@ class ShadingMapper {
                   std::vector<float>& heat);
   // Samples that passed the depth test in a tile (shading.lookups), counted once per tile.
   void count_lookups(std::uint32_t n) { st_.lookups.add(n); }
-  // The current triangle's distinct quads (shading.unique_quads).
+  // The current triangle's distinct quads (shading.unique_quads), after its last visit.
   void end_triangle();
   // The caches' counters into the statistics, once per frame.
   void end_frame();
@@ -136,6 +147,13 @@ class ShadingMapper {
   // (MemoCache::Access::entry), grown as entries are first used.
   std::vector<std::vector<std::array<glm::vec4, 4>>> quad_colours_;
   std::unique_ptr<QuadSet> triangle_quads_;  // this triangle's requests
+  // What a triangle that reaches later bands leaves for its next visit, by TriangleVisit::index.
+  struct Parked {
+    std::unique_ptr<QuadSet> quads;
+    bool counted_fallback = false;
+  };
+  std::unordered_map<std::uint32_t, Parked> parked_;
+  std::unique_ptr<QuadSet> spare_quads_;  // a set no triangle holds
   std::vector<shaders::MipTexture> textures_;
 
   // The current triangle.
@@ -145,6 +163,7 @@ class ShadingMapper {
   std::optional<shading::ReferenceTriangle> ref_;  // its shading space, if it has one
   const shading::ShadingGrid* grid_ = nullptr;
   bool counted_fallback_ = false;
+  TriangleVisit visit_;
 };
 
 }  // namespace blursim::pipeline

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -90,7 +91,8 @@ std::vector<std::string> with(std::vector<std::string> sets, const std::vector<s
 
 // Motion, defocus and several raster units: every test path, units sharing tiles.
 TEST(CacheVariants, GiveWhatTheirOwnRunsGiveWithMotionDefocusAndUnits) {
-  for (const char* mode : {"shading.mode=ds", "shading.mode=aas"}) {
+  for (const char* mode :
+       {"shading.mode=ds", "shading.mode=aas", "shading.mode=aas raster.bin_rows=16"}) {
     const test::TempDir dir;
     test::write_text(dir / "scene.yaml", R"(instances:
   - {shape: {kind: grid, tessellation: 12, size: [3, 3]}, velocity: [1.5, 0, 0],
@@ -99,8 +101,14 @@ TEST(CacheVariants, GiveWhatTheirOwnRunsGiveWithMotionDefocusAndUnits) {
 camera: {position: [0, 0, 4], target: [0, 0, 0], width: 96, height: 64, spp: 8}
 lens: {aperture_radius: 0.08, focus_distance: 4}
 )");
-    const auto common = with(kOutputs, {mode, "scene=" + (dir / "scene.yaml").string(),
-                                        "cache.raster_units=2", "cache.unit_tile_px=16"});
+    std::vector<std::string> sets = {"scene=" + (dir / "scene.yaml").string(),
+                                     "cache.raster_units=2", "cache.unit_tile_px=16"};
+    const std::string modes = mode;
+    for (std::size_t at = 0, end = 0; at < modes.size(); at = end + 1) {
+      end = std::min(modes.find(' ', at), modes.size());
+      sets.push_back(modes.substr(at, end - at));
+    }
+    const auto common = with(kOutputs, sets);
     expect_variants_match_lone_runs(dir.path(), common,
                                     {{"cache.capacity_quads=256"},
                                      {"cache.capacity_quads=8"},
@@ -111,15 +119,17 @@ lens: {aperture_radius: 0.08, focus_distance: 4}
 
 // A ground plane through the camera's near plane has no shading space: its quads take the
 // colour of the sample that missed, so a one-quad cache changes the image, and the variant
-// must resolve its own.
-TEST(CacheVariants, AVariantWhoseColoursDependOnItsCacheHasItsOwnImage) {
+// must resolve its own (in binned rendering, from the first band where its colours differ).
+class CacheVariantColours : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CacheVariantColours, AVariantWhoseColoursDependOnItsCacheHasItsOwnImage) {
   const test::TempDir dir;
   test::write_text(dir / "scene.yaml", R"(instances:
   - {shape: {kind: grid, tessellation: 2, size: [40, 40]},
      material: {shader: pattern, pattern_frequency: 400}, transform: {translation: [0, -0.3, 0]}}
 camera: {position: [0, 0, 4], target: [0, -1, 0], width: 96, height: 64, spp: 4}
 )");
-  const auto common = with(kOutputs, {"scene=" + (dir / "scene.yaml").string()});
+  const auto common = with(kOutputs, {"scene=" + (dir / "scene.yaml").string(), GetParam()});
   const auto folders = expect_variants_match_lone_runs(
       dir.path(), common, {{"cache.capacity_quads=4096"}, {"cache.capacity_quads=1"}});
   EXPECT_GT(stats_of(folders[0])["stats"]["shading"]["ref_fallbacks"].template get<int>(), 0);
@@ -127,6 +137,9 @@ camera: {position: [0, 0, 4], target: [0, -1, 0], width: 96, height: 64, spp: 4}
                test::read_text(folders[1] / "image.exr"))
       << "the scene no longer makes a colour depend on the cache: the test tests nothing";
 }
+
+INSTANTIATE_TEST_SUITE_P(Rendering, CacheVariantColours,
+                         ::testing::Values("raster.bin_rows=0", "raster.bin_rows=16"));
 
 TEST(CacheVariants, WhatCannotShareARasterizationIsRefused) {
   const test::TempDir dir;
