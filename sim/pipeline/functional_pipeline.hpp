@@ -30,7 +30,8 @@ struct FrameImages {
 using ProgressFn = std::function<void(double fraction)>;
 
 // What a frame leaves for the next: its sample buffers, whose pattern the next frame reuses when
-// it has the same size, pattern settings and effects (SampleBuffers::for_frame).
+// it has the same size, pattern settings and effects (SampleBuffers::for_frame; in binned
+// rendering only their memory, each bin's pattern being drawn when it is held).
 struct FrameCarry {
   std::optional<SampleBuffers> buffers;
 };

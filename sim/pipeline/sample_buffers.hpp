@@ -1,6 +1,6 @@
-// One frame's per-sample state: the visibility samples of every pixel, their skip bins, the
-// depth buffer and the sample colours, plus the per-pixel heat and sample-count maps. The
-// raster loop fills them, the resolve reads them.
+// A frame's per-sample state for the rows it holds (all of them, or one bin of raster.bin_rows):
+// their visibility samples, skip bins, depth buffer and sample colours; plus the frame's
+// per-pixel heat and sample-count maps. The raster loop fills them, the resolve reads them.
 #pragma once
 
 #include <cstdint>

@@ -48,6 +48,31 @@ TEST(MemoryEstimate, CountsTheSampleBuffersPerSampleAndTheImagesPerPixel) {
   EXPECT_EQ(small.largest.spp, 4u);
 }
 
+// Binned rendering holds one bin's samples: the per-sample part grows with the bin, not the frame.
+TEST(MemoryEstimate, BinnedRenderingCountsTheSamplesOfOneBin) {
+  config::RunConfig c = config::default_run_config();
+  c.raster.bin_rows = 16;
+  const MemoryEstimate small = estimate_memory(c, one_frame(100, 64, 4));
+  const MemoryEstimate more_spp = estimate_memory(c, one_frame(100, 64, 8));
+  const std::uint64_t bin_samples = std::uint64_t{100} * 16 * 4;
+  EXPECT_EQ(small.held_samples, bin_samples);
+  EXPECT_EQ(more_spp.bytes - small.bytes, bin_samples * small.bytes_per_sample +
+                                              RasterLoop::working_set_bytes(2 * bin_samples) -
+                                              RasterLoop::working_set_bytes(bin_samples));
+  c.raster.bin_rows = 0;  // the whole frame at once
+  EXPECT_EQ(estimate_memory(c, one_frame(100, 64, 4)).held_samples, 4 * bin_samples);
+  c.raster.bin_rows = 128;  // a bin taller than the frame: the whole frame
+  EXPECT_EQ(estimate_memory(c, one_frame(100, 64, 4)).held_samples, 4 * bin_samples);
+  c.raster.bin_rows = 16;
+  const MemoryEstimate big = estimate_memory(c, one_frame(16384, 16384, 64));
+  try {
+    refuse_if_too_big(big, big.bytes - 1, "test");
+    FAIL() << "not refused";
+  } catch (const UsageError& err) {
+    EXPECT_THAT(err.what(), HasSubstr("16777216 of them held at once (raster.bin_rows)"));
+  }
+}
+
 TEST(MemoryEstimate, TheConfigOverridesTheTracesSizeAndTheLargestFrameCounts) {
   config::RunConfig c = config::default_run_config();
   traces::Trace t = one_frame(10, 10, 1);
@@ -80,6 +105,7 @@ TEST(MemoryEstimate, RefusalNamesTheKeysAndTheFix) {
     EXPECT_THAT(err.what(), HasSubstr("frame.width 16384 x frame.height 16384 x frame.spp 64"));
     EXPECT_THAT(err.what(), HasSubstr("--max-memory 1G"));
     EXPECT_THAT(err.what(), HasSubstr("lower frame.width, frame.height or frame.spp"));
+    EXPECT_THAT(err.what(), HasSubstr("--set raster.bin_rows=32"));
   }
 }
 
