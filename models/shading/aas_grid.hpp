@@ -4,6 +4,8 @@
 //   cell = floor(((x₀·e∥ − o∥)/d∥, (x₀·e⊥ − o⊥)/d⊥)), e⊥ = (−e∥.y, e∥.x).
 #pragma once
 
+#include <memory>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -42,6 +44,7 @@ class AasGrid final : public ShadingGrid {
     return {twice_saturated(a * e_par_.x + b * e_perp_.x),
             twice_saturated(a * e_par_.y + b * e_perp_.y)};
   }
+  std::unique_ptr<ShadingGrid> clone() const override { return std::make_unique<AasGrid>(*this); }
 
   glm::vec2 e_par() const { return e_par_; }
   float d_par() const { return d_par_; }

@@ -42,6 +42,8 @@ class ShadingGrid {
   virtual ~ShadingGrid() = default;
   virtual Cell cell_of(glm::vec2 x0) const = 0;
   virtual glm::vec2 cell_center(Cell c) const = 0;
+  // A copy that outlives the builder's next grid (GridBuilder::grid_for).
+  virtual std::unique_ptr<ShadingGrid> clone() const = 0;
 };
 
 // Decoupled sampling (Ragan-Kelley et al. 2011): axis-aligned square cells of `spacing` px,
@@ -56,6 +58,7 @@ class DsGrid final : public ShadingGrid {
     return {(static_cast<float>(c.x) + 0.5f) * spacing_,
             (static_cast<float>(c.y) + 0.5f) * spacing_};
   }
+  std::unique_ptr<ShadingGrid> clone() const override { return std::make_unique<DsGrid>(*this); }
 
  private:
   // Clamped so that far-off shading positions (huge motion, extrapolation) stay representable.

@@ -3,6 +3,7 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfThreading.h>
 #include <openexr.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 
 #include "models/common/errors.hpp"
 #include "sim/io/image.hpp"
+#include "sim/kernel/threads.hpp"
 
 namespace blursim::io {
 
@@ -57,8 +59,12 @@ void write_exr(const std::filesystem::path& file, const Image& image) {
                                     sizeof(float) * static_cast<std::size_t>(w)));
     }
     const std::filesystem::path tmp = file.string() + ".tmp";
+    // The line blocks are compressed on the run's host threads (OpenEXR's own pool, asleep
+    // between images): each block alone, so the file is the same for any count.
+    const int threads = kernel::threads() > 1 ? kernel::threads() : 0;
+    if (Imf::globalThreadCount() != threads) Imf::setGlobalThreadCount(threads);
     {
-      Imf::OutputFile out(tmp.c_str(), header);
+      Imf::OutputFile out(tmp.c_str(), header, threads);
       out.setFrameBuffer(frame);
       out.writePixels(h);
     }

@@ -123,6 +123,8 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
   // Live at once: the chunk being shaded and the one being set up, each within kChunkTriangles.
   prepared_.resize(std::min(all_triangles_.size(), 2 * kChunkTriangles + 2));
   workers_.resize(static_cast<std::size_t>(threads_));
+  for (int c = 0; c < coverage_threads_; ++c)
+    grid_builders_.push_back(lanes_[0].mapper->make_grid_builder());
   const auto tile = static_cast<std::size_t>(config.raster.tile_size);
   for (auto& w : workers_) {
     w.batch.resize(tile * tile * buffers.spp);
@@ -216,7 +218,7 @@ void RasterLoop::prepare_stride(int c, std::size_t from) {
        i += static_cast<std::size_t>(coverage_threads_)) {
     Prepared& p = prepared(i);
     p.in_band = band_triangles_[i];
-    prepare(p);
+    prepare(p, grid_builders_[static_cast<std::size_t>(c)].get());
   }
 }
 
@@ -255,12 +257,14 @@ bool RasterLoop::set_up(Prepared& p) const {
   return true;
 }
 
-// Culling, bounds, the coverage tester and the tiles of one triangle in the band.
-void RasterLoop::prepare(Prepared& p) const {
+// Culling, bounds, the coverage tester, the tiles of one triangle in the band and its shading
+// space and grid (with `grids`, this thread's builder).
+void RasterLoop::prepare(Prepared& p, shading::GridBuilder* grids) const {
   p.tester.reset();
   p.tiles.clear();
   if (!set_up(p)) return;
   p.tester.emplace(p.tri, f_.camera.near, c_.raster.backface_cull);
+  lanes_[0].mapper->set_up_shading(p.tri, f_.camera.near, grids, p.shading);
   raster::tiles_in_order(p.bounds->pixels(), tile_size_, order_, p.tiles);
   if (bands() > 1)  // a tile lies in one band: bin_rows is a multiple of the tile size
     std::erase_if(p.tiles, [&](const raster::Tile& t) {
@@ -400,6 +404,8 @@ RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::T
   std::uint32_t covered = 0, backfacing = 0, depth_failed = 0;
   float* const depth_buffer = buf_.depth.data();
   float* const counts = buf_.counts.data();
+  const ShadingMapper& mapper = *lanes_[0].mapper;
+  const bool lookups = !mapper.supersample();
   const std::size_t hit_begin = hits.size();
   for (std::size_t j = 0; j < m; ++j) {
     backfacing += batch.back_facing[j];
@@ -413,8 +419,14 @@ RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::T
       continue;
     }
     depth_buffer[entry.sample] = depth;
-    hits.push_back(
-        {entry.sample, entry.px, entry.py, batch.b0[j], batch.b1[j], batch.b2[j], depth});
+    Hit& hit = hits.emplace_back(
+        Hit{entry.sample, entry.px, entry.py, batch.b0[j], batch.b1[j], batch.b2[j], depth, {}});
+    if (lookups) {
+      const raster::Sample5D& smp = buf_.samples[entry.sample];
+      hit.lookup = mapper.lookup_of(
+          p.shading, p.in_band.draw, p.in_band.triangle, sample_hit_of(hit), entry.px, entry.py,
+          {static_cast<float>(entry.px) + smp.sx, static_cast<float>(entry.py) + smp.sy});
+    }
   }
   const std::uint32_t slots = static_cast<std::uint32_t>(tile.x1 - tile.x0) *
                               static_cast<std::uint32_t>(tile.y1 - tile.y0) * buf_.spp;
@@ -498,7 +510,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
       }
       for (const ShadingLane& lane : lanes_) {
         const std::uint64_t setup_ops =
-            lane.mapper->begin_triangle(p.in_band.draw, p.in_band.triangle, p.tri, f_.camera.near,
+            lane.mapper->begin_triangle(p.in_band.draw, p.in_band.triangle, p.shading,
                                         {p.in_band.index, p.in_band.first, p.in_band.last});
         if (lane.observer) {
           work.culled = false;
@@ -518,41 +530,28 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
       const TileResult& r = chunk.results[seg.result_begin + (k - seg.tile_begin)];
       const std::vector<Hit>& hits = chunk.hits[r.thread];
       st_.tiles.add(1);
-      // Lane by lane: each mapper sees the tile's hits in the walk's order; the first one's
-      // colours are the samples', a variant's differ only where it says so (ColourWork). With
-      // variants, each hit's lookup is found once for all (ShadingMapper::Lookup).
-      const auto sample_hit_of = [](const Hit& hit) {
-        raster::SampleHit sample_hit;
-        sample_hit.b = {hit.b0, hit.b1, hit.b2};
-        sample_hit.depth = hit.depth;
-        return sample_hit;
-      };
-      const auto own_position = [&](const Hit& hit) {
-        const raster::Sample5D& smp = buf_.samples[hit.sample];
-        return glm::vec2(static_cast<float>(hit.px) + smp.sx, static_cast<float>(hit.py) + smp.sy);
-      };
-      if (lanes_.size() == 1) {
+      // Lane by lane: each mapper sees the tile's hits in the walk's order, each hit's lookup
+      // found in stage 2 for all of them; the first one's colours are the samples', a
+      // variant's differ only where it says so (ColourWork).
+      if (lanes_[0].mapper->supersample()) {
         for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
           const Hit& hit = hits[h];
-          buf_.colour[hit.sample] =
-              lanes_[0].mapper->shade(sample_hit_of(hit), hit.px, hit.py, own_position(hit),
-                                      buf_.pixel_index(hit.px, hit.py), *lanes_[0].heat);
+          buf_.colour[hit.sample] = lanes_[0].mapper->shade_supersampled(sample_hit_of(hit));
+        }
+      } else if (lanes_.size() == 1) {
+        for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
+          const Hit& hit = hits[h];
+          buf_.colour[hit.sample] = lanes_[0].mapper->shade(
+              hit.lookup, sample_hit_of(hit), buf_.pixel_index(hit.px, hit.py), *lanes_[0].heat);
         }
       } else {
-        lookups_.clear();
-        for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
-          const Hit& hit = hits[h];
-          lookups_.push_back(
-              lanes_[0].mapper->lookup_of(sample_hit_of(hit), hit.px, hit.py, own_position(hit)));
-        }
         for (std::size_t l = 0; l < lanes_.size(); ++l) {
           const ShadingLane& lane = lanes_[l];
           const bool compare = l > 0 && lane.mapper->shades_colour();
           for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
             const Hit& hit = hits[h];
-            const glm::vec4 colour =
-                lane.mapper->shade(lookups_[h - r.hit_begin], sample_hit_of(hit),
-                                   buf_.pixel_index(hit.px, hit.py), *lane.heat);
+            const glm::vec4 colour = lane.mapper->shade(
+                hit.lookup, sample_hit_of(hit), buf_.pixel_index(hit.px, hit.py), *lane.heat);
             if (l == 0) {
               buf_.colour[hit.sample] = colour;
             } else if (compare && !same_bits(colour, buf_.colour[hit.sample])) {

@@ -5,10 +5,12 @@
 // memoization cache must see them.
 //
 // The frame's triangles are handled in chunks that flow through three stages (MODEL.md §3):
-//   1. setup of the chunk's triangles, in parallel (each writes only its own record);
+//   1. setup of the chunk's triangles, in parallel (each writes only its own record), their
+//      shading space and grid included (ShadingMapper::set_up_shading);
 //   2. coverage and depth of the chunk's tiles, in parallel by tile rows: a thread claims a
 //      screen row of tiles and walks its tiles in the chunk's order, so every sample sees its
-//      depth tests in triangle order whichever thread takes the row;
+//      depth tests in triangle order whichever thread takes the row; and, for each sample that
+//      passes, where its lookup goes (ShadingMapper::lookup_of, a function of the triangle);
 //   3. on the calling thread, the chunk's triangles and tiles in order: statistics, the observer,
 //      and the shading of the samples that passed, exactly as a serial loop would.
 // With T > 1 threads, the calling thread shades chunk k while the other T − 1 set up and cover
@@ -130,19 +132,28 @@ class RasterLoop {
     geometry::Triangle5D tri;
     std::optional<raster::TriangleBounds> bounds;  // refers to `tri`: Prepared never moves
     std::optional<raster::CoverageTester> tester;
-    std::vector<raster::Tile> tiles;  // in traversal order, those in the band
+    std::vector<raster::Tile> tiles;         // in traversal order, those in the band
+    ShadingMapper::TriangleShading shading;  // refers to nothing of Prepared's
   };
   // A run of one triangle's tiles, [tile_begin, tile_end); `triangle` counts over the frame.
   // Their results are the chunk's results[result_begin, result_begin + tile_end − tile_begin).
   struct Segment {
     std::size_t triangle, tile_begin, tile_end, result_begin;
   };
-  // A sample that passed the depth test (stage 2), to be shaded in stage 3.
+  // A sample that passed the depth test (stage 2), to be shaded in stage 3, and where its lookup
+  // goes (not in supersample mode).
   struct Hit {
     std::size_t sample;
     std::uint32_t px, py;
     float b0, b1, b2, depth;
+    ShadingMapper::Lookup lookup;
   };
+  static raster::SampleHit sample_hit_of(const Hit& hit) {
+    raster::SampleHit sample_hit;
+    sample_hit.b = {hit.b0, hit.b1, hit.b2};
+    sample_hit.depth = hit.depth;
+    return sample_hit;
+  }
   // What stage 2 found in one tile; its hits are hits[hit_begin, hit_begin + depth_passed) of
   // the output of the thread that covered it.
   struct TileResult {
@@ -190,7 +201,7 @@ class RasterLoop {
   Prepared& prepared(std::size_t triangle) { return prepared_[triangle % prepared_.size()]; }
   // Culling and bounds; false when the triangle is culled.
   bool set_up(Prepared& p) const;
-  void prepare(Prepared& p) const;
+  void prepare(Prepared& p, shading::GridBuilder* grids) const;
   // Binned rendering: the bands each triangle reaches, found once (first_band_, last_band_), and
   // band `band`'s triangles from the previous band's (band_triangles_).
   void bin_triangles();
@@ -229,7 +240,8 @@ class RasterLoop {
   std::size_t next_triangle_ = 0, next_tile_ = 0;  // where the next chunk starts
   std::size_t prepared_end_ = 0;  // triangles set up so far, or being set up by the chunk
   std::vector<Worker> workers_;   // per thread
-  std::vector<ShadingMapper::Lookup> lookups_;  // stage 3: a tile's, shared by the lanes
+  // Per coverage thread, the grid builder of its stage 1 (null in supersample mode).
+  std::vector<std::unique_ptr<shading::GridBuilder>> grid_builders_;
 };
 
 }  // namespace blursim::pipeline

@@ -143,13 +143,12 @@ cache::SortLastConfig cache_config(const config::RunConfig& c) {
   return s;
 }
 
-std::unique_ptr<shading::GridBuilder> make_grids(const config::RunConfig& c, const traces::Frame& f,
-                                                 geometry::Viewport vp, bool defocus) {
+shading::GridFactory grid_factory(const config::RunConfig& c) {
   if (c.shading.mode == shading::kSupersampleMode) return nullptr;
   const auto* entry = shading::ShadingGridRegistry::find(c.shading.mode);
   if (!entry)
     throw UsageError("shading.mode: no shading grid is registered as `" + c.shading.mode + "`");
-  return entry->factory(grid_frame_settings(c, f, vp, defocus));
+  return entry->factory;
 }
 
 }  // namespace
@@ -165,7 +164,8 @@ ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Fram
       colours_(colours),
       viewport_(viewport),
       t_ref_(static_cast<float>(config.shading.t_ref)),
-      grids_(make_grids(config, frame, viewport, defocus)),
+      grid_factory_(grid_factory(config)),
+      grid_settings_(grid_frame_settings(config, frame, viewport, defocus)),
       caches_(cache_config(config)),
       quad_colours_(caches_.config().units),
       triangle_quads_(std::make_unique<QuadSet>()) {
@@ -174,9 +174,34 @@ ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Fram
 
 ShadingMapper::~ShadingMapper() = default;
 
+std::unique_ptr<shading::GridBuilder> ShadingMapper::make_grid_builder() const {
+  return grid_factory_ ? grid_factory_(grid_settings_) : nullptr;
+}
+
+void ShadingMapper::set_up_shading(const geometry::Triangle5D& tri, float near,
+                                   shading::GridBuilder* builder, TriangleShading& out) const {
+  // The reference projection of MODEL.md §4: at t_ref, else at a shutter end where every vertex
+  // is beyond the near plane (moving triangles only), else none (fallback).
+  out.ref.emplace(tri, t_ref_, near, viewport_);
+  out.ref_time_moved = false;
+  if (!out.ref->valid() && tri.moves) {
+    for (float t : {0.0f, 1.0f}) {
+      shading::ReferenceTriangle alt(tri, t, near, viewport_);
+      if (alt.valid()) {
+        out.ref_time_moved = true;
+        out.ref.emplace(alt);
+        break;
+      }
+    }
+  }
+  if (!out.ref->valid()) out.ref.reset();
+  out.report = {};
+  out.grid =
+      builder ? builder->grid_for(tri, out.ref ? &*out.ref : nullptr, out.report).clone() : nullptr;
+}
+
 std::uint64_t ShadingMapper::begin_triangle(std::uint32_t di, std::uint32_t ti,
-                                            const geometry::Triangle5D& tri, float near,
-                                            TriangleVisit visit) {
+                                            const TriangleShading& shading, TriangleVisit visit) {
   draw_ = &f_.draws[di];
   draw_index_ = di;
   triangle_ = ti;
@@ -193,34 +218,20 @@ std::uint64_t ShadingMapper::begin_triangle(std::uint32_t di, std::uint32_t ti,
     counted_fallback_ = it->second.counted_fallback;
     parked_.erase(it);
   }
-  // The reference projection of MODEL.md §4: at t_ref, else at a shutter end where every vertex
-  // is beyond the near plane (moving triangles only), else none (fallback).
-  ref_.emplace(tri, t_ref_, near, viewport_);
-  if (!ref_->valid() && tri.moves) {
-    for (float t : {0.0f, 1.0f}) {
-      shading::ReferenceTriangle alt(tri, t, near, viewport_);
-      if (alt.valid()) {
-        if (visit.first) st_.ref_time_moved.add(1);
-        ref_.emplace(alt);
-        break;
-      }
-    }
-  }
-  if (!ref_->valid()) ref_.reset();
+  ref_ = shading.ref ? &*shading.ref : nullptr;
+  grid_ = shading.grid.get();
+  if (visit.first && shading.ref_time_moved) st_.ref_time_moved.add(1);
+  const shading::GridSetupReport& report = shading.report;
   std::uint64_t ops = 0;
-  if (grids_) {
-    shading::GridSetupReport report;
-    grid_ = &grids_->grid_for(tri, ref_ ? &*ref_ : nullptr, report);
-    if (report.ran && visit.first) {
-      ops = report.ops;
-      st_.aas_setup_ops.add(report.ops);
-      st_.aas_primitives.add(1);
-      st_.aas_spacing_par.sample(report.d_par);
-      st_.aas_spacing_perp.sample(report.d_perp);
-      if (report.anisotropic) st_.aas_anisotropic.add(1);
-      if (report.motion_fallback) st_.aas_motion_fallbacks.add(1);
-      if (report.isotropic_fallback) st_.aas_isotropic_fallbacks.add(1);
-    }
+  if (report.ran && visit.first) {
+    ops = report.ops;
+    st_.aas_setup_ops.add(report.ops);
+    st_.aas_primitives.add(1);
+    st_.aas_spacing_par.sample(report.d_par);
+    st_.aas_spacing_perp.sample(report.d_perp);
+    if (report.anisotropic) st_.aas_anisotropic.add(1);
+    if (report.motion_fallback) st_.aas_motion_fallbacks.add(1);
+    if (report.isotropic_fallback) st_.aas_isotropic_fallbacks.add(1);
   }
   ctx_ = {};
   ctx_.material = &f_.materials[draw_->material];
@@ -263,14 +274,9 @@ shaders::QuadLane ShadingMapper::lane_at(const std::array<float, 3>& b) const {
   return lane;
 }
 
-glm::vec4 ShadingMapper::shade(const raster::SampleHit& hit, std::uint32_t px, std::uint32_t py,
-                               glm::vec2 own_position, std::size_t pixel,
-                               std::vector<float>& heat) {
-  if (!grids_) {
-    count_fallback();
-    return shade_sample(hit);
-  }
-  return shade(lookup_of(hit, px, py, own_position), hit, pixel, heat);
+glm::vec4 ShadingMapper::shade_supersampled(const raster::SampleHit& hit) {
+  count_fallback();
+  return shade_sample(hit);
 }
 
 void ShadingMapper::count_fallback() {
@@ -307,12 +313,14 @@ glm::vec4 ShadingMapper::shade_sample(const raster::SampleHit& hit) {
 
 // Decoupled sampling: the sample's shading-space point picks a cell of the primitive's grid;
 // its quad is looked up in the memoization cache and shaded on a miss.
-ShadingMapper::Lookup ShadingMapper::lookup_of(const raster::SampleHit& hit, std::uint32_t px,
-                                               std::uint32_t py, glm::vec2 own_position) const {
-  const glm::vec2 x0 = ref_ ? ref_->shading_position(hit.b) : own_position;
-  const shading::Cell cell = grid_->cell_of(x0);
+ShadingMapper::Lookup ShadingMapper::lookup_of(const TriangleShading& shading, std::uint32_t draw,
+                                               std::uint32_t triangle, const raster::SampleHit& hit,
+                                               std::uint32_t px, std::uint32_t py,
+                                               glm::vec2 own_position) const {
+  const glm::vec2 x0 = shading.ref ? shading.ref->shading_position(hit.b) : own_position;
+  const shading::Cell cell = shading.grid->cell_of(x0);
   // unit_of divides: once per lookup, not once per use.
-  return {shading::quad_key(draw_index_, triangle_, cell),
+  return {shading::quad_key(draw, triangle, cell),
           static_cast<std::uint32_t>(shading::lane_of(cell)), caches_.unit_of(px, py)};
 }
 

@@ -86,7 +86,7 @@ class ShadingMapper {
                 ColourWork colours = ColourWork::all);
   ~ShadingMapper();
 
-  bool supersample() const { return !grids_; }
+  bool supersample() const { return grid_factory_ == nullptr; }
   // Whether shade() returns the sample's colour for the current triangle (ColourWork).
   bool shades_colour() const { return colours_ == ColourWork::all || !ref_; }
   // The raster unit of pixel (px, py) (sort-last: screen tiles interleaved over the units).
@@ -94,25 +94,41 @@ class ShadingMapper {
     return caches_.unit_of(px, py);
   }
 
-  // A triangle that will be rasterized: finds its shading space and grid. Returns the counted
+  // A triangle's shading space (the reference projection) and its grid, found where it is set
+  // up, on any thread: they depend on the triangle alone.
+  struct TriangleShading {
+    std::optional<shading::ReferenceTriangle> ref;  // none: a fallback
+    bool ref_time_moved = false;                    // found at a shutter end, not at t_ref
+    std::unique_ptr<shading::ShadingGrid> grid;     // null in supersample mode
+    shading::GridSetupReport report;                // the grid's setup
+  };
+  // A grid builder for one thread's set_up_shading calls (null in supersample mode).
+  std::unique_ptr<shading::GridBuilder> make_grid_builder() const;
+  // Finds `tri`'s shading space and grid with `builder` (one of make_grid_builder's, used by
+  // one thread at a time); counts nothing.
+  void set_up_shading(const geometry::Triangle5D& tri, float near, shading::GridBuilder* builder,
+                      TriangleShading& out) const;
+  // A triangle that will be rasterized, with its shading as set_up_shading found it (which must
+  // outlive the triangle's shading); counts its setup at its first visit. Returns the counted
   // operations of its grid setup (0 for grids without one, and at a visit but the first).
   std::uint64_t begin_triangle(std::uint32_t draw, std::uint32_t triangle,
-                               const geometry::Triangle5D& tri, float near,
-                               TriangleVisit visit = {});
-  // The colour of a sample of the current triangle that passed the depth test. `pixel` indexes
-  // `heat`; `own_position` is the sample's screen position (for a triangle with no shading space).
-  glm::vec4 shade(const raster::SampleHit& hit, std::uint32_t px, std::uint32_t py,
-                  glm::vec2 own_position, std::size_t pixel, std::vector<float>& heat);
+                               const TriangleShading& shading, TriangleVisit visit = {});
+  // Supersample mode: the colour of a sample of the current triangle that passed the depth
+  // test, shaded at its own position.
+  glm::vec4 shade_supersampled(const raster::SampleHit& hit);
 
-  // shade() in two steps, for mappers that share a grid (a run and its cache variants): where a
-  // sample's lookup goes, the same for each of them, then the lookup. Not in supersample mode.
+  // Where a sample's lookup goes, found on any thread (the same for a run and its cache
+  // variants), then, in order, the lookup (shade). Not in supersample mode.
   struct Lookup {
     cache::QuadKey key;
     std::uint32_t lane = 0;  // the sample's lane in the quad (shading::lane_of)
     std::uint32_t unit = 0;  // the raster unit whose cache it goes to
   };
-  Lookup lookup_of(const raster::SampleHit& hit, std::uint32_t px, std::uint32_t py,
+  Lookup lookup_of(const TriangleShading& shading, std::uint32_t draw, std::uint32_t triangle,
+                   const raster::SampleHit& hit, std::uint32_t px, std::uint32_t py,
                    glm::vec2 own_position) const;
+  // The colour of a sample of the current triangle that passed the depth test, through the
+  // caches; `pixel` indexes `heat`.
   glm::vec4 shade(const Lookup& lookup, const raster::SampleHit& hit, std::size_t pixel,
                   std::vector<float>& heat);
   // Samples that passed the depth test in a tile (shading.lookups), counted once per tile.
@@ -141,7 +157,8 @@ class ShadingMapper {
   ColourWork colours_;
   geometry::Viewport viewport_;
   float t_ref_;
-  std::unique_ptr<shading::GridBuilder> grids_;  // null in supersample mode
+  shading::GridFactory grid_factory_ = nullptr;  // shading.mode's; null in supersample mode
+  shading::GridFrameSettings grid_settings_;
   cache::SortLastCaches caches_;
   // Per raster unit, its cache's data array: the shaded colours of the quad each entry holds
   // (MemoCache::Access::entry), grown as entries are first used.
@@ -160,7 +177,7 @@ class ShadingMapper {
   const traces::Draw* draw_ = nullptr;
   std::uint32_t draw_index_ = 0, triangle_ = 0;
   shaders::ShadeContext ctx_;
-  std::optional<shading::ReferenceTriangle> ref_;  // its shading space, if it has one
+  const shading::ReferenceTriangle* ref_ = nullptr;  // its shading space, if it has one
   const shading::ShadingGrid* grid_ = nullptr;
   bool counted_fallback_ = false;
   TriangleVisit visit_;
