@@ -7,7 +7,7 @@
 //   per triangle            the raster loop's lists of the frame's and the band's triangles
 //   per pixel               heat and count maps, the resolve's accumulators and result, the images
 //   per texel               the decoded mip chain (4/3 of level 0, RGBA float)
-//   the raster loop         its chunks in flight, at most about 33 MB  (raster_loop.hpp)
+//   the raster loop         its chunks in flight, at most about 75 MB  (raster_loop.hpp)
 //   the caches              per raster unit and entry: key, shaded colours, index (memo_cache.hpp)
 //   the trace itself        vertices, indices and texels, resident for the whole run
 // Frames are rendered one at a time, so the largest frame counts.

@@ -63,7 +63,7 @@ namespace {
 // A chunk sets up at most kChunkTriangles triangles and covers at most kSlotsInFlight sample
 // slots (tile pixels × spp; a large triangle's tiles may span several chunks). With two chunks in
 // flight, these bound the set-up records (about 1 KB a triangle) and the hits waiting for shading
-// (32 B a slot at most: 32 MB).
+// (sizeof(Hit), 72 B, a slot at most: 72 MB).
 constexpr std::size_t kChunkTriangles = 512;
 constexpr std::size_t kSlotsInFlight = std::size_t{1} << 19;
 
@@ -405,7 +405,7 @@ RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::T
   float* const depth_buffer = buf_.depth.data();
   float* const counts = buf_.counts.data();
   const ShadingMapper& mapper = *lanes_[0].mapper;
-  const bool lookups = !mapper.supersample();
+  const bool supersample = mapper.supersample();
   const std::size_t hit_begin = hits.size();
   for (std::size_t j = 0; j < m; ++j) {
     backfacing += batch.back_facing[j];
@@ -419,9 +419,12 @@ RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::T
       continue;
     }
     depth_buffer[entry.sample] = depth;
-    Hit& hit = hits.emplace_back(
-        Hit{entry.sample, entry.px, entry.py, batch.b0[j], batch.b1[j], batch.b2[j], depth, {}});
-    if (lookups) {
+    Hit& hit = hits.emplace_back(Hit{
+        entry.sample, entry.px, entry.py, batch.b0[j], batch.b1[j], batch.b2[j], depth, {}, {}});
+    if (supersample) {
+      hit.colour = mapper.supersampled_colour(p.shading, p.in_band.draw, p.in_band.triangle,
+                                              sample_hit_of(hit));
+    } else {
       const raster::Sample5D& smp = buf_.samples[entry.sample];
       hit.lookup = mapper.lookup_of(
           p.shading, p.in_band.draw, p.in_band.triangle, sample_hit_of(hit), entry.px, entry.py,
@@ -536,7 +539,8 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
       if (lanes_[0].mapper->supersample()) {
         for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
           const Hit& hit = hits[h];
-          buf_.colour[hit.sample] = lanes_[0].mapper->shade_supersampled(sample_hit_of(hit));
+          lanes_[0].mapper->count_supersampled();
+          buf_.colour[hit.sample] = hit.colour;
         }
       } else if (lanes_.size() == 1) {
         for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {

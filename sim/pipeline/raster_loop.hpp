@@ -140,13 +140,14 @@ class RasterLoop {
   struct Segment {
     std::size_t triangle, tile_begin, tile_end, result_begin;
   };
-  // A sample that passed the depth test (stage 2), to be shaded in stage 3, and where its lookup
-  // goes (not in supersample mode).
+  // A sample that passed the depth test (stage 2), to be shaded in stage 3: where its lookup
+  // goes, or in supersample mode its colour.
   struct Hit {
     std::size_t sample;
     std::uint32_t px, py;
     float b0, b1, b2, depth;
     ShadingMapper::Lookup lookup;
+    glm::vec4 colour;
   };
   static raster::SampleHit sample_hit_of(const Hit& hit) {
     raster::SampleHit sample_hit;

@@ -233,12 +233,17 @@ std::uint64_t ShadingMapper::begin_triangle(std::uint32_t di, std::uint32_t ti,
     if (report.motion_fallback) st_.aas_motion_fallbacks.add(1);
     if (report.isotropic_fallback) st_.aas_isotropic_fallbacks.add(1);
   }
-  ctx_ = {};
-  ctx_.material = &f_.materials[draw_->material];
-  const std::int32_t tex = ctx_.material->base_color_texture;
-  ctx_.base_texture = tex >= 0 ? &textures_[static_cast<std::size_t>(tex)] : nullptr;
-  ctx_.light = &f_.light;
+  ctx_ = context_of(di);
   return ops;
+}
+
+shaders::ShadeContext ShadingMapper::context_of(std::uint32_t draw) const {
+  shaders::ShadeContext ctx;
+  ctx.material = &f_.materials[f_.draws[draw].material];
+  const std::int32_t tex = ctx.material->base_color_texture;
+  ctx.base_texture = tex >= 0 ? &textures_[static_cast<std::size_t>(tex)] : nullptr;
+  ctx.light = &f_.light;
+  return ctx;
 }
 
 void ShadingMapper::end_triangle() {
@@ -260,12 +265,17 @@ void ShadingMapper::end_frame() {
 }
 
 shaders::QuadLane ShadingMapper::lane_at(const std::array<float, 3>& b) const {
+  return lane_at(*draw_, triangle_, b);
+}
+
+shaders::QuadLane ShadingMapper::lane_at(const traces::Draw& draw, std::uint32_t triangle,
+                                         const std::array<float, 3>& b) {
   shaders::QuadLane lane;
   lane.normal = glm::vec3(0.0f);
   lane.uv = glm::vec2(0.0f);
   lane.vertex_color = glm::vec4(0.0f);
   for (int k = 0; k < 3; ++k) {
-    const auto& v = draw_->vertices[draw_->indices[triangle_ * 3 + static_cast<std::uint32_t>(k)]];
+    const auto& v = draw.vertices[draw.indices[triangle * 3 + static_cast<std::uint32_t>(k)]];
     const float w = b[static_cast<std::size_t>(k)];
     lane.normal += w * v.normal;
     lane.uv += w * v.uv;
@@ -274,9 +284,12 @@ shaders::QuadLane ShadingMapper::lane_at(const std::array<float, 3>& b) const {
   return lane;
 }
 
-glm::vec4 ShadingMapper::shade_supersampled(const raster::SampleHit& hit) {
+void ShadingMapper::count_supersampled() {
   count_fallback();
-  return shade_sample(hit);
+  st_.invocations.add(1);
+  if (observer_)
+    observer_->lookup(
+        LookupWork{0, cache::QuadKey{}, cache::Outcome::miss, ctx_.material->alu_ops_per_quad, 1});
 }
 
 void ShadingMapper::count_fallback() {
@@ -287,28 +300,27 @@ void ShadingMapper::count_fallback() {
 }
 
 // Supersampled shading (the reference): the sample's own surface point, 1-px derivatives.
-glm::vec4 ShadingMapper::shade_sample(const raster::SampleHit& hit) {
-  st_.invocations.add(1);
-  if (observer_)
-    observer_->lookup(
-        LookupWork{0, cache::QuadKey{}, cache::Outcome::miss, ctx_.material->alu_ops_per_quad, 1});
+glm::vec4 ShadingMapper::supersampled_colour(const TriangleShading& shading, std::uint32_t draw,
+                                             std::uint32_t triangle,
+                                             const raster::SampleHit& hit) const {
+  const traces::Draw& d = f_.draws[draw];
   std::array<shaders::QuadLane, 4> lanes;
-  lanes[0] = lane_at(hit.b);
+  lanes[0] = lane_at(d, triangle, hit.b);
   lanes[1] = lanes[2] = lanes[3] = lanes[0];
-  if (ref_) {
-    const glm::vec2 x0 = ref_->shading_position(hit.b);
+  if (shading.ref) {
+    const glm::vec2 x0 = shading.ref->shading_position(hit.b);
     bool inside = false;
-    lanes[1] = lane_at(ref_->barycentrics_at(x0 + glm::vec2(1, 0), inside));
-    lanes[2] = lane_at(ref_->barycentrics_at(x0 + glm::vec2(0, 1), inside));
+    lanes[1] = lane_at(d, triangle, shading.ref->barycentrics_at(x0 + glm::vec2(1, 0), inside));
+    lanes[2] = lane_at(d, triangle, shading.ref->barycentrics_at(x0 + glm::vec2(0, 1), inside));
   }
   shaders::ShadeInput in;
   in.normal = lanes[0].normal;
   in.uv = lanes[0].uv;
   in.vertex_color = lanes[0].vertex_color;
-  const shaders::QuadDerivatives d = shaders::quad_derivatives(lanes);
-  in.duv_dx = d.duv_dx;
-  in.duv_dy = d.duv_dy;
-  return shaders::shade(in, ctx_);
+  const shaders::QuadDerivatives derivatives = shaders::quad_derivatives(lanes);
+  in.duv_dx = derivatives.duv_dx;
+  in.duv_dy = derivatives.duv_dy;
+  return shaders::shade(in, context_of(draw));
 }
 
 // Decoupled sampling: the sample's shading-space point picks a cell of the primitive's grid;

@@ -113,9 +113,11 @@ class ShadingMapper {
   // operations of its grid setup (0 for grids without one, and at a visit but the first).
   std::uint64_t begin_triangle(std::uint32_t draw, std::uint32_t triangle,
                                const TriangleShading& shading, TriangleVisit visit = {});
-  // Supersample mode: the colour of a sample of the current triangle that passed the depth
-  // test, shaded at its own position.
-  glm::vec4 shade_supersampled(const raster::SampleHit& hit);
+  // Supersample mode: the colour of a sample that passed the depth test, shaded at its own
+  // position (on any thread); then, in order, its count for the current triangle.
+  glm::vec4 supersampled_colour(const TriangleShading& shading, std::uint32_t draw,
+                                std::uint32_t triangle, const raster::SampleHit& hit) const;
+  void count_supersampled();
 
   // Where a sample's lookup goes, found on any thread (the same for a run and its cache
   // variants), then, in order, the lookup (shade). Not in supersample mode.
@@ -141,9 +143,12 @@ class ShadingMapper {
  private:
   struct QuadSet;
 
-  // The lanes' attributes at barycentrics b of the current triangle.
+  // The lanes' attributes at barycentrics b of the current triangle, or of `triangle` of `draw`.
   shaders::QuadLane lane_at(const std::array<float, 3>& b) const;
-  glm::vec4 shade_sample(const raster::SampleHit& hit);
+  static shaders::QuadLane lane_at(const traces::Draw& draw, std::uint32_t triangle,
+                                   const std::array<float, 3>& b);
+  // What a draw's triangles are shaded with.
+  shaders::ShadeContext context_of(std::uint32_t draw) const;
   void count_fallback();
   std::array<glm::vec4, 4> shade_quad_of(const raster::SampleHit& hit, const cache::QuadKey& key,
                                          bool count);
