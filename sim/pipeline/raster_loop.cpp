@@ -110,7 +110,8 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
       tile_size_(static_cast<int>(config.raster.tile_size)),
       order_(config.raster.traversal),
       threads_(std::max(1, kernel::threads())),
-      coverage_threads_(std::max(1, threads_ - 1)) {
+      coverage_threads_(std::max(1, threads_ - 1)),
+      defer_(lanes.size() == 1 && !lanes[0].mapper->supersample()) {
   for (std::uint32_t di = 0; di < frame.draws.size(); ++di)
     for (std::uint32_t ti = 0; std::size_t{ti} * 3 + 2 < frame.draws[di].indices.size(); ++ti)
       all_triangles_.emplace_back(di, ti);
@@ -170,16 +171,30 @@ void RasterLoop::run_band(std::uint32_t band, const std::function<void(double)>&
       error.run([&] { plan_chunk(current); });
       error.run([&] { cover_rows(current, 0); });
     };
+    // The quads stage 3 deferred (ShadingMapper::shade_into), shaded by every thread once its
+    // stages are done, then their colours written on this one: before the next iteration sets
+    // up triangles in the records theirs refer to.
+    std::atomic<std::size_t> next_quad{0};
+    const auto shade_deferred = [&] {
+      if (defer_) error.run([&] { lanes_[0].mapper->shade_deferred(next_quad); });
+    };
+    const auto apply_deferred = [&] {
+      if (defer_) error.run([&] { lanes_[0].mapper->apply_deferred(); });
+    };
     if (threads_ == 1) {
       if (cover) cover_here();
       error.rethrow();
       if (cover) {
         shade_chunk(current);
+        shade_deferred();
+        apply_deferred();
+        error.rethrow();
         report(current);
       }
       continue;
     }
     std::barrier barrier(coverage_threads_);
+    std::barrier everyone(threads_);
     std::atomic<bool> planned{false};
     const auto on_thread = [&](int t) {
       if (t == 0) {
@@ -200,12 +215,16 @@ void RasterLoop::run_band(std::uint32_t band, const std::function<void(double)>&
         barrier.arrive_and_wait();
         error.run([&] { cover_rows(current, t); });
       }
+      everyone.arrive_and_wait();
+      shade_deferred();
     };
     if (!kernel::run_on_threads(threads_, on_thread)) {
       // Fewer threads than asked for (a nested run): the same work, in sequence.
       if (pending) error.run([&] { shade_chunk(previous); });
       if (cover) cover_here();
+      shade_deferred();
     }
+    apply_deferred();
     error.rethrow();
     if (pending) report(previous);
     pending = cover;
@@ -542,11 +561,12 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
           lanes_[0].mapper->count_supersampled();
           buf_.colour[hit.sample] = hit.colour;
         }
-      } else if (lanes_.size() == 1) {
+      } else if (defer_) {
         for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
           const Hit& hit = hits[h];
-          buf_.colour[hit.sample] = lanes_[0].mapper->shade(
-              hit.lookup, sample_hit_of(hit), buf_.pixel_index(hit.px, hit.py), *lanes_[0].heat);
+          lanes_[0].mapper->shade_into(hit.lookup, sample_hit_of(hit),
+                                       buf_.pixel_index(hit.px, hit.py), *lanes_[0].heat,
+                                       buf_.colour[hit.sample]);
         }
       } else {
         for (std::size_t l = 0; l < lanes_.size(); ++l) {

@@ -4,7 +4,7 @@
 // then, in the order of the walk, the shading mapper for each sample that passed, as the
 // memoization cache must see them.
 //
-// The frame's triangles are handled in chunks that flow through three stages (MODEL.md §3):
+// The frame's triangles are handled in chunks that flow through four stages (MODEL.md §3):
 //   1. setup of the chunk's triangles, in parallel (each writes only its own record), their
 //      shading space and grid included (ShadingMapper::set_up_shading);
 //   2. coverage and depth of the chunk's tiles, in parallel by tile rows: a thread claims a
@@ -12,10 +12,15 @@
 //      depth tests in triangle order whichever thread takes the row; and, for each sample that
 //      passes, where its lookup goes (ShadingMapper::lookup_of, a function of the triangle);
 //   3. on the calling thread, the chunk's triangles and tiles in order: statistics, the observer,
-//      and the shading of the samples that passed, exactly as a serial loop would.
-// With T > 1 threads, the calling thread shades chunk k while the other T − 1 set up and cover
-// chunk k + 1 (stages 1 and 2 write depth and counts, stage 3 colour and heat), then claims rows
-// of chunk k + 1 too. So every statistic, image and cache trace is identical for any thread count.
+//      and the lookups of the samples that passed, exactly as a serial loop would; with one
+//      shading lane (no cache variants) the quads that miss are only listed, with the samples
+//      that wait for them (ShadingMapper::shade_into);
+//   4. on every thread, the listed quads' shading, each a function of its key; then, on the
+//      calling thread, every sample's colour in the order of stage 3.
+// With T > 1 threads, the calling thread runs stage 3 of chunk k while the other T − 1 set up and
+// cover chunk k + 1 (stages 1 and 2 write depth and counts, stage 3 heat, stage 4 colour), then
+// claims rows of chunk k + 1 too; then all shade chunk k's quads. So every statistic, image and
+// cache trace is identical for any thread count.
 //
 // Binned rendering (raster.bin_rows > 0) runs this band by band of full-width rows: a binning
 // pass sets up every triangle once to find the bands its bounds reach, then each band sees those
@@ -230,6 +235,9 @@ class RasterLoop {
   raster::TileOrder order_;
   int threads_;           // all threads: the calling thread shades while the others cover
   int coverage_threads_;  // those that set up the next chunk meanwhile: threads_ − 1, at least 1
+  // Whether stage 3 defers the shading of missed quads to all threads (one lane, not supersample:
+  // a cache variant compares its colours with the run's as it goes).
+  bool defer_;
 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> all_triangles_;  // (draw, triangle)
   std::vector<BandTriangle> band_triangles_;                            // the band's, in draw order

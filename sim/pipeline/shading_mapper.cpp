@@ -168,6 +168,7 @@ ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Fram
       grid_settings_(grid_frame_settings(config, frame, viewport, defocus)),
       caches_(cache_config(config)),
       quad_colours_(caches_.config().units),
+      pending_quad_(caches_.config().units),
       triangle_quads_(std::make_unique<QuadSet>()) {
   for (const auto& t : frame.textures) textures_.emplace_back(t);
 }
@@ -336,12 +337,10 @@ ShadingMapper::Lookup ShadingMapper::lookup_of(const TriangleShading& shading, s
           static_cast<std::uint32_t>(shading::lane_of(cell)), caches_.unit_of(px, py)};
 }
 
-glm::vec4 ShadingMapper::shade(const Lookup& lookup, const raster::SampleHit& hit,
-                               std::size_t pixel, std::vector<float>& heat) {
-  count_fallback();
+ShadingMapper::Access ShadingMapper::access_quad(const Lookup& lookup, std::size_t pixel,
+                                                 std::vector<float>& heat) {
   const cache::QuadKey& key = lookup.key;
   const std::uint32_t unit = lookup.unit;
-  const bool colour = shades_colour();
   if (colours_ == ColourWork::all) triangle_quads_->insert(key.qx, key.qy);
   const auto [outcome, entry] = caches_.unit_cache(unit).access(key);
   if (cache_trace_) {
@@ -351,24 +350,81 @@ glm::vec4 ShadingMapper::shade(const Lookup& lookup, const raster::SampleHit& hi
   }
   if (observer_)
     observer_->lookup(LookupWork{unit, key, outcome, ctx_.material->alu_ops_per_quad, 4});
-  std::vector<std::array<glm::vec4, 4>>& colours = quad_colours_[unit];
   if (outcome == cache::Outcome::miss) {
     st_.quads_shaded.add(1);
     st_.invocations.add(4);
     heat[pixel] += 4.0f;
-    if (!colour) {
-      count_helper_lanes(key);
-      return {};
-    }
+    std::vector<std::array<glm::vec4, 4>>& colours = quad_colours_[unit];
     if (entry >= colours.size())
       colours.resize(std::min<std::size_t>(std::max<std::size_t>(2 * colours.size(), entry + 1),
                                            caches_.unit_cache(unit).config().capacity));
-    colours[entry] = shade_quad_of(hit, key, true);
+    // The entry's new quad, not one deferred before, is what it holds from now on.
+    std::vector<std::uint32_t>& pending = pending_quad_[unit];
+    if (entry < pending.size()) pending[entry] = 0;
+  }
+  return {outcome == cache::Outcome::miss, entry};
+}
+
+glm::vec4 ShadingMapper::shade(const Lookup& lookup, const raster::SampleHit& hit,
+                               std::size_t pixel, std::vector<float>& heat) {
+  count_fallback();
+  const bool colour = shades_colour();
+  const Access a = access_quad(lookup, pixel, heat);
+  if (a.miss) {
+    if (!colour) {
+      count_helper_lanes(lookup.key);
+      return {};
+    }
+    quad_colours_[lookup.unit][a.entry] = shade_quad_of(hit, lookup.key, true);
   }
   // A hit of a quad whose colours were not shaded (ColourWork) is one of a triangle with a
   // shading space too: keys name their triangle.
   if (!colour) return {};
-  return colours[entry][lookup.lane];
+  return quad_colours_[lookup.unit][a.entry][lookup.lane];
+}
+
+void ShadingMapper::shade_into(const Lookup& lookup, const raster::SampleHit& hit,
+                               std::size_t pixel, std::vector<float>& heat, glm::vec4& out) {
+  // Every colour goes to its sample at apply_deferred, in order: a later sample of the same
+  // pixel may cover this one.
+  if (!ref_ || colours_ != ColourWork::all) {  // a quad of no shading space takes the hit's
+    deferred_samples_.push_back({&out, kNoQuad, 0, shade(lookup, hit, pixel, heat)});
+    return;
+  }
+  const Access a = access_quad(lookup, pixel, heat);
+  std::vector<std::uint32_t>& pending = pending_quad_[lookup.unit];
+  if (a.miss) {
+    deferred_.push_back({ref_, grid_, draw_index_, triangle_, lookup.unit, a.entry, lookup.key});
+    if (a.entry >= pending.size()) pending.resize(quad_colours_[lookup.unit].size(), 0);
+    pending[a.entry] = static_cast<std::uint32_t>(deferred_.size());
+  }
+  if (a.entry < pending.size() && pending[a.entry] != 0)
+    deferred_samples_.push_back({&out, pending[a.entry] - 1, lookup.lane, {}});
+  else
+    deferred_samples_.push_back(
+        {&out, kNoQuad, 0, quad_colours_[lookup.unit][a.entry][lookup.lane]});
+}
+
+void ShadingMapper::shade_deferred(std::atomic<std::size_t>& next) {
+  for (std::size_t i = next.fetch_add(1); i < deferred_.size(); i = next.fetch_add(1)) {
+    DeferredQuad& q = deferred_[i];
+    q.colours = quad_colours_of(*q.ref, *q.grid, q.draw, q.triangle, q.key, q.helper_lanes);
+  }
+}
+
+void ShadingMapper::apply_deferred() {
+  for (const DeferredSample& s : deferred_samples_)
+    *s.out = s.quad == kNoQuad ? s.colour : deferred_[s.quad].colours[s.lane];
+  for (std::size_t i = 0; i < deferred_.size(); ++i) {
+    const DeferredQuad& q = deferred_[i];
+    st_.helper_lanes.add(q.helper_lanes);
+    std::uint32_t& pending = pending_quad_[q.unit][q.entry];
+    if (pending != i + 1) continue;  // the entry was refilled since: a later quad's
+    quad_colours_[q.unit][q.entry] = q.colours;
+    pending = 0;
+  }
+  deferred_.clear();
+  deferred_samples_.clear();
 }
 
 void ShadingMapper::count_helper_lanes(const cache::QuadKey& key) {
@@ -381,20 +437,34 @@ void ShadingMapper::count_helper_lanes(const cache::QuadKey& key) {
 
 std::array<glm::vec4, 4> ShadingMapper::shade_quad_of(const raster::SampleHit& hit,
                                                       const cache::QuadKey& key, bool count) {
-  std::array<shaders::QuadLane, 4> lanes;
-  for (int l = 0; l < 4; ++l) {
-    if (ref_) {
-      bool inside = false;
-      const auto b =
-          ref_->barycentrics_at(grid_->cell_center(shading::lane_cell(key.qx, key.qy, l)), inside);
-      lanes[static_cast<std::size_t>(l)] = lane_at(b);
-      if (count && !inside) st_.helper_lanes.add(1);
-    } else {
-      // No usable shading space: every lane takes the attributes of the sample that missed.
-      lanes[static_cast<std::size_t>(l)] = lane_at(hit.b);
-    }
+  if (ref_) {
+    std::uint32_t helpers = 0;
+    const auto colours = quad_colours_of(*ref_, *grid_, draw_index_, triangle_, key, helpers);
+    if (count) st_.helper_lanes.add(helpers);
+    return colours;
   }
+  // No usable shading space: every lane takes the attributes of the sample that missed.
+  std::array<shaders::QuadLane, 4> lanes;
+  lanes.fill(lane_at(hit.b));
   return shaders::shade_quad(lanes, ctx_);
+}
+
+std::array<glm::vec4, 4> ShadingMapper::quad_colours_of(const shading::ReferenceTriangle& ref,
+                                                        const shading::ShadingGrid& grid,
+                                                        std::uint32_t draw, std::uint32_t triangle,
+                                                        const cache::QuadKey& key,
+                                                        std::uint32_t& helper_lanes) const {
+  const traces::Draw& d = f_.draws[draw];
+  std::array<shaders::QuadLane, 4> lanes;
+  helper_lanes = 0;
+  for (int l = 0; l < 4; ++l) {
+    bool inside = false;
+    const auto b =
+        ref.barycentrics_at(grid.cell_center(shading::lane_cell(key.qx, key.qy, l)), inside);
+    lanes[static_cast<std::size_t>(l)] = lane_at(d, triangle, b);
+    if (!inside) ++helper_lanes;
+  }
+  return shaders::shade_quad(lanes, context_of(draw));
 }
 
 }  // namespace blursim::pipeline

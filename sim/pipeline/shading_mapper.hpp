@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
@@ -133,6 +134,16 @@ class ShadingMapper {
   // caches; `pixel` indexes `heat`.
   glm::vec4 shade(const Lookup& lookup, const raster::SampleHit& hit, std::size_t pixel,
                   std::vector<float>& heat);
+  // shade() with the shading of a missed quad deferred (the run's own mapper, ColourWork::all):
+  // the colour goes to `out` at apply_deferred, in the order of the calls. Only the quads of a
+  // triangle with a shading space are deferred (theirs are functions of the key).
+  void shade_into(const Lookup& lookup, const raster::SampleHit& hit, std::size_t pixel,
+                  std::vector<float>& heat, glm::vec4& out);
+  // The deferred quads' shading, on any threads at once, each taking the quads it claims from
+  // `next`; then, in order, before the deferring triangles' shading (TriangleShading) goes, the
+  // colours into their samples and the caches' data arrays.
+  void shade_deferred(std::atomic<std::size_t>& next);
+  void apply_deferred();
   // Samples that passed the depth test in a tile (shading.lookups), counted once per tile.
   void count_lookups(std::uint32_t n) { st_.lookups.add(n); }
   // The current triangle's distinct quads (shading.unique_quads), after its last visit.
@@ -152,6 +163,17 @@ class ShadingMapper {
   void count_fallback();
   std::array<glm::vec4, 4> shade_quad_of(const raster::SampleHit& hit, const cache::QuadKey& key,
                                          bool count);
+  // The colours of quad `key` of a triangle with a shading space, and its lanes outside it.
+  std::array<glm::vec4, 4> quad_colours_of(const shading::ReferenceTriangle& ref,
+                                           const shading::ShadingGrid& grid, std::uint32_t draw,
+                                           std::uint32_t triangle, const cache::QuadKey& key,
+                                           std::uint32_t& helper_lanes) const;
+  // The cache access of a lookup and what a miss counts.
+  struct Access {
+    bool miss = false;
+    std::uint32_t entry = 0;
+  };
+  Access access_quad(const Lookup& lookup, std::size_t pixel, std::vector<float>& heat);
   // What shade_quad_of counts, without the colours: the lanes outside the triangle.
   void count_helper_lanes(const cache::QuadKey& key);
 
@@ -168,6 +190,26 @@ class ShadingMapper {
   // Per raster unit, its cache's data array: the shaded colours of the quad each entry holds
   // (MemoCache::Access::entry), grown as entries are first used.
   std::vector<std::vector<std::array<glm::vec4, 4>>> quad_colours_;
+  // Deferred shading (shade_into): the quads to shade, the samples waiting for them, and per
+  // unit and entry the quad (index + 1) it will hold, 0 for none.
+  struct DeferredQuad {
+    const shading::ReferenceTriangle* ref;
+    const shading::ShadingGrid* grid;
+    std::uint32_t draw, triangle, unit, entry;
+    cache::QuadKey key;
+    std::array<glm::vec4, 4> colours{};
+    std::uint32_t helper_lanes = 0;
+  };
+  // A sample's colour: deferred_[quad]'s lane, or `colour` when quad is kNoQuad.
+  static constexpr std::uint32_t kNoQuad = ~std::uint32_t{0};
+  struct DeferredSample {
+    glm::vec4* out;
+    std::uint32_t quad, lane;
+    glm::vec4 colour;
+  };
+  std::vector<DeferredQuad> deferred_;
+  std::vector<DeferredSample> deferred_samples_;
+  std::vector<std::vector<std::uint32_t>> pending_quad_;
   std::unique_ptr<QuadSet> triangle_quads_;  // this triangle's requests
   // What a triangle that reaches later bands leaves for its next visit, by TriangleVisit::index.
   struct Parked {

@@ -138,8 +138,30 @@ camera: {position: [0, 0, 4], target: [0, -1, 0], width: 96, height: 64, spp: 4}
       << "the scene no longer makes a colour depend on the cache: the test tests nothing";
 }
 
+// Layers drawn back to front, each nearer than the last: later triangles cover samples that
+// earlier ones shaded. A run alone defers the shading of its missed quads to all threads and
+// writes its colours later (ShadingMapper::shade_into); one with variants shades in order as it
+// goes. Both must give every sample its last colour, also in bins, where a triangle's later
+// visits find its quads cached while the samples that earlier triangles shaded wait.
+TEST_P(CacheVariantColours, DeferredShadingKeepsTheLastColourOfEverySample) {
+  const test::TempDir dir;
+  test::write_text(dir / "scene.yaml", R"(instances:
+  - {shape: {kind: plane, size: [6, 6]}, velocity: [0.5, 0, 0],
+     material: {shader: pattern, pattern_frequency: 40}, transform: {translation: [0, 0, -1], rotation: [90, 0, 0]}}
+  - {shape: {kind: grid, tessellation: 6, size: [3, 3]}, velocity: [-0.5, 0.2, 0],
+     material: {shader: pattern, pattern_frequency: 20}, transform: {translation: [0.3, 0, 0], rotation: [90, 0, 0]}}
+  - {shape: {kind: grid, tessellation: 4, size: [2, 2]}, velocity: [0.3, -0.4, 0],
+     material: {shader: pattern, pattern_frequency: 30}, transform: {translation: [-0.2, 0.1, 1], rotation: [90, 0, 0]}}
+camera: {position: [0, 0, 4], target: [0, 0, 0], width: 64, height: 48, spp: 8}
+lens: {aperture_radius: 0.05, focus_distance: 4}
+)");
+  const auto common = with(kOutputs, {"scene=" + (dir / "scene.yaml").string(), GetParam()});
+  expect_variants_match_lone_runs(dir.path(), common,
+                                  {{"cache.capacity_quads=1024"}, {"cache.capacity_quads=16"}});
+}
+
 INSTANTIATE_TEST_SUITE_P(Rendering, CacheVariantColours,
-                         ::testing::Values("raster.bin_rows=0", "raster.bin_rows=16"));
+                         ::testing::Values("raster.bin_rows=0", "raster.bin_rows=8"));
 
 TEST(CacheVariants, WhatCannotShareARasterizationIsRefused) {
   const test::TempDir dir;
