@@ -354,15 +354,19 @@ ShadingMapper::Access ShadingMapper::access_quad(const Lookup& lookup, std::size
     st_.quads_shaded.add(1);
     st_.invocations.add(4);
     heat[pixel] += 4.0f;
-    std::vector<std::array<glm::vec4, 4>>& colours = quad_colours_[unit];
-    if (entry >= colours.size())
-      colours.resize(std::min<std::size_t>(std::max<std::size_t>(2 * colours.size(), entry + 1),
-                                           caches_.unit_cache(unit).config().capacity));
     // The entry's new quad, not one deferred before, is what it holds from now on.
     std::vector<std::uint32_t>& pending = pending_quad_[unit];
     if (entry < pending.size()) pending[entry] = 0;
   }
   return {outcome == cache::Outcome::miss, entry};
+}
+
+std::array<glm::vec4, 4>& ShadingMapper::data_of(std::uint32_t unit, std::uint32_t entry) {
+  std::vector<std::array<glm::vec4, 4>>& colours = quad_colours_[unit];
+  if (entry >= colours.size())
+    colours.resize(std::min<std::size_t>(std::max<std::size_t>(2 * colours.size(), entry + 1),
+                                         caches_.unit_cache(unit).config().capacity));
+  return colours[entry];
 }
 
 glm::vec4 ShadingMapper::shade(const Lookup& lookup, const raster::SampleHit& hit,
@@ -375,7 +379,7 @@ glm::vec4 ShadingMapper::shade(const Lookup& lookup, const raster::SampleHit& hi
       count_helper_lanes(lookup.key);
       return {};
     }
-    quad_colours_[lookup.unit][a.entry] = shade_quad_of(hit, lookup.key, true);
+    data_of(lookup.unit, a.entry) = shade_quad_of(hit, lookup.key, true);
   }
   // A hit of a quad whose colours were not shaded (ColourWork) is one of a triangle with a
   // shading space too: keys name their triangle.
@@ -394,6 +398,7 @@ void ShadingMapper::shade_into(const Lookup& lookup, const raster::SampleHit& hi
   const Access a = access_quad(lookup, pixel, heat);
   std::vector<std::uint32_t>& pending = pending_quad_[lookup.unit];
   if (a.miss) {
+    (void)data_of(lookup.unit, a.entry);  // filled at apply_deferred
     deferred_.push_back({ref_, grid_, draw_index_, triangle_, lookup.unit, a.entry, lookup.key});
     if (a.entry >= pending.size()) pending.resize(quad_colours_[lookup.unit].size(), 0);
     pending[a.entry] = static_cast<std::uint32_t>(deferred_.size());

@@ -174,6 +174,8 @@ class ShadingMapper {
     std::uint32_t entry = 0;
   };
   Access access_quad(const Lookup& lookup, std::size_t pixel, std::vector<float>& heat);
+  // The data array's entry, grown to hold it (only mappers that shade colours keep one).
+  std::array<glm::vec4, 4>& data_of(std::uint32_t unit, std::uint32_t entry);
   // What shade_quad_of counts, without the colours: the lanes outside the triangle.
   void count_helper_lanes(const cache::QuadKey& key);
 
