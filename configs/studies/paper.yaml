@@ -15,8 +15,8 @@
 # 64 spp, functional and cycle-level), every point compared with the 64-spp supersampled image:
 # image error against simulated frame time and against wall time.
 #
-#   .venv/bin/python -m blursim study configs/studies/paper.yaml                  # full, ~30 min
-#   .venv/bin/python -m blursim study configs/studies/paper.yaml --variant quick  # 640x360, ~3 min
+#   .venv/bin/python -m blursim study configs/studies/paper.yaml                  # full, ~4 min
+#   .venv/bin/python -m blursim study configs/studies/paper.yaml --variant quick  # 640x360, ~1 min
 #
 # writes, under out/studies/paper (or paper-quick): headline.csv, headline_ratios.csv and
 # headline.md (shaded quads, shading rate, hit rate, reshade factor, RMSE, PSNR and FLIP against
