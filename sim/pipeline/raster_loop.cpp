@@ -558,7 +558,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
       if (lanes_[0].mapper->supersample()) {
         for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
           const Hit& hit = hits[h];
-          lanes_[0].mapper->count_supersampled();
+          lanes_[0].mapper->count_supersampled(buf_.pixel_index(hit.px, hit.py), *lanes_[0].heat);
           buf_.colour[hit.sample] = hit.colour;
         }
       } else if (defer_) {

@@ -285,9 +285,10 @@ shaders::QuadLane ShadingMapper::lane_at(const traces::Draw& draw, std::uint32_t
   return lane;
 }
 
-void ShadingMapper::count_supersampled() {
+void ShadingMapper::count_supersampled(std::size_t pixel, std::vector<float>& heat) {
   count_fallback();
   st_.invocations.add(1);
+  heat[pixel] += 1.0f;
   if (observer_)
     observer_->lookup(
         LookupWork{0, cache::QuadKey{}, cache::Outcome::miss, ctx_.material->alu_ops_per_quad, 1});
@@ -300,7 +301,9 @@ void ShadingMapper::count_fallback() {
   }
 }
 
-// Supersampled shading (the reference): the sample's own surface point, 1-px derivatives.
+// Supersampled shading (the reference): the sample's own surface point, with the derivatives of
+// the 2×2 lanes at x₀, x₀ + (1, 0), x₀ + (0, 1) and x₀ + (1, 1) of shading space: one pixel along
+// x and y, as a quad's are one cell.
 glm::vec4 ShadingMapper::supersampled_colour(const TriangleShading& shading, std::uint32_t draw,
                                              std::uint32_t triangle,
                                              const raster::SampleHit& hit) const {
@@ -313,6 +316,7 @@ glm::vec4 ShadingMapper::supersampled_colour(const TriangleShading& shading, std
     bool inside = false;
     lanes[1] = lane_at(d, triangle, shading.ref->barycentrics_at(x0 + glm::vec2(1, 0), inside));
     lanes[2] = lane_at(d, triangle, shading.ref->barycentrics_at(x0 + glm::vec2(0, 1), inside));
+    lanes[3] = lane_at(d, triangle, shading.ref->barycentrics_at(x0 + glm::vec2(1, 1), inside));
   }
   shaders::ShadeInput in;
   in.normal = lanes[0].normal;

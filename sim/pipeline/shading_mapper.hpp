@@ -118,7 +118,7 @@ class ShadingMapper {
   // position (on any thread); then, in order, its count for the current triangle.
   glm::vec4 supersampled_colour(const TriangleShading& shading, std::uint32_t draw,
                                 std::uint32_t triangle, const raster::SampleHit& hit) const;
-  void count_supersampled();
+  void count_supersampled(std::size_t pixel, std::vector<float>& heat);
 
   // Where a sample's lookup goes, found on any thread (the same for a run and its cache
   // variants), then, in order, the lookup (shade). Not in supersample mode.

@@ -11,5 +11,6 @@ blursim_test(test_pipeline
     test_run_cache.cpp
     test_run_effects.cpp
     test_skip_test.cpp
+    test_supersample_shading.cpp
     test_host_independence.cpp
   DEPS blursim_core nlohmann_json::nlohmann_json)
