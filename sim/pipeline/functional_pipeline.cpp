@@ -21,7 +21,7 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
                          const ProgressFn& progress, WorkObserver* observer, FrameCarry* carry,
                          std::span<CacheVariant> variants) {
   const std::uint64_t invocations_before = stats.shading.invocations.value();
-  const auto [width, height, spp] = frame_size(config, frame);
+  const auto [width, height, spp, band_rows] = frame_size(config, frame);
   if (spp < 1 || spp > 64)
     throw InputError("the trace asks for " + std::to_string(spp) +
                      " samples per pixel; set frame.spp to 1..64");
@@ -30,11 +30,6 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
   ShadingMapper mapper(config, frame, viewport, effects.defocus, stats.shading, cache_trace,
                        observer);
   FrameCarry own;
-  // Binned rendering holds one band of rows at a time; immediate mode the whole frame.
-  const std::uint32_t band_rows =
-      config.raster.bin_rows > 0
-          ? static_cast<std::uint32_t>(std::min<std::int64_t>(config.raster.bin_rows, height))
-          : height;
   SampleBuffers& buffers = SampleBuffers::for_frame(
       (carry ? carry : &own)->buffers,
       {width, height, spp, pattern_settings(config, frame, spp), effects.motion, effects.defocus},

@@ -77,6 +77,10 @@ FrameSize frame_size(const config::RunConfig& config, const traces::Frame& frame
   s.height =
       config.frame.height > 0 ? static_cast<std::uint32_t>(config.frame.height) : frame.height;
   s.spp = config.frame.spp > 0 ? static_cast<std::uint32_t>(config.frame.spp) : frame.spp;
+  s.band_rows =
+      config.raster.bin_rows > 0
+          ? static_cast<std::uint32_t>(std::min<std::int64_t>(config.raster.bin_rows, s.height))
+          : s.height;
   return s;
 }
 
@@ -88,11 +92,7 @@ MemoryEstimate estimate_memory(const config::RunConfig& config, const traces::Tr
     const FrameSize s = frame_size(config, frame);
     const std::uint64_t pixels = std::uint64_t{s.width} * s.height;
     const std::uint64_t samples = saturating_mul(pixels, s.spp);
-    const std::uint64_t held_rows =
-        config.raster.bin_rows > 0
-            ? std::min<std::uint64_t>(static_cast<std::uint64_t>(config.raster.bin_rows), s.height)
-            : s.height;
-    const std::uint64_t held = saturating_mul(std::uint64_t{s.width} * held_rows, s.spp);
+    const std::uint64_t held = saturating_mul(std::uint64_t{s.width} * s.band_rows, s.spp);
     std::uint64_t texels = 0;
     for (const traces::Texture& t : frame.textures) texels += std::uint64_t{t.width} * t.height;
     std::uint64_t triangles = 0;

@@ -22,9 +22,11 @@
 
 namespace blursim::pipeline {
 
-// The size a frame is rendered at: frame.* where set, else the trace's own.
+// The size a frame is rendered at: frame.* where set, else the trace's own; and the rows whose
+// samples are held at once: one bin of raster.bin_rows, or every row in immediate mode.
 struct FrameSize {
   std::uint32_t width = 0, height = 0, spp = 0;
+  std::uint32_t band_rows = 0;
 };
 FrameSize frame_size(const config::RunConfig& config, const traces::Frame& frame);
 

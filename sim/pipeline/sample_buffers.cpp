@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <span>
 
 #include "models/raster/bounds.hpp"
@@ -49,10 +50,11 @@ SampleBuffers& SampleBuffers::for_frame(std::optional<SampleBuffers>& slot, cons
 
 void SampleBuffers::hold_rows(std::uint32_t first_row, const glm::vec4& background) {
   const std::uint32_t n_rows = std::min(band_rows, height - first_row);
-  const bool draw = !drawn || row0 != first_row || rows != n_rows;
+  const bool draw = row0 != first_row || rows != n_rows;  // new buffers hold no rows
   row0 = first_row;
   rows = n_rows;
-  const raster::SamplePattern pattern(key.pattern);
+  const std::optional<raster::SamplePattern> pattern =
+      draw ? std::optional<raster::SamplePattern>(key.pattern) : std::nullopt;
   const raster::SampleDims dims{key.motion, key.defocus};
   const std::size_t row = std::size_t{width} * spp;
   // A pixel's samples are a function of the pixel alone, so rows are drawn on every thread
@@ -63,7 +65,7 @@ void SampleBuffers::hold_rows(std::uint32_t first_row, const glm::vec4& backgrou
     if (draw) {
       for (std::uint32_t x = 0; x < width; ++x) {
         const std::size_t first = first_sample(x, py);
-        pattern.pixel_samples(x, py, dims, std::span<raster::Sample5D>(&samples[first], spp));
+        pattern->pixel_samples(x, py, dims, std::span<raster::Sample5D>(&samples[first], spp));
         for (std::size_t i = first; i < first + spp; ++i)
           bins[i] = {static_cast<std::uint8_t>(raster::TriangleBounds::time_bin(samples[i].t)),
                      static_cast<std::uint8_t>(raster::TriangleBounds::lens_bin(samples[i].u) +
@@ -75,7 +77,6 @@ void SampleBuffers::hold_rows(std::uint32_t first_row, const glm::vec4& backgrou
                 std::numeric_limits<float>::infinity());
     std::fill_n(colour.begin() + static_cast<std::ptrdiff_t>(y * row), row, background);
   });
-  drawn = true;
 }
 
 }  // namespace blursim::pipeline

@@ -67,9 +67,10 @@ struct SampleBuffers {
   PatternKey key;
   std::uint32_t width, height, spp;
   std::uint32_t band_rows;  // rows held at most
-  std::uint32_t row0 = 0;   // the held rows: [row0, row0 + rows)
+  // The held rows, [row0, row0 + rows), whose pattern the samples and bins hold (none yet in
+  // new buffers).
+  std::uint32_t row0 = 0;
   std::uint32_t rows = 0;
-  bool drawn = false;  // whether samples and bins hold those rows' pattern
   kernel::FrameVector<raster::Sample5D> samples;  // pixel-major: ((y − row0)·W + x)·spp + s
   // The skip test of every triangle and tile reads only the bins, so they are found once and
   // kept apart from the samples: a skipped sample then costs two bytes of memory traffic.

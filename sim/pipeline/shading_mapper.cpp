@@ -383,7 +383,7 @@ glm::vec4 ShadingMapper::shade(const Lookup& lookup, const raster::SampleHit& hi
       count_helper_lanes(lookup.key);
       return {};
     }
-    data_of(lookup.unit, a.entry) = shade_quad_of(hit, lookup.key, true);
+    data_of(lookup.unit, a.entry) = shade_quad_of(hit, lookup.key);
   }
   // A hit of a quad whose colours were not shaded (ColourWork) is one of a triangle with a
   // shading space too: keys name their triangle.
@@ -437,19 +437,17 @@ void ShadingMapper::apply_deferred() {
 }
 
 void ShadingMapper::count_helper_lanes(const cache::QuadKey& key) {
-  for (int l = 0; l < 4; ++l) {
-    bool inside = false;
-    (void)ref_->barycentrics_at(grid_->cell_center(shading::lane_cell(key.qx, key.qy, l)), inside);
-    if (!inside) st_.helper_lanes.add(1);
-  }
+  std::uint32_t outside = 0;
+  (void)lane_barycentrics(*ref_, *grid_, key, outside);
+  st_.helper_lanes.add(outside);
 }
 
 std::array<glm::vec4, 4> ShadingMapper::shade_quad_of(const raster::SampleHit& hit,
-                                                      const cache::QuadKey& key, bool count) {
+                                                      const cache::QuadKey& key) {
   if (ref_) {
     std::uint32_t helpers = 0;
     const auto colours = quad_colours_of(*ref_, *grid_, draw_index_, triangle_, key, helpers);
-    if (count) st_.helper_lanes.add(helpers);
+    st_.helper_lanes.add(helpers);
     return colours;
   }
   // No usable shading space: every lane takes the attributes of the sample that missed.
@@ -464,16 +462,24 @@ std::array<glm::vec4, 4> ShadingMapper::quad_colours_of(const shading::Reference
                                                         const cache::QuadKey& key,
                                                         std::uint32_t& helper_lanes) const {
   const traces::Draw& d = f_.draws[draw];
+  const auto b = lane_barycentrics(ref, grid, key, helper_lanes);
   std::array<shaders::QuadLane, 4> lanes;
-  helper_lanes = 0;
+  for (std::size_t l = 0; l < 4; ++l) lanes[l] = lane_at(d, triangle, b[l]);
+  return shaders::shade_quad(lanes, context_of(draw));
+}
+
+std::array<std::array<float, 3>, 4> ShadingMapper::lane_barycentrics(
+    const shading::ReferenceTriangle& ref, const shading::ShadingGrid& grid,
+    const cache::QuadKey& key, std::uint32_t& outside) {
+  std::array<std::array<float, 3>, 4> b;
+  outside = 0;
   for (int l = 0; l < 4; ++l) {
     bool inside = false;
-    const auto b =
+    b[static_cast<std::size_t>(l)] =
         ref.barycentrics_at(grid.cell_center(shading::lane_cell(key.qx, key.qy, l)), inside);
-    lanes[static_cast<std::size_t>(l)] = lane_at(d, triangle, b);
-    if (!inside) ++helper_lanes;
+    if (!inside) ++outside;
   }
-  return shaders::shade_quad(lanes, context_of(draw));
+  return b;
 }
 
 }  // namespace blursim::pipeline

@@ -161,13 +161,18 @@ class ShadingMapper {
   // What a draw's triangles are shaded with.
   shaders::ShadeContext context_of(std::uint32_t draw) const;
   void count_fallback();
-  std::array<glm::vec4, 4> shade_quad_of(const raster::SampleHit& hit, const cache::QuadKey& key,
-                                         bool count);
+  // A missed quad's colours, counting its helper lanes.
+  std::array<glm::vec4, 4> shade_quad_of(const raster::SampleHit& hit, const cache::QuadKey& key);
   // The colours of quad `key` of a triangle with a shading space, and its lanes outside it.
   std::array<glm::vec4, 4> quad_colours_of(const shading::ReferenceTriangle& ref,
                                            const shading::ShadingGrid& grid, std::uint32_t draw,
                                            std::uint32_t triangle, const cache::QuadKey& key,
                                            std::uint32_t& helper_lanes) const;
+  // The shading-space barycentrics of quad `key`'s four lane centres, and how many lie outside
+  // the triangle (its helper lanes).
+  static std::array<std::array<float, 3>, 4> lane_barycentrics(
+      const shading::ReferenceTriangle& ref, const shading::ShadingGrid& grid,
+      const cache::QuadKey& key, std::uint32_t& outside);
   // The cache access of a lookup and what a miss counts.
   struct Access {
     bool miss = false;
@@ -176,7 +181,7 @@ class ShadingMapper {
   Access access_quad(const Lookup& lookup, std::size_t pixel, std::vector<float>& heat);
   // The data array's entry, grown to hold it (only mappers that shade colours keep one).
   std::array<glm::vec4, 4>& data_of(std::uint32_t unit, std::uint32_t entry);
-  // What shade_quad_of counts, without the colours: the lanes outside the triangle.
+  // What shade_quad_of counts, without the colours: the helper lanes.
   void count_helper_lanes(const cache::QuadKey& key);
 
   const traces::Frame& f_;
