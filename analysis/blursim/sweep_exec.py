@@ -386,7 +386,7 @@ def _tasks(
 
 
 # The keys a cache variant may change (sim/config/cache_variant.hpp).
-CACHE_VARIANT_KEYS = ("capacity_quads", "ways", "policy")
+CACHE_VARIANT_KEYS = ("capacity_quads", "ways", "policy", "across_frames")
 
 
 def _variant_group(resolved: dict[str, Any]) -> str | None:

@@ -21,7 +21,8 @@ overrides, one scene and one seed. The file format (README, "Sweeps")::
       - {name: arena, path: ../../traces/scenes/arena.yaml}
     seeds: 3                        # seeds 1, 2, 3; or a list such as [1, 7, 42]
     group_cache_variants: true      # optional: points that differ only in cache.capacity_quads,
-                                    # cache.ways and cache.policy share one rasterization
+                                    # cache.ways, cache.policy and cache.across_frames share one
+                                    # rasterization
 
 Paths are relative to the sweep file. Points are ordered scene, then combination, then seed.
 Unknown keys (of the file, or config keys that ``blursim info`` does not declare) are errors

@@ -20,6 +20,7 @@
 #include "sim/config/ineffective_keys.hpp"
 #include "sim/config/run_config.hpp"
 #include "sim/config/scene_file.hpp"
+#include "sim/io/frame_counters.hpp"
 #include "sim/io/image.hpp"
 #include "sim/io/image_compare.hpp"
 #include "sim/io/stats_writer.hpp"
@@ -99,6 +100,13 @@ struct RunState {
   std::filesystem::path out;
   stats::Registry registry;
   pipeline::PipelineStats stats{registry};
+  // frames.csv: the counters declared so far, the frames' work (the sim.* counters below are the
+  // run's), but frame.spp (the first frame's N, not a sum), and in cycle mode the cycles.
+  io::FrameCounters frames{registry,
+                           {"frame.spp"},
+                           config.timing.mode == config::TimingMode::cycle
+                               ? std::vector<std::string>{"cycles"}
+                               : std::vector<std::string>{}};
   pipeline::SimStats sim = pipeline::declare_sim_stats(registry);
   std::unique_ptr<std::ofstream> cache_trace;
   pipeline::timed::TimingParams timing;
@@ -207,6 +215,9 @@ void run(const RunArgs& args) {
   // Frame 0's image of each run, for output.reference_image (a variant's only if its own).
   std::vector<io::Image> first_images(variants.size() + 1);
   pipeline::FrameCarry carry;
+  // A variant's frame.*, raster.*, ... are the main run's (see below), frame by frame too.
+  const std::vector<std::string_view> shared_groups = {
+      "frame", "raster", "depth", "sim.host_sample_tests", "shading.unique_quads"};
   for (std::size_t f = 0; f < trace.frames.size(); ++f) {
     auto images = pipeline::render_frame(
         c, trace.frames[f], main.stats, main.cache_trace.get(),
@@ -223,6 +234,10 @@ void run(const RunArgs& args) {
       if (run.config.output.sample_count_map)
         io::write_exr(frame_file(run.out, "sample_counts", f), images.sample_counts);
     }
+    std::vector<std::uint64_t> extra;
+    if (timed) extra.push_back(timed->cycles());
+    main.frames.end_frame(main.registry, extra);
+    for (auto& v : variants) v->frames.end_frame(v->registry, {}, &main.registry, shared_groups);
     if (f == 0) {
       first_images[0] = std::move(images.image);
       for (std::size_t v = 1; v <= variants.size(); ++v)
@@ -247,8 +262,7 @@ void run(const RunArgs& args) {
     run.finish_cache_trace();
     // A variant's frames, samples, tests, depth tests and distinct quads are the main run's.
     if (v > 0)
-      for (const char* group :
-           {"frame", "raster", "depth", "sim.host_sample_tests", "shading.unique_quads"})
+      for (const std::string_view group : shared_groups)
         run.registry.add_counters_from(main.registry, group);
     pipeline::finish_statistics(run.config, st);
     if (errors[v]) {
@@ -269,6 +283,7 @@ void run(const RunArgs& args) {
     prov.wall_seconds = seconds;
     prov.peak_rss_bytes = io::peak_rss_bytes();
     io::write_stats_csv(run.out / "stats.csv", run.registry, prov);
+    run.frames.write_csv(run.out / "frames.csv");
     io::write_stats_json(run.out / "stats.json", run.registry, prov);
     if (!args.quiet && timed) {
       std::fprintf(stderr,

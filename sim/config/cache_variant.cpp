@@ -15,6 +15,7 @@ std::string cache_variant_mismatch(const RunConfig& main, const RunConfig& varia
   same_cache.cache.capacity_quads = main.cache.capacity_quads;
   same_cache.cache.ways = main.cache.ways;
   same_cache.cache.policy = main.cache.policy;
+  same_cache.cache.across_frames = main.cache.across_frames;
   std::istringstream a(resolved_yaml(main));
   std::istringstream b(resolved_yaml(same_cache));
   std::string path;  // the enclosing group of the line, for the message
@@ -22,8 +23,8 @@ std::string cache_variant_mismatch(const RunConfig& main, const RunConfig& varia
     if (!std::getline(b, lb)) lb.clear();
     if (la != lb) {
       std::string why =
-          "it differs in more than cache.capacity_quads, cache.ways and "
-          "cache.policy: ";
+          "it differs in more than cache.capacity_quads, cache.ways, cache.policy and "
+          "cache.across_frames: ";
       if (!path.empty()) why += path + ":";
       why += " '";
       why += la;

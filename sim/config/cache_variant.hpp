@@ -12,7 +12,7 @@ namespace blursim::config {
 
 // The keys a cache variant may change.
 inline constexpr const char* kCacheVariantKeys[] = {"cache.capacity_quads", "cache.ways",
-                                                    "cache.policy"};
+                                                    "cache.policy", "cache.across_frames"};
 
 // Why `variant` cannot be shaded alongside `main` as a cache variant, or empty: it differs in a
 // key other than kCacheVariantKeys (the first such line of the resolved configs is named), or the

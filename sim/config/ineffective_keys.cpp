@@ -62,6 +62,7 @@ constexpr std::array kRules = {
     IneffectiveRule{"cache.capacity_quads", supersample, kNoCache, kCacheModes},
     IneffectiveRule{"cache.ways", supersample, kNoCache, kCacheModes},
     IneffectiveRule{"cache.policy", supersample, kNoCache, kCacheModes},
+    IneffectiveRule{"cache.across_frames", supersample, kNoCache, kCacheModes},
     IneffectiveRule{"cache.unit_tile_px",
                     [](const RunConfig& c) { return c.cache.raster_units == 1; },
                     "cache.raster_units is 1, so one unit owns every tile",

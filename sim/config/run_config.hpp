@@ -24,6 +24,8 @@ namespace blursim::config {
 // Whether a blur effect is simulated (MODEL.md §10).
 enum class EffectMode { automatic, on, off };
 enum class TimingMode { functional, cycle };
+// What the memoization caches keep from one frame of a sequence to the next (MODEL.md §6).
+enum class CacheAcrossFrames { flush, carry };
 
 #define BLURSIM_ROOT_KEYS(KEY)                                                             \
   KEY(path, std::filesystem::path, scene, "scene", .required = true, .must_exist = true,   \
@@ -179,7 +181,14 @@ enum class TimingMode { functional, cycle };
           "raster units, each with its own cache (sort-last); screen tiles of "                    \
           "cache.unit_tile_px are interleaved across them")                                        \
   KEY(integer, std::int64_t, unit_tile_px, "cache.unit_tile_px", .def = 64, .min = 8, .max = 1024, \
-      .unit = "px", .doc = "side of the screen tiles distributed over the raster units")
+      .unit = "px", .doc = "side of the screen tiles distributed over the raster units")           \
+  KEY(choice, CacheAcrossFrames, across_frames, "cache.across_frames",                             \
+      .names = {{"flush", CacheAcrossFrames::flush}, {"carry", CacheAcrossFrames::carry}},         \
+      .def = "flush",                                                                              \
+      .doc =                                                                                       \
+          "between the frames of a sequence: flush (every frame starts with empty caches) or "     \
+          "carry (the entries and replacement state stay; no quad of one frame hits another's, "   \
+          "whose shading inputs differ, so the old entries only take space until replaced)")
 
 #define BLURSIM_RESOLVE_KEYS(KEY)                                                                 \
   KEY(choice, std::string, filter, "resolve.filter", .names = pixel_filter_names(), .def = "box", \

@@ -221,6 +221,14 @@ const Schema<InstanceFile>& instance_schema() {
   KEY(vector, glm::vec3, ambient, "light.ambient", .def = {0.1, 0.1, 0.1}, .unit = "linear RGB", \
       .doc = "ambient light")
 
+#define BLURSIM_SCENE_SEQUENCE_KEYS(KEY)                                                         \
+  KEY(integer, std::int64_t, frames, "frames", .def = 1, .min = 1, .max = 256, .unit = "frames", \
+      .doc =                                                                                     \
+          "frames in the sequence; frame k's shutter opens k / frame_rate after frame 0's, "     \
+          "and the camera, the instances and glTF animations go on moving")                      \
+  KEY(real, double, frame_rate, "frame_rate", .def = 24.0, .min = 1e-3, .max = 1e6,              \
+      .unit = "frames/s", .doc = "frames per second of a sequence")
+
 #define BLURSIM_SCENE_BACKGROUND_KEYS(KEY)                                                 \
   KEY(vector, glm::vec3, background, "background", .def = {0, 0, 0}, .unit = "linear RGB", \
       .doc = "colour where nothing is drawn")
@@ -242,6 +250,7 @@ struct SceneFile {
   struct Light {
     BLURSIM_CONFIG_FIELDS(BLURSIM_SCENE_LIGHT_KEYS)
   } light;
+  BLURSIM_CONFIG_FIELDS(BLURSIM_SCENE_SEQUENCE_KEYS)
   BLURSIM_CONFIG_FIELDS(BLURSIM_SCENE_BACKGROUND_KEYS)
 };
 
@@ -253,6 +262,7 @@ Schema<SceneFile> build_scene_schema() {
   BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(lens), BLURSIM_SCENE_LENS_KEYS);
   BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(shutter), BLURSIM_SCENE_SHUTTER_KEYS);
   BLURSIM_DECLARE_KEYS(s, BLURSIM_FIELD(light), BLURSIM_SCENE_LIGHT_KEYS);
+  BLURSIM_DECLARE_KEYS(s, BLURSIM_ROOT, BLURSIM_SCENE_SEQUENCE_KEYS);
   BLURSIM_DECLARE_KEYS(s, BLURSIM_ROOT, BLURSIM_SCENE_BACKGROUND_KEYS);
   s.check([](const SceneFile& f, const FlatValues& flat, ExitCode code) {
     auto where = [&](const char* key) {
@@ -262,6 +272,12 @@ Schema<SceneFile> build_scene_schema() {
     if (f.shutter.close < f.shutter.open)
       throw ConfigError(code, where("shutter.close"), "shutter.close",
                         "the shutter closes before it opens");
+    if (f.frames > 1 && f.shutter.close - f.shutter.open > (1.0 + 1e-6) / f.frame_rate)
+      throw ConfigError(code, where("shutter.close"), "shutter.close",
+                        "the shutter is open longer than a frame of the sequence (1 / frame_rate "
+                        "= " +
+                            std::to_string(1.0 / f.frame_rate) +
+                            " s); shorten the shutter or lower frame_rate");
     if (f.instances.empty())
       throw ConfigError(code, where("instances"), "instances",
                         "a scene needs at least one instance");
@@ -361,6 +377,8 @@ traces::SceneDescription to_description(const SceneFile& f, const std::filesyste
   d.light.color = f.light.color;
   d.light.ambient = f.light.ambient;
   d.background = f.background;
+  d.sequence.frames = static_cast<std::uint32_t>(f.frames);
+  d.sequence.frame_rate = static_cast<float>(f.frame_rate);
   return d;
 }
 

@@ -27,11 +27,16 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
                      " samples per pixel; set frame.spp to 1..64");
   const geometry::Viewport viewport{static_cast<float>(width), static_cast<float>(height)};
   const geometry::EffectSwitches effects = effect_switches(config, frame);
-  ShadingMapper mapper(config, frame, viewport, effects.defocus, stats.shading, cache_trace,
-                       observer);
   FrameCarry own;
+  FrameCarry& kept = carry ? *carry : own;
+  kept.caches.resize(1 + variants.size());
+  const auto carried = [&](const config::RunConfig& c, std::size_t i) {
+    return c.cache.across_frames == config::CacheAcrossFrames::carry ? &kept.caches[i] : nullptr;
+  };
+  ShadingMapper mapper(config, frame, viewport, effects.defocus, stats.shading, cache_trace,
+                       observer, ColourWork::all, carried(config, 0));
   SampleBuffers& buffers = SampleBuffers::for_frame(
-      (carry ? carry : &own)->buffers,
+      kept.buffers,
       {width, height, spp, pattern_settings(config, frame, spp), effects.motion, effects.defocus},
       band_rows, stats.frame);
   std::vector<ShadingLane> lanes = {{&mapper, observer, &buffers.heat}};
@@ -45,7 +50,8 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
       throw InternalError("a cache variant in supersample mode, which has no cache");
     variant_mappers.push_back(std::make_unique<ShadingMapper>(
         *variant.config, frame, viewport, effects.defocus, variant.stats->shading,
-        variant.cache_trace, variant.observer, ColourWork::cache_dependent));
+        variant.cache_trace, variant.observer, ColourWork::cache_dependent,
+        carried(*variant.config, 1 + v)));
     variant_heat.emplace_back(buffers.heat.size(), 0.0f);
     lanes.push_back(
         {variant_mappers.back().get(), variant.observer, &variant_heat.back(), &overrides[v]});

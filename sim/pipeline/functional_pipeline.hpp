@@ -15,6 +15,7 @@
 #include "sim/io/image.hpp"
 #include "sim/pipeline/pipeline_stats.hpp"
 #include "sim/pipeline/sample_buffers.hpp"
+#include "sim/pipeline/shading_mapper.hpp"
 #include "sim/pipeline/work_observer.hpp"
 #include "traces/format/trace.hpp"
 
@@ -31,9 +32,12 @@ using ProgressFn = std::function<void(double fraction)>;
 
 // What a frame leaves for the next: its sample buffers, whose pattern the next frame reuses when
 // it has the same size, pattern settings and effects (SampleBuffers::for_frame; in binned
-// rendering only their memory, each bin's pattern being drawn when it is held).
+// rendering only their memory, each bin's pattern being drawn when it is held); and with
+// cache.across_frames: carry, the memoization caches of the run (caches[0]) and of each cache
+// variant (caches[1 + v]).
 struct FrameCarry {
   std::optional<SampleBuffers> buffers;
+  std::vector<CarriedCaches> caches;
 };
 
 // Another run of the same frames that differs from the main one only in its memoization caches

@@ -156,7 +156,7 @@ shading::GridFactory grid_factory(const config::RunConfig& c) {
 ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Frame& frame,
                              geometry::Viewport viewport, bool defocus, ShadingStats& stats,
                              std::ostream* cache_trace, WorkObserver* observer,
-                             const ColourWork colours)
+                             const ColourWork colours, CarriedCaches* carried)
     : f_(frame),
       st_(stats),
       cache_trace_(cache_trace),
@@ -166,9 +166,12 @@ ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Fram
       t_ref_(static_cast<float>(config.shading.t_ref)),
       grid_factory_(grid_factory(config)),
       grid_settings_(grid_frame_settings(config, frame, viewport, defocus)),
-      caches_(cache_config(config)),
-      quad_colours_(caches_.config().units),
-      pending_quad_(caches_.config().units),
+      carried_(carried ? carried : &own_caches_),
+      caches_(
+          &(carried_->caches ? *carried_->caches : carried_->caches.emplace(cache_config(config)))),
+      counted_before_(caches_->total_counters()),
+      quad_colours_(caches_->config().units),
+      pending_quad_(caches_->config().units),
       triangle_quads_(std::make_unique<QuadSet>()) {
   for (const auto& t : frame.textures) textures_.emplace_back(t);
 }
@@ -258,11 +261,13 @@ void ShadingMapper::end_triangle() {
 }
 
 void ShadingMapper::end_frame() {
-  // The cache counters are the caches' own; copy them once per frame.
-  const cache::MemoCacheCounters cc = caches_.total_counters();
-  st_.cache_hits.add(cc.hits);
-  st_.cache_misses.add(cc.misses);
-  st_.cache_evictions.add(cc.evictions);
+  // The cache counters are the caches' own; copy this frame's once.
+  const cache::MemoCacheCounters cc = caches_->total_counters();
+  st_.cache_hits.add(cc.hits - counted_before_.hits);
+  st_.cache_misses.add(cc.misses - counted_before_.misses);
+  st_.cache_evictions.add(cc.evictions - counted_before_.evictions);
+  counted_before_ = cc;
+  carried_->draw_base += static_cast<std::uint32_t>(f_.draws.size());
 }
 
 shaders::QuadLane ShadingMapper::lane_at(const std::array<float, 3>& b) const {
@@ -338,18 +343,21 @@ ShadingMapper::Lookup ShadingMapper::lookup_of(const TriangleShading& shading, s
   const shading::Cell cell = shading.grid->cell_of(x0);
   // unit_of divides: once per lookup, not once per use.
   return {shading::quad_key(draw, triangle, cell),
-          static_cast<std::uint32_t>(shading::lane_of(cell)), caches_.unit_of(px, py)};
+          static_cast<std::uint32_t>(shading::lane_of(cell)), caches_->unit_of(px, py)};
 }
 
 ShadingMapper::Access ShadingMapper::access_quad(const Lookup& lookup, std::size_t pixel,
                                                  std::vector<float>& heat) {
-  const cache::QuadKey& key = lookup.key;
+  // The key the caches see: its draw counted over the frames that share the caches (0 more when
+  // each frame has its own).
+  cache::QuadKey key = lookup.key;
+  key.draw += carried_->draw_base;
   const std::uint32_t unit = lookup.unit;
   if (colours_ == ColourWork::all) triangle_quads_->insert(key.qx, key.qy);
-  const auto [outcome, entry] = caches_.unit_cache(unit).access(key);
+  const auto [outcome, entry] = caches_->unit_cache(unit).access(key);
   if (cache_trace_) {
     *cache_trace_ << key.draw << ',' << key.triangle << ',' << key.qx << ',' << key.qy << ','
-                  << unit << ',' << caches_.unit_cache(unit).set_of(key) << ','
+                  << unit << ',' << caches_->unit_cache(unit).set_of(key) << ','
                   << outcome_name(outcome) << '\n';
   }
   if (observer_)
@@ -369,7 +377,7 @@ std::array<glm::vec4, 4>& ShadingMapper::data_of(std::uint32_t unit, std::uint32
   std::vector<std::array<glm::vec4, 4>>& colours = quad_colours_[unit];
   if (entry >= colours.size())
     colours.resize(std::min<std::size_t>(std::max<std::size_t>(2 * colours.size(), entry + 1),
-                                         caches_.unit_cache(unit).config().capacity));
+                                         caches_->unit_cache(unit).config().capacity));
   return colours[entry];
 }
 

@@ -78,13 +78,21 @@ struct TriangleVisit {
   bool first = true, last = true;
 };
 
+// A mapper's memoization caches kept from one frame of a sequence to the next
+// (cache.across_frames: carry), and the draws of the frames before, which the keys' draw counts
+// on from: a quad of one frame never hits another frame's, whose shading inputs differ.
+struct CarriedCaches {
+  std::optional<cache::SortLastCaches> caches;  // made by the first frame's mapper
+  std::uint32_t draw_base = 0;
+};
+
 class ShadingMapper {
  public:
   // Throws UsageError when shading.mode names no registered grid.
   ShadingMapper(const config::RunConfig& config, const traces::Frame& frame,
                 geometry::Viewport viewport, bool defocus, ShadingStats& stats,
                 std::ostream* cache_trace, WorkObserver* observer,
-                ColourWork colours = ColourWork::all);
+                ColourWork colours = ColourWork::all, CarriedCaches* carried = nullptr);
   ~ShadingMapper();
 
   bool supersample() const { return grid_factory_ == nullptr; }
@@ -92,7 +100,7 @@ class ShadingMapper {
   bool shades_colour() const { return colours_ == ColourWork::all || !ref_; }
   // The raster unit of pixel (px, py) (sort-last: screen tiles interleaved over the units).
   std::uint32_t unit_of(std::uint32_t px, std::uint32_t py) const {
-    return caches_.unit_of(px, py);
+    return caches_->unit_of(px, py);
   }
 
   // A triangle's shading space (the reference projection) and its grid, found where it is set
@@ -193,7 +201,10 @@ class ShadingMapper {
   float t_ref_;
   shading::GridFactory grid_factory_ = nullptr;  // shading.mode's; null in supersample mode
   shading::GridFrameSettings grid_settings_;
-  cache::SortLastCaches caches_;
+  CarriedCaches own_caches_;  // for this frame alone, unless carried
+  CarriedCaches* carried_;    // own_caches_ or the sequence's
+  cache::SortLastCaches* caches_;
+  cache::MemoCacheCounters counted_before_;  // the carried caches' counts at this frame's start
   // Per raster unit, its cache's data array: the shaded colours of the quad each entry holds
   // (MemoCache::Access::entry), grown as entries are first used.
   std::vector<std::vector<std::array<glm::vec4, 4>>> quad_colours_;

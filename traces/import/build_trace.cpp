@@ -21,6 +21,7 @@ namespace blursim::traces {
 namespace {
 
 constexpr std::uint32_t max_resolution = 16384;
+constexpr std::uint32_t max_frames = 256;  // a trace holds every frame in memory while it is built
 
 std::string scene_name(const SceneDescription& scene) {
   return scene.source.empty() ? std::string("scene") : "scene " + scene.source;
@@ -89,6 +90,31 @@ void validate(const SceneDescription& scene) {
   if (!(shutter.taper >= 0.0f && shutter.taper <= max_shutter_taper)) {
     fail("shutter.taper must be in [0, 0.5] (each ramp at most half the shutter)");
   }
+  const SequenceDescription& sequence = scene.sequence;
+  if (sequence.frames < 1 || sequence.frames > max_frames) {
+    fail("frames must be within 1.." + std::to_string(max_frames) + ", got " +
+         std::to_string(sequence.frames));
+  }
+  if (!(sequence.frame_rate > 0.0f) || !std::isfinite(sequence.frame_rate)) {
+    fail("frame_rate must be positive, got " + std::to_string(sequence.frame_rate));
+  }
+  if (sequence.frames > 1) {
+    const double frame_time = 1.0 / static_cast<double>(sequence.frame_rate);
+    const double open = static_cast<double>(shutter.close_time - shutter.open_time);
+    if (open > frame_time * (1.0 + 1e-6)) {
+      fail("the shutter is open for " + std::to_string(open) + " s, longer than a frame (1 / " +
+           "frame_rate = " + std::to_string(frame_time) +
+           " s); shorten the shutter or lower frame_rate");
+    }
+    const bool camera_moves =
+        (camera.position_close && *camera.position_close != camera.position) ||
+        (camera.target_close && *camera.target_close != camera.target);
+    if (camera_moves && !camera.gltf_camera && !(shutter.close_time > shutter.open_time)) {
+      fail(
+          "the camera moves within a shutter of no length, so its path across frames has no "
+          "speed; give shutter.close after shutter.open");
+    }
+  }
   if (!(glm::length(scene.light.direction_to_light) > 0.0f)) {
     fail("light.direction_to_light must not be zero");
   }
@@ -110,11 +136,12 @@ void validate(const SceneDescription& scene) {
   }
 }
 
-// The geometry of one instance in its own space, shared by every instance of the same source.
+// The geometry of one instance in its own space, shared by every instance of the same source:
+// a procedural shape, or a glTF file read once and posed per frame.
 struct Source {
-  std::shared_ptr<const ImportedModel> model;  // a glTF instance
-  std::shared_ptr<const PosedMesh> shape;      // a procedural instance
-  std::int32_t texture_offset = -1;            // where the model's textures start in the frame
+  std::shared_ptr<const GltfPoser> poser;  // a glTF instance
+  std::shared_ptr<const PosedMesh> shape;  // a procedural instance
+  std::size_t first = 0;                   // the first instance with this source
 };
 
 std::string source_key(const std::filesystem::path& path, const GltfSource& gltf) {
@@ -168,14 +195,25 @@ struct Views {
   float focus_distance = 1.0f;  // when the lens gives none
 };
 
-Views camera_views(const SceneDescription& scene, const std::vector<Source>& sources) {
+// A point of the camera's path s seconds after frame 0's shutter opens: the straight line through
+// its positions at frame 0's open (a) and close (b), exact at both ends.
+glm::vec3 on_path(glm::vec3 a, const std::optional<glm::vec3>& b, float s, float dt) {
+  if (!b || s == 0.0f) return a;
+  if (s == dt) return *b;
+  return a + (*b - a) * (s / dt);
+}
+
+// The views of the frame whose shutter opens `tau` seconds after frame 0's; `models` are the
+// glTF instances posed for that frame.
+Views camera_views(const SceneDescription& scene,
+                   const std::vector<std::shared_ptr<const ImportedModel>>& models, float tau) {
   const CameraDescription& camera = scene.camera;
   const float aspect = static_cast<float>(camera.width) / static_cast<float>(camera.height);
   const float dt = scene.shutter.close_time - scene.shutter.open_time;
   Views views;
   if (camera.gltf_camera) {
     const GltfCameraReference& ref = *camera.gltf_camera;
-    const ImportedModel& model = *sources[ref.instance].model;
+    const ImportedModel& model = *models[ref.instance];
     const auto found =
         std::find_if(model.cameras.begin(), model.cameras.end(),
                      [&](const ImportedCamera& c) { return c.camera == ref.camera; });
@@ -193,8 +231,9 @@ Views camera_views(const SceneDescription& scene, const std::vector<Source>& sou
                         " has an invalid yfov or znear");
     }
     const InstanceDescription& instance = scene.instances[ref.instance];
-    views.open = view_from_camera_world(instance_transform(instance, 0.0f) * found->world_open);
-    views.close = view_from_camera_world(instance_transform(instance, dt) * found->world_close);
+    views.open = view_from_camera_world(instance_transform(instance, tau) * found->world_open);
+    views.close =
+        view_from_camera_world(instance_transform(instance, tau + dt) * found->world_close);
     views.projection = perspective(found->yfov_radians, aspect, found->znear);
     views.focus_distance = 1.0f;
     if (lens_radius(camera.lens) > 0.0f && camera.lens.focus_distance == 0.0f) {
@@ -203,11 +242,13 @@ Views camera_views(const SceneDescription& scene, const std::vector<Source>& sou
     }
     return views;
   }
-  views.open = look_at(camera.position, camera.target, camera.up);
-  views.close = look_at(camera.position_close.value_or(camera.position),
-                        camera.target_close.value_or(camera.target), camera.up);
+  const glm::vec3 eye = on_path(camera.position, camera.position_close, tau, dt);
+  const glm::vec3 target = on_path(camera.target, camera.target_close, tau, dt);
+  views.open = look_at(eye, target, camera.up);
+  views.close = look_at(on_path(camera.position, camera.position_close, tau + dt, dt),
+                        on_path(camera.target, camera.target_close, tau + dt, dt), camera.up);
   views.projection = perspective(glm::radians(camera.vertical_fov_degrees), aspect, camera.near);
-  views.focus_distance = glm::length(camera.target - camera.position);
+  views.focus_distance = glm::length(target - eye);
   return views;
 }
 
@@ -226,52 +267,15 @@ bool moves(const glm::vec4& a, const glm::vec4& b) {
   return change > motion_tolerance * scale;
 }
 
-}  // namespace
+// Frame `tau` seconds after frame 0 (its shutter and everything that moves shifted by tau), from
+// the instances' sources and the glTF instances posed for it (`models`).
+void build_frame(Frame& frame, const SceneDescription& scene, const std::vector<Source>& sources,
+                 const std::vector<std::shared_ptr<const ImportedModel>>& models, float tau,
+                 std::vector<std::string>* warnings) {
+  const float dt = scene.shutter.close_time - scene.shutter.open_time;
 
-Trace build_trace(const SceneDescription& scene, const std::filesystem::path& base_dir,
-                  std::vector<std::string>* warnings) {
-  validate(scene);
-  const float open_time = scene.shutter.open_time;
-  const float close_time = scene.shutter.close_time;
-  const float dt = close_time - open_time;
-
-  Trace trace;
-  trace.source = scene.source;
-  Frame& frame = trace.frames.emplace_back();
-
-  // 1. the geometry of every instance in its own space, each distinct source loaded once
-  std::vector<Source> sources(scene.instances.size());
-  std::map<std::string, std::size_t> first_use;  // source key → the first instance using it
-  for (std::size_t i = 0; i < scene.instances.size(); ++i) {
-    const InstanceDescription& instance = scene.instances[i];
-    const std::string name =
-        "instance " + std::to_string(i) + " '" + instance_name(instance, i) + "'";
-    try {
-      if (instance.kind == InstanceDescription::Kind::procedural) {
-        sources[i].shape = std::make_shared<const PosedMesh>(make_procedural(instance.shape));
-        continue;
-      }
-      std::filesystem::path path = instance.gltf.path;
-      if (path.is_relative()) path = base_dir / path;
-      const std::string key = source_key(path, instance.gltf);
-      if (const auto it = first_use.find(key); it != first_use.end()) {
-        sources[i] = sources[it->second];
-        continue;
-      }
-      GltfImportOptions options;
-      options.scene = instance.gltf.scene;
-      options.animation = instance.gltf.animation;
-      options.time_open = open_time;
-      options.time_close = close_time;
-      sources[i].model = std::make_shared<const ImportedModel>(import_gltf(path, options));
-      first_use.emplace(key, i);
-    } catch (const ImportError& error) {
-      throw ImportError(scene_name(scene) + ": " + name + ": " + error.what());
-    }
-  }
-
-  // 2. the camera at both times
-  const Views views = camera_views(scene, sources);
+  // 1. the camera at both times
+  const Views views = camera_views(scene, models, tau);
   const glm::mat4 clip = clip_matrix(views.projection);
   const CameraDescription& camera = scene.camera;
   frame.width = camera.width;
@@ -283,8 +287,8 @@ Trace build_trace(const SceneDescription& scene, const std::filesystem::path& ba
   frame.camera.lens_radius = lens_radius(camera.lens);
   frame.camera.focus_distance =
       camera.lens.focus_distance > 0.0f ? camera.lens.focus_distance : views.focus_distance;
-  frame.shutter.open_time = open_time;
-  frame.shutter.close_time = close_time;
+  frame.shutter.open_time = scene.shutter.open_time + tau;
+  frame.shutter.close_time = scene.shutter.close_time + tau;
   frame.shutter.shape = scene.shutter.shape;
   frame.shutter.taper = scene.shutter.taper;
   frame.shutter.aperture_shape = camera.lens.aperture_shape;
@@ -316,7 +320,7 @@ Trace build_trace(const SceneDescription& scene, const std::filesystem::path& ba
       meshes.push_back(sources[i].shape.get());
       mesh_materials.push_back(default_material);
     } else {
-      const ImportedModel& model = *sources[i].model;
+      const ImportedModel& model = *models[i];
       auto [offset, inserted] = texture_offsets.try_emplace(&model, 0);
       if (inserted) {
         offset->second = static_cast<std::int32_t>(frame.textures.size());
@@ -351,8 +355,8 @@ Trace build_trace(const SceneDescription& scene, const std::filesystem::path& ba
       }
     }
 
-    const glm::mat4 model_open = instance_transform(instance, 0.0f);
-    const glm::mat4 model_close = instance_transform(instance, dt);
+    const glm::mat4 model_open = instance_transform(instance, tau);
+    const glm::mat4 model_close = instance_transform(instance, tau + dt);
     const glm::mat4 to_clip_open = clip * views.open * model_open;
     const glm::mat4 to_clip_close = clip * views.close * model_close;
     // normals: inverse transpose for the (possibly non-uniform) instance scale, then the rigid view
@@ -390,6 +394,70 @@ Trace build_trace(const SceneDescription& scene, const std::filesystem::path& ba
     }
   }
   frame.effects.motion = motion;
+}
+
+}  // namespace
+
+Trace build_trace(const SceneDescription& scene, const std::filesystem::path& base_dir,
+                  std::vector<std::string>* warnings) {
+  validate(scene);
+  Trace trace;
+  trace.source = scene.source;
+  const auto in_instance = [&](std::size_t i, const auto& action) {
+    try {
+      action();
+    } catch (const ImportError& error) {
+      throw ImportError(scene_name(scene) + ": instance " + std::to_string(i) + " '" +
+                        instance_name(scene.instances[i], i) + "': " + error.what());
+    }
+  };
+
+  // The geometry of every instance in its own space, each distinct source read once.
+  std::vector<Source> sources(scene.instances.size());
+  std::map<std::string, std::size_t> first_use;  // source key → the first instance using it
+  for (std::size_t i = 0; i < scene.instances.size(); ++i) {
+    const InstanceDescription& instance = scene.instances[i];
+    in_instance(i, [&] {
+      sources[i].first = i;
+      if (instance.kind == InstanceDescription::Kind::procedural) {
+        sources[i].shape = std::make_shared<const PosedMesh>(make_procedural(instance.shape));
+        return;
+      }
+      std::filesystem::path path = instance.gltf.path;
+      if (path.is_relative()) path = base_dir / path;
+      const std::string key = source_key(path, instance.gltf);
+      if (const auto it = first_use.find(key); it != first_use.end()) {
+        sources[i] = sources[it->second];
+        return;
+      }
+      GltfImportOptions options;
+      options.scene = instance.gltf.scene;
+      options.animation = instance.gltf.animation;
+      sources[i].poser = std::make_shared<const GltfPoser>(path, options);
+      first_use.emplace(key, i);
+    });
+  }
+
+  // The frames, each with the glTF sources posed at its shutter.
+  for (std::uint32_t k = 0; k < scene.sequence.frames; ++k) {
+    const auto tau =
+        static_cast<float>(static_cast<double>(k) / static_cast<double>(scene.sequence.frame_rate));
+    std::vector<std::shared_ptr<const ImportedModel>> models(scene.instances.size());
+    for (std::size_t i = 0; i < scene.instances.size(); ++i) {
+      if (!sources[i].poser) continue;
+      if (sources[i].first != i) {
+        models[i] = models[sources[i].first];
+        continue;
+      }
+      in_instance(i, [&] {
+        models[i] = std::make_shared<const ImportedModel>(
+            sources[i].poser->pose(scene.shutter.open_time + tau, scene.shutter.close_time + tau));
+      });
+    }
+    // A key without effect is reported once, not once per frame.
+    build_frame(trace.frames.emplace_back(), scene, sources, models, tau,
+                k == 0 ? warnings : nullptr);
+  }
   return trace;
 }
 

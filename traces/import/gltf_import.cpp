@@ -43,25 +43,38 @@ std::vector<int> scene_roots(const tinygltf::Model& model, const std::string& fi
 
 }  // namespace
 
-ImportedModel import_gltf(const std::filesystem::path& path, const GltfImportOptions& options) {
-  const gltf::LoadedModel loaded = gltf::load_gltf(path);
-  const tinygltf::Model& model = loaded.model;
-  const std::string& file = loaded.file;
+struct GltfPoser::State {
+  State(const std::filesystem::path& path, const GltfImportOptions& options)
+      : loaded(gltf::load_gltf(path)),
+        materials(gltf::import_materials(loaded.model, loaded.file, loaded.image_problems)),
+        rig(loaded.model, loaded.file, options.animation),
+        scene(options.scene) {}
+  const gltf::LoadedModel loaded;
+  const gltf::ImportedMaterials materials;
+  const gltf::Rig rig;
+  const std::optional<std::uint32_t> scene;
+};
+
+GltfPoser::GltfPoser(const std::filesystem::path& file, const GltfImportOptions& options)
+    : state_(std::make_shared<const State>(file, options)) {}
+
+ImportedModel GltfPoser::pose(float time_open, float time_close) const {
+  const tinygltf::Model& model = state_->loaded.model;
+  const std::string& file = state_->loaded.file;
+  const gltf::Rig& rig = state_->rig;
 
   ImportedModel out;
   out.file = file;
-  gltf::ImportedMaterials materials = gltf::import_materials(model, file, loaded.image_problems);
-  out.materials = std::move(materials.materials);
-  out.textures = std::move(materials.textures);
+  out.materials = state_->materials.materials;
+  out.textures = state_->materials.textures;
 
-  const gltf::Rig rig(model, file, options.animation);
-  const gltf::Rig::Pose open = rig.pose_at(options.time_open);
-  const gltf::Rig::Pose close = rig.pose_at(options.time_close);
+  const gltf::Rig::Pose open = rig.pose_at(time_open);
+  const gltf::Rig::Pose close = rig.pose_at(time_close);
 
   std::map<int, std::pair<std::vector<glm::mat4>, std::vector<glm::mat4>>> skins;
   // pre-order depth-first walk, children in file order; the Rig has proven the tree acyclic
   std::vector<int> stack;
-  const std::vector<int> roots = scene_roots(model, file, options.scene, rig.parents());
+  const std::vector<int> roots = scene_roots(model, file, state_->scene, rig.parents());
   stack.assign(roots.rbegin(), roots.rend());
   while (!stack.empty()) {
     const auto n = static_cast<std::size_t>(stack.back());
@@ -125,6 +138,10 @@ ImportedModel import_gltf(const std::filesystem::path& path, const GltfImportOpt
     }
   }
   return out;
+}
+
+ImportedModel import_gltf(const std::filesystem::path& file, const GltfImportOptions& options) {
+  return GltfPoser(file, options).pose(options.time_open, options.time_close);
 }
 
 }  // namespace blursim::traces

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,5 +55,18 @@ struct GltfImportOptions {
 };
 
 ImportedModel import_gltf(const std::filesystem::path& file, const GltfImportOptions& options);
+
+// A glTF file read, checked and its materials imported once, then posed at any shutter (each
+// frame of a sequence): pose(a, b) equals import_gltf with time_open a and time_close b.
+class GltfPoser {
+ public:
+  // Throws what import_gltf throws for the file, its materials and its animation.
+  GltfPoser(const std::filesystem::path& file, const GltfImportOptions& options);
+  ImportedModel pose(float time_open, float time_close) const;
+
+ private:
+  struct State;
+  std::shared_ptr<const State> state_;
+};
 
 }  // namespace blursim::traces

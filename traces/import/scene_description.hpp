@@ -150,11 +150,21 @@ struct LightDescription {
   glm::vec3 ambient{0.1f};
 };
 
+// A sequence of frames: frame k's shutter is frame 0's moved k / frame_rate seconds later on the
+// animation clock, and everything that moves goes on moving: the camera along the straight path
+// through its positions at shutter open and close (extrapolated at the same speed), instances at
+// their velocities, glTF animations at the shifted times.
+struct SequenceDescription {
+  std::uint32_t frames = 1;
+  float frame_rate = 24.0f;  // frames per second
+};
+
 struct SceneDescription {
   std::string source;  // what the description came from (the scene file), copied to Trace::source
   std::vector<InstanceDescription> instances;
   CameraDescription camera;
   ShutterDescription shutter;
+  SequenceDescription sequence;
   LightDescription light;
   glm::vec3 background{0.0f};  // linear RGB
 };

@@ -38,6 +38,8 @@ const std::vector<Case>& cases() {
       {"cache.ways=4", "shading.mode=supersample", "shading.mode=aas", "shading.mode ds or aas"},
       {"cache.policy=fifo", "shading.mode=supersample", "shading.mode=ds",
        "shading.mode ds or aas"},
+      {"cache.across_frames=carry", "shading.mode=supersample", "shading.mode=aas",
+       "shading.mode ds or aas"},
       {"cache.unit_tile_px=32", "", "cache.raster_units=2", "cache.raster_units above 1"},
       {"aas.epsilon=0.2", "shading.mode=ds", "shading.mode=aas", "shading.mode: aas"},
       {"aas.max_spacing=4", "shading.mode=supersample", "shading.mode=aas", "shading.mode: aas"},
