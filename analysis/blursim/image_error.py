@@ -1,11 +1,17 @@
 """Image error of a run against a reference run: RMSE and PSNR from the simulator, FLIP here.
 
 RMSE and PSNR are computed by ``blursim image compare IMAGE REFERENCE --json --error-map MAP``
-and only read here, never recomputed, so every table and figure quotes the simulator's numbers.
+and only read here (for a sequence, combined over its frames as below), so every table and
+figure quotes the simulator's numbers.
 FLIP (Andersson et al. 2020) comes from the ``flip-evaluator`` package: LDR-FLIP on the images
 as they are displayed (linear RGB clipped to [0, 1], then the sRGB curve; exr.srgb), at its
 default 67 pixels per degree. If the package is missing, FLIP is left empty (NaN) and
 ``flip_unavailable()`` says why.
+
+A run of a sequence writes an image per frame (``image.exr``, ``image_1.exr``, ...): each frame
+is compared with the reference's same frame, and the point's error is that of all frames'
+pixels together: RMSE = sqrt(mean over frames of RMSE_k^2) (every frame has the same size),
+PSNR = 10·log10(1/MSE) from that MSE, FLIP the mean over frames; the error map is frame 0's.
 
 Results are cached beside the error maps, one JSON file per (point, reference) pair, so a
 resumed study compares only what is new:
@@ -36,7 +42,7 @@ ERRORS_DIR = "errors"
 FLIP_DIR = "flip"  # under ERRORS_DIR
 FLIP_PACKAGE = "flip-evaluator"
 # Bump when what is cached changes, so old cache files are recomputed rather than misread.
-CACHE_VERSION = 1
+CACHE_VERSION = 2
 
 
 @dataclass(frozen=True)
@@ -112,6 +118,15 @@ def _number(value: Any) -> float:
     return math.nan if value is None else float(value)
 
 
+def frame_images(run_dir: Path) -> list[Path]:
+    """A run's images in frame order: image.exr, then image_1.exr, image_2.exr, ... while they
+    exist."""
+    images = [run_dir / "image.exr"]
+    while (nxt := run_dir / f"image_{len(images)}.exr").is_file():
+        images.append(nxt)
+    return images
+
+
 def point_error(
     point_dir: Path, reference_dir: Path, errors_dir: Path, *, binary: PathLike | None = None
 ) -> ImageErrorMetrics:
@@ -130,25 +145,47 @@ def point_error(
         except ValueError:
             pass
     errors_dir.mkdir(parents=True, exist_ok=True)
-    image, reference = point_dir / "image.exr", reference_dir / "image.exr"
-    # The simulator writes the error map; renamed into place only once it has exited 0.
-    data = write_atomically(
-        error_map, lambda tmp: runner.compare_images(image, reference, tmp, binary=binary)
-    )
-    value = cached_flip(image, reference, errors_dir)
+    references = frame_images(reference_dir)
+    images = frame_images(point_dir)
+    if len(images) != len(references):
+        raise ValueError(
+            f"{point_dir} has {len(images)} frame image(s) and its reference {reference_dir} "
+            f"{len(references)}: a point is compared with a reference of the same frames"
+        )
+    # The simulator writes frame 0's error map; renamed into place only once it has exited 0.
+    frames = [
+        write_atomically(
+            error_map,
+            lambda tmp: runner.compare_images(images[0], references[0], tmp, binary=binary),
+        )
+    ]
+    frames += [
+        runner.compare_images(image, reference, None, binary=binary)
+        for image, reference in zip(images[1:], references[1:], strict=True)
+    ]
+    mse = sum(float(f["rmse"]) ** 2 for f in frames) / len(frames)
+    flips = [cached_flip(i, r, errors_dir) for i, r in zip(images, references, strict=True)]
+    value = sum(flips) / len(flips)
+    data = frames[0] if len(frames) == 1 else {"frames": frames}
     record = {
         "version": CACHE_VERSION,
         "hash": hash_,
         "reference": ref_hash,
-        "rmse": data["rmse"],
-        "psnr": data.get("psnr"),
-        "identical": bool(data.get("identical", False)),
+        "frames": len(frames),
+        "rmse": math.sqrt(mse),
+        "psnr": frames[0].get("psnr") if len(frames) == 1 else _psnr(mse),
+        "identical": all(bool(f.get("identical", False)) for f in frames),
         "flip": None if math.isnan(value) else value,
         "flip_mode": "LDR-FLIP, clipped sRGB, 67 ppd",
         "compare": data,
     }
     write_text_atomically(cache, json.dumps(record, indent=2) + "\n")
     return _from_cache(record, hash_, ref_hash, error_map)
+
+
+def _psnr(mse: float) -> float | None:
+    """10·log10(1/MSE), peak 1.0 (MODEL.md §8, image.psnr); None for identical images."""
+    return None if mse == 0 else 10.0 * math.log10(1.0 / mse)
 
 
 def _from_cache(

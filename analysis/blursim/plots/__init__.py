@@ -68,6 +68,12 @@ CATALOG: dict[str, Kind] = {
         "Image error (RMSE/PSNR, FLIP) against simulated frame time (frame_time_ms, timing "
         "model) and simulator wall time, one point per configuration, Pareto front per scene.",
     ),
+    "frames": Kind(
+        "frames",
+        "Per frame of the sequences",
+        "Shaded quads per pixel and the cache hit rate of every frame of each scene sequence "
+        "(frames.csv), one line per configuration.",
+    ),
     "timing": Kind(
         "timing",
         "Timing breakdown per unit",
