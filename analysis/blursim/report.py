@@ -19,7 +19,7 @@ from typing import Any
 import jinja2
 import pandas
 
-from blursim import dataset, headline, plots
+from blursim import dataset, headline, plots, regime
 from blursim.atomic import write_text_atomically
 from blursim.dataset import Dataset
 
@@ -35,6 +35,7 @@ class Report:
     folder: Path
     dataset: Dataset
     headline: headline.Headline
+    scenes: pandas.DataFrame = field(default_factory=pandas.DataFrame)
     figures: list[plots.PlotResult] = field(default_factory=list)
     files: list[Path] = field(default_factory=list)
 
@@ -138,6 +139,17 @@ def _markdown(rep: Report) -> str:
     if ds.meta.get("description"):
         out += [ds.meta["description"], ""]
     out += [f"- {line}" for line in _provenance(ds)] + [""]
+    if not rep.scenes.empty:
+        out += [
+            "## Scenes: blur regime",
+            "",
+            SCENES_TEXT,
+            "",
+            regime.markdown(rep.scenes),
+            "",
+            f"CSV: [{regime.SCENES_CSV}]({regime.SCENES_CSV})",
+            "",
+        ]
     if not h.rows.empty:
         out += [
             "## Headline table",
@@ -186,6 +198,14 @@ def _markdown(rep: Report) -> str:
     return "\n".join(out)
 
 
+SCENES_TEXT = (
+    "Per triangle of each scene's first frame at the size it is rendered at (`frame.blur.*`, "
+    "MODEL.md §8.1): the median and 90th percentile of its vertices' mean screen motion over "
+    "the shutter and of its circle-of-confusion radius, the area-weighted medians (the motion "
+    "and CoC of a typical drawn pixel) and its screen area."
+)
+
+
 def _figure_links(fig: plots.PlotResult, folder: Path) -> dict[str, str]:
     """A drawn figure's files by suffix (png, pdf, csv), relative to the report's folder."""
     return {p.suffix[1:]: _rel(p, folder) for p in fig.files}
@@ -210,6 +230,9 @@ def _html(rep: Report) -> str:
         title=f"{ds.title}: report",
         description=ds.meta.get("description"),
         provenance=_provenance(ds),
+        scenes=_html_table(regime.formatted(rep.scenes)) if not rep.scenes.empty else None,
+        scenes_text=SCENES_TEXT,
+        scenes_csv=regime.SCENES_CSV,
         headline=_html_table(headline.rows_table(h)) if not h.rows.empty else None,
         ratios=_html_table(headline.ratios_table(h)) if not h.ratios.empty else None,
         notes=h.notes,
@@ -232,7 +255,10 @@ def build(folder: PathLike, *, ds: Dataset | None = None, **load_kw: Any) -> Rep
         files += headline.write(
             h, root, ds.title, _rel(images, root) if images is not None else None
         )
-    rep = Report(root, ds, h, figures)
+    scenes = regime.table(ds)
+    if not scenes.empty:
+        files.append(regime.write(scenes, root))
+    rep = Report(root, ds, h, scenes, figures)
     write_text_atomically(root / REPORT_MD, _markdown(rep))
     write_text_atomically(root / REPORT_HTML, _html(rep))
     rep.files = files + [root / REPORT_MD, root / REPORT_HTML]

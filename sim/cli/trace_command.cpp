@@ -34,6 +34,23 @@ std::string fixed(double value) {
   return text;
 }
 
+std::string quantiles_text(const blursim::traces::Quantiles& q) {
+  return fixed(q.p10) + " / " + fixed(q.p50) + " / " + fixed(q.p90) + " / " + fixed(q.max);
+}
+
+nlohmann::json quantiles_json(const blursim::traces::Quantiles& q) {
+  return {{"p10", q.p10}, {"p50", q.p50}, {"p90", q.p90}, {"max", q.max}};
+}
+
+nlohmann::json regime_json(const blursim::traces::BlurRegime& r) {
+  return {{"triangles", r.triangles},
+          {"motion_px", quantiles_json(r.motion_px)},
+          {"coc_px", quantiles_json(r.coc_px)},
+          {"area_px2", quantiles_json(r.area_px2)},
+          {"motion_px_area_median", r.motion_px_area_median},
+          {"coc_px_area_median", r.coc_px_area_median}};
+}
+
 nlohmann::json frame_json(const blursim::traces::Frame& frame, std::size_t index) {
   const FrameSummary s = blursim::traces::summarize(frame);
   nlohmann::json motion = {{"vertices", s.motion.vertices}, {"max", nullptr}, {"mean", nullptr}};
@@ -46,17 +63,19 @@ nlohmann::json frame_json(const blursim::traces::Frame& frame, std::size_t index
     coc["min"] = s.coc.min_px;
     coc["max"] = s.coc.max_px;
   }
-  return {{"index", index},
-          {"viewport", {{"width", frame.width}, {"height", frame.height}}},
-          {"spp", frame.spp},
-          {"draws", s.draws},
-          {"triangles", s.triangles},
-          {"vertices", s.vertices},
-          {"materials", frame.materials.size()},
-          {"textures", frame.textures.size()},
-          {"effects", {{"motion", frame.effects.motion}, {"defocus", frame.effects.defocus}}},
-          {"motion_px", motion},
-          {"coc_px", coc}};
+  return {
+      {"index", index},
+      {"viewport", {{"width", frame.width}, {"height", frame.height}}},
+      {"spp", frame.spp},
+      {"draws", s.draws},
+      {"triangles", s.triangles},
+      {"vertices", s.vertices},
+      {"materials", frame.materials.size()},
+      {"textures", frame.textures.size()},
+      {"effects", {{"motion", frame.effects.motion}, {"defocus", frame.effects.defocus}}},
+      {"motion_px", motion},
+      {"coc_px", coc},
+      {"blur_regime", regime_json(blursim::traces::blur_regime(frame, frame.width, frame.height))}};
 }
 
 void print_info_json(const std::string& file, const Trace& trace, const TraceFileInfo& info) {
@@ -106,6 +125,16 @@ void print_info_text(const std::string& file, const Trace& trace, const TraceFil
     if (s.coc.positions > 0) {
       std::cout << "    circle of confusion: " << fixed(s.coc.min_px) << " to "
                 << fixed(s.coc.max_px) << " px radius\n";
+    }
+    const blursim::traces::BlurRegime r =
+        blursim::traces::blur_regime(frame, frame.width, frame.height);
+    if (r.triangles > 0) {
+      std::cout << "    blur regime over " << plural(r.triangles, "triangle")
+                << " (p10 / median / p90 / max): motion " << quantiles_text(r.motion_px)
+                << " px, CoC radius " << quantiles_text(r.coc_px) << " px, area "
+                << quantiles_text(r.area_px2) << " px^2; area-weighted median motion "
+                << fixed(r.motion_px_area_median) << " px, CoC " << fixed(r.coc_px_area_median)
+                << " px\n";
     }
   }
 }

@@ -39,6 +39,11 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
       kept.buffers,
       {width, height, spp, pattern_settings(config, frame, spp), effects.motion, effects.defocus},
       band_rows, stats.frame);
+  if (stats.frame.frames.value() == 1) {  // a variant's frame.* are the main run's
+    const traces::BlurRegime regime = traces::blur_regime(frame, width, height);
+    stats.blur.set(regime);
+    for (const CacheVariant& v : variants) v.stats->blur.set(regime);
+  }
   std::vector<ShadingLane> lanes = {{&mapper, observer, &buffers.heat}};
   std::vector<std::unique_ptr<ShadingMapper>> variant_mappers;
   std::vector<std::vector<float>> variant_heat;  // per variant: its heat map, as buffers.heat

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "sim/kernel/stats.hpp"
+#include "sim/pipeline/blur_regime_stats.hpp"
 #include "sim/pipeline/raster_loop.hpp"
 #include "sim/pipeline/sample_buffers.hpp"
 #include "sim/pipeline/shading_mapper.hpp"
@@ -18,8 +19,9 @@ struct ImageStats {
 };
 
 struct PipelineStats {
-  explicit PipelineStats(stats::Registry& r) : frame(r), raster(r), shading(r), image(r) {}
+  explicit PipelineStats(stats::Registry& r) : frame(r), blur(r), raster(r), shading(r), image(r) {}
   FrameStats frame;
+  BlurRegimeStats blur;
   RasterStats raster;
   ShadingStats shading;
   ImageStats image;

@@ -1,8 +1,11 @@
 #include "traces/format/trace_summary.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <vector>
 
 namespace blursim::traces {
 
@@ -54,6 +57,120 @@ FrameSummary summarize(const Frame& frame) {
     summary.coc.max_px = coc_max;
   }
   return summary;
+}
+
+namespace {
+
+Quantiles quantiles_of(std::vector<double> values) {
+  Quantiles q;
+  if (values.empty()) return q;
+  std::sort(values.begin(), values.end());
+  const auto at = [&](double p) {
+    return values[static_cast<std::size_t>(p * static_cast<double>(values.size() - 1))];
+  };
+  q.p10 = at(0.1);
+  q.p50 = at(0.5);
+  q.p90 = at(0.9);
+  q.max = values.back();
+  return q;
+}
+
+// The smallest value v such that the triangles with values at most v hold half the total area.
+double area_median(const std::vector<double>& values, const std::vector<double>& areas) {
+  std::vector<std::size_t> order(values.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+  const double total = std::accumulate(areas.begin(), areas.end(), 0.0);
+  double sum = 0.0;
+  for (const std::size_t i : order) {
+    sum += areas[i];
+    if (sum >= 0.5 * total) return values[i];
+  }
+  return values.empty() ? 0.0 : values[order.back()];
+}
+
+// The area of a screen triangle within the viewport [0, W] × [0, H] (Sutherland–Hodgman clip
+// against the four sides, then the shoelace formula).
+double area_on_screen(const std::array<glm::dvec2, 3>& tri, double width, double height) {
+  std::vector<glm::dvec2> poly(tri.begin(), tri.end()), next;
+  const auto clip = [&](auto inside, auto cross_at) {
+    next.clear();
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const glm::dvec2 a = poly[i], b = poly[(i + 1) % poly.size()];
+      if (inside(a)) next.push_back(a);
+      if (inside(a) != inside(b)) next.push_back(cross_at(a, b));
+    }
+    poly.swap(next);
+  };
+  const auto at_x = [](double x) {
+    return [x](glm::dvec2 a, glm::dvec2 b) {
+      return glm::dvec2{x, a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x)};
+    };
+  };
+  const auto at_y = [](double y) {
+    return [y](glm::dvec2 a, glm::dvec2 b) {
+      return glm::dvec2{a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y), y};
+    };
+  };
+  clip([](glm::dvec2 p) { return p.x >= 0.0; }, at_x(0.0));
+  clip([&](glm::dvec2 p) { return p.x <= width; }, at_x(width));
+  clip([](glm::dvec2 p) { return p.y >= 0.0; }, at_y(0.0));
+  clip([&](glm::dvec2 p) { return p.y <= height; }, at_y(height));
+  double twice = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const glm::dvec2 a = poly[i], b = poly[(i + 1) % poly.size()];
+    twice += a.x * b.y - b.x * a.y;
+  }
+  return 0.5 * std::abs(twice);
+}
+
+}  // namespace
+
+BlurRegime blur_regime(const Frame& frame, std::uint32_t width, std::uint32_t height) {
+  BlurRegime regime;
+  std::vector<double> motion, coc, area, on_screen;
+  const float near = frame.camera.near;
+  for (const Draw& draw : frame.draws) {
+    for (std::size_t k = 0; k + 2 < draw.indices.size(); k += 3) {
+      std::array<const Vertex*, 3> v{};
+      bool visible = true;
+      for (std::size_t i = 0; i < 3; ++i) {
+        const std::uint32_t index = draw.indices[k + i];
+        if (index >= draw.vertices.size()) {
+          visible = false;
+          break;
+        }
+        v[i] = &draw.vertices[index];
+        visible = visible && v[i]->clip_open.w > near && v[i]->clip_close.w > near;
+      }
+      if (!visible) continue;
+      double moved = 0.0, w_sum = 0.0;
+      std::array<glm::dvec2, 3> mid{};
+      for (std::size_t i = 0; i < 3; ++i) {
+        const glm::dvec2 s0 = screen_position_px(v[i]->clip_open, width, height);
+        const glm::dvec2 s1 = screen_position_px(v[i]->clip_close, width, height);
+        moved += std::hypot(s1.x - s0.x, s1.y - s0.y);
+        w_sum += static_cast<double>(v[i]->clip_open.w) + static_cast<double>(v[i]->clip_close.w);
+        mid[i] = screen_position_px(0.5f * (v[i]->clip_open + v[i]->clip_close), width, height);
+      }
+      const double a = 0.5 * std::abs((mid[1].x - mid[0].x) * (mid[2].y - mid[0].y) -
+                                      (mid[2].x - mid[0].x) * (mid[1].y - mid[0].y));
+      const double blur = std::abs(coc_radius_px(w_sum / 6.0, frame.camera, width));
+      if (!std::isfinite(moved) || !std::isfinite(a) || !std::isfinite(blur)) continue;
+      motion.push_back(moved / 3.0);
+      coc.push_back(blur);
+      area.push_back(a);
+      on_screen.push_back(area_on_screen(mid, width, height));
+    }
+  }
+  regime.triangles = motion.size();
+  regime.motion_px_area_median = area_median(motion, on_screen);
+  regime.coc_px_area_median = area_median(coc, on_screen);
+  regime.motion_px = quantiles_of(std::move(motion));
+  regime.coc_px = quantiles_of(std::move(coc));
+  regime.area_px2 = quantiles_of(std::move(area));
+  return regime;
 }
 
 }  // namespace blursim::traces

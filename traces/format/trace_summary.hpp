@@ -26,6 +26,27 @@ struct CocBounds {
   double max_px = 0.0;
 };
 
+// Nearest-rank quantiles of a set of values: the value at index ⌊q·(n − 1)⌋ of the sorted set.
+struct Quantiles {
+  double p10 = 0.0, p50 = 0.0, p90 = 0.0, max = 0.0;
+};
+
+// The blur regime of a frame, per triangle, over the triangles whose vertices are all beyond the
+// near plane at both shutter ends and whose three values are finite (the paper's terms: how far
+// things move and how defocused they are against how big the triangles are):
+// - motion: the mean over its vertices of the screen displacement |s(1) − s(0)| at the lens
+//   centre, px per shutter;
+// - CoC: |φ(w̄)|, the circle-of-confusion radius at the mean w of its vertices over the shutter, px;
+// - area: its screen area at mid-shutter (clip positions at t = ½, lens centre), px².
+// The area-weighted medians are the motion and CoC that half of the triangles' mid-shutter area
+// within the viewport (every triangle drawn, hidden or not) has at most: the blur of a typical
+// drawn pixel.
+struct BlurRegime {
+  std::uint64_t triangles = 0;
+  Quantiles motion_px, coc_px, area_px2;
+  double motion_px_area_median = 0.0, coc_px_area_median = 0.0;
+};
+
 struct FrameSummary {
   std::uint64_t draws = 0;
   std::uint64_t triangles = 0;
@@ -41,5 +62,9 @@ glm::dvec2 screen_position_px(const glm::vec4& clip, std::uint32_t width, std::u
 double coc_radius_px(double w, const Camera& camera, std::uint32_t width);
 
 FrameSummary summarize(const Frame& frame);
+
+// The frame's blur regime at width × height pixels (a trace is stretched to the size it is
+// rendered at, MODEL.md §1).
+BlurRegime blur_regime(const Frame& frame, std::uint32_t width, std::uint32_t height);
 
 }  // namespace blursim::traces

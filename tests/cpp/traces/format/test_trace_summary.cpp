@@ -46,5 +46,57 @@ TEST(TraceSummary, NothingInFrontOfTheCamera) {
   EXPECT_EQ(s.coc.positions, 0u);
 }
 
+// A triangle of the screen points a, b, c (px, at w = 1 of a 100×100 viewport) moved by
+// `shift` px along x over the shutter, at depth w.
+void add_triangle(Draw& draw, glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, double shift, float w) {
+  const auto clip = [&](glm::dvec2 p, double dx) {
+    const double x = ((p.x + dx) / 100.0 - 0.5) * 2.0, y = (0.5 - p.y / 100.0) * 2.0;
+    return glm::vec4(static_cast<float>(x) * w, static_cast<float>(y) * w, 0.0f, w);
+  };
+  for (const glm::dvec2 p : {a, b, c}) {
+    draw.indices.push_back(static_cast<std::uint32_t>(draw.vertices.size()));
+    Vertex& v = draw.vertices.emplace_back();
+    v.clip_open = clip(p, -shift / 2);
+    v.clip_close = clip(p, shift / 2);
+  }
+}
+
+TEST(BlurRegime, QuantilesAndAreaMediansOfKnownTriangles) {
+  Frame frame = make_known_trace().frames[0];
+  frame.camera = Camera{2.0f, 2.0f, 0.1f, 0.5f, 4.0f};
+  frame.draws.assign(1, Draw{});
+  Draw& draw = frame.draws[0];
+  // Eleven 2 px² right triangles moving 0, 1, ..., 10 px, each at w = 8 (CoC 6.25 · 100/100).
+  for (int k = 0; k <= 10; ++k)
+    add_triangle(draw, {10.0 + 5 * k, 10}, {12.0 + 5 * k, 10}, {10.0 + 5 * k, 12}, k, 8.0f);
+  // One big triangle at rest, in focus (w = F = 4), half of it left of the screen: 800 px² in
+  // all, 200 on screen (the part with x >= 0 of the right triangle (−20, 60), (20, 60),
+  // (−20, 100) is the triangle (0, 60), (20, 60), (0, 80)).
+  add_triangle(draw, {-20, 60}, {20, 60}, {-20, 100}, 0.0, 4.0f);
+  const BlurRegime r = blur_regime(frame, 100, 100);
+  ASSERT_EQ(r.triangles, 12u);
+  // Motions 0, 0, 1, ..., 10 (the big one at rest): nearest rank at ⌊q·11⌋, ranks 1, 5, 9.
+  EXPECT_NEAR(r.motion_px.p10, 0.0, 1e-4);
+  EXPECT_NEAR(r.motion_px.p50, 4.0, 1e-4);
+  EXPECT_NEAR(r.motion_px.p90, 8.0, 1e-4);
+  EXPECT_NEAR(r.motion_px.max, 10.0, 1e-4);
+  EXPECT_NEAR(r.coc_px.p50, 6.25, 1e-6);
+  EXPECT_NEAR(r.coc_px.p10, 6.25, 1e-6);
+  EXPECT_NEAR(r.coc_px.max, 6.25, 1e-6);
+  EXPECT_NEAR(r.area_px2.p50, 2.0, 1e-3);
+  EXPECT_NEAR(r.area_px2.max, 800.0, 1e-2);
+  // On screen: 200 px² at rest and in focus against 22 px² of moving, defocused triangles.
+  EXPECT_NEAR(r.motion_px_area_median, 0.0, 1e-6);
+  EXPECT_NEAR(r.coc_px_area_median, 0.0, 1e-6);
+  // With the big one all off screen, the medians are the small ones': the sixth of eleven by
+  // motion (equal areas), 5 px.
+  draw.vertices.resize(33);
+  draw.indices.resize(33);
+  add_triangle(draw, {-60, 60}, {-20, 60}, {-60, 100}, 0.0, 4.0f);
+  const BlurRegime off = blur_regime(frame, 100, 100);
+  EXPECT_NEAR(off.motion_px_area_median, 5.0, 1e-4);
+  EXPECT_NEAR(off.coc_px_area_median, 6.25, 1e-6);
+}
+
 }  // namespace
 }  // namespace blursim::traces::test
