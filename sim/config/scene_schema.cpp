@@ -66,9 +66,14 @@ constexpr double kBig = 1.0e7;  // scene units: bounds that keep float arithmeti
   KEY(vector, glm::vec3, scale, "transform.scale", .def = {1, 1, 1}, .unit = "",                  \
       .doc = "scale along x, y, z")
 
-#define BLURSIM_INSTANCE_VELOCITY_KEYS(KEY)                                         \
-  KEY(vector, glm::vec3, velocity, "velocity", .def = {0, 0, 0}, .unit = "units/s", \
-      .doc = "linear velocity added to any glTF animation")
+#define BLURSIM_INSTANCE_VELOCITY_KEYS(KEY)                                               \
+  KEY(vector, glm::vec3, velocity, "velocity", .def = {0, 0, 0}, .unit = "units/s",       \
+      .doc = "linear velocity added to any glTF animation")                               \
+  KEY(integer, std::int64_t, subdivide, "subdivide", .def = 0, .min = 0, .max = 6,        \
+      .unit = "levels",                                                                   \
+      .doc =                                                                              \
+          "midpoint subdivisions of every triangle (each level splits it into four; the " \
+          "surface does not change): the tessellation key, triangles 4^levels times smaller")
 
 #define BLURSIM_INSTANCE_ANGULAR_VELOCITY_KEYS(KEY)                                        \
   KEY(vector, glm::vec3, axis, "angular_velocity.axis", .def = {0, 1, 0}, .unit = "",      \
@@ -334,6 +339,7 @@ traces::InstanceDescription to_description(const InstanceFile& f) {
   d.transform.rotation.quaternion = f.transform.quaternion;
   d.transform.scale = f.transform.scale;
   d.linear_velocity = f.velocity;
+  d.subdivide = static_cast<std::uint32_t>(f.subdivide);
   d.angular_velocity_axis = f.angular_velocity.axis;
   d.angular_velocity_degrees = static_cast<float>(f.angular_velocity.degrees_per_second);
   d.material.shader = f.material.shader;

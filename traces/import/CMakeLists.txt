@@ -14,5 +14,6 @@ blursim_library(blursim_import
     keyframes.cpp
     posed_mesh.cpp
     procedural.cpp
+    subdivide.cpp
     topology.cpp
   DEPS blursim_traces TinyGLTF::TinyGLTF stb::stb glm::glm)

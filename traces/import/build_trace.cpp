@@ -16,6 +16,7 @@
 #include "traces/import/import_error.hpp"
 #include "traces/import/instance_motion.hpp"
 #include "traces/import/procedural.hpp"
+#include "traces/import/subdivide.hpp"
 
 namespace blursim::traces {
 namespace {
@@ -130,6 +131,9 @@ void validate(const SceneDescription& scene) {
         !finite(instance.angular_velocity_axis) ||
         !std::isfinite(instance.angular_velocity_degrees)) {
       fail(name + ": transform and velocities must be finite");
+    }
+    if (instance.subdivide > max_subdivision_levels) {
+      fail(name + ": subdivide must be within 0.." + std::to_string(max_subdivision_levels));
     }
     const glm::vec3 s = instance.transform.scale;
     if (s.x * s.y * s.z == 0.0f) fail(name + ": transform.scale has a zero component");
@@ -355,6 +359,19 @@ void build_frame(Frame& frame, const SceneDescription& scene, const std::vector<
       }
     }
 
+    // The tessellation key: each mesh of the instance subdivided (kept until the draws are made).
+    std::vector<PosedMesh> subdivided;
+    subdivided.reserve(meshes.size());
+    if (instance.subdivide > 0) {
+      for (const PosedMesh*& mesh : meshes) {
+        try {
+          mesh = &subdivided.emplace_back(subdivide(*mesh, instance.subdivide));
+        } catch (const ImportError& error) {
+          throw ImportError(scene_name(scene) + ": instance " + std::to_string(i) + " '" + name +
+                            "': " + error.what());
+        }
+      }
+    }
     const glm::mat4 model_open = instance_transform(instance, tau);
     const glm::mat4 model_close = instance_transform(instance, tau + dt);
     const glm::mat4 to_clip_open = clip * views.open * model_open;

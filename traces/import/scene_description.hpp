@@ -100,6 +100,8 @@ struct InstanceDescription {
   glm::vec3 linear_velocity{0.0f};                    // units per second
   glm::vec3 angular_velocity_axis{0.0f, 1.0f, 0.0f};  // normalised on use
   float angular_velocity_degrees = 0.0f;              // degrees per second
+  // Midpoint subdivisions of every triangle (subdivide.hpp): 4^levels smaller triangles each.
+  std::uint32_t subdivide = 0;
   MaterialDescription material;
 };
 

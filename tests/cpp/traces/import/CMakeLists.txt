@@ -9,5 +9,6 @@ blursim_test(test_import
     test_keyframes.cpp
     test_procedural.cpp
     test_sequence_build.cpp
+    test_subdivide.cpp
     test_topology.cpp
   DEPS blursim_core nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
