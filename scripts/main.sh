@@ -28,7 +28,7 @@ for config in configs/*.yaml; do
 done
 
 echo "== building the bundled scenes"
-for scene in traces/scenes/courtyard.yaml traces/scenes/subd.yaml traces/scenes/arena.yaml; do
+for scene in traces/scenes/{courtyard,subd,arena,citadel,subd11,arena_blur}.yaml; do
   name=$(basename "$scene" .yaml)
   "$bin" trace build "$scene" --out "$out/traces/$name.btrace"
   "$bin" trace info "$out/traces/$name.btrace"

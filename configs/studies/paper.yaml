@@ -1,5 +1,8 @@
-# The headline study of Vaidyanathan et al. (HPG 2012), on our three benchmark scenes: how much do
-# shading and the memoization cache shrink when the shading grid follows the blur?
+# The headline study of Vaidyanathan et al. (HPG 2012), on our six benchmark scenes: how much do
+# shading and the memoization cache shrink when the shading grid follows the blur? The first
+# three (courtyard, subd, arena) are the original stand-ins; citadel, subd11 and arena_blur are
+# blur-heavy in the paper's manner (strong, visible motion and defocus; citadel is a sequence of
+# eight frames). The report's Scenes table gives each one's blur regime (frame.blur.*).
 #
 # Headline part (this file's own sweep): five configurations per scene at 1280x720, 16 spp (the
 # scenes' own resolution):
@@ -10,20 +13,20 @@
 #   AAS unbounded  AAS with a cache larger than the frame's working set (the study checks that
 #                  cache.evictions is 0): the floor the 64-quad cache is measured against
 # miss_curves part: configs/sweeps/miss_curves.yaml (capacities 16 to 16,384, DS and AAS, the
-# same three scenes) at the same size, so its points at 64 and 1,024 quads are the headline's own.
+# same six scenes) at the same size, so its points at 64 and 1,024 quads are the headline's own.
 # accuracy part: configs/sweeps/accuracy_cost.yaml (the headline's configurations at 1, 4, 16 and
-# 64 spp, functional and cycle-level), every point compared with the 64-spp supersampled image:
-# image error against simulated frame time and against wall time.
+# 64 spp, functional and cycle-level, on the first three scenes), every point compared with the
+# 64-spp supersampled image: image error against simulated frame time and against wall time.
 #
-#   .venv/bin/python -m blursim study configs/studies/paper.yaml                  # full, ~4 min
-#   .venv/bin/python -m blursim study configs/studies/paper.yaml --variant quick  # 640x360, ~1 min
+#   .venv/bin/python -m blursim study configs/studies/paper.yaml                  # full, ~9 min
+#   .venv/bin/python -m blursim study configs/studies/paper.yaml --variant quick  # 640x360, ~2 min
 #
 # writes, under out/studies/paper (or paper-quick): headline.csv, headline_ratios.csv and
 # headline.md (shaded quads, shading rate, hit rate, reshade factor, RMSE, PSNR and FLIP against
 # the supersampled image, wall time; the ratios below), figures/ and report.html / report.md.
 name: paper
 description: >-
-  DS with a 1k-quad cache against AAS with a 64-quad cache (HPG 2012) on the three benchmark
+  DS with a 1k-quad cache against AAS with a 64-quad cache (HPG 2012) on the six benchmark
   scenes
 base: ../base.yaml
 set:
@@ -35,6 +38,9 @@ scenes:
   - ../../traces/scenes/courtyard.yaml
   - ../../traces/scenes/subd.yaml
   - ../../traces/scenes/arena.yaml
+  - ../../traces/scenes/citadel.yaml
+  - ../../traces/scenes/subd11.yaml
+  - ../../traces/scenes/arena_blur.yaml
 points:
   supersample: {shading.mode: supersample}
   DS 1k: {shading.mode: ds, cache.capacity_quads: 1024}

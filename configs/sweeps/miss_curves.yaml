@@ -1,7 +1,7 @@
 # Cache miss curves: how much memoization cache do DS and AAS need?
 #
 # The cache capacity from 16 to 16,384 quads in powers of two, with decoupled sampling (ds) and
-# the blur-aware AAS grid (aas), on the three benchmark scenes: 11 x 2 x 3 = 66 points. Small by
+# the blur-aware AAS grid (aas), on the six benchmark scenes: 11 x 2 x 6 = 132 points. Small by
 # default (320x180, 4 spp: each point takes about a second) so the curves come quickly; the
 # paper study (configs/studies/paper.yaml) runs this same file at the scenes' full size as its
 # `miss_curves` part. The plot
@@ -24,6 +24,9 @@ scenes:
   - ../../traces/scenes/courtyard.yaml
   - ../../traces/scenes/subd.yaml
   - ../../traces/scenes/arena.yaml
+  - ../../traces/scenes/citadel.yaml
+  - ../../traces/scenes/subd11.yaml
+  - ../../traces/scenes/arena_blur.yaml
 axes:
   shading.mode: [ds, aas]
   cache.capacity_quads: [16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384]
