@@ -19,8 +19,8 @@ from typing import Any
 import jinja2
 import pandas
 
-from blursim import dataset, headline, plots, regime
-from blursim.atomic import write_text_atomically
+from blursim import dataset, headline, noise_bias, plots, regime
+from blursim.atomic import write_atomically, write_text_atomically
 from blursim.dataset import Dataset
 
 REPORT_MD = "report.md"
@@ -36,6 +36,7 @@ class Report:
     dataset: Dataset
     headline: headline.Headline
     scenes: pandas.DataFrame = field(default_factory=pandas.DataFrame)
+    noise: pandas.DataFrame = field(default_factory=pandas.DataFrame)
     figures: list[plots.PlotResult] = field(default_factory=list)
     files: list[Path] = field(default_factory=list)
 
@@ -170,6 +171,17 @@ def _markdown(rep: Report) -> str:
             ]
         if h.notes:
             out += [*(f"- {n}" for n in h.notes), ""]
+    if not rep.noise.empty:
+        out += [
+            "## Noise and bias",
+            "",
+            NOISE_TEXT,
+            "",
+            noise_bias.markdown(rep.noise),
+            "",
+            f"CSV: [{noise_bias.NOISE_CSV}]({noise_bias.NOISE_CSV})",
+            "",
+        ]
     out += ["## Figures", ""]
     for fig in rep.figures:
         out += [f"### {fig.title}", ""]
@@ -206,6 +218,15 @@ SCENES_TEXT = (
 )
 
 
+NOISE_TEXT = (
+    "Each configuration run with several seeds, against the mean of its references (MODEL.md "
+    "§11.1): noise is the RMS over pixels of the standard deviation over seeds, bias the RMS "
+    "of the seeds' mean image against the reference with the two means' own noise taken out, "
+    "and the error the RMS over seeds of each image's error (its square is bias² + noise² + "
+    "the reference's noise²/references)."
+)
+
+
 def _figure_links(fig: plots.PlotResult, folder: Path) -> dict[str, str]:
     """A drawn figure's files by suffix (png, pdf, csv), relative to the report's folder."""
     return {p.suffix[1:]: _rel(p, folder) for p in fig.files}
@@ -233,6 +254,9 @@ def _html(rep: Report) -> str:
         scenes=_html_table(regime.formatted(rep.scenes)) if not rep.scenes.empty else None,
         scenes_text=SCENES_TEXT,
         scenes_csv=regime.SCENES_CSV,
+        noise=_html_table(noise_bias.formatted(rep.noise)) if not rep.noise.empty else None,
+        noise_text=NOISE_TEXT,
+        noise_csv=noise_bias.NOISE_CSV,
         headline=_html_table(headline.rows_table(h)) if not h.rows.empty else None,
         ratios=_html_table(headline.ratios_table(h)) if not h.ratios.empty else None,
         notes=h.notes,
@@ -258,7 +282,12 @@ def build(folder: PathLike, *, ds: Dataset | None = None, **load_kw: Any) -> Rep
     scenes = regime.table(ds)
     if not scenes.empty:
         files.append(regime.write(scenes, root))
-    rep = Report(root, ds, h, scenes, figures)
+    noise = noise_bias.table(ds)
+    if not noise.empty:
+        path = root / noise_bias.NOISE_CSV
+        write_atomically(path, lambda tmp: noise.to_csv(tmp, index=False))
+        files.append(path)
+    rep = Report(root, ds, h, scenes, noise, figures)
     write_text_atomically(root / REPORT_MD, _markdown(rep))
     write_text_atomically(root / REPORT_HTML, _html(rep))
     rep.files = files + [root / REPORT_MD, root / REPORT_HTML]

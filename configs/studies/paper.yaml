@@ -17,6 +17,8 @@
 # accuracy part: configs/sweeps/accuracy_cost.yaml (the headline's configurations at 1, 4, 16 and
 # 64 spp, functional and cycle-level, on the first three scenes), every point compared with the
 # 64-spp supersampled image: image error against simulated frame time and against wall time.
+# noise part: configs/sweeps/noise_bias.yaml (supersample, DS 1k and AAS 64 at 16 spp with three
+# seeds on subd11 and arena_blur): each configuration's noise over seeds apart from its bias.
 #
 #   .venv/bin/python -m blursim study configs/studies/paper.yaml                  # full, ~9 min
 #   .venv/bin/python -m blursim study configs/studies/paper.yaml --variant quick  # 640x360, ~2 min
@@ -60,6 +62,10 @@ parts:
     sweep: ../sweeps/accuracy_cost.yaml
     set: {frame.width: 1280, frame.height: 720}
     reference: {shading.mode: supersample, frame.spp: 64, timing.mode: functional}
+  noise:
+    sweep: ../sweeps/noise_bias.yaml
+    set: {frame.width: 1280, frame.height: 720}
+    reference: {shading.mode: supersample, frame.spp: 64}
 variants:
   quick:
     description: a quarter of the pixels (640x360, 16 spp), for the README's main command
