@@ -121,9 +121,17 @@ HullNearest<T> hull_nearest_to_origin(const std::array<T, 3>& xs, const std::arr
   const T c0 = cross(xs[0], ys[0], abx, aby);
   const T c1 = cross(xs[1], ys[1], bcx, bcy);
   const T c2 = cross(xs[2], ys[2], -acx, -acy);
-  const bool inside = o > T(0.0f)   ? c0 >= T(0.0f) && c1 >= T(0.0f) && c2 >= T(0.0f)
-                      : o < T(0.0f) ? c0 <= T(0.0f) && c1 <= T(0.0f) && c2 <= T(0.0f)
-                                    : false;
+  // Which side of each edge the origin is on: outside edge e (it "faces" the origin) iff its
+  // c_e has the sign opposite to the orientation o. Degenerate hulls (o = 0) have no sides.
+  std::array<bool, 3> facing{true, true, true};
+  bool inside = false;
+  if (o > T(0.0f)) {
+    facing = {c0 < T(0.0f), c1 < T(0.0f), c2 < T(0.0f)};
+    inside = !facing[0] && !facing[1] && !facing[2];
+  } else if (o < T(0.0f)) {
+    facing = {c0 > T(0.0f), c1 > T(0.0f), c2 > T(0.0f)};
+    inside = !facing[0] && !facing[1] && !facing[2];
+  }
   // For a sliver hull (collinear motions of very different speeds, 28 px and 7e6 px along one
   // direction) all three signs are rounding noise when 0 lies on the sliver's line, also beyond
   // its end; the bounding box tells that case apart exactly. With it, "inside" means 0 is
@@ -132,20 +140,29 @@ HullNearest<T> hull_nearest_to_origin(const std::array<T, 3>& xs, const std::arr
     return min_of(min_of(v[0], v[1]), v[2]) <= T(0.0f) &&
            max_of(max_of(v[0], v[1]), v[2]) >= T(0.0f);
   };
-  if (inside && spans_zero(xs) && spans_zero(ys)) return out;
-  // Outside (or degenerate: a segment or a point): the nearest point is on an edge.
-  std::array<T, 3> norm2;
-  for (std::size_t i = 0; i < 3; ++i) norm2[i] = xs[i] * xs[i] + ys[i] * ys[i];
+  if (inside) {
+    if (spans_zero(xs) && spans_zero(ys)) return out;
+    facing = {true, true, true};  // a sliver whose signs are noise: every edge
+  }
+  // Outside (or degenerate: a segment or a point): the nearest point is on an edge that faces
+  // the origin (the part of a convex hull's boundary nearest to an outside point is seen from
+  // it), so only those edges are searched, their endpoints' squared norms found once.
+  std::array<T, 3> norm2{};
+  for (std::size_t i = 0; i < 3; ++i)
+    if (facing[i] || facing[(i + 2) % 3]) norm2[i] = xs[i] * xs[i] + ys[i] * ys[i];
   T best = T(0.0f);
+  bool found = false;
   for (int e = 0; e < 3; ++e) {
+    if (!facing[static_cast<std::size_t>(e)]) continue;
     auto a = static_cast<std::size_t>(e), b = static_cast<std::size_t>((e + 1) % 3);
     if (norm2[b] < norm2[a]) std::swap(a, b);
     T px, py, d2;
     nearest_on_segment(xs[a], ys[a], xs[b], ys[b], px, py, d2);
-    if (e == 0 || d2 < best) {
+    if (!found || d2 < best) {
       best = d2;
       out.x = px;
       out.y = py;
+      found = true;
     }
   }
   out.distance = sqrt_of(best);
@@ -170,6 +187,7 @@ AasSetupT<T> aas_setup(const AasPrimitive& prim, const AasCamera& cam, const Aas
   // shutter ends; the part nearer than the near plane is never rasterized). The smallest |φ| over
   // that interval is 0 if it straddles the focal plane, else the smaller end.
   out.rho = omega_r;
+  bool reduced_rho = false, reduced_par = false;  // ρ below ω_R, ω∥ below ρ
   if (prim.defocused && cam.coc_scale > 0.0f) {
     T w_min(prim.open[0].w), w_max(prim.open[0].w);
     for (std::size_t i = 0; i < 3; ++i) {
@@ -196,13 +214,17 @@ AasSetupT<T> aas_setup(const AasPrimitive& prim, const AasCamera& cam, const Aas
       return is_nan(phi) ? T(0.0f) : phi;
     };
     if (w_max > near) {
+      // φ has the sign of w − F and |φ| falls towards the focal plane from either side (also as
+      // rounded: each step of coc() is monotone), so the smallest |φ| is at the end of the
+      // interval nearer to F, or 0 when the interval holds F: one evaluation, not two.
       const T w_lo = max_of(w_min, near);
-      const T phi_lo = coc(w_lo);
-      const T phi_hi = coc(w_max);
-      const bool straddles = phi_lo <= T(0.0f) && phi_hi >= T(0.0f);
-      out.phi_min = straddles ? T(0.0f) : min_of(abs_of(phi_lo), abs_of(phi_hi));
+      const bool straddles = w_lo <= focus && w_max >= focus;
+      out.phi_min = straddles ? T(0.0f) : abs_of(coc(w_max < focus ? w_max : w_lo));
       const T f_a(params.f_aperture);
-      if (out.phi_min * omega_r > f_a) out.rho = f_a / out.phi_min;
+      if (out.phi_min * omega_r > f_a) {
+        out.rho = f_a / out.phi_min;
+        reduced_rho = true;
+      }
     }
   }
   out.omega_par = out.rho;
@@ -217,7 +239,6 @@ AasSetupT<T> aas_setup(const AasPrimitive& prim, const AasCamera& cam, const Aas
     const int scale = motion_scale_exponent<T>(prim, 0.5f * cam.width, 0.5f * cam.height);
     auto scaled = [&](float v) { return scale == 0 ? T(v) : times_pow2(T(v), scale); };
     bool usable = true;
-    bool any_motion = false;
     for (std::size_t i = 0; i < 3 && usable; ++i) {
       const T w0(prim.open[i].w), w1(prim.close[i].w);
       if (!(w0 > near) || !(w1 > near)) {
@@ -228,17 +249,31 @@ AasSetupT<T> aas_setup(const AasPrimitive& prim, const AasCamera& cam, const Aas
       mx[i] = (scaled(prim.close[i].x) / w1 - scaled(prim.open[i].x) / w0) * half_w;
       my[i] = (scaled(prim.open[i].y) / w0 - scaled(prim.close[i].y) / w1) * half_h;  // y down
       if (!finite(mx[i]) || !finite(my[i])) usable = false;
-      any_motion = any_motion || !(mx[i] == T(0.0f)) || !(my[i] == T(0.0f));
     }
+    // Whether any vertex moves on screen is asked only when the hull reaches 0 (motions of
+    // exactly zero are no motion, not a rotation or zoom about the primitive).
+    const auto any_motion = [&] {
+      for (std::size_t i = 0; i < 3; ++i)
+        if (!(mx[i] == T(0.0f)) || !(my[i] == T(0.0f))) return true;
+      return false;
+    };
     if (!usable) {
       out.motion_fallback = true;
-    } else if (any_motion) {
+    } else {
       const HullNearest<T> nearest = hull_nearest_to_origin(mx, my);
       const T s_min = nearest.distance;  // in units of 2^scale px
+      const T f_s = scaled(params.f_shutter);
+      // A slow primitive: the slab of its slowest motion holds the whole disk whatever the cone
+      // (ρ·cos Δ·s_min ≤ ρ·s_min ≤ f_S), so ω∥ = ρ and neither the direction nor the cone is
+      // needed (cos Δ is left at 1).
+      bool fast = false;
       if (!(s_min > T(0.0f)) || !finite(s_min)) {
-        out.isotropic_fallback = true;
+        out.isotropic_fallback = any_motion();
       } else {
         out.s_min = scale == 0 ? s_min : times_pow2(s_min, -scale);  // (∞ beyond float range)
+        fast = out.rho * s_min > f_s;
+      }
+      if (fast) {
         out.e_par_x = nearest.x / s_min;
         out.e_par_y = nearest.y / s_min;
         // The cone around e∥ that holds the hull holds its vertices; every vertex is on the far
@@ -259,23 +294,40 @@ AasSetupT<T> aas_setup(const AasPrimitive& prim, const AasCamera& cam, const Aas
         sin_delta = min_of(sin_delta, T(1.0f));
         // The shutter's support for speed s is the slab |ω·μ| ≤ f_S, of half-width f_S/s: the
         // slowest motion gives the widest slab. Test before dividing: a tiny s_min means h ≥ ρ.
-        const T f_s = scaled(params.f_shutter);
-        if (out.rho * out.cos_delta * s_min > f_s)
+        if (out.rho * out.cos_delta * s_min > f_s) {
           out.omega_par = slab_extent(out.rho, out.cos_delta, sin_delta, f_s / s_min);
+          reduced_par = true;
+        }
       }
     }
   }
 
+  // A bound that was not reduced is ω_R, whose spacing is the frame's (no per-primitive work);
+  // ω∥ = ρ unless the slab reduced it.
   const T d_max(params.max_spacing);
-  out.d_par = spacing_for(out.omega_par, d_max);
-  out.d_perp = spacing_for(out.rho, d_max);
+  using Plain = std::conditional_t<std::is_same_v<T, double>, double, float>;
+  const T d_unreduced(spacing_for(Plain(params.pixel_bound), Plain(params.max_spacing)));
+  out.d_perp = reduced_rho ? spacing_for(out.rho, d_max) : d_unreduced;
+  out.d_par = reduced_par ? spacing_for(out.omega_par, d_max) : out.d_perp;
   out.anisotropic = !(out.d_par == out.d_perp);
   if (!out.anisotropic) {  // an isotropic grid needs no rotation: keep it axis-aligned
     out.e_par_x = T(1.0f);
     out.e_par_y = T(0.0f);
   }
 
-  // Origin: the reference triangle's bounding-box corner in the grid frame.
+  // Origin: the reference triangle's bounding-box corner in the grid frame; none for a
+  // primitive left at 1 px (its grid is the pixel-aligned DS grid, §4), and for an
+  // axis-aligned (isotropic) grid the corner itself: with e∥ = (1, 0) the products below are
+  // sx and sy exactly.
+  if (out.d_par == T(1.0f) && out.d_perp == T(1.0f)) return out;
+  if (!out.anisotropic) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      const T sx(prim.reference_screen[i].x), sy(prim.reference_screen[i].y);
+      out.origin_par = i == 0 ? sx : min_of(out.origin_par, sx);
+      out.origin_perp = i == 0 ? sy : min_of(out.origin_perp, sy);
+    }
+    return out;
+  }
   for (std::size_t i = 0; i < 3; ++i) {
     const T sx(prim.reference_screen[i].x), sy(prim.reference_screen[i].y);
     const T a = sx * out.e_par_x + sy * out.e_par_y;

@@ -14,7 +14,8 @@
 //              result of an input within its own rounding); e∥ within what its conditioning
 //              allows (direction_modulus of the float error of the motions).
 //  grid        AasGrid: cells and centres finite, centre ↔ cell round trip, the reference
-//              triangle's bounding-box corner in cell 0 (−1 by rounding), one spacing = one cell.
+//              triangle's bounding-box corner in cell 0 (−1 by rounding; a primitive left at 1 px
+//              has no origin: it shades on the DS grid), one spacing = one cell.
 //  continuity  1e-4 relative perturbations of the inputs: the spacings move by no more than the
 //              first-order bound of §5's formulas, each intermediate within its own modulus
 //              (check_continuity_pair).
@@ -426,7 +427,9 @@ inline void check_grid(const HardCase& c, const Setups& s, Findings& F) {
       F.fail("grid", c,
              fmt("one d_par from cell (%g, %g) is (%g, %g)", cell.x, cell.y, next.x, next.y));
   }
-  if (min_x < -1 || min_x > 0 || min_y < -1 || min_y > 0)
+  // A primitive left at 1 px shades on the pixel-aligned DS grid, and its setup finds no origin.
+  const bool unreduced = s.f.d_par == 1.0f && s.f.d_perp == 1.0f;
+  if (!unreduced && (min_x < -1 || min_x > 0 || min_y < -1 || min_y > 0))
     F.fail("grid", c, fmt("bounding-box corner in cell (%g, %g), not 0", min_x, min_y));
 }
 
