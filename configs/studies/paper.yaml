@@ -19,6 +19,9 @@
 # 64-spp supersampled image: image error against simulated frame time and against wall time.
 # noise part: configs/sweeps/noise_bias.yaml (supersample, DS 1k and AAS 64 at 16 spp with three
 # seeds on subd11 and arena_blur): each configuration's noise over seeds apart from its bias.
+# regime part: configs/sweeps/blur_regime.yaml at 8 spp (DS 1k, AAS 64 and supersampling over a
+# 4 x 4 grid of motion and defocus on four parametric scenes): the blur-regime map, with the six
+# benchmark scenes placed on it by their own blur regime.
 #
 #   .venv/bin/python -m blursim study configs/studies/paper.yaml                  # full, ~9 min
 #   .venv/bin/python -m blursim study configs/studies/paper.yaml --variant quick  # 640x360, ~2 min
@@ -66,6 +69,9 @@ parts:
     sweep: ../sweeps/noise_bias.yaml
     set: {frame.width: 1280, frame.height: 720}
     reference: {shading.mode: supersample, frame.spp: 64}
+  regime:
+    sweep: ../sweeps/blur_regime.yaml
+    set: {frame.width: 1280, frame.height: 720, frame.spp: 8}
 variants:
   quick:
     description: a quarter of the pixels (640x360, 16 spp), for the README's main command

@@ -189,7 +189,7 @@ def test_named_points_in_a_plain_sweep(folder: Path) -> None:
 
 def test_the_bundled_study_and_sweep_are_valid() -> None:
     study = load_study(REPO / "configs" / "studies" / "paper.yaml", variant="quick")
-    assert [p.name for p in study.parts] == [HEADLINE, "miss_curves", "accuracy", "noise"]
+    assert [p.name for p in study.parts] == [HEADLINE, "miss_curves", "accuracy", "noise", "regime"]
     assert study.part("accuracy").reference == {
         "shading.mode": "supersample",
         "frame.spp": 64,

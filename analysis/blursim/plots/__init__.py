@@ -74,6 +74,13 @@ CATALOG: dict[str, Kind] = {
         "Shaded quads per pixel and the cache hit rate of every frame of each scene sequence "
         "(frames.csv), one line per configuration.",
     ),
+    "regime-map": Kind(
+        "regime_map",
+        "Blur-regime map",
+        "AAS 64 / DS 1k shaded quads and RMSE as heat maps over the measured screen motion and "
+        "CoC radius of a scene whose blur is scaled (configs/sweeps/blur_regime.yaml), per "
+        "scene; the other scenes placed by their own blur regime.",
+    ),
     "timing": Kind(
         "timing",
         "Timing breakdown per unit",
