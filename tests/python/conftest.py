@@ -11,12 +11,17 @@ import json
 import os
 import stat
 import sys
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
 
+from blursim import dataset, sweep_exec
 from blursim.binary import BinaryNotFoundError, find_binary
+from blursim.dataset import Dataset
+
+REPO = Path(__file__).resolve().parents[2]
 
 FAKE_SCRIPT = """#!{python}
 # A stand-in for blursim, driven by environment variables set by the test.
@@ -94,6 +99,20 @@ def real_env(real_blursim: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
     """Pin BLURSIM_BIN to the real binary for code that looks it up itself."""
     monkeypatch.setenv("BLURSIM_BIN", str(real_blursim))
     return real_blursim
+
+
+@pytest.fixture
+def tiny_sweep(tmp_path: Path, real_env: Path) -> Callable[[str], Dataset]:
+    """Runs a sweep (the text of its file after `name:` and `base:`, which are given: the base
+    is configs/base.yaml) with the real simulator into a fresh folder and loads its Dataset."""
+
+    def run(body: str) -> Dataset:
+        file = tmp_path / "tiny.yaml"
+        file.write_text(f"name: tiny\nbase: {REPO / 'configs' / 'base.yaml'}\n{body}")
+        sweep_exec.run_sweep(file, out=tmp_path / "tiny", progress=False)
+        return dataset.load(tmp_path / "tiny")
+
+    return run
 
 
 def pytest_report_header(config: pytest.Config) -> str:

@@ -5,12 +5,14 @@ gets its table (with the identity holding on the simulator's images)."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from blursim import dataset, noise_bias, sweep_exec
+from blursim import noise_bias
+from blursim.dataset import Dataset
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -46,17 +48,13 @@ def test_no_bias_is_told_from_noise() -> None:
         noise_bias.estimate(images[:1], [truth])
 
 
-def test_a_seeded_sweep_gets_its_noise_and_bias(tmp_path: Path, real_env: Path) -> None:
-    sweep = tmp_path / "nb.yaml"
-    sweep.write_text(
-        f"name: nb\nbase: {REPO / 'configs' / 'base.yaml'}\n"
+def test_a_seeded_sweep_gets_its_noise_and_bias(tiny_sweep: Callable[[str], Dataset]) -> None:
+    ds = tiny_sweep(
         "set: {frame.width: 48, frame.height: 27, frame.spp: 4}\n"
         f"scenes: [{REPO / 'traces' / 'scenes' / 'tests' / 'motion_only.yaml'}]\n"
         "seeds: 3\n"
         "zip:\n  - {shading.mode: [supersample, ds, aas], cache.capacity_quads: [null, 1024, 64]}\n"
     )
-    sweep_exec.run_sweep(sweep, out=tmp_path / "out", progress=False)
-    ds = dataset.load(tmp_path / "out")
     t = noise_bias.table(ds)
     assert list(t["label"]) == ["DS 1k", "AAS 64"]
     assert (t["seeds"] == 3).all() and (t["references"] == 3).all()

@@ -4,29 +4,29 @@ drawn; a scene placed on the map lands between the labelled values it falls betw
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
 
-from blursim import dataset, plots, sweep_exec
+from blursim import plots
+from blursim.dataset import Dataset
 from blursim.plots import regime_map
 
 REPO = Path(__file__).resolve().parents[2]
 SCENES = REPO / "traces" / "scenes"
 
 
-def test_the_map_holds_the_points_own_ratios(tmp_path: Path, real_env: Path) -> None:
-    sweep = tmp_path / "map.yaml"
-    sweep.write_text(
-        f"name: map\nbase: {REPO / 'configs' / 'base.yaml'}\n"
+def test_the_map_holds_the_points_own_ratios(
+    tiny_sweep: Callable[[str], Dataset], tmp_path: Path
+) -> None:
+    ds = tiny_sweep(
         "set: {frame.width: 64, frame.height: 36, frame.spp: 2}\n"
         f"scenes: [{SCENES / 'regime' / 'translate_large.yaml'}, "
         f"{SCENES / 'tests' / 'motion_only.yaml'}]\n"
         "axes:\n  effects.shutter_scale: [0, 2]\n  effects.aperture_scale: [0, 2]\n"
         "zip:\n  - {shading.mode: [supersample, ds, aas], cache.capacity_quads: [null, 1024, 64]}\n"
     )
-    sweep_exec.run_sweep(sweep, out=tmp_path / "out", progress=False)
-    ds = dataset.load(tmp_path / "out")
     data = regime_map.data(ds)
     cells = data[data["kind"] == "map"]
     # motion_only varies the scales too: both scenes are maps, none is placed.

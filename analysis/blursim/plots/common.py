@@ -49,6 +49,16 @@ def label_order(ds: Dataset, frame: pandas.DataFrame) -> list[str]:
     return sorted(labels, key=lambda x: key[x])
 
 
+def first_per_label(sub: pandas.DataFrame, order: list[str]) -> list[tuple[str, pandas.Series]]:
+    """(label, its first row) of ``sub`` (one scene's rows) for each label of ``order`` it has."""
+    out = []
+    for label in order:
+        hit = sub[sub["point.label"] == label]
+        if not hit.empty:
+            out.append((label, hit.iloc[0]))
+    return out
+
+
 def shown_points(ds: Dataset, modes: tuple[str, ...] = ("ds", "aas"), limit: int = 4) -> list[str]:
     """The labels of the DS and AAS points a per-point figure shows, in order.
 

@@ -17,7 +17,7 @@ from matplotlib.ticker import MaxNLocator
 
 from blursim.dataset import MODE, Dataset
 from blursim.plots import style
-from blursim.plots.common import Skip, headline_rows, label_order
+from blursim.plots.common import Skip, first_per_label, headline_rows, label_order
 
 KIND = "frames"
 STEM = "frames"
@@ -38,12 +38,7 @@ def data(ds: Dataset) -> pandas.DataFrame:
     order = label_order(ds, frame)
     rows = []
     for scene in ds.scenes:
-        sub = frame[frame["scene"] == scene]
-        for label in order:
-            hit = sub[sub["point.label"] == label]
-            if hit.empty:
-                continue
-            r = hit.iloc[0]
+        for label, r in first_per_label(frame[frame["scene"] == scene], order):
             path = ds.point_dir(r) / FRAMES_CSV
             if not path.is_file():
                 continue

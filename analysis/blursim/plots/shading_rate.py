@@ -15,7 +15,7 @@ from matplotlib.figure import Figure
 
 from blursim.dataset import CAPACITY, MODE, Dataset, mode_name
 from blursim.plots import style
-from blursim.plots.common import Skip, headline_rows, label_order
+from blursim.plots.common import Skip, first_per_label, headline_rows, label_order
 
 KIND = "shading-rate"
 STEM = "shading_rate"
@@ -42,11 +42,7 @@ def data(ds: Dataset) -> pandas.DataFrame:
     rows = []
     for scene in ds.scenes:
         sub = frame[frame["scene"] == scene]
-        for label in order:
-            hit = sub[sub["point.label"] == label]
-            if hit.empty:
-                continue
-            r = hit.iloc[0]
+        for label, r in first_per_label(sub, order):
             rows.append(
                 {
                     "scene": scene,
