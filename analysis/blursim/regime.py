@@ -1,7 +1,8 @@
 """The blur regime of every scene of a study or sweep: the report's "Scenes" table.
 
-From the ``frame.blur.*`` statistics of each scene's first point (they describe the input at
-the size it is rendered at, the same for every configuration of that size; MODEL.md §8.1):
+From the ``frame.blur.*`` statistics of each scene's first point at each size, preferring one
+whose blur no what-if scales (they describe the input at the size it is rendered at, the same for
+every configuration of that size; MODEL.md §8.1):
 per-triangle medians and 90th percentiles of screen motion and CoC radius, the area-weighted
 medians (the blur of a typical drawn pixel) and the triangle area quantiles, with the frames of
 a sequence. Written as ``scenes.csv`` beside the report.
@@ -43,6 +44,13 @@ def table(ds: Dataset) -> pandas.DataFrame:
     if "frame.blur.triangles" not in frame.columns:
         return pandas.DataFrame()
     keys = [c for c in ("config.frame.width", "config.frame.height") if c in frame.columns]
+    # The scene as it is given: a point whose blur a what-if scales (effects.*_scale) describes
+    # another regime, so it is taken only where no unscaled point exists.
+    unscaled = pandas.Series(True, index=frame.index)
+    for col in ("config.effects.shutter_scale", "config.effects.aperture_scale"):
+        if col in frame.columns:
+            unscaled &= frame[col].fillna(1.0) == 1.0
+    frame = pandas.concat([frame[unscaled], frame[~unscaled]])
     rows = []
     for scene in ds.scenes:
         sub = frame[frame["scene"] == scene].drop_duplicates(keys or None)
