@@ -208,8 +208,7 @@ TEST(AasSetup, OnlyTheWorkTheResultNeedsIsCounted) {
   EXPECT_LE(focus_only, 30u);
   // A moving, defocused, anisotropic triangle does nearly every step: 228 (232 before the
   // savings; they count most on slow and unreduced primitives, 16-33% per scene).
-  EXPECT_LE(ops_of(translating_triangle({40, 10}, 20.0f, true), test_camera(400.0f, 10.0f)),
-            230u);
+  EXPECT_LE(ops_of(translating_triangle({40, 10}, 20.0f, true), test_camera(400.0f, 10.0f)), 230u);
 }
 
 }  // namespace
