@@ -23,6 +23,8 @@ namespace {
 
 constexpr std::uint32_t max_resolution = 16384;
 constexpr std::uint32_t max_frames = 256;  // a trace holds every frame in memory while it is built
+// Triangles over all frames (about 70 bytes each in memory): about 2.3 GB at most.
+constexpr std::uint64_t max_trace_triangles = std::uint64_t{1} << 25;
 
 std::string scene_name(const SceneDescription& scene) {
   return scene.source.empty() ? std::string("scene") : "scene " + scene.source;
@@ -474,6 +476,18 @@ Trace build_trace(const SceneDescription& scene, const std::filesystem::path& ba
     // A key without effect is reported once, not once per frame.
     build_frame(trace.frames.emplace_back(), scene, sources, models, tau,
                 k == 0 ? warnings : nullptr);
+    // Every frame holds the same triangles: the first tells what the whole trace would hold.
+    if (k == 0) {
+      std::uint64_t triangles = 0;
+      for (const Draw& draw : trace.frames[0].draws) triangles += draw.indices.size() / 3;
+      if (triangles * scene.sequence.frames > max_trace_triangles)
+        throw ImportError(scene_name(scene) + ": " + std::to_string(scene.sequence.frames) +
+                          " frames of " + std::to_string(triangles) + " triangles would hold " +
+                          std::to_string(triangles * scene.sequence.frames) +
+                          " triangles; a trace holds at most " +
+                          std::to_string(max_trace_triangles) +
+                          ": fewer frames, or less tessellation or subdivision");
+    }
   }
   return trace;
 }

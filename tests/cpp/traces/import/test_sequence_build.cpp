@@ -139,6 +139,15 @@ TEST(SceneSequence, InvalidSequencesAreErrorsThatSayTheFix) {
   scene.sequence = {2, 60.0f};  // a 1/48 s shutter is longer than a 1/60 s frame
   EXPECT_THAT([&] { (void)build_trace(scene, test::assets_dir()); },
               ::testing::ThrowsMessage<ImportError>(HasSubstr("longer than a frame")));
+  // 256 frames of a grid of 2 * 257^2 = 132,098 triangles: more than a trace may hold (2^25),
+  // refused after the first frame, before the other 255 are made.
+  SceneDescription big = moving_scene();
+  big.instances.resize(1);
+  big.instances[0].shape.kind = ProceduralKind::grid;
+  big.instances[0].shape.tessellation = 257;
+  big.sequence = {256, 24.0f};
+  EXPECT_THAT([&] { (void)build_trace(big, test::assets_dir()); },
+              ::testing::ThrowsMessage<ImportError>(HasSubstr("fewer frames")));
   scene.sequence = {2, 24.0f};
   scene.shutter.close_time = scene.shutter.open_time;  // a moving camera, no time to move in
   EXPECT_THAT([&] { (void)build_trace(scene, test::assets_dir()); },
