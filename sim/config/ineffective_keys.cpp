@@ -70,12 +70,23 @@ constexpr std::array kRules = {
     IneffectiveRule{"timing.clock_mhz", functional, kFunctional, kCycle},
     IneffectiveRule{"timing.mapper.hit_latency", functional, kFunctional, kCycle},
     IneffectiveRule{"timing.mapper.pending_limit", functional, kFunctional, kCycle},
+    IneffectiveRule{"timing.setup.aas_on",
+                    [](const RunConfig& c) { return c.shading.mode != "aas"; }, kNotAas, kAas},
+    IneffectiveRule{"timing.setup.alu_width",
+                    [](const RunConfig& c) {
+                      return c.shading.mode != "aas" ||
+                             c.timing.aas_setup_on != AasSetupUnit::setup_alu;
+                    },
+                    "no AAS setup runs on the setup unit's ALU (timing.setup.aas_on is "
+                    "shader_array, or shading.mode is not aas)",
+                    "it counts with timing.setup.aas_on: setup_alu and shading.mode: aas"},
     IneffectiveRule{"timing.shader.latency", functional, kFunctional, kCycle},
     IneffectiveRule{"timing.shader.quads_in_flight", functional, kFunctional, kCycle},
     IneffectiveRule{"timing.fifo.ia_setup", functional, kFunctional, kCycle},
     IneffectiveRule{"timing.fifo.setup_raster", functional, kFunctional, kCycle},
     IneffectiveRule{"timing.fifo.raster_depth", functional, kFunctional, kCycle},
     IneffectiveRule{"timing.fifo.depth_mapper", functional, kFunctional, kCycle},
+    IneffectiveRule{"timing.fifo.setup_shader", functional, kFunctional, kCycle},
     IneffectiveRule{"timing.fifo.mapper_shader", functional, kFunctional, kCycle},
     IneffectiveRule{"timing.fifo.mapper_rop", functional, kFunctional, kCycle},
     IneffectiveRule{"timing.fifo.latency", functional, kFunctional, kCycle},

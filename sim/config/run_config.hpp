@@ -24,6 +24,8 @@ namespace blursim::config {
 // Whether a blur effect is simulated (MODEL.md §10).
 enum class EffectMode { automatic, on, off };
 enum class TimingMode { functional, cycle };
+// Where the timed model runs a triangle's AAS setup (MODEL.md §9).
+enum class AasSetupUnit { shader_array, setup_alu };
 // What the memoization caches keep from one frame of a sequence to the next (MODEL.md §6).
 enum class CacheAcrossFrames { flush, carry };
 
@@ -217,12 +219,21 @@ enum class CacheAcrossFrames { flush, carry };
       .doc =                                                                                      \
           "setup cycles of a triangle (edge equations, 5D bounds); a culled triangle "            \
           "costs one cycle")                                                                      \
+  KEY(choice, AasSetupUnit, aas_setup_on, "timing.setup.aas_on",                                  \
+      .names = {{"shader_array", AasSetupUnit::shader_array},                                     \
+                {"setup_alu", AasSetupUnit::setup_alu}},                                          \
+      .def = "shader_array",                                                                      \
+      .doc =                                                                                      \
+          "where a triangle's AAS setup runs: shader_array (a programmable per-triangle stage, "  \
+          "each triangle a lane of a full SIMD batch: ceil(ops / timing.shader.simd_lanes) "      \
+          "core cycles, its latency hidden) or setup_alu (the setup unit's own ALU, "             \
+          "timing.setup.alu_width ops a cycle)")                                                  \
   KEY(integer, std::uint32_t, setup_alu_width, "timing.setup.alu_width", .def = 16, .min = 1,     \
       .max = 4096, .unit = "ops/cycle",                                                           \
       .doc =                                                                                      \
-          "arithmetic operations per cycle of the setup unit's ALU: a triangle's AAS "            \
-          "setup adds ceil(aas setup ops / alu_width) cycles (aas.setup_ops_per_triangle "        \
-          "is 134-210 on the bundled scenes: +9 to +14)")                                         \
+          "with timing.setup.aas_on: setup_alu, arithmetic operations per cycle of the setup "    \
+          "unit's ALU: a triangle's AAS setup adds ceil(aas setup ops / alu_width) cycles "       \
+          "(aas.setup_ops_per_triangle is 134-210 on the bundled scenes: +9 to +14)")             \
   KEY(integer, std::uint32_t, raster_rate, "timing.rasterizer.sample_tests_per_cycle", .def = 32, \
       .min = 1, .max = 4096, .unit = "tests/cycle",                                               \
       .doc =                                                                                      \
@@ -257,6 +268,11 @@ enum class CacheAcrossFrames { flush, carry };
           "lanes per core: a quad of `l` lanes (4; 1 in supersample mode) of a material "         \
           "of alu_ops_per_quad operations per lane occupies its core for ceil(l · "              \
           "alu_ops_per_quad / simd_lanes) cycles")                                                \
+  KEY(integer, std::uint32_t, shader_alu_ops, "timing.shader.alu_ops", .def = 0, .min = 0,        \
+      .max = 1048576, .unit = "ops/lane",                                                         \
+      .doc =                                                                                      \
+          "ALU operations of a lane of every material, for a shader-cost what-if; 0: each "       \
+          "material's own alu_ops_per_quad from the scene (64 by default)")                       \
   KEY(integer, std::uint32_t, shader_latency, "timing.shader.latency", .def = 24, .min = 0,       \
       .max = 65536, .unit = "cycles",                                                             \
       .doc =                                                                                      \
@@ -283,6 +299,9 @@ enum class CacheAcrossFrames { flush, carry };
   KEY(integer, std::uint32_t, fifo_depth_mapper, "timing.fifo.depth_mapper", .def = 16, .min = 1, \
       .max = 65536, .unit = "tiles",                                                              \
       .doc = "depth of each FIFO from a depth unit to its shading mapper")                        \
+  KEY(integer, std::uint32_t, fifo_setup_shader, "timing.fifo.setup_shader", .def = 16, .min = 1, \
+      .max = 65536, .unit = "triangles",                                                          \
+      .doc = "depth of the FIFO of AAS setups from setup to the shader array")                    \
   KEY(integer, std::uint32_t, fifo_mapper_shader, "timing.fifo.mapper_shader", .def = 32,         \
       .min = 1, .max = 65536, .unit = "quads",                                                    \
       .doc = "depth of each FIFO of missed quads from a mapper to the shader array")              \

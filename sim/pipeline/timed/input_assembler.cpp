@@ -17,7 +17,7 @@ kernel::Next InputAssembler::work(kernel::Cycle /*now*/) {
   std::uint32_t moved = 0;
   while (moved < rate_ && !feed_.triangles.empty() && out_.can_push()) {
     const TriRecord& t = feed_.triangles.front();
-    out_.push(TriItem{t.setup_cost, t.spans});
+    out_.push(TriItem{t.setup_cost, t.spans, t.aas_job});
     feed_.triangles.pop_front();
     ++moved;
   }

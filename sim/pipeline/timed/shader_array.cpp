@@ -12,12 +12,14 @@ using kernel::Next;
 
 ShaderArray::ShaderArray(kernel::Engine& e, const kernel::ClockDomain& c, Timeline* t,
                          const TimingParams& p, std::vector<kernel::Fifo<QuadItem>*> in,
-                         std::vector<kernel::Fifo<Completion>*> done)
+                         std::vector<kernel::Fifo<Completion>*> done, kernel::Fifo<SetupJob>& jobs)
     : TimedUnit(e, "shader_array", c, t, Stage::shader_array),
       p_(p),
       in_(std::move(in)),
       done_(std::move(done)),
+      jobs_(jobs),
       core_free_(p.shader_cores, 0) {
+  jobs.set_consumer(*this);
   for (auto* f : in_) f->set_consumer(*this);
   for (auto* f : done_) f->set_producer(*this);
 }
@@ -37,6 +39,12 @@ Next ShaderArray::work(Cycle now) {
   bool blocked_out = false, at_limit = false;
   for (Cycle& core : core_free_) {
     if (core > now) continue;
+    if (jobs_.can_pop()) {  // an AAS setup: a core's time, no completion
+      const SetupJob j = jobs_.pop();
+      core = now + j.cycles;
+      core_cycles_ += j.cycles;
+      continue;
+    }
     if (finishing_.size() >= p_.quads_in_flight) {
       at_limit = true;
       break;

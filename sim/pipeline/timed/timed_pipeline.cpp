@@ -49,6 +49,8 @@ struct TimedPipeline::Impl {
     };
     ia_setup =
         std::make_unique<Fifo<TriItem>>(engine, "fifos.ia_setup", clock, cfg(p.fifo_ia_setup));
+    setup_shader = std::make_unique<Fifo<SetupJob>>(engine, "fifos.setup_shader", clock,
+                                                    cfg(p.fifo_setup_shader));
     for (std::uint32_t u = 0; u < units; ++u) {
       setup_raster.push_back(std::make_unique<Fifo<TileBatch>>(
           engine, "fifos.setup_raster" + suffix(u), clock, cfg(p.fifo_setup_raster)));
@@ -68,7 +70,7 @@ struct TimedPipeline::Impl {
     ia = std::make_unique<InputAssembler>(engine, clock, tl, feed, *ia_setup, p.ia_rate);
     std::vector<Fifo<TileBatch>*> setup_out;
     for (auto& f : setup_raster) setup_out.push_back(f.get());
-    setup = std::make_unique<Setup>(engine, clock, tl, feed, *ia_setup, setup_out);
+    setup = std::make_unique<Setup>(engine, clock, tl, feed, *ia_setup, setup_out, *setup_shader);
     for (std::uint32_t u = 0; u < units; ++u) {
       rasters.push_back(std::make_unique<Rasterizer>(engine, clock, tl, units, u, p, feed,
                                                      *setup_raster[u], *raster_depth[u]));
@@ -86,12 +88,14 @@ struct TimedPipeline::Impl {
       shader_out.push_back(shader_done[u].get());
       rop_in.push_back(mapper_rop[u].get());
     }
-    shader = std::make_unique<ShaderArray>(engine, clock, tl, p, shader_in, shader_out);
+    shader =
+        std::make_unique<ShaderArray>(engine, clock, tl, p, shader_in, shader_out, *setup_shader);
     rop = std::make_unique<Rop>(engine, clock, tl, p.rop_rate, rop_in);
 
     if (tl) {
       std::vector<std::pair<FifoBase*, std::vector<TimedUnit*>>> fifos;
       fifos.push_back({ia_setup.get(), {ia.get(), setup.get()}});
+      fifos.push_back({setup_shader.get(), {setup.get(), shader.get()}});
       for (std::uint32_t u = 0; u < units; ++u) {
         fifos.push_back({setup_raster[u].get(), {setup.get(), rasters[u].get()}});
         fifos.push_back({raster_depth[u].get(), {rasters[u].get(), depths[u].get()}});
@@ -116,7 +120,7 @@ struct TimedPipeline::Impl {
       ++spans;
     }
     touched.clear();
-    feed.triangles.push_back(TriRecord{open_cost, spans});
+    feed.triangles.push_back(TriRecord{open_cost, open_job, spans});
     open = false;
   }
 
@@ -159,6 +163,7 @@ struct TimedPipeline::Impl {
   // The triangle being reported: its setup cost and tiles per raster unit.
   bool open = false;
   std::uint32_t open_cost = 0;
+  std::uint32_t open_job = 0;  // its AAS setup's core cycles on the shader array
   std::vector<std::uint32_t> open_tiles;
   std::vector<std::uint32_t> touched;
   // Lookups reported since the last tile, the unit of the first, and whether any went to another
@@ -168,6 +173,7 @@ struct TimedPipeline::Impl {
   bool mixed_units = false;
 
   std::unique_ptr<Fifo<TriItem>> ia_setup;
+  std::unique_ptr<Fifo<SetupJob>> setup_shader;
   std::vector<std::unique_ptr<Fifo<TileBatch>>> setup_raster;
   std::vector<std::unique_ptr<Fifo<DepthItem>>> raster_depth;
   std::vector<std::unique_ptr<Fifo<LookupBatch>>> depth_mapper;
@@ -211,6 +217,7 @@ void TimedPipeline::triangle(const TriangleWork& w) {
   m.totals.triangle(w);
   m.open = true;
   m.open_cost = static_cast<std::uint32_t>(m.p.setup_cost(w));
+  m.open_job = static_cast<std::uint32_t>(m.p.aas_job_cost(w));
   if (m.feed.queued() >= kRunAtQueued || m.feed.triangles.size() >= kRunAtTriangles) m.run_slices();
 }
 

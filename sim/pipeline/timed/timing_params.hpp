@@ -25,9 +25,20 @@ struct TimingParams : config::RunConfig::Timing {
   explicit TimingParams(const config::RunConfig& c);
 
   static std::uint64_t ceil_div(std::uint64_t a, std::uint64_t b) { return (a + b - 1) / b; }
-  // Setup: one cycle to cull; else cycles_per_triangle + ceil(AAS ops / ALU width).
+  // Setup: one cycle to cull; else cycles_per_triangle, plus ceil(AAS ops / ALU width) when the
+  // setup unit's ALU runs the AAS setup.
   std::uint64_t setup_cost(const TriangleWork& w) const {
-    return w.culled ? 1 : setup_cycles + ceil_div(w.aas_setup_ops, setup_alu_width);
+    if (w.culled) return 1;
+    return setup_cycles + (aas_setup_on == config::AasSetupUnit::setup_alu
+                               ? ceil_div(w.aas_setup_ops, setup_alu_width)
+                               : 0);
+  }
+  // The AAS setup on the shader array: each triangle one lane of a full SIMD batch, so its ops
+  // take ops / simd_lanes core cycles (0: no AAS setup, or it runs on the setup ALU).
+  std::uint64_t aas_job_cost(const TriangleWork& w) const {
+    if (w.culled || w.aas_setup_ops == 0 || aas_setup_on != config::AasSetupUnit::shader_array)
+      return 0;
+    return ceil_div(w.aas_setup_ops, simd_lanes);
   }
   // A tile is walked in at least one cycle, at raster_rate tests per cycle.
   std::uint64_t raster_cost(std::uint32_t tests) const {
@@ -37,9 +48,11 @@ struct TimingParams : config::RunConfig::Timing {
   std::uint64_t depth_cost(std::uint32_t covered) const {
     return std::max<std::uint64_t>(1, ceil_div(covered, depth_rate));
   }
-  // A quad of `lanes` lanes of alu_ops operations each on a SIMD of simd_lanes lanes.
+  // A quad of `lanes` lanes of alu_ops operations each (or timing.shader.alu_ops when set) on a
+  // SIMD of simd_lanes lanes.
   std::uint64_t shader_cost(std::uint32_t alu_ops, std::uint32_t lanes) const {
-    return std::max<std::uint64_t>(1, ceil_div(std::uint64_t{lanes} * alu_ops, simd_lanes));
+    const std::uint64_t ops = shader_alu_ops > 0 ? shader_alu_ops : alu_ops;
+    return std::max<std::uint64_t>(1, ceil_div(std::uint64_t{lanes} * ops, simd_lanes));
   }
 };
 
@@ -68,6 +81,7 @@ class WorkTotals {
   void triangle(const TriangleWork& w) {
     ++triangles_;
     setup_ += p_.setup_cost(w);
+    shader_ += p_.aas_job_cost(w);
   }
   void lookup(const LookupWork& w) {
     ++lookups_;

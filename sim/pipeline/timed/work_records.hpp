@@ -15,7 +15,8 @@ namespace blursim::pipeline::timed {
 // The queued work of complete triangles, consumed in order by the units.
 struct TriRecord {
   std::uint32_t setup_cost = 0;
-  std::uint32_t spans = 0;  // entries of Feed::spans: the raster units owning its tiles
+  std::uint32_t aas_job = 0;  // core cycles of its AAS setup on the shader array, 0 for none
+  std::uint32_t spans = 0;    // entries of Feed::spans: the raster units owning its tiles
 };
 struct UnitSpan {
   std::uint32_t unit = 0, tiles = 0;
@@ -45,7 +46,11 @@ struct Feed {
 
 // The FIFO items.
 struct TriItem {
-  std::uint32_t setup_cost = 0, spans = 0;
+  std::uint32_t setup_cost = 0, spans = 0, aas_job = 0;
+};
+// A triangle's AAS setup, sent by setup to the shader array (timing.setup.aas_on: shader_array).
+struct SetupJob {
+  std::uint32_t cycles = 0;
 };
 struct TileBatch {
   std::uint32_t tiles = 0;
