@@ -79,6 +79,13 @@ def table(ds: Dataset) -> pandas.DataFrame:
     points = f[~f["point.is_reference"].astype(bool) & f["error.reference"].notna()]
     by_hash = f.drop_duplicates("point.hash").set_index("point.hash")
     rows = []
+    loaded: dict[Path, np.ndarray] = {}  # the references are shared by the configurations
+
+    def images(folder: Path) -> np.ndarray:
+        if folder not in loaded:
+            loaded[folder] = _images(folder)
+        return loaded[folder]
+
     part_col = "part" if "part" in f.columns else None
     keys = [c for c in (part_col, "scene", "point.label") if c]
     for key, group in points.groupby(keys, sort=False):
@@ -88,7 +95,7 @@ def table(ds: Dataset) -> pandas.DataFrame:
         refs = [by_hash.loc[h] for h in dict.fromkeys(group["error.reference"])]
         result = estimate(
             [_images(ds.point_dir(r)) for _, r in group.iterrows()],
-            [_images(ds.point_dir(r)) for r in refs],
+            [images(ds.point_dir(r)) for r in refs],
         )
         names = dict(zip(keys, key if isinstance(key, tuple) else (key,), strict=True))
         rows.append(

@@ -187,7 +187,7 @@ AasSetupT<T> aas_setup(const AasPrimitive& prim, const AasCamera& cam, const Aas
   // shutter ends; the part nearer than the near plane is never rasterized). The smallest |φ| over
   // that interval is 0 if it straddles the focal plane, else the smaller end.
   out.rho = omega_r;
-  bool reduced_rho = false, reduced_par = false;  // ρ below ω_R, ω∥ below ρ
+  bool reduced_par = false;  // ω∥ below ρ (the slab's extent)
   if (prim.defocused && cam.coc_scale > 0.0f) {
     T w_min(prim.open[0].w), w_max(prim.open[0].w);
     for (std::size_t i = 0; i < 3; ++i) {
@@ -221,10 +221,7 @@ AasSetupT<T> aas_setup(const AasPrimitive& prim, const AasCamera& cam, const Aas
       const bool straddles = w_lo <= focus && w_max >= focus;
       out.phi_min = straddles ? T(0.0f) : abs_of(coc(w_max < focus ? w_max : w_lo));
       const T f_a(params.f_aperture);
-      if (out.phi_min * omega_r > f_a) {
-        out.rho = f_a / out.phi_min;
-        reduced_rho = true;
-      }
+      if (out.phi_min * omega_r > f_a) out.rho = f_a / out.phi_min;
     }
   }
   out.omega_par = out.rho;
@@ -302,12 +299,9 @@ AasSetupT<T> aas_setup(const AasPrimitive& prim, const AasCamera& cam, const Aas
     }
   }
 
-  // A bound that was not reduced is ω_R, whose spacing is the frame's (no per-primitive work);
-  // ω∥ = ρ unless the slab reduced it.
+  // ω∥ = ρ unless the slab reduced it: then d∥ = d⊥, found once.
   const T d_max(params.max_spacing);
-  using Plain = std::conditional_t<std::is_same_v<T, double>, double, float>;
-  const T d_unreduced(spacing_for(Plain(params.pixel_bound), Plain(params.max_spacing)));
-  out.d_perp = reduced_rho ? spacing_for(out.rho, d_max) : d_unreduced;
+  out.d_perp = spacing_for(out.rho, d_max);
   out.d_par = reduced_par ? spacing_for(out.omega_par, d_max) : out.d_perp;
   out.anisotropic = !(out.d_par == out.d_perp);
   if (!out.anisotropic) {  // an isotropic grid needs no rotation: keep it axis-aligned

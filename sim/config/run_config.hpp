@@ -233,7 +233,7 @@ enum class CacheAcrossFrames { flush, carry };
       .doc =                                                                                      \
           "with timing.setup.aas_on: setup_alu, arithmetic operations per cycle of the setup "    \
           "unit's ALU: a triangle's AAS setup adds ceil(aas setup ops / alu_width) cycles "       \
-          "(aas.setup_ops_per_triangle is 134-210 on the bundled scenes: +9 to +14)")             \
+          "(aas.setup_ops_per_triangle is 138-214 on the bundled scenes: +9 to +14)")             \
   KEY(integer, std::uint32_t, raster_rate, "timing.rasterizer.sample_tests_per_cycle", .def = 32, \
       .min = 1, .max = 4096, .unit = "tests/cycle",                                               \
       .doc =                                                                                      \

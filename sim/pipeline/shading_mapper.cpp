@@ -403,7 +403,7 @@ void ShadingMapper::shade_into(const Lookup& lookup, const raster::SampleHit& hi
                                std::size_t pixel, std::vector<float>& heat, glm::vec4& out) {
   // Every colour goes to its sample at apply_deferred, in order: a later sample of the same
   // pixel may cover this one.
-  if (!ref_ || colours_ != ColourWork::all) {  // a quad of no shading space takes the hit's
+  if (!ref_) {  // a quad of no shading space takes the hit's colour
     deferred_samples_.push_back({&out, kNoQuad, 0, shade(lookup, hit, pixel, heat)});
     return;
   }

@@ -195,8 +195,9 @@ std::uint64_t ops_of(const AasPrimitive& prim, const AasCamera& cam) {
 
 TEST(AasSetup, OnlyTheWorkTheResultNeedsIsCounted) {
   const auto cam = test_camera();
-  // No blur: the unit grid, no origin: the three comparisons that find it unreduced.
-  EXPECT_LE(ops_of(static_triangle({5, 5, 5}, false), cam), 3u);
+  // No blur: the unit grid, no origin: the spacing of ω_R (4) and the comparisons that find it
+  // unreduced (3).
+  EXPECT_LE(ops_of(static_triangle({5, 5, 5}, false), cam), 7u);
   // A slow translation (ρ·s_min ≤ f_S) finds its hull distance but no direction or cone: at
   // least the three cones' 16 operations a vertex fewer than a fast one.
   const std::uint64_t slow = ops_of(translating_triangle({4, 0}), cam);
@@ -207,7 +208,7 @@ TEST(AasSetup, OnlyTheWorkTheResultNeedsIsCounted) {
       ops_of(static_triangle({20, 20, 20}, true), test_camera(400.0f, 10.0f));
   EXPECT_LE(focus_only, 30u);
   // A moving, defocused, anisotropic triangle does nearly every step: 228 (232 before the
-  // savings; they count most on slow and unreduced primitives, 16-33% per scene).
+  // savings; they count most on slow and unreduced primitives, 14-30% per scene).
   EXPECT_LE(ops_of(translating_triangle({40, 10}, 20.0f, true), test_camera(400.0f, 10.0f)), 230u);
 }
 
