@@ -50,7 +50,7 @@ class AasGridBuilder final : public GridBuilder {
       : camera_(aas_camera(s)), params_(aas_params(s)), unit_grid_(1.0f) {}
 
   const ShadingGrid& grid_for(const geometry::Triangle5D& tri, const ReferenceTriangle* reference,
-                              GridSetupReport& report) override {
+                              const PrimitiveTexture&, GridSetupReport& report) override {
     report = {};
     if (!reference) return unit_grid_;
     const AasSetupT<float> setup =

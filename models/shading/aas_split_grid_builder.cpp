@@ -57,7 +57,7 @@ class AasSplitGridBuilder final : public GridBuilder {
         unit_grid_(1.0f) {}
 
   const ShadingGrid& grid_for(const geometry::Triangle5D& tri, const ReferenceTriangle* reference,
-                              GridSetupReport& report) override {
+                              const PrimitiveTexture&, GridSetupReport& report) override {
     report = {};
     if (!reference) return unit_grid_;
     const std::array<glm::vec2, 3>& s = reference->screen_vertices();

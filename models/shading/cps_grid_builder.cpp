@@ -28,7 +28,7 @@ class CpsGridBuilder final : public GridBuilder {
         grids_(rate_grids(std::make_index_sequence<kCpsRates.size()>())) {}
 
   const ShadingGrid& grid_for(const geometry::Triangle5D& tri, const ReferenceTriangle* reference,
-                              GridSetupReport& report) override {
+                              const PrimitiveTexture&, GridSetupReport& report) override {
     report = {};
     if (!reference) return grids_[0];
     const AasSetupT<float> setup =

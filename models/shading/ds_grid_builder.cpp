@@ -9,7 +9,7 @@ class DsGridBuilder final : public GridBuilder {
  public:
   explicit DsGridBuilder(const GridFrameSettings& s) : grid_(s.ds_spacing) {}
   const ShadingGrid& grid_for(const geometry::Triangle5D&, const ReferenceTriangle*,
-                              GridSetupReport&) override {
+                              const PrimitiveTexture&, GridSetupReport&) override {
     return grid_;
   }
 

@@ -32,6 +32,9 @@ class ReferenceTriangle {
 
   // The reference triangle's screen positions of its vertices (valid() only).
   const std::array<glm::vec2, 3>& screen_vertices() const { return screen_; }
+  // barycentrics_at's homogeneous edge functions: e_i(x) = (ndc_x, ndc_y, 1)·n_i, b_i = e_i / Σe.
+  const std::array<glm::vec3, 3>& edge_normals() const { return n_; }
+  geometry::Viewport viewport() const { return viewport_; }
 
  private:
   std::array<glm::vec3, 3> q_{};  // (x, y, w) at t_ref, lens centre

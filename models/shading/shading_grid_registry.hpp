@@ -4,9 +4,12 @@
 // shades every sample at its own position and is the reference (MODEL.md §4).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string_view>
+
+#include <glm/vec2.hpp>
 
 #include "models/common/registry.hpp"
 #include "models/geometry/triangle5d.hpp"
@@ -40,9 +43,10 @@ struct GridFrameSettings {
 AasCamera aas_camera(const GridFrameSettings& s);
 AasParams aas_params(const GridFrameSettings& s);
 
-// What a grid's per-primitive setup did, for the aas.* and cps.* statistics and the timed setup
-// unit: one setup (AAS, CPS) or, in AAS split, the whole primitive's and one per sub-triangle;
-// the spacings and flags of the grids the primitive uses, and CPS's rate.
+// What a grid's per-primitive setup did, for the aas.*, cps.* and tss.* statistics and the timed
+// setup unit: one setup (AAS, CPS, texture space) or, in AAS split, the whole primitive's and one
+// per sub-triangle; the spacings and flags of the grids the primitive uses, CPS's rate and the
+// texture-space grid's parameterization and cell size.
 struct GridSetupReport {
   bool ran = false;              // a counted setup ran (AAS)
   std::uint64_t ops = 0;         // their arithmetic operations, per primitive
@@ -52,6 +56,9 @@ struct GridSetupReport {
   double d_par_sum = 0.0, d_perp_sum = 0.0;
   bool anisotropic = false, motion_fallback = false, isotropic_fallback = false;
   std::int32_t cps_rate = -1;  // cps: the rate's index in kCpsRates (cps_rate.hpp); else -1
+  bool texture_space = false;  // texture_space: the grid is on the primitive's parameterization,
+  bool barycentric = false;    // its barycentric one (no usable texture coordinates),
+  double cell_px = 0.0;        // its cell area at the centroid, px (MODEL.md §5.8)
   // Adds the work of `other` (setups run for the same primitive whose grids it does not use).
   void add_work(const GridSetupReport& other) {
     ops += other.ops;
@@ -63,6 +70,14 @@ struct GridSetupReport {
   float d_perp() const { return grids ? static_cast<float>(d_perp_sum / grids) : 1.0f; }
 };
 
+// A primitive's texture parameterization, for grids on it (texture_space, MODEL.md §5.8): its
+// vertices' texture coordinates and the texels per unit of them (the base-colour texture's width
+// and height; 1 × 1 without a texture).
+struct PrimitiveTexture {
+  std::array<glm::vec2, 3> uv{};
+  glm::vec2 texels{1.0f, 1.0f};
+};
+
 class GridBuilder {
  public:
   virtual ~GridBuilder() = default;
@@ -70,6 +85,7 @@ class GridBuilder {
   // nullptr when it has none (a fallback: shading at each sample's own position).
   virtual const ShadingGrid& grid_for(const geometry::Triangle5D& tri,
                                       const ReferenceTriangle* reference,
+                                      const PrimitiveTexture& texture,
                                       GridSetupReport& report) = 0;
 };
 

@@ -12,9 +12,10 @@ namespace {
 bool supersample(const RunConfig& c) {
   return c.shading.mode == shading::kSupersampleMode;
 }
-// The modes that run the AAS setup (CPS chooses its rates from its bounds).
+// The modes that run the AAS setup (CPS and texture space choose their cells from its bounds).
 bool not_aas(const RunConfig& c) {
-  return c.shading.mode != "aas" && c.shading.mode != "aas_split" && c.shading.mode != "cps";
+  return c.shading.mode != "aas" && c.shading.mode != "aas_split" && c.shading.mode != "cps" &&
+         c.shading.mode != "texture_space";
 }
 bool functional(const RunConfig& c) {
   return c.timing.mode == TimingMode::functional;
@@ -22,7 +23,8 @@ bool functional(const RunConfig& c) {
 
 constexpr std::string_view kNoCache =
     "shading.mode is supersample, which shades every sample and has no memoization cache";
-constexpr std::string_view kCacheModes = "it counts with shading.mode ds, aas, aas_split or cps";
+constexpr std::string_view kCacheModes =
+    "it counts with shading.mode ds, aas, aas_split, cps or texture_space";
 // The rate keys (triangles, tests, lookups, samples per cycle; setup costs; shader cores and
 // lanes) also give cycles.estimate in functional mode, so only these are idle there.
 constexpr std::string_view kFunctional =
@@ -31,8 +33,9 @@ constexpr std::string_view kFunctional =
 constexpr std::string_view kCycle = "it counts with timing.mode: cycle";
 constexpr std::string_view kNoTimeline = "timing.timeline is false: no timeline.json is written";
 constexpr std::string_view kTimeline = "it counts with timing.timeline: true";
-constexpr std::string_view kNotAas = "shading.mode is none of aas, aas_split and cps";
-constexpr std::string_view kAas = "it counts with shading.mode aas, aas_split or cps";
+constexpr std::string_view kNotAas =
+    "shading.mode is none of aas, aas_split, cps and texture_space";
+constexpr std::string_view kAas = "it counts with shading.mode aas, aas_split, cps or texture_space";
 
 constexpr std::array kRules = {
     IneffectiveRule{"effects.aperture_scale",
@@ -87,9 +90,10 @@ constexpr std::array kRules = {
                       return not_aas(c) || c.timing.aas_setup_on != AasSetupUnit::setup_alu;
                     },
                     "no AAS setup runs on the setup unit's ALU (timing.setup.aas_on is "
-                    "shader_array, or shading.mode is none of aas, aas_split and cps)",
+                    "shader_array, or shading.mode is none of aas, aas_split, cps and "
+                    "texture_space)",
                     "it counts with timing.setup.aas_on: setup_alu and shading.mode aas, "
-                    "aas_split or cps"},
+                    "aas_split, cps or texture_space"},
     IneffectiveRule{"timing.shader.latency", functional, kFunctional, kCycle},
     IneffectiveRule{"timing.shader.quads_in_flight", functional, kFunctional, kCycle},
     IneffectiveRule{"timing.fifo.ia_setup", functional, kFunctional, kCycle},

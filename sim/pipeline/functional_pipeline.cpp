@@ -144,6 +144,13 @@ void finish_statistics(const config::RunConfig& config, PipelineStats& stats) {
   require(rates == s.cps_primitives.value() && s.cps_primitives.value() == cps_expected,
           "the cps.rate_* counts sum to cps.primitives; cps.primitives = aas.primitives in cps "
           "mode, else 0");
+  const std::uint64_t tss_expected =
+      config.shading.mode == "texture_space" ? s.aas_primitives.value() : 0;
+  require(s.tss_primitives.value() == tss_expected &&
+              s.tss_cell_px.count() == s.tss_primitives.value() &&
+              s.tss_barycentric.value() <= s.tss_primitives.value(),
+          "tss.primitives = aas.primitives in texture_space mode, else 0; tss.cell_px has a "
+          "sample per tss.primitive; tss.barycentric <= tss.primitives");
 }
 
 }  // namespace blursim::pipeline

@@ -79,7 +79,17 @@ ShadingStats::ShadingStats(stats::Registry& r)
                                "shading)")),
       cps_mean_cell_px(r.value("cps.mean_cell_px", "px",
                                "Σ w·h·cps.rate_<w>x<h> / cps.primitives: the mean cell area of a "
-                               "CPS triangle (1: every one at the pixel rate, as DS)")) {
+                               "CPS triangle (1: every one at the pixel rate, as DS)")),
+      tss_primitives(r.counter("tss.primitives", "triangles",
+                               "triangles given a texture-space grid (texture_space mode; not "
+                               "culled before shading)")),
+      tss_barycentric(r.counter("tss.barycentric", "triangles",
+                                "texture-space triangles on their barycentric parameterization "
+                                "(their texture coordinates span no area)")),
+      tss_cell_px(r.distribution("tss.cell_px", "px",
+                                 "a texture-space triangle's cell area on the screen, the mean "
+                                 "over its vertices of |det dx/dp|·2^(Lu+Lv) at the reference "
+                                 "projection")) {
   for (std::size_t i = 0; i < shading::kCpsRates.size(); ++i) {
     const shading::CpsRate& cps = shading::kCpsRates[i];
     cps_rates[i] = &r.counter("cps.rate_" + std::string(cps.name), "triangles",
@@ -235,7 +245,8 @@ std::unique_ptr<shading::GridBuilder> ShadingMapper::make_grid_builder() const {
   return grid_factory_ ? grid_factory_(grid_settings_) : nullptr;
 }
 
-void ShadingMapper::set_up_shading(const geometry::Triangle5D& tri, float near,
+void ShadingMapper::set_up_shading(const geometry::Triangle5D& tri, std::uint32_t draw,
+                                   std::uint32_t triangle, float near,
                                    shading::GridBuilder* builder, TriangleShading& out) const {
   // The reference projection of MODEL.md §4: at t_ref, else at a shutter end where every vertex
   // is beyond the near plane (moving triangles only), else none (fallback).
@@ -253,8 +264,26 @@ void ShadingMapper::set_up_shading(const geometry::Triangle5D& tri, float near,
   }
   if (!out.ref->valid()) out.ref.reset();
   out.report = {};
-  out.grid =
-      builder ? builder->grid_for(tri, out.ref ? &*out.ref : nullptr, out.report).clone() : nullptr;
+  if (!builder) {
+    out.grid = nullptr;
+    return;
+  }
+  out.grid = builder->grid_for(tri, out.ref ? &*out.ref : nullptr, texture_of(draw, triangle),
+                               out.report)
+                 .clone();
+}
+
+shading::PrimitiveTexture ShadingMapper::texture_of(std::uint32_t draw,
+                                                    std::uint32_t triangle) const {
+  const traces::Draw& d = f_.draws[draw];
+  shading::PrimitiveTexture t;
+  for (std::uint32_t k = 0; k < 3; ++k) t.uv[k] = d.vertices[d.indices[triangle * 3 + k]].uv;
+  const std::int32_t tex = f_.materials[d.material].base_color_texture;
+  if (tex >= 0) {
+    const traces::Texture& texture = f_.textures[static_cast<std::size_t>(tex)];
+    t.texels = {static_cast<float>(texture.width), static_cast<float>(texture.height)};
+  }
+  return t;
 }
 
 std::uint64_t ShadingMapper::begin_triangle(std::uint32_t di, std::uint32_t ti,
@@ -296,6 +325,11 @@ std::uint64_t ShadingMapper::begin_triangle(std::uint32_t di, std::uint32_t ti,
     const auto rate = static_cast<std::size_t>(report.cps_rate);
     st_.cps_primitives.add(1);
     st_.cps_rates[rate]->add(1);
+  }
+  if (report.texture_space && visit.first) {
+    st_.tss_primitives.add(1);
+    if (report.barycentric) st_.tss_barycentric.add(1);
+    st_.tss_cell_px.sample(report.cell_px);
   }
   ctx_ = context_of(di);
   return ops;

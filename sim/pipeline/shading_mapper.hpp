@@ -31,7 +31,7 @@
 
 namespace blursim::pipeline {
 
-// shading.*, cache.*, aas.* and cps.* (MODEL.md §8).
+// shading.*, cache.*, aas.*, cps.* and tss.* (MODEL.md §8).
 struct ShadingStats {
   explicit ShadingStats(stats::Registry& r);
   // The ratios, once every frame is rendered; `pixels` is frame.pixels (for shading.rate).
@@ -66,6 +66,10 @@ struct ShadingStats {
   stats::Counter& cps_primitives;
   std::array<stats::Counter*, shading::kCpsRates.size()> cps_rates{};  // cps.rate_<w>x<h>
   stats::Value& cps_mean_cell_px;
+
+  stats::Counter& tss_primitives;
+  stats::Counter& tss_barycentric;
+  stats::Distribution& tss_cell_px;
 };
 
 // What a mapper shades: every colour (the run's own mapper), or, for a cache variant's
@@ -120,10 +124,10 @@ class ShadingMapper {
   };
   // A grid builder for one thread's set_up_shading calls (null in supersample mode).
   std::unique_ptr<shading::GridBuilder> make_grid_builder() const;
-  // Finds `tri`'s shading space and grid with `builder` (one of make_grid_builder's, used by
-  // one thread at a time); counts nothing.
-  void set_up_shading(const geometry::Triangle5D& tri, float near, shading::GridBuilder* builder,
-                      TriangleShading& out) const;
+  // Finds the shading space and grid of `tri`, triangle `triangle` of draw `draw`, with
+  // `builder` (one of make_grid_builder's, used by one thread at a time); counts nothing.
+  void set_up_shading(const geometry::Triangle5D& tri, std::uint32_t draw, std::uint32_t triangle,
+                      float near, shading::GridBuilder* builder, TriangleShading& out) const;
   // A triangle that will be rasterized, with its shading as set_up_shading found it (which must
   // outlive the triangle's shading); counts its setup at its first visit. Returns the counted
   // operations of its grid setup, its vertices' motions included (0 for grids without one, and at
@@ -174,6 +178,8 @@ class ShadingMapper {
   shaders::QuadLane lane_at(const std::array<float, 3>& b) const;
   static shaders::QuadLane lane_at(const traces::Draw& draw, std::uint32_t triangle,
                                    const std::array<float, 3>& b);
+  // A triangle's texture coordinates and texels per unit (its base-colour texture's size).
+  shading::PrimitiveTexture texture_of(std::uint32_t draw, std::uint32_t triangle) const;
   // What a draw's triangles are shaded with.
   shaders::ShadeContext context_of(std::uint32_t draw) const;
   void count_fallback();

@@ -60,8 +60,8 @@ TEST(AasSplit, SmallPrimitivesAreSetUpAsInAas) {
   const ReferenceTriangle ref(tri, 0.5f, 0.1f, {testing::kWidth, testing::kHeight});
   auto aas = builder("aas"), split = builder("aas_split");
   GridSetupReport ra, rs;
-  const ShadingGrid& ga = aas->grid_for(tri, &ref, ra);
-  const ShadingGrid& gs = split->grid_for(tri, &ref, rs);
+  const ShadingGrid& ga = aas->grid_for(tri, &ref, {}, ra);
+  const ShadingGrid& gs = split->grid_for(tri, &ref, {}, rs);
   EXPECT_EQ(rs.setups, 1u);
   EXPECT_EQ(rs.ops, ra.ops);
   EXPECT_EQ(rs.d_par(), ra.d_par());
@@ -85,7 +85,7 @@ TEST(AasSplit, EverySubTriangleHasTheSetupOfItsOwnCornersAndMotions) {
   const ReferenceTriangle ref(tri, 0.5f, 0.1f, {testing::kWidth, testing::kHeight});
   auto split = builder("aas_split");
   GridSetupReport report;
-  (void)split->grid_for(tri, &ref, report);
+  (void)split->grid_for(tri, &ref, {}, report);
   const std::array<glm::vec2, 3>& r = ref.screen_vertices();
   double longest = 0.0;
   for (std::size_t k = 0; k < 3; ++k)
@@ -134,7 +134,7 @@ TEST(AasSplit, CellsNameTheirSubTriangleAndMapBack) {
   const ReferenceTriangle ref(tri, 0.5f, 0.1f, {testing::kWidth, testing::kHeight});
   auto split = builder("aas_split");
   GridSetupReport report;
-  const ShadingGrid& g = split->grid_for(tri, &ref, report);
+  const ShadingGrid& g = split->grid_for(tri, &ref, {}, report);
   const int n = static_cast<int>(std::lround(std::sqrt(report.setups)));
   std::map<std::pair<int, int>, int> quad_owner;  // quad → sub-triangle
   std::mt19937_64 rng(9);
@@ -187,8 +187,8 @@ TEST(AasSplit, ATranslationKeepsTheWholePrimitivesGrid) {
   const ReferenceTriangle ref(tri, 0.5f, 0.1f, {testing::kWidth, testing::kHeight});
   auto aas = builder("aas"), split = builder("aas_split");
   GridSetupReport ra, rs;
-  const ShadingGrid& ga = aas->grid_for(tri, &ref, ra);
-  const ShadingGrid& gs = split->grid_for(tri, &ref, rs);
+  const ShadingGrid& ga = aas->grid_for(tri, &ref, {}, ra);
+  const ShadingGrid& gs = split->grid_for(tri, &ref, {}, rs);
   EXPECT_GT(rs.setups, 100u);
   EXPECT_GT(rs.ops, 50 * ra.ops);
   EXPECT_EQ(rs.d_par(), ra.d_par());
@@ -215,7 +215,7 @@ TEST(AasSplit, HugeOrDegeneratePrimitivesAreNotSplit) {
   for (const auto& s : {line, sliver, far}) {
     const auto tri = triangle(s, {glm::vec2{40, 0}, glm::vec2{40, 0}, glm::vec2{40, 0}});
     const ReferenceTriangle ref(tri, 0.5f, 0.1f, {testing::kWidth, testing::kHeight});
-    (void)split->grid_for(tri, &ref, report);
+    (void)split->grid_for(tri, &ref, {}, report);
     EXPECT_EQ(report.setups, 1u);
   }
   // Long but representable: at most 32 sub-triangles per edge.
@@ -223,7 +223,7 @@ TEST(AasSplit, HugeOrDegeneratePrimitivesAreNotSplit) {
                                          glm::vec2{0, 5e4f}};
   const auto big = triangle(wide, dolly(wide, 0.01f));
   const ReferenceTriangle big_ref(big, 0.5f, 0.1f, {testing::kWidth, testing::kHeight});
-  const ShadingGrid& g = split->grid_for(big, &big_ref, report);
+  const ShadingGrid& g = split->grid_for(big, &big_ref, {}, report);
   EXPECT_EQ(report.setups, 32u * 32u + 1u);
   const Cell c = g.cell_of({0.0f, 100.0f});
   const glm::vec2 centre = g.cell_center(c);
