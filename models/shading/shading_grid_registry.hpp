@@ -85,8 +85,7 @@ class GridBuilder {
   // nullptr when it has none (a fallback: shading at each sample's own position).
   virtual const ShadingGrid& grid_for(const geometry::Triangle5D& tri,
                                       const ReferenceTriangle* reference,
-                                      const PrimitiveTexture& texture,
-                                      GridSetupReport& report) = 0;
+                                      const PrimitiveTexture& texture, GridSetupReport& report) = 0;
 };
 
 using GridFactory = std::unique_ptr<GridBuilder> (*)(const GridFrameSettings&);

@@ -203,7 +203,8 @@ class TextureSpaceGrid final : public ShadingGrid {
     return static_cast<int>((static_cast<std::int64_t>(coordinate) + kRange) / (2 * kRange)) -
            kBias;
   }
-  // The screen area of a cell at x₀, |det J⁻¹|·2^(Lu+Lv) px (for the tss.cell_px statistic).
+  // The screen area of a cell at x₀, |det J⁻¹|·2^(Lu+Lv) px (for the tss.cell_px statistic); 0
+  // where J is singular or not finite (a reference of no area, a point behind its horizon).
   double cell_px_at(glm::vec2 x0) const {
     bool inside = false;
     const std::array<float, 3> b = ref_.barycentrics_at(x0, inside);
@@ -211,7 +212,8 @@ class TextureSpaceGrid final : public ShadingGrid {
     const Local j = local(x0, q);
     const TexelLevels l = levels_at(x0, q);
     const double area = static_cast<double>(j.s) * j.s / std::fabs(static_cast<double>(j.det));
-    return std::ldexp(area, l.u + l.v);
+    const double px = std::ldexp(area, l.u + l.v);
+    return std::isfinite(px) ? px : 0.0;
   }
 
  private:

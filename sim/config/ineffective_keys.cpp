@@ -35,7 +35,8 @@ constexpr std::string_view kNoTimeline = "timing.timeline is false: no timeline.
 constexpr std::string_view kTimeline = "it counts with timing.timeline: true";
 constexpr std::string_view kNotAas =
     "shading.mode is none of aas, aas_split, cps and texture_space";
-constexpr std::string_view kAas = "it counts with shading.mode aas, aas_split, cps or texture_space";
+constexpr std::string_view kAas =
+    "it counts with shading.mode aas, aas_split, cps or texture_space";
 
 constexpr std::array kRules = {
     IneffectiveRule{"effects.aperture_scale",

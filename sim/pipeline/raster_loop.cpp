@@ -306,8 +306,8 @@ void RasterLoop::prepare(Prepared& p, shading::GridBuilder* grids) const {
   p.tiles.clear();
   if (!set_up(p)) return;
   p.tester.emplace(p.tri, f_.camera.near, c_.raster.backface_cull);
-  lanes_[0].mapper->set_up_shading(p.tri, p.in_band.draw, p.in_band.triangle, f_.camera.near,
-                                   grids, p.shading);
+  lanes_[0].mapper->set_up_shading(p.tri, p.in_band.draw, p.in_band.triangle, f_.camera.near, grids,
+                                   p.shading);
   raster::tiles_in_order(p.bounds->pixels(), tile_size_, order_, p.tiles);
   // A tile lies in one band and one bin: bin_rows and unit_tile_px are multiples of its size.
   if (binned())

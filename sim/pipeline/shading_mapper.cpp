@@ -268,9 +268,9 @@ void ShadingMapper::set_up_shading(const geometry::Triangle5D& tri, std::uint32_
     out.grid = nullptr;
     return;
   }
-  out.grid = builder->grid_for(tri, out.ref ? &*out.ref : nullptr, texture_of(draw, triangle),
-                               out.report)
-                 .clone();
+  out.grid =
+      builder->grid_for(tri, out.ref ? &*out.ref : nullptr, texture_of(draw, triangle), out.report)
+          .clone();
 }
 
 shading::PrimitiveTexture ShadingMapper::texture_of(std::uint32_t draw,

@@ -8,4 +8,5 @@ blursim_test(test_shading
     test_cps_rate.cpp
     test_filter_bound.cpp
     test_filter_spectrum.cpp
+    test_texture_space_grid.cpp
   DEPS blursim_shading)

@@ -44,7 +44,8 @@ TEST_F(Strict, RunWarnsOnceNamingTheKeyAndStillRuns) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("c.yaml:3:15: `cache.ways` has no effect: shading.mode is "
                                "supersample"));
-  EXPECT_THAT(r.err, HasSubstr("it counts with shading.mode ds, aas, aas_split or cps"));
+  EXPECT_THAT(r.err,
+              HasSubstr("it counts with shading.mode ds, aas, aas_split, cps or texture_space"));
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "stats.json"));
 }
@@ -73,7 +74,8 @@ TEST_F(Strict, ConfigCheckWarnsListsInJsonAndFailsWithStrict) {
   EXPECT_THAT(r.err, HasSubstr("blursim: warning: "));
   EXPECT_THAT(
       r.err,
-      HasSubstr("`aas.epsilon` has no effect: shading.mode is none of aas, aas_split and cps"));
+      HasSubstr("`aas.epsilon` has no effect: shading.mode is none of aas, aas_split, cps and "
+                "texture_space"));
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["warnings"].size(), 1u);
   EXPECT_EQ(j["warnings"][0]["key"], "aas.epsilon");

@@ -57,7 +57,7 @@ class RunHardCases : public ::testing::TestWithParam<HardCase> {};
 // AddressSanitizer.
 TEST_P(RunHardCases, FiniteStatisticsAndPixels) {
   const HardCase hc = GetParam();
-  for (const char* mode : {"ds", "aas", "aas_split", "cps"}) {
+  for (const char* mode : {"ds", "aas", "aas_split", "cps", "texture_space"}) {
     SCOPED_TRACE(mode);
     TempDir dir;
     const std::vector<std::string> sets = {scene_set("hard_cases"),
@@ -76,6 +76,9 @@ TEST_P(RunHardCases, FiniteStatisticsAndPixels) {
     const bool cps_ran = std::string(mode) == "cps";
     if (cps_ran) {
       EXPECT_EQ(count(j, "cps.primitives"), count(j, "aas.primitives"));
+    }
+    if (std::string(mode) == "texture_space") {
+      EXPECT_EQ(count(j, "tss.primitives"), count(j, "aas.primitives"));
     }
     expect_finite_stats(j.at("stats"), "", aas_ran, cps_ran);
     EXPECT_GT(count(j, "raster.samples_covered"), 0u);
