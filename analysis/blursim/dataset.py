@@ -71,6 +71,7 @@ def mode_name(mode: Any) -> str:
         "aas": "AAS",
         "aas_split": "AAS split",
         "cps": "CPS",
+        "texture_space": "TSS",
         "supersample": "supersample",
     }
     return names.get(str(mode), str(mode))

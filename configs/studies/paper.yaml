@@ -4,7 +4,7 @@
 # blur-heavy in the paper's manner (strong, visible motion and defocus; citadel is a sequence of
 # eight frames). The report's Scenes table gives each one's blur regime (frame.blur.*).
 #
-# Headline part (this file's own sweep): seven configurations per scene at 1280x720, 16 spp (the
+# Headline part (this file's own sweep): eight configurations per scene at 1280x720, 16 spp (the
 # scenes' own resolution):
 #   supersample    every covered sample shaded: the reference the other images are compared with
 #   DS 1k          decoupled sampling (1-px grid) with a 1,024-quad LRU cache: the paper's baseline
@@ -18,8 +18,12 @@
 #   CPS 64         a what-if after the paper (MODEL.md §5.7): coarse pixel shading (Vaidyanathan
 #                  et al. 2014), a screen-aligned rate from 1x1 to 4x4 px per primitive, chosen
 #                  from the AAS bounds, with a 64-quad cache: what the finite set of rates costs
-# miss_curves part: configs/sweeps/miss_curves.yaml (capacities 16 to 16,384, DS and AAS, the
-# same six scenes) at the same size, so its points at 64 and 1,024 quads are the headline's own.
+#   TSS 64         a what-if after the paper (MODEL.md §5.8): texture-space shading, cells that
+#                  are texels of the primitive's texture coordinates at a power-of-two level per
+#                  lookup, sized by the same bounds, with a 64-quad cache: what shading off the
+#                  screen's lattice costs
+# miss_curves part: configs/sweeps/miss_curves.yaml (capacities 16 to 16,384, DS, AAS, CPS and
+# texture space, the same six scenes) at the same size, so its points at 64 and 1,024 quads are the headline's own.
 # accuracy part: configs/sweeps/accuracy_cost.yaml (the headline's configurations at 1, 4, 16 and
 # 64 spp, functional and cycle-level, on the first three scenes), every point compared with the
 # 64-spp supersampled image: image error against simulated frame time and against wall time.
@@ -60,6 +64,7 @@ points:
   AAS unbounded: {shading.mode: aas, cache.capacity_quads: 1048576}
   AAS split 64: {shading.mode: aas_split, cache.capacity_quads: 64}
   CPS 64: {shading.mode: cps, cache.capacity_quads: 64}
+  TSS 64: {shading.mode: texture_space, cache.capacity_quads: 64}
 reference: {shading.mode: supersample}
 ratios:
   - [AAS 64, DS 1k]
@@ -67,6 +72,7 @@ ratios:
   - [DS 64, DS 1k]
   - [AAS split 64, DS 1k]
   - [CPS 64, DS 1k]
+  - [TSS 64, DS 1k]
 parts:
   miss_curves:
     sweep: ../sweeps/miss_curves.yaml

@@ -1,16 +1,17 @@
-# Cache miss curves: how much memoization cache do DS, AAS and CPS need?
+# Cache miss curves: how much memoization cache do DS, AAS, CPS and texture space need?
 #
 # The cache capacity from 16 to 16,384 quads in powers of two, with decoupled sampling (ds),
-# the blur-aware AAS grid (aas) and coarse pixel shading's screen-aligned rates chosen from the
-# same bounds (cps, MODEL.md §5.7), on the six benchmark scenes: 11 x 3 x 6 = 198 points. Small by
+# the blur-aware AAS grid (aas), coarse pixel shading's screen-aligned rates chosen from the
+# same bounds (cps, MODEL.md §5.7) and texture-space texel cells sized by them (texture_space,
+# §5.8), on the six benchmark scenes: 11 x 4 x 6 = 264 points. Small by
 # default (320x180, 4 spp: each point takes about a second) so the curves come quickly; the
 # paper study (configs/studies/paper.yaml) runs this same file at the scenes' full size as its
 # `miss_curves` part. The plot
 #   .venv/bin/python -m blursim sweep configs/sweeps/miss_curves.yaml     # out/sweeps/miss_curves/
 #   .venv/bin/python -m blursim plot miss-curves out/sweeps/miss_curves   # .../figures/
 # shows the miss rate (cache.misses / shading.lookups) and the shaded quads per pixel against the
-# capacity, DS, AAS and CPS per scene, with 64 and 1,024 quads marked: where DS's curve is still
-# falling at 64 quads, AAS's should be flat already, because its coarser cells make fewer,
+# capacity, DS, AAS, CPS and TSS per scene, with 64 and 1,024 quads marked: where DS's curve is
+# still falling at 64 quads, AAS's should be flat already, because its coarser cells make fewer,
 # larger quads that a small cache holds.
 name: miss_curves
 base: ../base.yaml
@@ -29,7 +30,7 @@ scenes:
   - ../../traces/scenes/subd11.yaml
   - ../../traces/scenes/arena_blur.yaml
 axes:
-  shading.mode: [ds, aas, cps]
+  shading.mode: [ds, aas, cps, texture_space]
   cache.capacity_quads: [16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384]
 # Points that differ only in the cache share one rasterization (run --variants); their
 # sim.wall_seconds is then the group's, which this sweep does not plot.

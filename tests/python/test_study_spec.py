@@ -205,10 +205,11 @@ def test_the_bundled_study_and_sweep_are_valid() -> None:
         "AAS unbounded",
         "AAS split 64",
         "CPS 64",
+        "TSS 64",
     )
-    assert len(study.headline.spec.expand()) == 42  # 7 configurations x 6 scenes
+    assert len(study.headline.spec.expand()) == 48  # 8 configurations x 6 scenes
     curves = study.part("miss_curves").spec
-    assert len(curves.expand()) == 198
+    assert len(curves.expand()) == 264
     for part in study.parts[:2]:  # the same size, so the curves share the headline's points
         assert {k: part.spec.fixed[k] for k in ("frame.width", "frame.height", "frame.spp")} == {
             "frame.width": 640,

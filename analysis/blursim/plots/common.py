@@ -40,7 +40,7 @@ def label_order(ds: Dataset, frame: pandas.DataFrame) -> list[str]:
     labels = list(dict.fromkeys(frame["point.label"]))
     if ds.names:
         return [n for n in ds.names if n in labels] + [x for x in labels if x not in ds.names]
-    rank = {"supersample": 0, "ds": 1, "aas": 2, "aas_split": 3, "cps": 4}
+    rank = {"supersample": 0, "ds": 1, "aas": 2, "aas_split": 3, "cps": 4, "texture_space": 5}
     first = frame.drop_duplicates("point.label")
     key = {
         r["point.label"]: (rank.get(str(r[MODE]), 4), number(r[CAPACITY]))

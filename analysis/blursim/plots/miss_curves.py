@@ -1,11 +1,11 @@
 """Cache miss curves: miss rate and shaded quads per pixel against the cache capacity.
 
-For each scene, DS, AAS and CPS: ``cache.misses / shading.lookups`` (the miss rate, = 1 − hit rate)
-and ``shading.quads_shaded / frame.pixels`` at every capacity the data has, on a log2 capacity
-axis; 64 and 1,024 quads (the headline's caches) are marked. Points of several seeds are
-averaged; series at different frame sizes or spp are kept apart. A point with the simulator's
-largest cache (1,048,576 quads: "unbounded", as the paper study's AAS unbounded) is not put on
-the capacity axis but drawn as a dotted horizontal line, the floor its curve falls to
+For each scene, DS, AAS, CPS and texture space (TSS): ``cache.misses / shading.lookups`` (the
+miss rate, = 1 − hit rate) and ``shading.quads_shaded / frame.pixels`` at every capacity the data
+has, on a log2 capacity axis; 64 and 1,024 quads (the headline's caches) are marked. Points of
+several seeds are averaged; series at different frame sizes or spp are kept apart. A point with
+the simulator's largest cache (1,048,576 quads: "unbounded", as the paper study's AAS unbounded)
+is not put on the capacity axis but drawn as a dotted horizontal line, the floor its curve falls to
 (``kind`` = ``floor`` in the data; the curve points have ``kind`` = ``curve``).
 """
 
@@ -28,7 +28,7 @@ from blursim.plots.common import Skip, size_labels
 
 KIND = "miss-curves"
 # The grids with a cache, in the order they are drawn and tabled.
-CURVE_MODES = ["ds", "aas", "cps"]
+CURVE_MODES = ["ds", "aas", "cps", "texture_space"]
 STEM = "miss_curves"
 MARKED = (64, 1024)
 
@@ -40,7 +40,7 @@ def data(ds: Dataset) -> pandas.DataFrame:
     frame = ds.unique()
     frame = frame[frame[MODE].isin(CURVE_MODES) & frame[CAPACITY].notna()]
     if frame.empty:
-        raise Skip("no DS, AAS or CPS points with a cache capacity")
+        raise Skip("no DS, AAS, CPS or TSS points with a cache capacity")
     frame = frame.assign(size=size_labels(frame))
     rows = []
     for (scene, mode, size), g in frame.groupby(["scene", MODE, "size"], sort=False):

@@ -27,9 +27,17 @@ MODE_COLORS = {
     "aas": "#e0671b",
     "aas_split": "#b8282e",
     "cps": "#2e8b57",
+    "texture_space": "#7b4fa0",
     "supersample": "#6b6b6b",
 }
-MODE_MARKERS = {"ds": "o", "aas": "^", "aas_split": "v", "cps": "D", "supersample": "s"}
+MODE_MARKERS = {
+    "ds": "o",
+    "aas": "^",
+    "aas_split": "v",
+    "cps": "D",
+    "texture_space": "P",
+    "supersample": "s",
+}
 DPI = 150
 
 RC: dict[str, Any] = {

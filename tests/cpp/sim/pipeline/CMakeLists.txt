@@ -5,6 +5,7 @@ blursim_test(test_pipeline
     test_blur_scale.cpp
     test_cache_variants.cpp
     test_cps.cpp
+    test_texture_space.cpp
     test_ds_quads.cpp
     test_edge_bounds.cpp
     test_frame_carry.cpp

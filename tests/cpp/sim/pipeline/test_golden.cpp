@@ -81,6 +81,13 @@ std::vector<GoldenCase> cases() {
             "frame.height=180", "frame.spp=4", "shading.mode=cps", "cache.capacity_quads=64"},
            {"aas.primitives", "aas.setup_ops", "cps.primitives", "cps.rate_1x1", "cps.rate_1x2",
             "cps.rate_2x1", "cps.rate_2x2", "cps.rate_2x4", "cps.rate_4x2", "cps.rate_4x4"}},
+          // Texture-space shading on courtyard (textured, a dolly): texel cells at each lookup's
+          // level, their quads, and the setup with the band and the Jacobian.
+          {"tss_courtyard",
+           {"scene=" + source_path("traces/scenes/courtyard.yaml").string(), "frame.width=160",
+            "frame.height=90", "frame.spp=4", "shading.mode=texture_space",
+            "cache.capacity_quads=64"},
+           {"aas.primitives", "aas.setup_ops", "tss.primitives", "tss.barycentric"}},
           // A cycle-level run: the timed model's total.
           {"cycle_motion",
            {scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4",
