@@ -90,7 +90,11 @@ QuadDerivatives quad_derivatives(const std::array<QuadLane, 4>& lanes) {
 }
 
 std::array<glm::vec4, 4> shade_quad(const std::array<QuadLane, 4>& lanes, const ShadeContext& ctx) {
-  const QuadDerivatives d = quad_derivatives(lanes);
+  return shade_quad(lanes, ctx, quad_derivatives(lanes));
+}
+
+std::array<glm::vec4, 4> shade_quad(const std::array<QuadLane, 4>& lanes, const ShadeContext& ctx,
+                                    const QuadDerivatives& d) {
   std::array<glm::vec4, 4> out{};
   for (std::size_t i = 0; i < lanes.size(); ++i) {
     out[i] = shade({lanes[i].normal, lanes[i].uv, lanes[i].vertex_color, d.duv_dx, d.duv_dy}, ctx);

@@ -72,7 +72,10 @@ struct QuadDerivatives {
 // and of the two vertical ones (exact for uv affine over the quad).
 QuadDerivatives quad_derivatives(const std::array<QuadLane, 4>& lanes);
 
-// Shades the four lanes with the quad's derivatives.
+// Shades the four lanes with the quad's derivatives, or with `d` (a grid whose shading prefilters
+// over another footprint than its cells', shading::ShadingGrid::prefilter).
 std::array<glm::vec4, 4> shade_quad(const std::array<QuadLane, 4>& lanes, const ShadeContext& ctx);
+std::array<glm::vec4, 4> shade_quad(const std::array<QuadLane, 4>& lanes, const ShadeContext& ctx,
+                                    const QuadDerivatives& d);
 
 }  // namespace blursim::shaders

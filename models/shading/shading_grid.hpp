@@ -37,11 +37,19 @@ inline Cell lane_cell(std::int32_t qx, std::int32_t qy, int lane) {
   return Cell{2 * qx + (lane & 1), 2 * qy + (lane >> 1)};
 }
 
+// The screen footprint a primitive's shading prefilters over when it is not its cells': two
+// screen vectors (px) that span it, the same at every cell.
+struct Footprint {
+  glm::vec2 a{1.0f, 0.0f}, b{0.0f, 1.0f};
+};
+
 class ShadingGrid {
  public:
   virtual ~ShadingGrid() = default;
   virtual Cell cell_of(glm::vec2 x0) const = 0;
   virtual glm::vec2 cell_center(Cell c) const = 0;
+  // Null: the shader's footprint is the quad's cells (its lanes' differences, MODEL.md §4.1).
+  virtual const Footprint* prefilter() const { return nullptr; }
   // A copy that outlives the builder's next grid (GridBuilder::grid_for).
   virtual std::unique_ptr<ShadingGrid> clone() const = 0;
 };

@@ -102,6 +102,17 @@ TexelBand<T> texel_band(const AasSetupT<float>& s) {
   return b;
 }
 
+// The footprint the cells' shading prefilters over: the band's own, AAS's cell (d∥·e∥, d⊥·e⊥),
+// or d × d px along the screen's axes when d∥ = d⊥ (DS's pixel with no blur). Not the cells':
+// they are finer than the band needs wherever the texel lattice is turned against it (and by
+// up to 2× per axis from the power-of-two levels), and prefiltering only over them would keep
+// texture detail the blurred image cannot show, as noise.
+inline Footprint texel_footprint(const AasSetupT<float>& s) {
+  if (!(s.d_par != s.d_perp)) return {{s.d_par, 0.0f}, {0.0f, s.d_par}};
+  return {{s.d_par * s.e_par_x, s.d_par * s.e_par_y},
+          {-s.d_perp * s.e_par_y, s.d_perp * s.e_par_x}};
+}
+
 // The level of a limit: floor(log2(limit)), its float's exponent (one integer instruction),
 // within [kTexelLevelMin, kTexelLevelMax]; NaN gives the finest level (no fit at all), ∞ (a
 // parameterization the screen does not see change) the coarsest.
@@ -162,8 +173,8 @@ TexelJacobian<T> texel_jacobian(const ReferenceTriangle& ref, const std::array<g
 class TextureSpaceGrid final : public ShadingGrid {
  public:
   TextureSpaceGrid(const ReferenceTriangle& ref, const std::array<glm::vec2, 3>& p,
-                   const TexelBand<float>& band)
-      : ref_(ref), p_(p), band_(band), j_(texel_jacobian<float>(ref, p)) {
+                   const TexelBand<float>& band, const Footprint& footprint)
+      : ref_(ref), p_(p), band_(band), footprint_(footprint), j_(texel_jacobian<float>(ref, p)) {
     const double ax = p[1].x - p[0].x, ay = p[1].y - p[0].y;
     const double bx = p[2].x - p[0].x, by = p[2].y - p[0].y;
     const double det = ax * by - bx * ay;  // non-zero: texel_param's guarantee
@@ -190,6 +201,7 @@ class TextureSpaceGrid final : public ShadingGrid {
   std::unique_ptr<ShadingGrid> clone() const override {
     return std::make_unique<TextureSpaceGrid>(*this);
   }
+  const Footprint* prefilter() const override { return &footprint_; }
 
   // The levels at x₀ (texel coordinates q there), and a cell's.
   TexelLevels levels_at(glm::vec2 x0, glm::vec2 q) const {
@@ -272,6 +284,7 @@ class TextureSpaceGrid final : public ShadingGrid {
   ReferenceTriangle ref_;
   std::array<glm::vec2, 3> p_;
   TexelBand<float> band_;
+  Footprint footprint_;
   TexelJacobian<float> j_;
   std::array<double, 4> to_b_{};  // (p − p₀) → (b₁, b₂)
 };

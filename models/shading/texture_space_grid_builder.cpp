@@ -40,7 +40,7 @@ class TextureSpaceGridBuilder final : public GridBuilder {
       plain.x[i] = static_cast<float>(band.x[i]);
       plain.y[i] = static_cast<float>(band.y[i]);
     }
-    grid_.emplace(*reference, param.p, plain);
+    grid_.emplace(*reference, param.p, plain, texel_footprint(setup));
     report.texture_space = true;
     report.barycentric = param.barycentric;
     const std::array<glm::vec2, 3>& v = reference->screen_vertices();

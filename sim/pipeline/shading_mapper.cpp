@@ -87,9 +87,9 @@ ShadingStats::ShadingStats(stats::Registry& r)
                                 "texture-space triangles on their barycentric parameterization "
                                 "(their texture coordinates span no area)")),
       tss_cell_px(r.distribution("tss.cell_px", "px",
-                                 "a texture-space triangle's cell area on the screen, the mean "
-                                 "over its vertices of |det dx/dp|·2^(Lu+Lv) at the reference "
-                                 "projection")) {
+                                 "a texture-space triangle's cell area on the screen at its "
+                                 "reference centroid, |det dx/dp|·2^(Lu+Lv) with that point's "
+                                 "levels (0 where dp/dx is singular)")) {
   for (std::size_t i = 0; i < shading::kCpsRates.size(); ++i) {
     const shading::CpsRate& cps = shading::kCpsRates[i];
     cps_rates[i] = &r.counter("cps.rate_" + std::string(cps.name), "triangles",
@@ -565,7 +565,14 @@ std::array<glm::vec4, 4> ShadingMapper::quad_colours_of(const shading::Reference
   const auto b = lane_barycentrics(ref, grid, key, helper_lanes);
   std::array<shaders::QuadLane, 4> lanes;
   for (std::size_t l = 0; l < 4; ++l) lanes[l] = lane_at(d, triangle, b[l]);
-  return shaders::shade_quad(lanes, context_of(draw));
+  const shading::Footprint* f = grid.prefilter();
+  if (!f) return shaders::shade_quad(lanes, context_of(draw));
+  // The texture coordinates' change across the footprint, from lane 0's centre.
+  const glm::vec2 c = grid.cell_center(shading::lane_cell(key.qx, key.qy, 0));
+  bool inside = false;
+  const glm::vec2 uv_a = lane_at(d, triangle, ref.barycentrics_at(c + f->a, inside)).uv;
+  const glm::vec2 uv_b = lane_at(d, triangle, ref.barycentrics_at(c + f->b, inside)).uv;
+  return shaders::shade_quad(lanes, context_of(draw), {uv_a - lanes[0].uv, uv_b - lanes[0].uv});
 }
 
 std::array<std::array<float, 3>, 4> ShadingMapper::lane_barycentrics(

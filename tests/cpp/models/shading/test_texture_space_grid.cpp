@@ -149,7 +149,27 @@ ReferenceTriangle reference_of(const Case& c) {
 }
 
 TextureSpaceGrid grid_of(const Case& c) {
-  return TextureSpaceGrid(reference_of(c), c.p, texel_band<float>(c.aas));
+  return TextureSpaceGrid(reference_of(c), c.p, texel_band<float>(c.aas), texel_footprint(c.aas));
+}
+
+TEST(TextureSpaceFootprint, IsAasCellOrThePixelsAxes) {
+  const Footprint none = texel_footprint(setup(0.7f, 1.0f, 1.0f));
+  EXPECT_EQ(none.a, glm::vec2(1.0f, 0.0f));  // DS's and the reference's: the pixel's axes
+  EXPECT_EQ(none.b, glm::vec2(0.0f, 1.0f));
+  const Footprint iso = texel_footprint(setup(0.7f, 3.0f, 3.0f));
+  EXPECT_EQ(iso.a, glm::vec2(3.0f, 0.0f));
+  const AasSetupT<float> s = setup(0.7f, 4.0f, 2.0f);
+  const Footprint f = texel_footprint(s);
+  EXPECT_NEAR(f.a.x, 4.0f * std::cos(0.7f), 1e-6f);
+  EXPECT_NEAR(f.a.y, 4.0f * std::sin(0.7f), 1e-6f);
+  EXPECT_NEAR(f.a.x * f.b.x + f.a.y * f.b.y, 0.0f, 1e-6f);
+  EXPECT_NEAR(std::hypot(f.b.x, f.b.y), 2.0f, 1e-6f);
+  const Case c{{glm::vec2{100, 100}, glm::vec2{900, 120}, glm::vec2{300, 650}},
+               {3.0f, 3.0f, 3.0f},
+               {glm::vec2{0, 0}, glm::vec2{1, 0}, glm::vec2{0, 1}},
+               s};
+  ASSERT_NE(grid_of(c).prefilter(), nullptr);
+  EXPECT_EQ(grid_of(c).prefilter()->a, f.a);
 }
 
 // p at screen point x in double: the screen barycentrics λ, then perspective-correct
