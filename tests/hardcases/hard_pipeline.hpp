@@ -1,8 +1,8 @@
-// The whole pipeline in AAS (or CPS) mode on hard cases: frames of 64×64 px at 4 spp built in the
-// test from HardCases (each over a static background triangle, so that the ratio statistics have
-// non-zero denominators wherever the camera lets anything be seen), rendered with render_frame
-// and finished with finish_statistics (which throws on a violated MODEL.md §8 invariant), then
-// checked:
+// The whole pipeline in AAS, CPS or texture-space mode on hard cases: frames of 64×64 px at 4 spp
+// built in the test from HardCases (each over a static background triangle, so that the ratio
+// statistics have non-zero denominators wherever the camera lets anything be seen), rendered with
+// render_frame and finished with finish_statistics (which throws on a violated MODEL.md §8
+// invariant), then checked:
 //  - every statistic the registry holds is finite, but a ratio of nothing (0/0: a frame in which
 //    no sample is covered, under a lens whose CoC is beyond 1e20 px), which finish_statistics
 //    reports as NaN (null in stats.json), and image.rmse and image.psnr, documented as null
@@ -51,6 +51,32 @@ inline const config::RunConfig& cps_config() {
   static const config::RunConfig cps = test::make_config(
       "frame: {width: 64, height: 64, spp: 4}\nshading: {mode: cps}\naas: {max_spacing: 8}\n");
   return cps;
+}
+
+// Texture space (MODEL.md §5.8) at the same size; with d_max = 1 no blur reduces any spacing (the
+// band is the pixel's box cut by two slabs of 1 px).
+inline const config::RunConfig& tss_config(bool unblurred = false) {
+  static const config::RunConfig tss = test::make_config(
+      "frame: {width: 64, height: 64, spp: 4}\nshading: {mode: texture_space}\n"
+      "aas: {max_spacing: 8}\n");
+  static const config::RunConfig pixel = test::make_config(
+      "frame: {width: 64, height: 64, spp: 4}\nshading: {mode: texture_space}\n"
+      "aas: {max_spacing: 1}\n");
+  return unblurred ? pixel : tss;
+}
+
+// The frame with texture coordinates from each vertex's open position: (x/w, y/w) in 8 units
+// per NDC unit (an 8 × 8 repeat of a 1 × 1 texture over the screen, turned by the projection).
+inline traces::Frame textured(traces::Frame f) {
+  for (auto& d : f.draws)
+    for (auto& v : d.vertices) {
+      const float w = v.clip_open.w;
+      v.uv =
+          w != 0.0f
+              ? glm::vec2(v.clip_open.x / w, v.clip_open.y / w + 0.25f * v.clip_open.x / w) * 8.0f
+              : glm::vec2(0.0f);
+    }
+  return f;
 }
 
 // The f_S, f_A and d_max the pipeline's AAS grid uses for this config and frame.

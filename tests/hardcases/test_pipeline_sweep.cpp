@@ -1,8 +1,8 @@
 // The seeded random sweep through the whole pipeline: frames of a few hundred random extreme
 // triangles (hard_random.hpp) rendered in AAS mode at 64×64 px, 4 spp, through render_and_check
-// with each aas.direction (every statistic and pixel finite, the MODEL §8 invariants of
-// finish_statistics, the spacing histograms in [1, d_max] and equal to the grid-level setups, every
-// grid-level check on those).
+// with each aas.direction, and in texture-space mode with texture coordinates (every statistic and
+// pixel finite, the MODEL §8 invariants of finish_statistics, the spacing histograms in [1, d_max]
+// and equal to the grid-level setups, every grid-level check on those).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -44,6 +44,11 @@ TEST(HardPipelineSweep, RandomExtremeFramesStayFiniteAndConsistent) {
       set_up += static_cast<long>(r.set_up.size());
       triangles += r.run.c("raster.triangles");
     }
+    // Texture space on the same triangles, with texture coordinates from their positions.
+    FrameResult t;
+    render_and_check(textured(hard_frame(cases)), t, F, opt, 31 * k,
+                     "random frame " + std::to_string(k) + " (texture space)", tss_config());
+    EXPECT_EQ(t.run.c("tss.primitives"), t.set_up.size());
   }
   std::printf("pipeline sweep: %ld triangles, %ld given an AAS grid; %s", triangles, set_up,
               F.summary().c_str());

@@ -17,32 +17,6 @@
 namespace blursim::hard {
 namespace {
 
-// Texture space at the suite's size; with d_max = 1 no blur reduces any spacing (the band is the
-// pixel's box cut by two slabs of 1 px).
-const config::RunConfig& tss_config(bool unblurred = false) {
-  static const config::RunConfig tss = test::make_config(
-      "frame: {width: 64, height: 64, spp: 4}\nshading: {mode: texture_space}\n"
-      "aas: {max_spacing: 8}\n");
-  static const config::RunConfig pixel = test::make_config(
-      "frame: {width: 64, height: 64, spp: 4}\nshading: {mode: texture_space}\n"
-      "aas: {max_spacing: 1}\n");
-  return unblurred ? pixel : tss;
-}
-
-// The frame with texture coordinates from each vertex's open position: (x/w, y/w) in 8 units
-// per NDC unit (an 8 × 8 repeat of a 1 × 1 texture over the screen, turned by the projection).
-traces::Frame textured(traces::Frame f) {
-  for (auto& d : f.draws)
-    for (auto& v : d.vertices) {
-      const float w = v.clip_open.w;
-      v.uv =
-          w != 0.0f
-              ? glm::vec2(v.clip_open.x / w, v.clip_open.y / w + 0.25f * v.clip_open.x / w) * 8.0f
-              : glm::vec2(0.0f);
-    }
-  return f;
-}
-
 double mean_cell(const FrameResult& r) {
   return r.run.registry.get_distribution("tss.cell_px").mean();
 }
