@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
@@ -69,6 +70,16 @@ inline shading::AasPrimitive static_triangle(std::array<float, 3> w, bool defocu
                       {glm::vec2{0}, glm::vec2{0}, glm::vec2{0}}, w, w, defocused);
   p.moves = false;
   return p;
+}
+
+// The outcome of a setup, as the grids take it: direction e∥ at `angle`, spacings d∥ and d⊥.
+inline shading::AasSetupT<float> setup(float angle, float d_par, float d_perp) {
+  shading::AasSetupT<float> s;
+  s.e_par_x = std::cos(angle);
+  s.e_par_y = std::sin(angle);
+  s.d_par = d_par;
+  s.d_perp = d_perp;
+  return s;
 }
 
 }  // namespace blursim::shading::testing

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <random>
 
+#include "aas_fixture.hpp"
 #include "models/common/counted_float.hpp"
 #include "models/shading/cps_rate.hpp"
 #include "models/shading/shading_grid.hpp"
@@ -15,14 +16,7 @@
 namespace blursim::shading {
 namespace {
 
-AasSetupT<float> setup(float angle, float d_par, float d_perp) {
-  AasSetupT<float> s;
-  s.e_par_x = std::cos(angle);
-  s.e_par_y = std::sin(angle);
-  s.d_par = d_par;
-  s.d_perp = d_perp;
-  return s;
-}
+using testing::setup;
 
 // How far inside (> 0) or outside (< 0) its limit the rate's worst axis is, relative: the
 // margins of the brute force, so that a sample on a boundary (where float and double may

@@ -16,14 +16,7 @@ namespace {
 
 const geometry::Viewport kViewport{testing::kWidth, testing::kHeight};
 
-AasSetupT<float> setup(float angle, float d_par, float d_perp) {
-  AasSetupT<float> s;
-  s.e_par_x = std::cos(angle);
-  s.e_par_y = std::sin(angle);
-  s.d_par = d_par;
-  s.d_perp = d_perp;
-  return s;
-}
+using testing::setup;
 
 bool in_band_brute(double x, double y, const AasSetupT<float>& s) {
   const double a = x * s.e_par_x + y * s.e_par_y, b = -x * s.e_par_y + y * s.e_par_x;
