@@ -33,7 +33,7 @@
 # 4 x 4 grid of motion and defocus on four parametric scenes): the blur-regime map, with the six
 # benchmark scenes placed on it by their own blur regime.
 #
-#   .venv/bin/python -m blursim study configs/studies/paper.yaml                  # full, ~15-25 min
+#   .venv/bin/python -m blursim study configs/studies/paper.yaml                  # full, ~15-30 min
 #   .venv/bin/python -m blursim study configs/studies/paper.yaml --variant quick  # 640x360, ~5-7 min
 #
 # writes, under out/studies/paper (or paper-quick): headline.csv, headline_ratios.csv and
