@@ -261,10 +261,10 @@ class TextureSpaceGrid final : public ShadingGrid {
     return h;
   }
   static std::int32_t encode(std::int32_t x, int level) {
-    return static_cast<std::int32_t>(x + (level + kBias) * 2 * kRange);
+    return static_cast<std::int32_t>(x + static_cast<std::int64_t>(level + kBias) * 2 * kRange);
   }
   static double decode(std::int32_t coordinate, int level) {
-    return static_cast<double>(coordinate - (level + kBias) * 2 * kRange);
+    return static_cast<double>(coordinate - static_cast<std::int64_t>(level + kBias) * 2 * kRange);
   }
   // floor(v), saturated to [−2^24, 2^24): positions far outside (extrapolation) stay
   // representable beside the level.

@@ -157,8 +157,9 @@ enum class RasterSort { last, middle };
           "from the blur's frequency bounds, MODEL.md §5), aas_split (AAS with its bounds per "   \
           "sub-triangle of a large primitive, §5.6), cps (coarse pixel shading, Vaidyanathan et " \
           "al. 2014: per primitive the coarsest of 7 screen-aligned rates, 1x1 to 4x4 px, that "   \
-          "keeps what AAS keeps, §5.7), texture_space (texel cells of the primitive's texture "    \
-          "coordinates, per axis the coarsest power of two that keeps what AAS keeps, §5.8); "     \
+          "keeps what AAS keeps, §5.7), texture_space (texel cells of the primitive's texture "   \
+          "coordinates, per axis and lookup the coarsest power of two that keeps what the pixel "  \
+          "and AAS's bounds leave, §5.8); "                                                       \
           "every registered grid is listed")                                                       \
   KEY(real, double, t_ref, "shading.t_ref", .def = 0.5, .min = 0.0, .max = 1.0, .unit = "shutter", \
       .doc =                                                                                       \
