@@ -165,7 +165,8 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
                 ax.legend(
                     title="shading", loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False
                 )
-    shown = " and ".join(mode_name(m) for m in dict.fromkeys(data["mode"]))
+    names = [mode_name(m) for m in dict.fromkeys(data["mode"])]
+    shown = " and ".join([", ".join(names[:-1]), names[-1]] if len(names) > 2 else names)
     fig.suptitle(f"Cache miss curves, {shown} (circled: the 64- and 1,024-quad caches)")
     fig.tight_layout()
     return fig
