@@ -3,7 +3,7 @@
 // constants of its texel coordinates' screen Jacobian, counted with the setup; the grid then
 // picks each lookup's power-of-two texel cells. A primitive without a usable shading space
 // shades on the 1-px DS grid (a reference fallback), as in AAS and CPS.
-#include <cmath>
+#include <array>
 #include <optional>
 
 #include "models/common/counted_float.hpp"
