@@ -5,6 +5,7 @@
 // centres, the alias-free property and its maximality, and the relation to DS.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -278,14 +279,33 @@ TEST(TextureSpaceGrid, CellsAreTheTexelsOfThePointAtItsLevel) {
       EXPECT_EQ(lu, g.levels_at(x, glm::vec2(p_brute(c, glm::dvec2(x)))).u);
       const glm::dvec2 q = p_brute(c, glm::dvec2(x));
       const double fu = std::ldexp(q.x, -lu), fv = std::ldexp(q.y, -lv);
-      // Float barycentrics put p within about 1e-4 of a cell's size of the double value.
-      if (std::fabs(fu - std::round(fu)) < 1e-3 || std::fabs(fv - std::round(fv)) < 1e-3) continue;
+      // Float barycentrics put p within a few millionths of the vertices' texel coordinates
+      // (Σ bᵢ pᵢ with |pᵢ| up to 4096 texels) of the double value: skip points that near an edge.
+      double p_max = 0.0;
+      for (const glm::vec2& v : c.p)
+        p_max = std::max({p_max, double{std::fabs(v.x)}, double{std::fabs(v.y)}});
+      const double margin_u = 1e-3 + std::ldexp(1e-5 * p_max, -lu);
+      const double margin_v = 1e-3 + std::ldexp(1e-5 * p_max, -lv);
+      if (std::fabs(fu - std::round(fu)) < margin_u || std::fabs(fv - std::round(fv)) < margin_v)
+        continue;
       const double cu = std::floor(fu), cv = std::floor(fv);
-      // The centre maps back to the middle of the cell in parameter space.
+      // The centre maps back to the middle of the cell in parameter space, within the rounding
+      // of its float screen position (a few ulps of |x₀|, through dp/dx: a cell far finer than a
+      // pixel can be a fraction of an ulp wide) and of p's float interpolation.
       const glm::vec2 m = g.cell_center(cell);
       const glm::dvec2 qm = p_brute(c, glm::dvec2(m));
-      EXPECT_NEAR(std::ldexp(qm.x, -lu), cu + 0.5, 1e-2) << trial;
-      EXPECT_NEAR(std::ldexp(qm.y, -lv), cv + 0.5, 1e-2) << trial;
+      const double e = 1e-3;
+      const glm::dvec2 dx =
+          (p_brute(c, glm::dvec2(m) + glm::dvec2(e, 0)) - p_brute(c, glm::dvec2(m))) / e;
+      const glm::dvec2 dy =
+          (p_brute(c, glm::dvec2(m) + glm::dvec2(0, e)) - p_brute(c, glm::dvec2(m))) / e;
+      const double ulps = 8.0 * 6e-8 * (std::fabs(m.x) + std::fabs(m.y));  // px
+      const double tol_u =
+          1e-2 + 1e-5 * std::fabs(cu) + std::ldexp((std::fabs(dx.x) + std::fabs(dy.x)) * ulps, -lu);
+      const double tol_v =
+          1e-2 + 1e-5 * std::fabs(cv) + std::ldexp((std::fabs(dx.y) + std::fabs(dy.y)) * ulps, -lv);
+      EXPECT_NEAR(std::ldexp(qm.x, -lu), cu + 0.5, tol_u) << trial;
+      EXPECT_NEAR(std::ldexp(qm.y, -lv), cv + 0.5, tol_v) << trial;
       // A quad's lanes are the cells of its 2×2 block at the same level.
       const cache::QuadKey key = quad_key(0, 0, cell);
       EXPECT_EQ(lane_cell(key.qx, key.qy, lane_of(cell)).x, cell.x);
