@@ -108,6 +108,18 @@ inline std::uint64_t count(const nlohmann::json& j, const std::string& dotted) {
   return stat(j, dotted).get<std::uint64_t>();
 }
 
+// A grid that chooses its cells from the AAS setup (CPS, texture space) runs AAS's setups: `n`
+// primitives in both (n > 0), the same vertex work and spacings; its own setup work is the rest.
+inline void expect_runs_the_aas_setups(const nlohmann::json& grid, const nlohmann::json& aas,
+                                       std::uint64_t n, const std::string& scene) {
+  EXPECT_GT(n, 0u) << scene;
+  EXPECT_EQ(n, count(aas, "aas.primitives")) << scene;
+  EXPECT_EQ(count(grid, "aas.primitives"), n) << scene;
+  EXPECT_EQ(count(grid, "aas.vertex_ops"), count(aas, "aas.vertex_ops")) << scene;
+  for (const char* h : {"aas.spacing_par", "aas.spacing_perp"})
+    EXPECT_EQ(stat(grid, h), stat(aas, h)) << scene << ' ' << h;
+}
+
 // Flattens the "stats" tree to dotted names -> values.
 inline void flatten(const nlohmann::json& node, const std::string& prefix,
                     std::vector<std::pair<std::string, nlohmann::json>>& out) {

@@ -50,12 +50,7 @@ TEST(Cps, RunsTheAasSetupsAndChoosesRatesFromThem) {
     const auto a = read_json(dir / "aas" / "stats.json"), c = read_json(dir / "cps" / "stats.json"),
                d = read_json(dir / "ds" / "stats.json");
     const std::uint64_t n = count(c, "cps.primitives");
-    EXPECT_GT(n, 0u) << scene;
-    EXPECT_EQ(n, count(a, "aas.primitives")) << scene;
-    EXPECT_EQ(count(c, "aas.primitives"), n) << scene;
-    EXPECT_EQ(count(c, "aas.vertex_ops"), count(a, "aas.vertex_ops")) << scene;
-    for (const char* h : {"aas.spacing_par", "aas.spacing_perp"})
-      EXPECT_EQ(stat(c, h), stat(a, h)) << scene << ' ' << h;
+    expect_runs_the_aas_setups(c, a, n, scene);
     const std::uint64_t extra = count(c, "aas.setup_ops") - count(a, "aas.setup_ops");
     EXPECT_GE(extra, 12 * n) << scene;
     EXPECT_LE(extra, 14 * n) << scene;

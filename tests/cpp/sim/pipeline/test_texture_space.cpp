@@ -31,12 +31,7 @@ TEST(TextureSpace, RunsTheAasSetupsAndShadesTheSameLookups) {
     const auto a = read_json(dir / "aas" / "stats.json"), t = read_json(dir / "tss" / "stats.json"),
                d = read_json(dir / "ds" / "stats.json");
     const std::uint64_t n = count(t, "tss.primitives");
-    EXPECT_GT(n, 0u) << scene;
-    EXPECT_EQ(n, count(a, "aas.primitives")) << scene;
-    EXPECT_EQ(count(t, "aas.primitives"), n) << scene;
-    EXPECT_EQ(count(t, "aas.vertex_ops"), count(a, "aas.vertex_ops")) << scene;
-    for (const char* h : {"aas.spacing_par", "aas.spacing_perp"})
-      EXPECT_EQ(stat(t, h), stat(a, h)) << scene << ' ' << h;
+    expect_runs_the_aas_setups(t, a, n, scene);
     // The band's clipping and the Jacobian's constants: at least the 45 operations of the latter
     // beyond the AAS setup.
     EXPECT_GE(count(t, "aas.setup_ops"), count(a, "aas.setup_ops") + 45 * n) << scene;
