@@ -108,7 +108,7 @@ TexelBand<T> texel_band(const AasSetupT<float>& s) {
 // up to 2× per axis from the power-of-two levels), and prefiltering only over them would keep
 // texture detail the blurred image cannot show, as noise.
 inline Footprint texel_footprint(const AasSetupT<float>& s) {
-  if (!(s.d_par != s.d_perp)) return {{s.d_par, 0.0f}, {0.0f, s.d_par}};
+  if (s.d_par == s.d_perp) return {{s.d_par, 0.0f}, {0.0f, s.d_par}};
   return {{s.d_par * s.e_par_x, s.d_par * s.e_par_y},
           {-s.d_perp * s.e_par_y, s.d_perp * s.e_par_x}};
 }
@@ -182,10 +182,8 @@ class TextureSpaceGrid final : public ShadingGrid {
   }
 
   Cell cell_of(glm::vec2 x0) const override {
-    bool inside = false;
-    const std::array<float, 3> b = ref_.barycentrics_at(x0, inside);
-    const glm::vec2 q = b[0] * p_[0] + b[1] * p_[1] + b[2] * p_[2];
-    const TexelLevels l = levels_at(x0, q);
+    const glm::vec2 q = texel_at(x0);
+    const TexelLevels l = levels_of(local(x0, q));
     return Cell{encode(to_cell(std::ldexp(q.x, -l.u)), l.u),
                 encode(to_cell(std::ldexp(q.y, -l.v)), l.v)};
   }
@@ -203,14 +201,9 @@ class TextureSpaceGrid final : public ShadingGrid {
   }
   const Footprint* prefilter() const override { return &footprint_; }
 
-  // The levels at x₀ (texel coordinates q there), and a cell's.
-  TexelLevels levels_at(glm::vec2 x0, glm::vec2 q) const {
-    const Local j = local(x0, q);
-    // |det M| / (2·|Σe|·h(±(M11, −M10))): the limit along u; v likewise with (−M01, M00).
-    const float scale = std::fabs(j.det) / (2.0f * std::fabs(j.s));
-    return {texel_level(kTexelFitTolerance * scale / support(j.m11, -j.m10)),
-            texel_level(kTexelFitTolerance * scale / support(-j.m01, j.m00))};
-  }
+  // The levels at x₀, whose texel coordinates are q.
+  TexelLevels levels_at(glm::vec2 x0, glm::vec2 q) const { return levels_of(local(x0, q)); }
+  // The level a cell's coordinate carries.
   static int level_of(std::int32_t coordinate) {
     return static_cast<int>((static_cast<std::int64_t>(coordinate) + kRange) / (2 * kRange)) -
            kBias;
@@ -218,11 +211,8 @@ class TextureSpaceGrid final : public ShadingGrid {
   // The screen area of a cell at x₀, |det J⁻¹|·2^(Lu+Lv) px (for the tss.cell_px statistic); 0
   // where J is singular or not finite (a reference of no area, a point behind its horizon).
   double cell_px_at(glm::vec2 x0) const {
-    bool inside = false;
-    const std::array<float, 3> b = ref_.barycentrics_at(x0, inside);
-    const glm::vec2 q = b[0] * p_[0] + b[1] * p_[1] + b[2] * p_[2];
-    const Local j = local(x0, q);
-    const TexelLevels l = levels_at(x0, q);
+    const Local j = local(x0, texel_at(x0));
+    const TexelLevels l = levels_of(j);
     const double area = static_cast<double>(j.s) * j.s / std::fabs(static_cast<double>(j.det));
     const double px = std::ldexp(area, l.u + l.v);
     return std::isfinite(px) ? px : 0.0;
@@ -232,6 +222,12 @@ class TextureSpaceGrid final : public ShadingGrid {
   static constexpr std::int64_t kRange = std::int64_t{1} << 24;  // |x| within the level's field
   static constexpr int kBias = 32;
 
+  // p(x₀) = Σ bᵢ pᵢ, with the barycentrics the shader sees at x₀.
+  glm::vec2 texel_at(glm::vec2 x0) const {
+    bool inside = false;
+    const std::array<float, 3> b = ref_.barycentrics_at(x0, inside);
+    return b[0] * p_[0] + b[1] * p_[1] + b[2] * p_[2];
+  }
   // J·Σe = M = A − q ⊗ g at x₀, its determinant and Σe there.
   struct Local {
     float m00, m01, m10, m11, det, s;
@@ -249,14 +245,20 @@ class TextureSpaceGrid final : public ShadingGrid {
     j.s = s.x * j_.nx + s.y * j_.ny + s.z * j_.nz;
     return j;
   }
-  // h(c): the band's support function.
+  // |det M| / (2·|Σe|·h(±(M11, −M10))): the limit along u; v likewise with (−M01, M00).
+  TexelLevels levels_of(const Local& j) const {
+    const float scale = std::fabs(j.det) / (2.0f * std::fabs(j.s));
+    return {texel_level(kTexelFitTolerance * scale / support(j.m11, -j.m10)),
+            texel_level(kTexelFitTolerance * scale / support(-j.m01, j.m00))};
+  }
+  // h(c): the band's support function (NaN if any vertex gives NaN: no fit).
   float support(float cx, float cy) const {
     float h = 0.0f;
     for (int i = 0; i < band_.n; ++i) {
       const float v = std::fabs(band_.x[static_cast<std::size_t>(i)] * cx +
                                 band_.y[static_cast<std::size_t>(i)] * cy);
-      h = std::isnan(v) ? v : std::max(h, v);
-      if (std::isnan(h)) break;
+      if (std::isnan(v)) return v;
+      h = std::max(h, v);
     }
     return h;
   }

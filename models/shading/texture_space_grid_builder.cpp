@@ -26,21 +26,15 @@ class TextureSpaceGridBuilder final : public GridBuilder {
     const AasSetupT<float> setup =
         counted_aas_setup(aas_primitive(tri, *reference), camera_, params_, report);
     // The texel coordinates are the vertices' (a vertex shader's output, like their motions);
-    // the band and the Jacobian's constants are the setup's, counted with it (the latter on the
-    // counting float: the operations the grid's constructor runs in float). The level at each
+    // the band and the Jacobian's constants are the setup's, counted by running them on the
+    // counting float (the same float operations the grid's values come from). The level at each
     // lookup is the mapper's, as a texture unit's level of detail is: not counted here.
     const TexelParam param = texel_param(texture.uv, texture.texels);
     const std::uint64_t before = counted_float_ops();
-    const TexelBand<CountedFloat> band = texel_band<CountedFloat>(setup);
+    (void)texel_band<CountedFloat>(setup);
     (void)texel_jacobian<CountedFloat>(*reference, param.p);
     report.ops += counted_float_ops() - before;
-    TexelBand<float> plain;
-    plain.n = band.n;
-    for (std::size_t i = 0; i < band.x.size(); ++i) {
-      plain.x[i] = static_cast<float>(band.x[i]);
-      plain.y[i] = static_cast<float>(band.y[i]);
-    }
-    grid_.emplace(*reference, param.p, plain, texel_footprint(setup));
+    grid_.emplace(*reference, param.p, texel_band<float>(setup), texel_footprint(setup));
     report.texture_space = true;
     report.barycentric = param.barycentric;
     const std::array<glm::vec2, 3>& v = reference->screen_vertices();

@@ -258,6 +258,7 @@ TEST(TextureSpaceGrid, LevelsAreTheCoarsestAliasFreeCellsAtThePoint) {
       if (want.limit_u < std::ldexp(1.0, kTexelLevelMin + 1) ||
           want.limit_u > std::ldexp(1.0, kTexelLevelMax - 1))
         continue;
+      // 2^L ≤ limit < 2^(L+1): the cells keep the band, and the next level's would not.
       EXPECT_EQ(got.u, static_cast<int>(std::floor(std::log2(want.limit_u)))) << trial;
       EXPECT_EQ(got.v, static_cast<int>(std::floor(std::log2(want.limit_v)))) << trial;
       ++checked;
@@ -276,8 +277,8 @@ TEST(TextureSpaceGrid, CellsAreTheTexelsOfThePointAtItsLevel) {
       const glm::vec2 x = inside_point(c, rng);
       const Cell cell = g.cell_of(x);
       const int lu = TextureSpaceGrid::level_of(cell.x), lv = TextureSpaceGrid::level_of(cell.y);
-      EXPECT_EQ(lu, g.levels_at(x, glm::vec2(p_brute(c, glm::dvec2(x)))).u);
       const glm::dvec2 q = p_brute(c, glm::dvec2(x));
+      EXPECT_EQ(lu, g.levels_at(x, glm::vec2(q)).u);
       const double fu = std::ldexp(q.x, -lu), fv = std::ldexp(q.y, -lv);
       // Float barycentrics put p within a few millionths of the vertices' texel coordinates
       // (Σ bᵢ pᵢ with |pᵢ| up to 4096 texels) of the double value: skip points that near an edge.
@@ -319,23 +320,6 @@ TEST(TextureSpaceGrid, CellsAreTheTexelsOfThePointAtItsLevel) {
     }
   }
   EXPECT_GT(checked, 900);
-}
-
-TEST(TextureSpaceGrid, ChosenCellsKeepTheBandAndTheNextLevelWouldNot) {
-  std::mt19937_64 rng(15);
-  for (int trial = 0; trial < 100; ++trial) {
-    const Case c = random_case(rng);
-    const TextureSpaceGrid g = grid_of(c);
-    const glm::vec2 x = inside_point(c, rng);
-    const BruteLevels want = levels_brute(c, glm::dvec2(x));
-    if (near_power_of_two(want.limit_u) || near_power_of_two(want.limit_v)) continue;
-    const TexelLevels l = g.levels_at(x, glm::vec2(p_brute(c, glm::dvec2(x))));
-    // limit = 1.01·(the largest cell whose box holds the band).
-    EXPECT_LE(std::ldexp(1.0, l.u), want.limit_u);
-    EXPECT_GT(std::ldexp(1.0, l.u + 1), want.limit_u);
-    EXPECT_LE(std::ldexp(1.0, l.v), want.limit_v);
-    EXPECT_GT(std::ldexp(1.0, l.v + 1), want.limit_v);
-  }
 }
 
 TEST(TextureSpaceGrid, MoreBlurNeverGivesFinerCells) {
