@@ -24,7 +24,7 @@ from __future__ import annotations
 import json
 import math
 import os
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -221,6 +221,7 @@ def add_errors(
     reference: Mapping[str, Any] | None = None,
     *,
     part_references: Mapping[str, Mapping[str, Any]] | None = None,
+    parts_without_flip: Iterable[str] = (),
     jobs: int | None = None,
     binary: PathLike | None = None,
     progress: Callable[[str], None] | None = None,
@@ -229,7 +230,9 @@ def add_errors(
 
     A row's reference selector is its part's entry in ``part_references``, else ``reference``.
     Its reference is the first row of any part that the selector matches and that renders the
-    same image key (image_key, with the selector's own keys left out)."""
+    same image key (image_key, with the selector's own keys left out). The rows of the parts in
+    ``parts_without_flip`` get no FLIP (error.flip NaN) unless a row of another part has the
+    same pair of images."""
     default = dict(reference or DEFAULT_REFERENCE)
     per_part = {name: dict(sel) for name, sel in (part_references or {}).items()}
     frame = frame.copy()
@@ -253,13 +256,17 @@ def add_errors(
             pairs[i] = (root / r["point.dir"], root / rows[j]["point.dir"])
     errors_dir = root / ERRORS_DIR
     unique = {(a, b) for a, b in pairs.values()}
+    no_flip = set(parts_without_flip)
+    flip_pairs = {ab for i, ab in pairs.items() if str(rows[i].get("part")) not in no_flip}
     if progress and unique:
         progress(
             f"comparing {len(unique)} image(s) with their references (blursim image "
             f"compare) into {errors_dir}"
         )
     with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
-        compared = pool.map(lambda ab: point_error(*ab, errors_dir, binary=binary), unique)
+        compared = pool.map(
+            lambda ab: point_error(*ab, errors_dir, binary=binary, flip=ab in flip_pairs), unique
+        )
         done = dict(zip(unique, compared, strict=True))
     cols: dict[str, list[Any]] = {
         c: []

@@ -128,13 +128,19 @@ def frame_images(run_dir: Path) -> list[Path]:
 
 
 def point_error(
-    point_dir: Path, reference_dir: Path, errors_dir: Path, *, binary: PathLike | None = None
+    point_dir: Path,
+    reference_dir: Path,
+    errors_dir: Path,
+    *,
+    binary: PathLike | None = None,
+    flip: bool = True,
 ) -> ImageErrorMetrics:
-    """The error of ``point_dir/image.exr`` against ``reference_dir/image.exr`` (cached)."""
+    """The error of ``point_dir/image.exr`` against ``reference_dir/image.exr`` (cached);
+    without ``flip``, FLIP is left out (NaN) unless the cache has it."""
     hash_, ref_hash = point_dir.name, reference_dir.name
     stem = f"{hash_}.vs.{ref_hash}"
     cache, error_map = errors_dir / f"{stem}.json", errors_dir / f"{stem}.exr"
-    want_flip = flip_unavailable() is None
+    want_flip = flip and flip_unavailable() is None
     if cache.is_file() and error_map.is_file():
         try:
             data = json.loads(cache.read_text(encoding="utf-8"))
@@ -164,7 +170,10 @@ def point_error(
         for image, reference in zip(images[1:], references[1:], strict=True)
     ]
     mse = sum(float(f["rmse"]) ** 2 for f in frames) / len(frames)
-    flips = [cached_flip(i, r, errors_dir) for i, r in zip(images, references, strict=True)]
+    flips = [
+        cached_flip(i, r, errors_dir) if want_flip else math.nan
+        for i, r in zip(images, references, strict=True)
+    ]
     value = sum(flips) / len(flips)
     data = frames[0] if len(frames) == 1 else {"frames": frames}
     record = {
@@ -176,7 +185,7 @@ def point_error(
         "psnr": frames[0].get("psnr") if len(frames) == 1 else _psnr(mse),
         "identical": all(bool(f.get("identical", False)) for f in frames),
         "flip": None if math.isnan(value) else value,
-        "flip_mode": "LDR-FLIP, clipped sRGB, 67 ppd",
+        "flip_mode": "LDR-FLIP, clipped sRGB, 67 ppd" if want_flip else None,
         "compare": data,
     }
     write_text_atomically(cache, json.dumps(record, indent=2) + "\n")

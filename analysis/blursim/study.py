@@ -124,6 +124,7 @@ def build_table(
         out_dir,
         study.reference,
         part_references={p.name: p.reference for p in study.parts if p.reference},
+        parts_without_flip=[p.name for p in study.parts if not p.flip],
         jobs=jobs,
         binary=binary,
         progress=say,
@@ -158,6 +159,7 @@ def _meta(study: Study, result: StudyResult, table: pandas.DataFrame) -> dict[st
                 "source": str(p.source),
                 "overrides": p.overrides,
                 "reference": p.reference,
+                "flip": p.flip,
                 "points": len(p.spec.expand()),
                 "exit_code": result.sweeps[p.name].exit_code if p.name in result.sweeps else None,
             }

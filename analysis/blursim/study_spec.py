@@ -28,6 +28,10 @@ with four more keys; it is checked the same way (unknown keys and config keys ar
              reference: {shading.mode: supersample,       # points are compared with a 64-spp
                          frame.spp: 64}}                  # ground truth (keys the selector
                                                           # names need not agree)
+      regime: {sweep: ../sweeps/blur_regime.yaml,         # `flip: false`: RMSE and PSNR only,
+               flip: false}                               # no FLIP (the slow part of image
+                                                          # errors), for a part whose figures
+                                                          # do not show it
     variants:                       # named sets of overrides for every point of every part,
       quick:                        # chosen with `study FILE --variant quick`
         description: half size, for a quick look
@@ -55,6 +59,7 @@ from blursim.sweep_spec import (
     Scalar,
     SweepSpec,
     SweepSpecError,
+    _bool,
     _file,
     _Keys,
     _parse,
@@ -64,7 +69,7 @@ from blursim.sweep_spec import (
 from blursim.sweep_spec import load_spec as load_sweep_spec
 
 STUDY_KEYS = TOP_LEVEL_KEYS + STUDY_ONLY_KEYS
-PART_KEYS = ("sweep", "set", "reference")
+PART_KEYS = ("sweep", "set", "reference", "flip")
 VARIANT_KEYS = ("description", "set")
 HEADLINE = "headline"
 DEFAULT_REFERENCE: dict[str, Scalar] = {"shading.mode": "supersample"}
@@ -86,6 +91,7 @@ class Part:
     source: Path  # the file its sweep comes from (the study file for the headline part)
     overrides: dict[str, Scalar]  # what the study, the variant and --set put on top of it
     reference: dict[str, Scalar] | None = None  # the part's own reference selector, if any
+    flip: bool = True  # whether its points' image errors include FLIP
 
 
 @dataclass(frozen=True)
@@ -177,7 +183,7 @@ def _apply(spec: SweepSpec, overrides: Mapping[str, Scalar], what: str, part: st
 
 def _parts(
     value: Node, folder: Path, config_keys: list[str] | None
-) -> list[tuple[str, Path, dict[str, Scalar], dict[str, Scalar] | None, Node]]:
+) -> list[tuple[str, Path, dict[str, Scalar], dict[str, Scalar] | None, bool, Node]]:
     out = []
     for name, key, entry in value.items():
         if name == HEADLINE:
@@ -191,6 +197,7 @@ def _parts(
             )
         sets: dict[str, Scalar] = {}
         reference: dict[str, Scalar] | None = None
+        flip = True
         if entry.is_mapping():
             fields = check_keys(entry, PART_KEYS, f"part `{name}`")
             if "sweep" not in fields:
@@ -206,9 +213,11 @@ def _parts(
                     raise fields["reference"][1].error(
                         f"part `{name}`'s `reference` must give at least one config key"
                     )
+            if "flip" in fields:
+                flip = _bool(fields["flip"][1], f"part `{name}`'s `flip`")
         else:
             path = _file(entry, folder, f"part `{name}`'s sweep file")
-        out.append((name, path, sets, reference, entry))
+        out.append((name, path, sets, reference, flip, entry))
     return out
 
 
@@ -309,7 +318,9 @@ def _study(
         )
     ]
     if "parts" in entries:
-        for name, path, part_sets, part_ref, node in _parts(entries["parts"][1], folder, keys):
+        for name, path, part_sets, part_ref, flip, node in _parts(
+            entries["parts"][1], folder, keys
+        ):
             try:
                 spec = load_sweep_spec(path, keys)
             except SweepSpecError as exc:
@@ -319,7 +330,7 @@ def _study(
             except StudySpecError as exc:
                 raise node.error(str(exc)) from None
             spec = _apply(spec, common, _what(variant, sets), name)
-            parts.append(Part(name, spec, path, {**part_sets, **common}, part_ref))
+            parts.append(Part(name, spec, path, {**part_sets, **common}, part_ref, flip))
     name = headline.name
     return Study(
         path=source.resolve(),

@@ -32,6 +32,8 @@
 # regime part: configs/sweeps/blur_regime.yaml at 8 spp (DS 1k, AAS 64 and supersampling over a
 # 4 x 4 grid of motion and defocus on four parametric scenes): the blur-regime map, with the six
 # benchmark scenes placed on it by their own blur regime.
+# The noise and regime parts measure image error by RMSE (and PSNR) alone (`flip: false`): their
+# figures do not show FLIP, the slow part of the image errors.
 #
 #   .venv/bin/python -m blursim study configs/studies/paper.yaml                  # full, ~15-30 min
 #   .venv/bin/python -m blursim study configs/studies/paper.yaml --variant quick  # 640x360, ~5-7 min
@@ -85,9 +87,11 @@ parts:
     sweep: ../sweeps/noise_bias.yaml
     set: {frame.width: 1280, frame.height: 720}
     reference: {shading.mode: supersample, frame.spp: 64}
+    flip: false
   regime:
     sweep: ../sweeps/blur_regime.yaml
     set: {frame.width: 1280, frame.height: 720, frame.spp: 8}
+    flip: false
 variants:
   quick:
     description: a quarter of the pixels (640x360, 16 spp), for the README's main command

@@ -151,6 +151,16 @@ def test_a_part_may_name_its_own_reference(folder: Path) -> None:
         assert message in str(err.value)
 
 
+def test_a_part_may_go_without_flip(folder: Path) -> None:
+    text = filled(STUDY).replace("  curves: part.yaml", "  curves: {sweep: part.yaml, flip: false}")
+    study = load_study(write(folder, text), KEYS)
+    assert not study.part("curves").flip
+    assert study.part("big").flip and study.headline.flip
+    wrong = text.replace("flip: false", "flip: 0")
+    with pytest.raises(StudySpecError, match=r":12:.*part `curves`'s `flip` must be true or false"):
+        load_study(write(folder, wrong), KEYS)
+
+
 def test_set_and_variant_errors(folder: Path) -> None:
     path = write(folder, filled(STUDY))
     with pytest.raises(StudySpecError, match="no variant `smal`; did you mean `small`"):

@@ -61,35 +61,6 @@ FrameSummary summarize(const Frame& frame) {
 
 namespace {
 
-Quantiles quantiles_of(std::vector<double> values) {
-  Quantiles q;
-  if (values.empty()) return q;
-  std::sort(values.begin(), values.end());
-  const auto at = [&](double p) {
-    return values[static_cast<std::size_t>(p * static_cast<double>(values.size() - 1))];
-  };
-  q.p10 = at(0.1);
-  q.p50 = at(0.5);
-  q.p90 = at(0.9);
-  q.max = values.back();
-  return q;
-}
-
-// The smallest value v such that the triangles with values at most v hold half the total area.
-double area_median(const std::vector<double>& values, const std::vector<double>& areas) {
-  std::vector<std::size_t> order(values.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
-  const double total = std::accumulate(areas.begin(), areas.end(), 0.0);
-  double sum = 0.0;
-  for (const std::size_t i : order) {
-    sum += areas[i];
-    if (sum >= 0.5 * total) return values[i];
-  }
-  return values.empty() ? 0.0 : values[order.back()];
-}
-
 // The area of a screen triangle within the viewport [0, W] × [0, H] (Sutherland–Hodgman clip
 // against the four sides, then the shoelace formula).
 double area_on_screen(const std::array<glm::dvec2, 3>& tri, double width, double height) {
@@ -126,6 +97,44 @@ double area_on_screen(const std::array<glm::dvec2, 3>& tri, double width, double
 }
 
 }  // namespace
+
+// By selection rather than a sort: each order statistic is one value, whatever the order of
+// equal ones.
+Quantiles quantiles_of(std::vector<double> values) {
+  Quantiles q;
+  if (values.empty()) return q;
+  const auto index = [&](double p) {
+    return static_cast<std::ptrdiff_t>(p * static_cast<double>(values.size() - 1));
+  };
+  const auto begin = values.begin(), end = values.end();
+  const auto mid = begin + index(0.5);
+  std::nth_element(begin, mid, end);
+  q.p50 = *mid;
+  const auto low = begin + index(0.1), high = begin + index(0.9);
+  std::nth_element(begin, low, mid);  // the values before mid are the smaller ones
+  q.p10 = *low;
+  if (high != mid) std::nth_element(mid + 1, high, end);
+  q.p90 = *high;
+  q.max = *std::max_element(high, end);
+  return q;
+}
+
+// The (value, area) pairs are sorted together: std::sort makes the same comparisons and moves
+// as on an array of indices compared by value, so equal values come in the same order and the
+// sum is the same, without a random access per comparison.
+double area_median(const std::vector<double>& values, const std::vector<double>& areas) {
+  std::vector<std::pair<double, double>> pairs(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) pairs[i] = {values[i], areas[i]};
+  std::sort(pairs.begin(), pairs.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  const double total = std::accumulate(areas.begin(), areas.end(), 0.0);
+  double sum = 0.0;
+  for (const auto& [value, area] : pairs) {
+    sum += area;
+    if (sum >= 0.5 * total) return value;
+  }
+  return pairs.empty() ? 0.0 : pairs.back().first;
+}
 
 BlurRegime blur_regime(const Frame& frame, std::uint32_t width, std::uint32_t height) {
   BlurRegime regime;

@@ -63,6 +63,13 @@ double coc_radius_px(double w, const Camera& camera, std::uint32_t width);
 
 FrameSummary summarize(const Frame& frame);
 
+// The nearest-rank order statistics of `values` (non-empty, finite; all 0 for none): p10, p50 and
+// p90 are the values at index ⌊q·(n − 1)⌋ of the sorted values, max the largest.
+Quantiles quantiles_of(std::vector<double> values);
+// The smallest value v such that the entries with values at most v hold half the total area:
+// the areas summed in the order std::sort puts the values in.
+double area_median(const std::vector<double>& values, const std::vector<double>& areas);
+
 // The frame's blur regime at width × height pixels (a trace is stretched to the size it is
 // rendered at, MODEL.md §1).
 BlurRegime blur_regime(const Frame& frame, std::uint32_t width, std::uint32_t height);

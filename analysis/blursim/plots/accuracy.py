@@ -245,6 +245,20 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
         for c, scene in enumerate(scenes):
             ax = axes[r][c]
             g = data[data["scene"] == scene]
+            ax.set_title(f"{scene}: {NAME[ycol]} against {NAME[xcol]}")
+            if g[ycol].isna().all():  # FLIP left out for this scene's part (`flip: false`)
+                ax.text(
+                    0.5,
+                    0.5,
+                    f"no {NAME[ycol]} computed",
+                    ha="center",
+                    va="center",
+                    transform=ax.transAxes,
+                    color="#666666",
+                )
+                ax.set_xticks([])
+                ax.set_yticks([])
+                continue
             for (mode, sim), gm in g.groupby(["mode", SIMULATED], sort=False):
                 color = style.mode_color(mode)
                 ax.scatter(
@@ -287,7 +301,6 @@ def draw(ds: Dataset, data: pandas.DataFrame) -> Figure:
             ax.set_xlabel(XLABEL[xcol])
             if c == 0:
                 ax.set_ylabel(YLABEL[ycol])
-            ax.set_title(f"{scene}: {NAME[ycol]} against {NAME[xcol]}")
             if ycol == "error.rmse" and positive and c == len(scenes) - 1:
                 sec = ax.secondary_yaxis(
                     "right",

@@ -1,6 +1,10 @@
 // The blur bounds of `trace info` against values worked out by hand (known_frame.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+#include <vector>
+
 #include "tests/cpp/traces/format/known_frame.hpp"
 #include "traces/format/trace_summary.hpp"
 
@@ -59,6 +63,44 @@ void add_triangle(Draw& draw, glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, double s
     v.clip_open = clip(p, -shift / 2);
     v.clip_close = clip(p, shift / 2);
   }
+}
+
+// Against a sort and a walk over the distinct values, on values with many ties (integers, whose
+// sums are exact, so the order of equal ones cannot matter).
+TEST(BlurRegime, QuantilesAndAreaMedianAgainstBruteForce) {
+  std::mt19937 rng(7);
+  for (const std::size_t n : {1u, 2u, 3u, 10u, 11u, 100u, 1001u, 5000u}) {
+    std::vector<double> values(n), areas(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      values[i] = static_cast<double>(rng() % 17);
+      areas[i] = static_cast<double>(rng() % 9);
+    }
+    std::vector<double> sorted = values;
+    std::sort(sorted.begin(), sorted.end());
+    const auto rank = [&](double q) {
+      return sorted[static_cast<std::size_t>(q * static_cast<double>(n - 1))];
+    };
+    const Quantiles got = quantiles_of(values);
+    EXPECT_EQ(got.p10, rank(0.1)) << n;
+    EXPECT_EQ(got.p50, rank(0.5)) << n;
+    EXPECT_EQ(got.p90, rank(0.9)) << n;
+    EXPECT_EQ(got.max, sorted.back()) << n;
+    double total = 0.0;
+    for (const double a : areas) total += a;
+    double median = sorted.back();
+    for (double v = 0.0; v <= 16.0; v += 1.0) {
+      double below = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (values[i] <= v) below += areas[i];
+      if (below >= 0.5 * total && std::count(values.begin(), values.end(), v) > 0) {
+        median = v;
+        break;
+      }
+    }
+    EXPECT_EQ(area_median(values, areas), median) << n;
+  }
+  EXPECT_EQ(quantiles_of({}).max, 0.0);
+  EXPECT_EQ(area_median({}, {}), 0.0);
 }
 
 TEST(BlurRegime, QuantilesAndAreaMediansOfKnownTriangles) {
