@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -223,16 +224,40 @@ void run(const RunArgs& args) {
         c, trace.frames[f], main.stats, main.cache_trace.get(),
         [&](double fraction) { progress.report(f, trace.frames.size(), fraction); }, observer,
         &carry, shaded_alongside);
+    // The main run's image and sample-count map, once encoded: a variant without an image of its
+    // own gets a copy of the file, the same bytes write_exr would give it.
+    std::optional<std::filesystem::path> main_image, main_counts;
+    const auto write_shared = [&](std::optional<std::filesystem::path>& written,
+                                  const io::Image& image, const std::filesystem::path& file) {
+      if (written) {
+        try {  // as write_exr does: into a temporary beside it, renamed once whole
+          const std::filesystem::path tmp = file.string() + ".tmp";
+          std::filesystem::copy_file(*written, tmp,
+                                     std::filesystem::copy_options::overwrite_existing);
+          std::filesystem::rename(tmp, file);
+        } catch (const std::filesystem::filesystem_error& e) {
+          throw InputError("cannot write OpenEXR image " + file.string() + ": " + e.what());
+        }
+      } else {
+        io::write_exr(file, image);
+        written = file;
+      }
+    };
     for (std::size_t v = 0; v <= variants.size(); ++v) {
       const RunState& run = v == 0 ? main : *variants[v - 1];
       const io::Image& heatmap = v == 0 ? images.heatmap : shaded_alongside[v - 1].heatmap;
-      io::Image& own = v == 0 ? images.image : shaded_alongside[v - 1].image;
-      const io::Image& image = own.width() > 0 ? own : images.image;
-      if (run.config.output.image) io::write_exr(frame_file(run.out, "image", f), image);
+      const io::Image& own = v == 0 ? images.image : shaded_alongside[v - 1].image;
+      if (run.config.output.image) {
+        const std::filesystem::path file = frame_file(run.out, "image", f);
+        if (v > 0 && own.width() > 0)
+          io::write_exr(file, own);
+        else
+          write_shared(main_image, images.image, file);
+      }
       if (run.config.output.heatmap)
         io::write_exr(frame_file(run.out, "shading_heatmap", f), heatmap);
       if (run.config.output.sample_count_map)
-        io::write_exr(frame_file(run.out, "sample_counts", f), images.sample_counts);
+        write_shared(main_counts, images.sample_counts, frame_file(run.out, "sample_counts", f));
     }
     std::vector<std::uint64_t> extra;
     if (timed) extra.push_back(timed->cycles());

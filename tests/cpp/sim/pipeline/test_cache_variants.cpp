@@ -43,8 +43,10 @@ fs::path write_variants(const fs::path& dir, const std::vector<std::string>& com
   return dir / "variants.json";
 }
 
-const char* const kFiles[] = {"image.exr", "shading_heatmap.exr", "cache_trace.csv",
-                              "config.resolved.yaml"};
+// A variant without colours of its own gets a copy of the main run's image and sample-count map:
+// byte for byte what its run alone writes.
+const char* const kFiles[] = {"image.exr", "shading_heatmap.exr", "sample_counts.exr",
+                              "cache_trace.csv", "config.resolved.yaml"};
 
 // Runs `common` with `extras[0]` as the main run and the rest as its variants, then each alone,
 // and expects every pair to agree. Returns the folders of the grouped runs.
@@ -84,7 +86,8 @@ std::vector<fs::path> expect_variants_match_lone_runs(
   return folders;
 }
 
-const std::vector<std::string> kOutputs = {"output.heatmap=true", "output.cache_trace=true"};
+const std::vector<std::string> kOutputs = {"output.heatmap=true", "output.cache_trace=true",
+                                           "output.sample_count_map=true"};
 
 // Motion, defocus and several raster units: every test path, units sharing tiles.
 TEST(CacheVariants, GiveWhatTheirOwnRunsGiveWithMotionDefocusAndUnits) {
