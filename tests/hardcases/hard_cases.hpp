@@ -396,3 +396,23 @@ inline std::vector<HardCase> cases_found_by_the_sweep() {
 }
 
 }  // namespace blursim::hard
+
+// The case families the pipeline's stability suites (test_*pipeline_cases.cpp) each run with
+// their own checks, as X(test name, case function): one list, so that a new family reaches every
+// shading mode. The families with blur at its limits, and without any, are listed apart for the
+// suites that check more on them.
+#define BLURSIM_HARD_CASE_FAMILIES(X)                             \
+  X(SpeedTowardsZero, cases_speed_tiny)                           \
+  X(CocTowardsZero, cases_coc_tiny)                               \
+  X(StraddlingTheFocalPlane, cases_straddle)                      \
+  X(OppositeVertexMotions, cases_opposite_motions)                \
+  X(MotionParallelAndPerpendicularToAnEdge, cases_edge_aligned)   \
+  X(CoincidentVertices, cases_coincident)                         \
+  X(Slivers, cases_slivers)                                       \
+  X(VertexBehindTheCameraAtShutterOpenOnly, cases_behind_at_open) \
+  X(VertexExactlyAtWZero, cases_w_zero)                           \
+  X(CoordinatesNearTheFloatLimits, cases_float_limits)            \
+  X(Denormals, cases_denormals)
+#define BLURSIM_HARD_CASE_FAMILIES_HUGE_BLUR(X) \
+  X(SpeedTowardsInfinity, cases_speed_huge)     \
+  X(CocLargerThanTheScreen, cases_coc_huge)

@@ -95,17 +95,7 @@ std::uint64_t coarse(const Rates& r) {
     run_cps_case(cases_fn(pipeline_camera()), __LINE__); \
   }
 
-CPS_CASE(SpeedTowardsZero, cases_speed_tiny)
-CPS_CASE(CocTowardsZero, cases_coc_tiny)
-CPS_CASE(StraddlingTheFocalPlane, cases_straddle)
-CPS_CASE(OppositeVertexMotions, cases_opposite_motions)
-CPS_CASE(MotionParallelAndPerpendicularToAnEdge, cases_edge_aligned)
-CPS_CASE(CoincidentVertices, cases_coincident)
-CPS_CASE(Slivers, cases_slivers)
-CPS_CASE(VertexBehindTheCameraAtShutterOpenOnly, cases_behind_at_open)
-CPS_CASE(VertexExactlyAtWZero, cases_w_zero)
-CPS_CASE(CoordinatesNearTheFloatLimits, cases_float_limits)
-CPS_CASE(Denormals, cases_denormals)
+BLURSIM_HARD_CASE_FAMILIES(CPS_CASE)
 
 // Huge motion and huge CoC: AAS's coarsest spacings, so coarse rates too (the checks above on
 // them, not only on the pixel rate).

@@ -75,19 +75,8 @@ void run_pipeline_case(const std::vector<HardCase>& cases, std::uint64_t seed) {
     run_pipeline_case(cases_fn(pipeline_camera()), __LINE__); \
   }
 
-PIPELINE_CASE(SpeedTowardsZero, cases_speed_tiny)
-PIPELINE_CASE(SpeedTowardsInfinity, cases_speed_huge)
-PIPELINE_CASE(CocTowardsZero, cases_coc_tiny)
-PIPELINE_CASE(CocLargerThanTheScreen, cases_coc_huge)
-PIPELINE_CASE(StraddlingTheFocalPlane, cases_straddle)
-PIPELINE_CASE(OppositeVertexMotions, cases_opposite_motions)
-PIPELINE_CASE(MotionParallelAndPerpendicularToAnEdge, cases_edge_aligned)
-PIPELINE_CASE(CoincidentVertices, cases_coincident)
-PIPELINE_CASE(Slivers, cases_slivers)
-PIPELINE_CASE(VertexBehindTheCameraAtShutterOpenOnly, cases_behind_at_open)
-PIPELINE_CASE(VertexExactlyAtWZero, cases_w_zero)
-PIPELINE_CASE(CoordinatesNearTheFloatLimits, cases_float_limits)
-PIPELINE_CASE(Denormals, cases_denormals)
+BLURSIM_HARD_CASE_FAMILIES(PIPELINE_CASE)
+BLURSIM_HARD_CASE_FAMILIES_HUGE_BLUR(PIPELINE_CASE)
 
 // No blur: d = 1 exactly for every primitive, so AAS shades exactly what DS does (MODEL §8:
 // with no blur, DS shades what per-pixel quad shading would), image and all.

@@ -58,19 +58,8 @@ void run_tss_case(const std::vector<HardCase>& cases, std::uint64_t seed) {
     run_tss_case(cases_fn(pipeline_camera()), __LINE__); \
   }
 
-TSS_CASE(SpeedTowardsZero, cases_speed_tiny)
-TSS_CASE(SpeedTowardsInfinity, cases_speed_huge)
-TSS_CASE(CocTowardsZero, cases_coc_tiny)
-TSS_CASE(CocLargerThanTheScreen, cases_coc_huge)
-TSS_CASE(StraddlingTheFocalPlane, cases_straddle)
-TSS_CASE(OppositeVertexMotions, cases_opposite_motions)
-TSS_CASE(MotionParallelAndPerpendicularToAnEdge, cases_edge_aligned)
-TSS_CASE(CoincidentVertices, cases_coincident)
-TSS_CASE(Slivers, cases_slivers)
-TSS_CASE(VertexBehindTheCameraAtShutterOpenOnly, cases_behind_at_open)
-TSS_CASE(VertexExactlyAtWZero, cases_w_zero)
-TSS_CASE(CoordinatesNearTheFloatLimits, cases_float_limits)
-TSS_CASE(Denormals, cases_denormals)
+BLURSIM_HARD_CASE_FAMILIES(TSS_CASE)
+BLURSIM_HARD_CASE_FAMILIES_HUGE_BLUR(TSS_CASE)
 TSS_CASE(ZeroMotionAndZeroCoc, cases_zero_blur)
 
 // No blur, one depth, texture coordinates = pixel coordinates (no texture: 1 texel per unit):

@@ -235,8 +235,8 @@ glm::vec2 inside_point(const Case& c, std::mt19937_64& rng) {
   return c.s[0] + a * (c.s[1] - c.s[0]) + b * (c.s[2] - c.s[0]);
 }
 
-// Whether v is within a relative `tol` of a power of two (where float rounding may pick either
-// level).
+// Whether log2 v is within `tol` of an integer, i.e. v within 1.4% (for 0.02) of a power of two,
+// where float rounding may pick either level.
 bool near_power_of_two(double v, double tol = 0.02) {
   const double l = std::log2(v);
   return std::fabs(l - std::round(l)) < tol;
@@ -253,7 +253,6 @@ TEST(TextureSpaceGrid, LevelsAreTheCoarsestAliasFreeCellsAtThePoint) {
       const BruteLevels want = levels_brute(c, glm::dvec2(x));
       const glm::dvec2 q = p_brute(c, glm::dvec2(x));
       const TexelLevels got = g.levels_at(x, glm::vec2(q));
-      // Skip limits within 1.4% of a level, where float rounding may pick either.
       if (near_power_of_two(want.limit_u) || near_power_of_two(want.limit_v)) continue;
       if (want.limit_u < std::ldexp(1.0, kTexelLevelMin + 1) ||
           want.limit_u > std::ldexp(1.0, kTexelLevelMax - 1))
@@ -278,7 +277,9 @@ TEST(TextureSpaceGrid, CellsAreTheTexelsOfThePointAtItsLevel) {
       const Cell cell = g.cell_of(x);
       const int lu = TextureSpaceGrid::level_of(cell.x), lv = TextureSpaceGrid::level_of(cell.y);
       const glm::dvec2 q = p_brute(c, glm::dvec2(x));
-      EXPECT_EQ(lu, g.levels_at(x, glm::vec2(q)).u);
+      const TexelLevels at = g.levels_at(x, glm::vec2(q));
+      EXPECT_EQ(lu, at.u);
+      EXPECT_EQ(lv, at.v);
       const double fu = std::ldexp(q.x, -lu), fv = std::ldexp(q.y, -lv);
       // Float barycentrics put p within a few millionths of the vertices' texel coordinates
       // (Σ bᵢ pᵢ with |pᵢ| up to 4096 texels) of the double value: skip points that near an edge.

@@ -25,6 +25,15 @@ inline std::filesystem::path source_path(const std::string& rel) {
   return std::filesystem::path(BLURSIM_SOURCE_DIR) / rel;
 }
 
+// The --set that runs the scene file at `rel` (relative to the source tree).
+inline std::string scene_set(const std::string& rel) {
+  return "scene=" + source_path(rel).string();
+}
+// The same for the test scene traces/scenes/tests/NAME.yaml.
+inline std::string test_scene_set(const std::string& name) {
+  return scene_set("traces/scenes/tests/" + name + ".yaml");
+}
+
 // A run config with `yaml` appended to a scene line (the scene is not read by render_frame).
 inline config::RunConfig make_config(const std::string& yaml,
                                      const std::vector<std::string>& sets = {}) {

@@ -12,9 +12,8 @@ namespace {
 double setup_ops_per_triangle(const std::string& scene, int width, int height) {
   TempDir dir;
   const std::vector<std::string> sets = {
-      "scene=" + source_path("traces/scenes/" + scene + ".yaml").string(), "shading.mode=aas",
-      "frame.spp=1", "frame.width=" + std::to_string(width),
-      "frame.height=" + std::to_string(height)};
+      scene_set("traces/scenes/" + scene + ".yaml"), "shading.mode=aas", "frame.spp=1",
+      "frame.width=" + std::to_string(width), "frame.height=" + std::to_string(height)};
   EXPECT_TRUE(run_command("configs/base.yaml", sets, dir.path()));
   const auto j = read_json(dir / "stats.json");
   EXPECT_GT(count(j, "aas.primitives"), 0u);

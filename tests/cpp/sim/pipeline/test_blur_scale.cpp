@@ -79,7 +79,7 @@ TEST(BlurScale, ZeroScalesRemoveTheEffects) {
 // no time dimension; no lens, no defocus) and the frame counts neither effect.
 TEST(BlurScale, ZeroScalesSimulateNoTimeAndNoLens) {
   TempDir dir;
-  const std::string scene = "scene=" + source_path("traces/scenes/tests/hard_cases.yaml").string();
+  const std::string scene = scene_set("traces/scenes/tests/hard_cases.yaml");
   ASSERT_TRUE(run_command("configs/quick.yaml",
                           {scene, "frame.width=96", "frame.height=54", "effects.aperture_scale=0",
                            "effects.shutter_scale=0"},

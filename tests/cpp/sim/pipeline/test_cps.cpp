@@ -13,10 +13,6 @@ namespace {
 const std::vector<std::string> kSmall = {"frame.width=96", "frame.height=64", "frame.spp=4",
                                          "cache.capacity_quads=64"};
 
-std::string scene_set(const std::string& rel) {
-  return "scene=" + source_path(rel).string();
-}
-
 const char* const kRates[] = {"cps.rate_1x1", "cps.rate_1x2", "cps.rate_2x1", "cps.rate_2x2",
                               "cps.rate_2x4", "cps.rate_4x2", "cps.rate_4x4"};
 

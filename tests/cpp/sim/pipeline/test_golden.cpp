@@ -45,54 +45,49 @@ struct GoldenCase {
   friend void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
 };
 
-std::string scene_set(const char* name) {
-  return "scene=" + source_path(std::string("traces/scenes/tests/") + name + ".yaml").string();
-}
-
 std::vector<GoldenCase> cases() {
-  return {
-      {"quick", {}},
-      {"motion_only",
-       {scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4"}},
-      {"defocus_only",
-       {scene_set("defocus_only"), "frame.width=96", "frame.height=64", "frame.spp=4"}},
-      // An AAS run with a small cache: the grid setup, its counted cost and the spacings.
-      {"aas_motion",
-       {scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4",
-        "shading.mode=aas", "cache.capacity_quads=64"},
-       {"aas.primitives", "aas.anisotropic", "aas.setup_ops", "aas.vertex_ops",
-        "aas.motion_fallbacks", "aas.isotropic_fallbacks"}},
-      // The same with the bound about the hull's nearest direction (aas.direction: nearest).
-      {"aas_nearest_motion",
-       {scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4",
-        "shading.mode=aas", "aas.direction=nearest", "cache.capacity_quads=64"},
-       {"aas.primitives", "aas.anisotropic", "aas.setup_ops", "aas.vertex_ops",
-        "aas.motion_fallbacks", "aas.isotropic_fallbacks"}},
-      // AAS with its bounds per sub-triangle on courtyard's dolly (big triangles, diverging
-      // motions), cut where the cut needs fewer quads.
-      {"aas_split_courtyard",
-       {"scene=" + source_path("traces/scenes/courtyard.yaml").string(), "frame.width=96",
-        "frame.height=64", "frame.spp=4", "shading.mode=aas_split", "cache.capacity_quads=64"},
-       {"aas.primitives", "aas.setups", "aas.anisotropic", "aas.setup_ops", "aas.vertex_ops",
-        "aas.motion_fallbacks", "aas.isotropic_fallbacks"}},
-      // Coarse pixel shading on courtyard, at 320x180 where its dolly is fast enough for
-      // coarse rates: the rates (cps.*) and their quads.
-      {"cps_courtyard",
-       {"scene=" + source_path("traces/scenes/courtyard.yaml").string(), "frame.width=320",
-        "frame.height=180", "frame.spp=4", "shading.mode=cps", "cache.capacity_quads=64"},
-       {"aas.primitives", "aas.setup_ops", "cps.primitives", "cps.rate_1x1", "cps.rate_1x2",
-        "cps.rate_2x1", "cps.rate_2x2", "cps.rate_2x4", "cps.rate_4x2", "cps.rate_4x4"}},
-      // Texture-space shading on courtyard (textured, a dolly): texel cells at each lookup's
-      // level, their quads, and the setup with the band and the Jacobian.
-      {"tss_courtyard",
-       {"scene=" + source_path("traces/scenes/courtyard.yaml").string(), "frame.width=160",
-        "frame.height=90", "frame.spp=4", "shading.mode=texture_space", "cache.capacity_quads=64"},
-       {"aas.primitives", "aas.setup_ops", "tss.primitives", "tss.barycentric"}},
-      // A cycle-level run: the timed model's total.
-      {"cycle_motion",
-       {scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4",
-        "timing.mode=cycle"},
-       {"cycles.total"}}};
+  return {{"quick", {}},
+          {"motion_only",
+           {test_scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4"}},
+          {"defocus_only",
+           {test_scene_set("defocus_only"), "frame.width=96", "frame.height=64", "frame.spp=4"}},
+          // An AAS run with a small cache: the grid setup, its counted cost and the spacings.
+          {"aas_motion",
+           {test_scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4",
+            "shading.mode=aas", "cache.capacity_quads=64"},
+           {"aas.primitives", "aas.anisotropic", "aas.setup_ops", "aas.vertex_ops",
+            "aas.motion_fallbacks", "aas.isotropic_fallbacks"}},
+          // The same with the bound about the hull's nearest direction (aas.direction: nearest).
+          {"aas_nearest_motion",
+           {test_scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4",
+            "shading.mode=aas", "aas.direction=nearest", "cache.capacity_quads=64"},
+           {"aas.primitives", "aas.anisotropic", "aas.setup_ops", "aas.vertex_ops",
+            "aas.motion_fallbacks", "aas.isotropic_fallbacks"}},
+          // AAS with its bounds per sub-triangle on courtyard's dolly (big triangles, diverging
+          // motions), cut where the cut needs fewer quads.
+          {"aas_split_courtyard",
+           {scene_set("traces/scenes/courtyard.yaml"), "frame.width=96", "frame.height=64",
+            "frame.spp=4", "shading.mode=aas_split", "cache.capacity_quads=64"},
+           {"aas.primitives", "aas.setups", "aas.anisotropic", "aas.setup_ops", "aas.vertex_ops",
+            "aas.motion_fallbacks", "aas.isotropic_fallbacks"}},
+          // Coarse pixel shading on courtyard, at 320x180 where its dolly is fast enough for
+          // coarse rates: the rates (cps.*) and their quads.
+          {"cps_courtyard",
+           {scene_set("traces/scenes/courtyard.yaml"), "frame.width=320", "frame.height=180",
+            "frame.spp=4", "shading.mode=cps", "cache.capacity_quads=64"},
+           {"aas.primitives", "aas.setup_ops", "cps.primitives", "cps.rate_1x1", "cps.rate_1x2",
+            "cps.rate_2x1", "cps.rate_2x2", "cps.rate_2x4", "cps.rate_4x2", "cps.rate_4x4"}},
+          // Texture-space shading on courtyard (textured, a dolly): texel cells at each lookup's
+          // level, their quads, and the setup with the band and the Jacobian.
+          {"tss_courtyard",
+           {scene_set("traces/scenes/courtyard.yaml"), "frame.width=160", "frame.height=90",
+            "frame.spp=4", "shading.mode=texture_space", "cache.capacity_quads=64"},
+           {"aas.primitives", "aas.setup_ops", "tss.primitives", "tss.barycentric"}},
+          // A cycle-level run: the timed model's total.
+          {"cycle_motion",
+           {test_scene_set("motion_only"), "frame.width=96", "frame.height=64", "frame.spp=4",
+            "timing.mode=cycle"},
+           {"cycles.total"}}};
 }
 
 std::string stats_text(const nlohmann::json& j, const GoldenCase& c) {

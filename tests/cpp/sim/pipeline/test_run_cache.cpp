@@ -11,10 +11,6 @@
 namespace blursim::test {
 namespace {
 
-std::string scene_set(const char* name) {
-  return "scene=" + source_path(std::string("traces/scenes/tests/") + name + ".yaml").string();
-}
-
 // Every statistic is a finite number; only image.* (no reference image), the AAS cost per
 // triangle when no triangle had an AAS setup and CPS's mean cell outside cps mode (ratios of
 // nothing) may be null.
@@ -60,7 +56,7 @@ TEST_P(RunHardCases, FiniteStatisticsAndPixels) {
   for (const char* mode : {"ds", "aas", "aas_split", "cps", "texture_space"}) {
     SCOPED_TRACE(mode);
     TempDir dir;
-    const std::vector<std::string> sets = {scene_set("hard_cases"),
+    const std::vector<std::string> sets = {test_scene_set("hard_cases"),
                                            "frame.spp=" + std::to_string(hc.spp),
                                            "frame.width=" + std::to_string(hc.width),
                                            "frame.height=" + std::to_string(hc.height),
@@ -107,8 +103,8 @@ struct Sweep {
 
 Sweep run_sweep(const std::vector<std::string>& sets) {
   TempDir dir;
-  std::vector<std::string> all = {scene_set("motion_only"), "frame.width=96", "frame.height=64",
-                                  "frame.spp=4"};
+  std::vector<std::string> all = {test_scene_set("motion_only"), "frame.width=96",
+                                  "frame.height=64", "frame.spp=4"};
   all.insert(all.end(), sets.begin(), sets.end());
   if (!run_command("configs/quick.yaml", all, dir.path())) return {};
   const auto j = read_json(dir / "stats.json");
@@ -161,10 +157,10 @@ TEST(RunCache, SortLastUnitsShadeAtLeastOneUnit) {
 
 TEST(RunCache, SupersampleShadesEveryPassedSample) {
   TempDir dir;
-  ASSERT_TRUE(run_command(
-      "configs/quick.yaml",
-      {scene_set("motion_only"), "frame.width=64", "frame.height=40", "shading.mode=supersample"},
-      dir.path()));
+  ASSERT_TRUE(run_command("configs/quick.yaml",
+                          {test_scene_set("motion_only"), "frame.width=64", "frame.height=40",
+                           "shading.mode=supersample"},
+                          dir.path()));
   const auto j = read_json(dir / "stats.json");
   EXPECT_EQ(count(j, "shading.invocations"), count(j, "depth.passed"));
   EXPECT_EQ(count(j, "shading.lookups"), count(j, "depth.passed"));

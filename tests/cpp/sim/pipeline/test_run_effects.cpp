@@ -16,10 +16,6 @@ namespace {
 // Small viewports: the whole suite also runs under AddressSanitizer.
 const std::vector<std::string> kSmall = {"frame.width=80", "frame.height=45"};
 
-std::string scene_set(const char* name) {
-  return "scene=" + source_path(std::string("traces/scenes/tests/") + name + ".yaml").string();
-}
-
 // stats.json keys that may differ between runs that must otherwise agree, and why:
 //  provenance.*            the config hash names a different config; host, start time, wall time
 //                          and peak RSS are properties of the run, not of the simulation;
@@ -80,7 +76,7 @@ TEST(RunEffects, AutoAndForcedEffectsAgreeOnAStaticScene) {
 TEST(RunEffects, MotionOnlySceneNeverTakesALensPath) {
   TempDir dir;
   ASSERT_TRUE(
-      run_command("configs/quick.yaml", with(kSmall, {scene_set("motion_only")}), dir.path()));
+      run_command("configs/quick.yaml", with(kSmall, {test_scene_set("motion_only")}), dir.path()));
   const auto j = read_json(dir / "stats.json");
   EXPECT_EQ(count(j, "frame.effects.motion"), 1u);
   EXPECT_EQ(count(j, "frame.effects.defocus"), 0u);
@@ -90,7 +86,7 @@ TEST(RunEffects, MotionOnlySceneNeverTakesALensPath) {
   // Effects off: no time path either.
   TempDir off;
   ASSERT_TRUE(run_command("configs/quick.yaml",
-                          with(kSmall, {scene_set("motion_only"), "effects.motion=off"}),
+                          with(kSmall, {test_scene_set("motion_only"), "effects.motion=off"}),
                           off.path()));
   const auto k = read_json(off / "stats.json");
   EXPECT_EQ(count(k, "raster.tests_by_path.2d"), count(k, "raster.sample_tests"));
@@ -98,8 +94,8 @@ TEST(RunEffects, MotionOnlySceneNeverTakesALensPath) {
 
 TEST(RunEffects, DefocusOnlySceneNeverTakesATimePath) {
   TempDir dir;
-  ASSERT_TRUE(
-      run_command("configs/quick.yaml", with(kSmall, {scene_set("defocus_only")}), dir.path()));
+  ASSERT_TRUE(run_command("configs/quick.yaml", with(kSmall, {test_scene_set("defocus_only")}),
+                          dir.path()));
   const auto j = read_json(dir / "stats.json");
   EXPECT_EQ(count(j, "frame.effects.motion"), 0u);
   EXPECT_EQ(count(j, "frame.effects.defocus"), 1u);
@@ -162,7 +158,7 @@ TEST(RunDeterminism, TwoRunsAreByteIdentical) {
   for (const char* scene : {"static_in_focus", "motion_only", "defocus_only"}) {
     TempDir a, b;
     const auto sets =
-        with(kSmall, {scene_set(scene), "output.cache_trace=true", "output.heatmap=true"});
+        with(kSmall, {test_scene_set(scene), "output.cache_trace=true", "output.heatmap=true"});
     ASSERT_TRUE(run_command("configs/quick.yaml", sets, a.path()));
     ASSERT_TRUE(run_command("configs/quick.yaml", sets, b.path()));
     EXPECT_TRUE(read_text(a / "image.exr") == read_text(b / "image.exr")) << scene;
@@ -208,10 +204,10 @@ TEST(RunInvariants, HoldOnEveryTestScene) {
   for (const char* scene : {"static_in_focus", "motion_only", "defocus_only"})
     for (const char* cap : {"16", "1024"}) {
       TempDir dir;
-      ASSERT_TRUE(
-          run_command("configs/quick.yaml",
-                      with(kSmall, {scene_set(scene), std::string("cache.capacity_quads=") + cap}),
-                      dir.path()));
+      ASSERT_TRUE(run_command(
+          "configs/quick.yaml",
+          with(kSmall, {test_scene_set(scene), std::string("cache.capacity_quads=") + cap}),
+          dir.path()));
       expect_invariants(read_json(dir / "stats.json"), std::string(scene) + " capacity " + cap);
     }
 }

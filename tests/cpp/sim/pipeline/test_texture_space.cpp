@@ -14,10 +14,6 @@ namespace {
 const std::vector<std::string> kSmall = {"frame.width=160", "frame.height=90", "frame.spp=4",
                                          "cache.capacity_quads=64"};
 
-std::string scene_set(const std::string& rel) {
-  return "scene=" + source_path(rel).string();
-}
-
 TEST(TextureSpace, RunsTheAasSetupsAndShadesTheSameLookups) {
   for (const char* scene :
        {"traces/scenes/tests/motion_only.yaml", "traces/scenes/tests/defocus_only.yaml",
