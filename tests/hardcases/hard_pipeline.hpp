@@ -132,6 +132,20 @@ inline std::vector<std::vector<HardCase>> by_camera(const std::vector<HardCase>&
   return groups;
 }
 
+// How a frame of the suites is named in their messages: its number and its first case.
+inline std::string frame_label(int frame, const std::vector<HardCase>& group) {
+  return "frame " + std::to_string(frame) + "\n" + describe(group.front());
+}
+
+// The checks of the what-if grids' suites (CPS, texture space): two continuity pairs and one
+// turn, fewer than AAS's own suite runs, since they share its setup.
+inline CheckOptions what_if_options() {
+  CheckOptions opt;
+  opt.continuity_pairs = 2;
+  opt.angles = {0.7};
+  return opt;
+}
+
 // The primitives the pipeline sets up an AAS grid for, in its order, as its set_up_aas_grid
 // builds them (culled near / degenerate / off screen, no valid reference: none).
 inline std::vector<HardCase> primitives_set_up(const traces::Frame& f, const config::RunConfig& c,

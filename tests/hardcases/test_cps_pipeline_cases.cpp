@@ -48,12 +48,10 @@ Rates turned(const Rates& r) {
 Rates run_cps_case(const std::vector<HardCase>& cases, std::uint64_t seed) {
   Rates total{};
   Findings F;
-  CheckOptions opt;
-  opt.continuity_pairs = 2;
-  opt.angles = {0.7};
+  const CheckOptions opt = what_if_options();
   int frame = 0;
   for (const auto& group : by_camera(cases)) {
-    const std::string what = "frame " + std::to_string(frame++) + "\n" + describe(group.front());
+    const std::string what = frame_label(frame++, group);
     FrameResult base, quarter, faster;
     render_and_check(hard_frame(group), base, F, opt, seed, what, cps_config());
     EXPECT_EQ(counted_rates(base), expected_rates(base)) << what;

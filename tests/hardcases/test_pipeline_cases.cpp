@@ -32,7 +32,7 @@ void run_pipeline_case(const std::vector<HardCase>& cases, std::uint64_t seed) {
   opt.angles = {0.7, -2.1};
   int frame = 0;
   for (const auto& group : by_camera(cases)) {
-    const std::string what = "frame " + std::to_string(frame++) + "\n" + describe(group.front());
+    const std::string what = frame_label(frame++, group);
     FrameResult base, turned, faster;
     render_and_check(hard_frame(group), base, F, opt, seed, what);
     render_and_check(hard_frame(map(group, quarter_turn)), turned, F, opt, seed + 1,

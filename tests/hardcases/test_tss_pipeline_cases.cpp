@@ -23,12 +23,10 @@ double mean_cell(const FrameResult& r) {
 
 void run_tss_case(const std::vector<HardCase>& cases, std::uint64_t seed) {
   Findings F;
-  CheckOptions opt;
-  opt.continuity_pairs = 2;
-  opt.angles = {0.7};
+  const CheckOptions opt = what_if_options();
   int frame = 0;
   for (const auto& group : by_camera(cases)) {
-    const std::string what = "frame " + std::to_string(frame++) + "\n" + describe(group.front());
+    const std::string what = frame_label(frame++, group);
     for (const bool with_uv : {false, true}) {
       const std::string which = what + (with_uv ? " (texture coordinates)" : " (barycentric)");
       const traces::Frame f = with_uv ? textured(hard_frame(group)) : hard_frame(group);
