@@ -4,6 +4,7 @@ blursim_library(blursim_cache PLUGINS SOURCES
   fifo_policy.cpp
   key_index.cpp
   lru_policy.cpp
+  lru_stack.cpp
   memo_cache.cpp
   plru_policy.cpp
   random_policy.cpp

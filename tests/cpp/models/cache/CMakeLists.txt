@@ -3,6 +3,7 @@ blursim_test(test_cache
     test_memo_cache_config.cpp
     test_memo_cache_lookup.cpp
     test_memo_cache_tags.cpp
+    test_lru_stack.cpp
     test_quad_key.cpp
     test_reference_equivalence.cpp
     test_replacement_registry.cpp

@@ -88,7 +88,9 @@ class ReferenceCache {
   }
 
   // PLRU bits: node n (1 <= n < ways) covers ways [lo, hi); bit true = victim on the right.
+  // Only plru keeps them: its ways are a power of two, other policies' need not be.
   void point_away(std::uint32_t set, std::uint32_t way) {
+    if (policy_ != "plru") return;
     std::uint32_t node = 1, lo = 0, hi = ways_;
     while (hi - lo > 1) {
       const std::uint32_t mid = (lo + hi) / 2;
