@@ -9,5 +9,6 @@ blursim_library(blursim_cache PLUGINS SOURCES
   plru_policy.cpp
   random_policy.cpp
   sort_last_caches.cpp
+  sort_last_stacks.cpp
   way_list.cpp
   DEPS)

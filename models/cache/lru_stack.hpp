@@ -57,11 +57,11 @@ class LruStack {
   void shift_boundaries(std::uint32_t levels, std::uint32_t front);
 
   std::vector<std::uint32_t> capacities_;
-  std::vector<QuadKey> keys_;           // per slot
-  std::vector<std::uint32_t> prev_;     // per slot: towards the most recent, or none
-  std::vector<std::uint32_t> next_;     // per slot: towards the least recent, or none
-  std::vector<std::uint32_t> level_;    // per slot: the smallest capacity holding it
-  std::vector<std::uint32_t> boundary_; // per capacity: the slot at depth C − 1, or none
+  std::vector<QuadKey> keys_;            // per slot
+  std::vector<std::uint32_t> prev_;      // per slot: towards the most recent, or none
+  std::vector<std::uint32_t> next_;      // per slot: towards the least recent, or none
+  std::vector<std::uint32_t> level_;     // per slot: the smallest capacity holding it
+  std::vector<std::uint32_t> boundary_;  // per capacity: the slot at depth C − 1, or none
   std::uint32_t head_ = none, tail_ = none;
   std::uint32_t size_ = 0;  // keys in the stack, <= the largest capacity
   KeyIndex index_;

@@ -7,7 +7,7 @@
 
 namespace blursim::cache {
 
-SortLastCaches::SortLastCaches(const SortLastConfig& config) : config_(config) {
+void validate_layout(const SortLastConfig& config) {
   if (config.units < 1 || config.units > SortLastConfig::max_units) {
     throw UsageError("sort-last caches: units " + std::to_string(config.units) +
                      " must be between 1 and " + std::to_string(SortLastConfig::max_units));
@@ -15,6 +15,10 @@ SortLastCaches::SortLastCaches(const SortLastConfig& config) : config_(config) {
   if (config.tile_px < 1) {
     throw UsageError("sort-last caches: tile_px must be at least 1 pixel");
   }
+}
+
+SortLastCaches::SortLastCaches(const SortLastConfig& config) : config_(config) {
+  validate_layout(config);
   caches_.reserve(config.units);
   for (std::uint32_t u = 0; u < config.units; ++u) {
     MemoCacheConfig c = config.cache;

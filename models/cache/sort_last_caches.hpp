@@ -22,15 +22,24 @@ struct SortLastConfig {
   MemoCacheConfig cache;        // every unit's cache; unit u's random seed is mixed with u
 };
 
+// The unit that owns pixel (px, py).
+inline std::uint32_t sort_last_unit(const SortLastConfig& config, std::uint32_t px,
+                                    std::uint32_t py) {
+  const std::uint64_t tx = px / config.tile_px;
+  const std::uint64_t ty = py / config.tile_px;
+  return static_cast<std::uint32_t>((tx + ty * config.row_shift) % config.units);
+}
+
+// Throws UsageError for a bad unit count or tile size.
+void validate_layout(const SortLastConfig& config);
+
 class SortLastCaches {
  public:
   // Throws UsageError for a bad unit count, tile size or cache geometry.
   explicit SortLastCaches(const SortLastConfig& config);
 
   std::uint32_t unit_of(std::uint32_t px, std::uint32_t py) const {
-    const std::uint64_t tx = px / config_.tile_px;
-    const std::uint64_t ty = py / config_.tile_px;
-    return static_cast<std::uint32_t>((tx + ty * config_.row_shift) % config_.units);
+    return sort_last_unit(config_, px, py);
   }
   // The lookup of a sample at pixel (px, py), in the cache of the unit that owns the pixel.
   Outcome lookup(std::uint32_t px, std::uint32_t py, const QuadKey& key) {

@@ -198,7 +198,9 @@ void run(const RunArgs& args) {
   pipeline::scale_blur(trace, c.effects.aperture_scale, c.effects.shutter_scale);
   // Refused before any frame is allocated (exit 2), naming the keys that drive the estimate.
   pipeline::MemoryEstimate memory = pipeline::estimate_memory(c, trace);
-  for (const auto& v : variants) memory.bytes += pipeline::cache_variant_bytes(v->config, trace);
+  std::vector<const config::RunConfig*> variant_configs;
+  for (const auto& v : variants) variant_configs.push_back(&v->config);
+  memory.bytes += pipeline::cache_variants_bytes(variant_configs, trace);
   if (memory_limit) pipeline::refuse_if_too_big(memory, *memory_limit, limit_source);
 
   // Trace-driven timing (sim/pipeline/timed/): in cycle mode the timed model observes the

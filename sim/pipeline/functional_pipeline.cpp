@@ -15,6 +15,43 @@
 #include "sim/pipeline/streamed_resolve.hpp"
 
 namespace blursim::pipeline {
+namespace {
+
+// The stacks of the stackable variants (stackable_caches) that keep their caches across frames as
+// the first of them does (the others keep their own MemoCaches), and each one's level in them.
+struct StackPlan {
+  std::optional<config::CacheAcrossFrames> across_frames;  // none: no stacked variant
+  std::vector<std::uint32_t> capacities;                   // ascending, distinct
+  std::vector<std::optional<std::uint32_t>> level;         // per variant
+};
+
+StackPlan plan_stacks(std::span<const CacheVariant> variants) {
+  StackPlan plan;
+  plan.level.resize(variants.size());
+  for (const CacheVariant& v : variants) {
+    const config::RunConfig& c = *v.config;
+    if (!stackable_caches(c) ||
+        (plan.across_frames && *plan.across_frames != c.cache.across_frames))
+      continue;
+    plan.across_frames = c.cache.across_frames;
+    plan.capacities.push_back(static_cast<std::uint32_t>(c.cache.capacity_quads));
+  }
+  std::sort(plan.capacities.begin(), plan.capacities.end());
+  plan.capacities.erase(std::unique(plan.capacities.begin(), plan.capacities.end()),
+                        plan.capacities.end());
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const config::RunConfig& c = *variants[i].config;
+    if (!plan.across_frames || !stackable_caches(c) || *plan.across_frames != c.cache.across_frames)
+      continue;
+    plan.level[i] = static_cast<std::uint32_t>(
+        std::lower_bound(plan.capacities.begin(), plan.capacities.end(),
+                         static_cast<std::uint32_t>(c.cache.capacity_quads)) -
+        plan.capacities.begin());
+  }
+  return plan;
+}
+
+}  // namespace
 
 FrameImages render_frame(const config::RunConfig& config, const traces::Frame& frame,
                          PipelineStats& stats, std::ostream* cache_trace,
@@ -44,6 +81,12 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
     stats.blur.set(regime);
     for (const CacheVariant& v : variants) v.stats->blur.set(regime);
   }
+  const StackPlan plan = plan_stacks(variants);
+  CarriedStacks own_stacks;
+  CarriedStacks& stacks =
+      plan.across_frames == config::CacheAcrossFrames::carry ? kept.stacks : own_stacks;
+  if (plan.across_frames && !stacks.stacks)
+    stacks.stacks.emplace(sort_last_config(config), plan.capacities);
   std::vector<ShadingLane> lanes = {{&mapper, observer, &buffers.heat}};
   std::vector<std::unique_ptr<ShadingMapper>> variant_mappers;
   std::vector<std::vector<float>> variant_heat;  // per variant: its heat map, as buffers.heat
@@ -56,12 +99,13 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
     variant_mappers.push_back(std::make_unique<ShadingMapper>(
         *variant.config, frame, viewport, effects.defocus, variant.stats->shading,
         variant.cache_trace, variant.observer, ColourWork::cache_dependent,
-        carried(*variant.config, 1 + v)));
+        carried(*variant.config, 1 + v),
+        plan.level[v] ? StackLevel{&*stacks.stacks, *plan.level[v]} : StackLevel{}));
     variant_heat.emplace_back(buffers.heat.size(), 0.0f);
     lanes.push_back(
         {variant_mappers.back().get(), variant.observer, &variant_heat.back(), &overrides[v]});
   }
-  RasterLoop raster(config, frame, effects, buffers, stats.raster, lanes);
+  RasterLoop raster(config, frame, effects, buffers, stats.raster, lanes, &stacks);
   StreamedResolve resolve(config, frame, width, height);
   // A variant's own resolve, from the first band in which one of its colours differs: until
   // then it has added the same samples as the main run's, so it starts as a copy of that.
@@ -89,6 +133,7 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
     resolve.add_rows(buffers);
   }
   mapper.end_frame();
+  stacks.draw_base += static_cast<std::uint32_t>(frame.draws.size());  // as CarriedCaches'
   if (observer) observer->frame_done();
   for (std::size_t v = 0; v < variants.size(); ++v) {
     variant_mappers[v]->end_frame();

@@ -34,10 +34,11 @@ using ProgressFn = std::function<void(double fraction)>;
 // it has the same size, pattern settings and effects (SampleBuffers::for_frame; in binned
 // rendering only their memory, each bin's pattern being drawn when it is held); and with
 // cache.across_frames: carry, the memoization caches of the run (caches[0]) and of each cache
-// variant (caches[1 + v]).
+// variant (caches[1 + v]; those of the stacked ones in `stacks`, theirs holding only draw_base).
 struct FrameCarry {
   std::optional<SampleBuffers> buffers;
   std::vector<CarriedCaches> caches;
+  CarriedStacks stacks;  // the stacked variants' caches, when they carry theirs
 };
 
 // Another run of the same frames that differs from the main one only in its memoization caches

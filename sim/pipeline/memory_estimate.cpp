@@ -14,6 +14,7 @@
 #include "models/raster/sample_pattern.hpp"
 #include "sim/pipeline/raster_loop.hpp"
 #include "sim/pipeline/sample_buffers.hpp"
+#include "sim/pipeline/shading_mapper.hpp"
 
 namespace blursim::pipeline {
 namespace {
@@ -32,6 +33,11 @@ constexpr double kPerTexel = 4.0 / 3.0 * sizeof(glm::vec4);
 // index's slots (at most half full: two 8-byte slots per entry and more).
 constexpr std::uint64_t kPerCacheEntry =
     sizeof(cache::QuadKey) + sizeof(std::array<glm::vec4, 4>) + 4 * sizeof(std::uint64_t);
+// An entry of a raster unit's LRU stack (lru_stack.hpp): its key, its list links and level, and
+// its key index's slots; and what each stacked variant keeps per slot, the shaded colours.
+constexpr std::uint64_t kPerStackEntry =
+    sizeof(cache::QuadKey) + 3 * sizeof(std::uint32_t) + 4 * sizeof(std::uint64_t);
+constexpr std::uint64_t kPerStackedColours = sizeof(std::array<glm::vec4, 4>);
 // A cache variant's own resolve, should one of its colours differ: five doubles per pixel.
 constexpr std::uint64_t kPerVariantPixel = 5 * sizeof(double);
 
@@ -125,16 +131,30 @@ MemoryEstimate estimate_memory(const config::RunConfig& config, const traces::Tr
   return e;
 }
 
-std::uint64_t cache_variant_bytes(const config::RunConfig& variant, const traces::Trace& trace) {
-  std::uint64_t pixels = 0;
-  for (const traces::Frame& frame : trace.frames) {
-    const FrameSize s = frame_size(variant, frame);
-    pixels = std::max(pixels, std::uint64_t{s.width} * s.height);
+std::uint64_t cache_variants_bytes(std::span<const config::RunConfig* const> variants,
+                                   const traces::Trace& trace) {
+  if (variants.empty()) return 0;
+  // The same in every variant (config::cache_variant_mismatch).
+  const std::uint64_t units = variants.front()->cache.raster_units;
+  std::uint64_t bytes = 0, stack_slots = 0;
+  for (const config::RunConfig* v : variants) {
+    if (stackable_caches(*v))
+      stack_slots = std::max<std::uint64_t>(stack_slots, v->cache.capacity_quads);
   }
-  return saturating_add(saturating_mul(pixels, 2 * sizeof(float) + kPerVariantPixel),
-                        saturating_mul(static_cast<std::uint64_t>(variant.cache.raster_units) *
-                                           static_cast<std::uint64_t>(variant.cache.capacity_quads),
-                                       kPerCacheEntry));
+  for (const config::RunConfig* v : variants) {
+    std::uint64_t pixels = 0;
+    for (const traces::Frame& frame : trace.frames) {
+      const FrameSize s = frame_size(*v, frame);
+      pixels = std::max(pixels, std::uint64_t{s.width} * s.height);
+    }
+    const std::uint64_t entries = stackable_caches(*v) ? stack_slots : v->cache.capacity_quads;
+    bytes = saturating_add(
+        bytes,
+        saturating_add(saturating_mul(pixels, 2 * sizeof(float) + kPerVariantPixel),
+                       saturating_mul(units * entries,
+                                      stackable_caches(*v) ? kPerStackedColours : kPerCacheEntry)));
+  }
+  return saturating_add(bytes, saturating_mul(units * stack_slots, kPerStackEntry));
 }
 
 std::optional<std::uint64_t> available_memory_bytes() {

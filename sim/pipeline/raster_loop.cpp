@@ -96,12 +96,14 @@ class FirstError {
 
 RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& frame,
                        const geometry::EffectSwitches& effects, SampleBuffers& buffers,
-                       RasterStats& stats, std::span<const ShadingLane> lanes)
+                       RasterStats& stats, std::span<const ShadingLane> lanes,
+                       CarriedStacks* stacks)
     : c_(config),
       f_(frame),
       buf_(buffers),
       st_(stats),
       lanes_(lanes),
+      stacks_(stacks && stacks->stacks ? stacks : nullptr),
       viewport_{static_cast<float>(buffers.width), static_cast<float>(buffers.height)},
       effects_(effects),
       lens_(geometry::make_lens_shear(frame.camera.proj_x, frame.camera.proj_y,
@@ -616,13 +618,23 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
                                        buf_.colour[hit.sample]);
         }
       } else {
+        if (stacks_) {  // once for every stacked lane
+          stack_access_.clear();
+          for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
+            cache::QuadKey key = hits[h].lookup.key;
+            key.draw += stacks_->draw_base;
+            stack_access_.push_back(stacks_->stacks->access(hits[h].lookup.unit, key));
+          }
+        }
         for (std::size_t l = 0; l < lanes_.size(); ++l) {
           const ShadingLane& lane = lanes_[l];
           const bool compare = l > 0 && lane.mapper->shades_colour();
+          const bool stacked = lane.mapper->stacked();
           for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
             const Hit& hit = hits[h];
-            const glm::vec4 colour = lane.mapper->shade(
-                hit.lookup, sample_hit_of(hit), buf_.pixel_index(hit.px, hit.py), *lane.heat);
+            const glm::vec4 colour =
+                lane.mapper->shade(hit.lookup, sample_hit_of(hit), buf_.pixel_index(hit.px, hit.py),
+                                   *lane.heat, stacked ? &stack_access_[h - r.hit_begin] : nullptr);
             if (l == 0) {
               buf_.colour[hit.sample] = colour;
             } else if (compare && !same_bits(colour, buf_.colour[hit.sample])) {

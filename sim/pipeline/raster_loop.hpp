@@ -102,9 +102,11 @@ struct ShadingLane {
 class RasterLoop {
  public:
   // `lanes` holds one lane at least; the loop refers to it, so it must outlive the loop.
+  // `stacks`, when the lanes include stacked mappers (ShadingMapper::stacked), are their caches:
+  // the loop looks every lookup up in them once, before those lanes shade it.
   RasterLoop(const config::RunConfig& config, const traces::Frame& frame,
              const geometry::EffectSwitches& effects, SampleBuffers& buffers, RasterStats& stats,
-             std::span<const ShadingLane> lanes);
+             std::span<const ShadingLane> lanes, CarriedStacks* stacks = nullptr);
 
   // The bands of buffers.band_rows rows the frame is rendered in: one in immediate mode.
   std::uint32_t bands() const { return (buf_.height + buf_.band_rows - 1) / buf_.band_rows; }
@@ -242,6 +244,8 @@ class RasterLoop {
   SampleBuffers& buf_;
   RasterStats& st_;
   std::span<const ShadingLane> lanes_;
+  CarriedStacks* stacks_;
+  std::vector<cache::LruStack::Access> stack_access_;  // the tile's hits' accesses of stacks_
   geometry::Viewport viewport_;
   geometry::EffectSwitches effects_;
   geometry::LensShear lens_;

@@ -184,17 +184,6 @@ const char* outcome_name(cache::Outcome o) {
   return "?";
 }
 
-cache::SortLastConfig cache_config(const config::RunConfig& c) {
-  cache::SortLastConfig s;
-  s.units = static_cast<std::uint32_t>(c.cache.raster_units);
-  s.tile_px = static_cast<std::uint32_t>(c.cache.unit_tile_px);
-  s.cache.capacity = static_cast<std::uint32_t>(c.cache.capacity_quads);
-  s.cache.ways = static_cast<std::uint32_t>(c.cache.ways);
-  s.cache.policy = c.cache.policy;
-  s.cache.seed = c.seed;
-  return s;
-}
-
 shading::GridFactory grid_factory(const config::RunConfig& c) {
   if (c.shading.mode == shading::kSupersampleMode) return nullptr;
   const auto* entry = shading::ShadingGridRegistry::find(c.shading.mode);
@@ -205,10 +194,26 @@ shading::GridFactory grid_factory(const config::RunConfig& c) {
 
 }  // namespace
 
+cache::SortLastConfig sort_last_config(const config::RunConfig& c) {
+  cache::SortLastConfig s;
+  s.units = static_cast<std::uint32_t>(c.cache.raster_units);
+  s.tile_px = static_cast<std::uint32_t>(c.cache.unit_tile_px);
+  s.cache.capacity = static_cast<std::uint32_t>(c.cache.capacity_quads);
+  s.cache.ways = static_cast<std::uint32_t>(c.cache.ways);
+  s.cache.policy = c.cache.policy;
+  s.cache.seed = c.seed;
+  return s;
+}
+
+bool stackable_caches(const config::RunConfig& c) {
+  return c.cache.policy == "lru" && (c.cache.ways == 0 || c.cache.ways == c.cache.capacity_quads);
+}
+
 ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Frame& frame,
                              geometry::Viewport viewport, bool defocus, ShadingStats& stats,
                              std::ostream* cache_trace, WorkObserver* observer,
-                             const ColourWork colours, CarriedCaches* carried)
+                             const ColourWork colours, CarriedCaches* carried,
+                             const StackLevel stacked)
     : f_(frame),
       st_(stats),
       cache_trace_(cache_trace),
@@ -219,11 +224,15 @@ ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Fram
       grid_factory_(grid_factory(config)),
       grid_settings_(grid_frame_settings(config, frame, viewport, defocus)),
       carried_(carried ? carried : &own_caches_),
-      caches_(
-          &(carried_->caches ? *carried_->caches : carried_->caches.emplace(cache_config(config)))),
-      counted_before_(caches_->total_counters()),
-      quad_colours_(caches_->config().units),
-      pending_quad_(caches_->config().units),
+      layout_(sort_last_config(config)),
+      stacked_(stacked),
+      caches_(stacked.stacks     ? nullptr
+              : carried_->caches ? &*carried_->caches
+                                 : &carried_->caches.emplace(layout_)),
+      counted_before_(stacked.stacks ? stacked.stacks->total_counters(stacked.level)
+                                     : caches_->total_counters()),
+      quad_colours_(layout_.units),
+      pending_quad_(layout_.units),
       triangle_quads_(std::make_unique<QuadSet>()) {
   for (const auto& t : frame.textures) textures_.emplace_back(t);
   // Each material's cost per lane for the timing model (MODEL.md §4.1, §9.3): its own, or its
@@ -355,7 +364,8 @@ void ShadingMapper::end_triangle() {
 
 void ShadingMapper::end_frame() {
   // The cache counters are the caches' own; copy this frame's once.
-  const cache::MemoCacheCounters cc = caches_->total_counters();
+  const cache::MemoCacheCounters cc =
+      stacked() ? stacked_.stacks->total_counters(stacked_.level) : caches_->total_counters();
   st_.cache_hits.add(cc.hits - counted_before_.hits);
   st_.cache_misses.add(cc.misses - counted_before_.misses);
   st_.cache_evictions.add(cc.evictions - counted_before_.evictions);
@@ -436,22 +446,31 @@ ShadingMapper::Lookup ShadingMapper::lookup_of(const TriangleShading& shading, s
   const shading::Cell cell = shading.grid->cell_of(x0);
   // unit_of divides: once per lookup, not once per use.
   return {shading::quad_key(draw, triangle, cell),
-          static_cast<std::uint32_t>(shading::lane_of(cell)), caches_->unit_of(px, py)};
+          static_cast<std::uint32_t>(shading::lane_of(cell)), unit_of(px, py)};
 }
 
 ShadingMapper::Access ShadingMapper::access_quad(const Lookup& lookup, std::size_t pixel,
-                                                 std::vector<float>& heat) {
+                                                 std::vector<float>& heat,
+                                                 const cache::LruStack::Access* stack_access) {
   // The key the caches see: its draw counted over the frames that share the caches (0 more when
   // each frame has its own).
   cache::QuadKey key = lookup.key;
   key.draw += carried_->draw_base;
   const std::uint32_t unit = lookup.unit;
   if (colours_ == ColourWork::all) triangle_quads_->insert(key.qx, key.qy);
-  const auto [outcome, entry] = caches_->unit_cache(unit).access(key);
+  if (stacked() != (stack_access != nullptr))
+    throw InternalError("a stacked mapper's lookup without its stack access, or the reverse");
+  const auto [outcome, entry] =
+      stack_access ? cache::MemoCache::Access{cache::LruStack::hit(*stack_access, stacked_.level)
+                                                  ? cache::Outcome::hit
+                                                  : cache::Outcome::miss,
+                                              stack_access->slot}
+                   : caches_->unit_cache(unit).access(key);
   if (cache_trace_) {
+    // Stacked caches are fully associative: one set.
     *cache_trace_ << key.draw << ',' << key.triangle << ',' << key.qx << ',' << key.qy << ','
-                  << unit << ',' << caches_->unit_cache(unit).set_of(key) << ','
-                  << outcome_name(outcome) << '\n';
+                  << unit << ',' << (stack_access ? 0u : caches_->unit_cache(unit).set_of(key))
+                  << ',' << outcome_name(outcome) << '\n';
   }
   if (observer_) observer_->lookup(LookupWork{unit, key, outcome, lane_ops_[draw_->material], 4});
   if (outcome == cache::Outcome::miss) {
@@ -468,16 +487,18 @@ ShadingMapper::Access ShadingMapper::access_quad(const Lookup& lookup, std::size
 std::array<glm::vec4, 4>& ShadingMapper::data_of(std::uint32_t unit, std::uint32_t entry) {
   std::vector<std::array<glm::vec4, 4>>& colours = quad_colours_[unit];
   if (entry >= colours.size())
-    colours.resize(std::min<std::size_t>(std::max<std::size_t>(2 * colours.size(), entry + 1),
-                                         caches_->unit_cache(unit).config().capacity));
+    colours.resize(std::min<std::size_t>(
+        std::max<std::size_t>(2 * colours.size(), entry + 1),
+        stacked() ? stacked_.stacks->slots() : caches_->unit_cache(unit).config().capacity));
   return colours[entry];
 }
 
 glm::vec4 ShadingMapper::shade(const Lookup& lookup, const raster::SampleHit& hit,
-                               std::size_t pixel, std::vector<float>& heat) {
+                               std::size_t pixel, std::vector<float>& heat,
+                               const cache::LruStack::Access* stack_access) {
   count_fallback();
   const bool colour = shades_colour();
-  const Access a = access_quad(lookup, pixel, heat);
+  const Access a = access_quad(lookup, pixel, heat, stack_access);
   if (a.miss) {
     if (!colour) {
       count_helper_lanes(lookup.key);
@@ -499,7 +520,7 @@ void ShadingMapper::shade_into(const Lookup& lookup, const raster::SampleHit& hi
     deferred_samples_.push_back({&out, kNoQuad, 0, shade(lookup, hit, pixel, heat)});
     return;
   }
-  const Access a = access_quad(lookup, pixel, heat);
+  const Access a = access_quad(lookup, pixel, heat, nullptr);
   std::vector<std::uint32_t>& pending = pending_quad_[lookup.unit];
   if (a.miss) {
     (void)data_of(lookup.unit, a.entry);  // filled at apply_deferred

@@ -17,6 +17,7 @@
 #include <glm/vec4.hpp>
 
 #include "models/cache/sort_last_caches.hpp"
+#include "models/cache/sort_last_stacks.hpp"
 #include "models/geometry/triangle5d.hpp"
 #include "models/raster/coverage.hpp"
 #include "models/shaders/mip_texture.hpp"
@@ -97,13 +98,35 @@ struct CarriedCaches {
   std::uint32_t draw_base = 0;
 };
 
+// The caches of the cache variants that are fully associative LRU, one capacity each, simulated
+// at once as one LRU stack per raster unit (sort_last_stacks.hpp): a lookup then costs one probe
+// for all of them, not one per variant. The stage that owns them looks each lookup up in them
+// once, in order, and hands every such variant's mapper the access; `draw_base` as in
+// CarriedCaches (kept over the frames of a sequence with cache.across_frames: carry).
+struct CarriedStacks {
+  std::optional<cache::SortLastStacks> stacks;
+  std::uint32_t draw_base = 0;
+};
+// Whether a configuration's caches can be a level of such stacks: fully associative LRU.
+bool stackable_caches(const config::RunConfig& config);
+
+// The raster units' caches as the configuration asks (cache.*).
+cache::SortLastConfig sort_last_config(const config::RunConfig& config);
+
+// A mapper whose caches are one level of shared stacks (null: its own MemoCaches).
+struct StackLevel {
+  const cache::SortLastStacks* stacks = nullptr;
+  std::uint32_t level = 0;
+};
+
 class ShadingMapper {
  public:
   // Throws UsageError when shading.mode names no registered grid.
   ShadingMapper(const config::RunConfig& config, const traces::Frame& frame,
                 geometry::Viewport viewport, bool defocus, ShadingStats& stats,
                 std::ostream* cache_trace, WorkObserver* observer,
-                ColourWork colours = ColourWork::all, CarriedCaches* carried = nullptr);
+                ColourWork colours = ColourWork::all, CarriedCaches* carried = nullptr,
+                StackLevel stacked = {});
   ~ShadingMapper();
 
   bool supersample() const { return grid_factory_ == nullptr; }
@@ -111,8 +134,10 @@ class ShadingMapper {
   bool shades_colour() const { return colours_ == ColourWork::all || !ref_; }
   // The raster unit of pixel (px, py) (sort-last: screen tiles interleaved over the units).
   std::uint32_t unit_of(std::uint32_t px, std::uint32_t py) const {
-    return caches_->unit_of(px, py);
+    return cache::sort_last_unit(layout_, px, py);
   }
+  // Whether its caches are a level of shared stacks: shade() then takes each lookup's access.
+  bool stacked() const { return stacked_.stacks != nullptr; }
 
   // A triangle's shading space (the reference projection) and its grid, found where it is set
   // up, on any thread: they depend on the triangle alone.
@@ -151,9 +176,10 @@ class ShadingMapper {
                    const raster::SampleHit& hit, std::uint32_t px, std::uint32_t py,
                    glm::vec2 own_position) const;
   // The colour of a sample of the current triangle that passed the depth test, through the
-  // caches; `pixel` indexes `heat`.
+  // caches; `pixel` indexes `heat`. A stacked mapper's caches are `stack_access`, the lookup's
+  // access of its stacks (null for any other).
   glm::vec4 shade(const Lookup& lookup, const raster::SampleHit& hit, std::size_t pixel,
-                  std::vector<float>& heat);
+                  std::vector<float>& heat, const cache::LruStack::Access* stack_access = nullptr);
   // shade() with the shading of a missed quad deferred (the run's own mapper, ColourWork::all):
   // the colour goes to `out` at apply_deferred, in the order of the calls. Only the quads of a
   // triangle with a shading space are deferred (theirs are functions of the key).
@@ -200,7 +226,8 @@ class ShadingMapper {
     bool miss = false;
     std::uint32_t entry = 0;
   };
-  Access access_quad(const Lookup& lookup, std::size_t pixel, std::vector<float>& heat);
+  Access access_quad(const Lookup& lookup, std::size_t pixel, std::vector<float>& heat,
+                     const cache::LruStack::Access* stack_access);
   // The data array's entry, grown to hold it (only mappers that shade colours keep one).
   std::array<glm::vec4, 4>& data_of(std::uint32_t unit, std::uint32_t entry);
   // What shade_quad_of counts, without the colours: the helper lanes.
@@ -217,7 +244,9 @@ class ShadingMapper {
   shading::GridFrameSettings grid_settings_;
   CarriedCaches own_caches_;  // for this frame alone, unless carried
   CarriedCaches* carried_;    // own_caches_ or the sequence's
-  cache::SortLastCaches* caches_;
+  cache::SortLastConfig layout_;
+  StackLevel stacked_;
+  cache::SortLastCaches* caches_;            // null when stacked
   cache::MemoCacheCounters counted_before_;  // the carried caches' counts at this frame's start
   // Per raster unit, its cache's data array: the shaded colours of the quad each entry holds
   // (MemoCache::Access::entry), grown as entries are first used.

@@ -3,8 +3,8 @@
 // slots that stay with their key for as long as any cache holds it.
 #include <gtest/gtest.h>
 
-#include <unordered_map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "models/cache/lru_stack.hpp"
@@ -26,7 +26,8 @@ std::vector<Case> cases() {
       {"one_capacity_of_one", {1}, test::recency_stream(3000, 6, 3, 50, 1)},
       {"consecutive_small", {1, 2, 3, 4}, test::recency_stream(5000, 12, 6, 70, 2)},
       {"uneven", {3, 7, 40, 41, 300}, test::recency_stream(20000, 900, 400, 80, 3)},
-      {"powers_of_two_raster", {16, 32, 64, 128, 256, 512, 1024},
+      {"powers_of_two_raster",
+       {16, 32, 64, 128, 256, 512, 1024},
        test::raster_stream(40, 128, 8, 3, 4)},
       {"uniform_beyond_largest", {8, 64, 100}, test::uniform_stream(20000, 400, 5)},
       {"never_fills", {500, 1000}, test::uniform_stream(3000, 200, 6)},
@@ -66,7 +67,9 @@ TEST_P(LruStackAgainstReference, EveryCapacityLookupForLookup) {
   EXPECT_GT(hits_anywhere, 0u) << "the stream never hits: it tests nothing";
 }
 
-std::string case_name(const ::testing::TestParamInfo<Case>& param) { return param.param.name; }
+std::string case_name(const ::testing::TestParamInfo<Case>& param) {
+  return param.param.name;
+}
 
 INSTANTIATE_TEST_SUITE_P(Streams, LruStackAgainstReference, ::testing::ValuesIn(cases()),
                          case_name);

@@ -109,17 +109,46 @@ lens: {aperture_radius: 0.08, focus_distance: 4}
       sets.push_back(modes.substr(at, end - at));
     }
     const auto common = with(kOutputs, sets);
+    // The fully associative LRU variants (8, 32, 8 again as 8 ways of 8, 1000) are one stack
+    // (ShadingMapper::stacked), the others caches of their own.
     expect_variants_match_lone_runs(dir.path(), common,
                                     {{"cache.capacity_quads=256"},
                                      {"cache.capacity_quads=8"},
                                      {"cache.capacity_quads=64", "cache.ways=4"},
+                                     {"cache.capacity_quads=32"},
+                                     {"cache.capacity_quads=8", "cache.ways=8"},
+                                     {"cache.capacity_quads=1000"},
                                      {"cache.capacity_quads=4096", "cache.policy=fifo"}});
   }
+}
+
+// A sequence whose variants flush or carry their caches between frames: the carrying LRU ones
+// share stacks kept over the frames, the flushing ones caches of their own.
+TEST(CacheVariants, GiveWhatTheirOwnRunsGiveOverASequence) {
+  const test::TempDir dir;
+  test::write_text(dir / "scene.yaml", R"(frames: 3
+frame_rate: 24
+instances:
+  - {shape: {kind: grid, tessellation: 10, size: [3, 3]}, velocity: [2, 0.5, 0],
+     transform: {translation: [0, 0, 1], rotation: [90, 0, 0]}}
+  - {shape: {kind: plane, size: [20, 20]}, transform: {translation: [0, 0, -1], rotation: [90, 0, 0]}}
+camera: {position: [0, 0, 4], position_close: [0.1, 0, 4], target: [0, 0, 0], width: 64,
+         height: 48, spp: 4}
+)");
+  const auto common = with(kOutputs, {"scene=" + (dir / "scene.yaml").string(), "shading.mode=aas",
+                                      "cache.raster_units=2"});
+  expect_variants_match_lone_runs(dir.path(), common,
+                                  {{"cache.capacity_quads=64"},
+                                   {"cache.capacity_quads=16", "cache.across_frames=carry"},
+                                   {"cache.capacity_quads=512", "cache.across_frames=carry"},
+                                   {"cache.capacity_quads=16"},
+                                   {"cache.capacity_quads=128", "cache.across_frames=carry"}});
 }
 
 // A ground plane through the camera's near plane has no shading space: its quads take the
 // colour of the sample that missed, so a one-quad cache changes the image, and the variant
 // must resolve its own (in binned rendering, from the first band where its colours differ).
+// Stacked variants (1 and 3 quads) keep their colours in the slots of the stack they share.
 class CacheVariantColours : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CacheVariantColours, AVariantWhoseColoursDependOnItsCacheHasItsOwnImage) {
@@ -131,7 +160,8 @@ camera: {position: [0, 0, 4], target: [0, -1, 0], width: 96, height: 64, spp: 4}
 )");
   const auto common = with(kOutputs, {"scene=" + (dir / "scene.yaml").string(), GetParam()});
   const auto folders = expect_variants_match_lone_runs(
-      dir.path(), common, {{"cache.capacity_quads=4096"}, {"cache.capacity_quads=1"}});
+      dir.path(), common,
+      {{"cache.capacity_quads=4096"}, {"cache.capacity_quads=1"}, {"cache.capacity_quads=3"}});
   EXPECT_GT(stats_of(folders[0])["stats"]["shading"]["ref_fallbacks"].template get<int>(), 0);
   EXPECT_FALSE(test::read_text(folders[0] / "image.exr") ==
                test::read_text(folders[1] / "image.exr"))

@@ -48,6 +48,30 @@ TEST(MemoryEstimate, CountsTheSampleBuffersPerSampleAndTheImagesPerPixel) {
   EXPECT_EQ(small.largest.spp, 4u);
 }
 
+// Cache variants: each its heat map and caches; the fully associative LRU ones share stacks as
+// deep as their largest capacity (60 bytes an entry per unit) and keep colours at every entry
+// (64 bytes), so a small LRU variant beside a large one costs the large one's depth.
+TEST(MemoryEstimate, CacheVariantsCountTheirCachesOrTheirShareOfTheStacks) {
+  const traces::Trace trace = one_frame(100, 50, 4);
+  const auto variant = [](int capacity, const char* policy, int units) {
+    config::RunConfig c = config::default_run_config();
+    c.cache.capacity_quads = capacity;
+    c.cache.policy = policy;
+    c.cache.raster_units = units;
+    return c;
+  };
+  const config::RunConfig small = variant(16, "lru", 2), large = variant(4096, "lru", 2);
+  const config::RunConfig fifo = variant(16, "fifo", 2);
+  const std::vector<const config::RunConfig*> none;
+  EXPECT_EQ(cache_variants_bytes(none, trace), 0u);
+  const std::uint64_t heat = cache_variants_bytes(std::vector{&fifo}, trace) - 2 * 16 * 112;
+  EXPECT_EQ(cache_variants_bytes(std::vector{&small}, trace), heat + 2 * 16 * (64 + 60));
+  EXPECT_EQ(cache_variants_bytes(std::vector{&small, &large}, trace),
+            2 * heat + 2 * 4096 * (64 + 64 + 60));
+  EXPECT_EQ(cache_variants_bytes(std::vector{&small, &fifo, &large}, trace),
+            3 * heat + 2 * 16 * 112 + 2 * 4096 * (64 + 64 + 60));
+}
+
 // Binned rendering holds one bin's samples: the per-sample part grows with the bin, not the frame.
 TEST(MemoryEstimate, BinnedRenderingCountsTheSamplesOfOneBin) {
   config::RunConfig c = config::default_run_config();
