@@ -630,6 +630,25 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
           const ShadingLane& lane = lanes_[l];
           const bool compare = l > 0 && lane.mapper->shades_colour();
           const bool stacked = lane.mapper->stacked();
+          if (lane.mapper->counts_only()) {
+            // Runs of lookups of one unit (a tile's are all one unit's) for the observer.
+            std::uint64_t run = 0, misses = 0;
+            for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
+              const Hit& hit = hits[h];
+              if (run > 0 && hit.lookup.unit != hits[h - 1].lookup.unit) {
+                lane.mapper->count_observed(hits[h - 1].lookup.unit, run, misses);
+                run = misses = 0;
+              }
+              ++run;
+              misses += lane.mapper->count_stacked(hit.lookup, stack_access_[h - r.hit_begin],
+                                                   buf_.pixel_index(hit.px, hit.py), *lane.heat);
+              if (!lane.overrides->empty()) lane.overrides->erase(hit.sample);
+            }
+            if (run > 0)
+              lane.mapper->count_observed(hits[r.hit_begin + r.depth_passed - 1].lookup.unit, run,
+                                          misses);
+            continue;
+          }
           for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
             const Hit& hit = hits[h];
             const glm::vec4 colour =

@@ -180,6 +180,32 @@ class ShadingMapper {
   // access of its stacks (null for any other).
   glm::vec4 shade(const Lookup& lookup, const raster::SampleHit& hit, std::size_t pixel,
                   std::vector<float>& heat, const cache::LruStack::Access* stack_access = nullptr);
+  // Whether shade() of a lookup of the current triangle only counts (count_stacked does it): a
+  // stacked mapper that shades no colour of it, writes no cache trace and has no observer or one
+  // told the lookups in bulk (WorkObserver::wants_each_lookup).
+  bool counts_only() const {
+    return stacked() && !shades_colour() && !cache_trace_ &&
+           (!observer_ || !observer_->wants_each_lookup());
+  }
+  // shade() when counts_only(), without the calls and the colour path of shade(), which cost a
+  // cache variant of the miss curves more than the rest: whether the lookup misses in the
+  // mapper's level of the stacks, and what a miss counts (quads, invocations, the heat of
+  // `pixel`, helper lanes). The observer is told once per run of lookups (count_observed).
+  bool count_stacked(const Lookup& lookup, const cache::LruStack::Access& access, std::size_t pixel,
+                     std::vector<float>& heat) {
+    if (cache::LruStack::hit(access, stacked_.level)) return false;
+    // As access_quad counts a miss (a stacked mapper defers nothing: no pending quad to drop).
+    st_.quads_shaded.add(1);
+    st_.invocations.add(4);
+    heat[pixel] += 4.0f;
+    count_helper_lanes(lookup.key);
+    return true;
+  }
+  // The observer's share of `lookups` count_stacked calls in `unit`, `misses` of them misses.
+  void count_observed(std::uint32_t unit, std::uint64_t lookups, std::uint64_t misses) {
+    if (observer_ && lookups > 0)
+      observer_->lookups(unit, lookups, misses, lane_ops_[draw_->material], 4);
+  }
   // shade() with the shading of a missed quad deferred (the run's own mapper, ColourWork::all):
   // the colour goes to `out` at apply_deferred, in the order of the calls. Only the quads of a
   // triangle with a shading space are deferred (theirs are functions of the key).

@@ -9,6 +9,7 @@
 
 #include "models/cache/memo_cache.hpp"
 #include "models/cache/quad_key.hpp"
+#include "models/common/errors.hpp"
 
 namespace blursim::pipeline {
 
@@ -50,6 +51,14 @@ class WorkObserver {
   // The lookups of a tile come before the tile itself: the tile is reported once its samples are
   // done, with its counts (a raster unit emits lookups while it walks the tile).
   virtual void lookup(const LookupWork& w) = 0;
+  // An observer that only totals lookups (wants_each_lookup false) may be told them in bulk:
+  // `lookups` lookups in `unit` of quads costing `alu_ops_per_quad` per lane, `misses` of them
+  // misses shading `lanes` lanes each, as that many lookup() calls would tell it.
+  virtual bool wants_each_lookup() const { return true; }
+  virtual void lookups(std::uint32_t /*unit*/, std::uint64_t /*lookups*/, std::uint64_t /*misses*/,
+                       std::uint32_t /*alu_ops_per_quad*/, std::uint32_t /*lanes*/) {
+    throw InternalError("an observer that wants each lookup was told them in bulk");
+  }
   virtual void tile(const TileWork& w) = 0;
   virtual void frame_done() = 0;
 };

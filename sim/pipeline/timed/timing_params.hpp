@@ -88,6 +88,12 @@ class WorkTotals {
     ++mapper_[w.unit];
     if (w.outcome == cache::Outcome::miss) shader_ += p_.shader_cost(w.alu_ops_per_quad, w.lanes);
   }
+  void lookups(std::uint32_t unit, std::uint64_t n, std::uint64_t misses,
+               std::uint32_t alu_ops_per_quad, std::uint32_t lanes) {
+    lookups_ += n;
+    mapper_[unit] += n;
+    shader_ += misses * p_.shader_cost(alu_ops_per_quad, lanes);
+  }
   void tile(const TileWork& w) {
     raster_[w.unit] += p_.raster_cost(w.sample_tests);
     if (w.samples_covered > 0) depth_[w.unit] += p_.depth_cost(w.samples_covered);
@@ -109,6 +115,11 @@ class EstimateObserver final : public WorkObserver {
   explicit EstimateObserver(const TimingParams& p) : totals_(p) {}
   void triangle(const TriangleWork& w) override { totals_.triangle(w); }
   void lookup(const LookupWork& w) override { totals_.lookup(w); }
+  bool wants_each_lookup() const override { return false; }
+  void lookups(std::uint32_t unit, std::uint64_t n, std::uint64_t misses,
+               std::uint32_t alu_ops_per_quad, std::uint32_t lanes) override {
+    totals_.lookups(unit, n, misses, alu_ops_per_quad, lanes);
+  }
   void tile(const TileWork& w) override { totals_.tile(w); }
   void frame_done() override {}
   const WorkTotals& totals() const { return totals_; }

@@ -123,7 +123,9 @@ lens: {aperture_radius: 0.08, focus_distance: 4}
 }
 
 // A sequence whose variants flush or carry their caches between frames: the carrying LRU ones
-// share stacks kept over the frames, the flushing ones caches of their own.
+// share stacks kept over the frames, the flushing ones caches of their own. Without a cache
+// trace, the stacked variants only count their lookups (ShadingMapper::counts_only), their
+// observers told them in bulk.
 TEST(CacheVariants, GiveWhatTheirOwnRunsGiveOverASequence) {
   const test::TempDir dir;
   test::write_text(dir / "scene.yaml", R"(frames: 3
@@ -135,8 +137,9 @@ instances:
 camera: {position: [0, 0, 4], position_close: [0.1, 0, 4], target: [0, 0, 0], width: 64,
          height: 48, spp: 4}
 )");
-  const auto common = with(kOutputs, {"scene=" + (dir / "scene.yaml").string(), "shading.mode=aas",
-                                      "cache.raster_units=2"});
+  const std::vector<std::string> common = {"output.heatmap=true", "output.sample_count_map=true",
+                                           "scene=" + (dir / "scene.yaml").string(),
+                                           "shading.mode=aas", "cache.raster_units=2"};
   expect_variants_match_lone_runs(dir.path(), common,
                                   {{"cache.capacity_quads=64"},
                                    {"cache.capacity_quads=16", "cache.across_frames=carry"},
