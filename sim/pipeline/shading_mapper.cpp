@@ -457,7 +457,6 @@ ShadingMapper::Access ShadingMapper::access_quad(const Lookup& lookup, std::size
   cache::QuadKey key = lookup.key;
   key.draw += carried_->draw_base;
   const std::uint32_t unit = lookup.unit;
-  if (colours_ == ColourWork::all) triangle_quads_->insert(key.qx, key.qy);
   if (stacked() != (stack_access != nullptr))
     throw InternalError("a stacked mapper's lookup without its stack access, or the reverse");
   const auto [outcome, entry] =
@@ -474,6 +473,10 @@ ShadingMapper::Access ShadingMapper::access_quad(const Lookup& lookup, std::size
   }
   if (observer_) observer_->lookup(LookupWork{unit, key, outcome, lane_ops_[draw_->material], 4});
   if (outcome == cache::Outcome::miss) {
+    // The triangle's distinct quads (shading.unique_quads): a key's first lookup misses (keys
+    // name their triangle and frame, so no other lookup put it in the cache), so the keys that
+    // miss are all the keys it looks up, and a hit adds none.
+    if (colours_ == ColourWork::all) triangle_quads_->insert(key.qx, key.qy);
     st_.quads_shaded.add(1);
     st_.invocations.add(4);
     heat[pixel] += 4.0f;
