@@ -199,6 +199,7 @@ void run(const RunArgs& args) {
   // Refused before any frame is allocated (exit 2), naming the keys that drive the estimate.
   pipeline::MemoryEstimate memory = pipeline::estimate_memory(c, trace);
   std::vector<const config::RunConfig*> variant_configs;
+  variant_configs.reserve(variants.size());
   for (const auto& v : variants) variant_configs.push_back(&v->config);
   memory.bytes += pipeline::cache_variants_bytes(variant_configs, trace);
   if (memory_limit) pipeline::refuse_if_too_big(memory, *memory_limit, limit_source);
