@@ -122,7 +122,7 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
       if (!variant_resolve[v]) continue;
       // Its colours in place of the main run's for its resolve, then put back.
       std::vector<std::pair<std::size_t, glm::vec4>> saved;
-      for (auto& [sample, colour] : overrides[v]) {
+      for (const auto& [sample, colour] : overrides[v]) {
         saved.push_back({sample, buffers.colour[sample]});
         buffers.colour[sample] = colour;
       }

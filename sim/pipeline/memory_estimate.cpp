@@ -142,11 +142,14 @@ std::uint64_t cache_variants_bytes(std::span<const config::RunConfig* const> var
       stack_slots = std::max<std::uint64_t>(stack_slots, v->cache.capacity_quads);
   }
   for (const config::RunConfig* v : variants) {
-    std::uint64_t pixels = 0;
+    std::uint64_t pixels = 0, samples = 0;
     for (const traces::Frame& frame : trace.frames) {
       const FrameSize s = frame_size(*v, frame);
       pixels = std::max(pixels, std::uint64_t{s.width} * s.height);
+      samples = std::max(samples, std::uint64_t{s.width} * s.height * s.spp);
     }
+    // Its colour overrides' bit per sample (raster_loop.hpp), should one of its colours differ.
+    bytes = saturating_add(bytes, samples / 8 + 1);
     const std::uint64_t entries = stackable_caches(*v) ? stack_slots : v->cache.capacity_quads;
     bytes = saturating_add(
         bytes,

@@ -642,7 +642,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
               ++run;
               misses += lane.mapper->count_stacked(hit.lookup, stack_access_[h - r.hit_begin],
                                                    buf_.pixel_index(hit.px, hit.py), *lane.heat);
-              if (!lane.overrides->empty()) lane.overrides->erase(hit.sample);
+              lane.overrides->erase(hit.sample);
             }
             if (run > 0)
               lane.mapper->count_observed(hits[r.hit_begin + r.depth_passed - 1].lookup.unit, run,
@@ -657,8 +657,8 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
             if (l == 0) {
               buf_.colour[hit.sample] = colour;
             } else if (compare && !same_bits(colour, buf_.colour[hit.sample])) {
-              (*lane.overrides)[hit.sample] = colour;
-            } else if (!lane.overrides->empty()) {
+              lane.overrides->set(hit.sample, colour);
+            } else {
               lane.overrides->erase(hit.sample);
             }
           }

@@ -29,6 +29,7 @@
 // its grid's setup, shading.unique_quads) however many bands it reaches.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -84,8 +85,33 @@ struct RasterStats {
 
 // The samples whose final colour in a cache variant differs from the main run's (ColourWork),
 // by sample index: a later triangle that shades a sample alike in both removes its entry. Keys
-// are unique, so applying them in any order gives the same colours.
-using ColourOverrides = std::unordered_map<std::size_t, glm::vec4>;
+// are unique, so applying them in any order gives the same colours. A bit per sample index up to
+// the largest listed says which are listed, so that the many samples a variant shades alike
+// after its first difference cost no hash lookup each.
+class ColourOverrides {
+ public:
+  void set(std::size_t sample, glm::vec4 colour) {
+    if (sample >= listed_.size()) listed_.resize(std::max(2 * listed_.size(), sample + 1), false);
+    listed_[sample] = true;
+    colours_[sample] = colour;
+  }
+  void erase(std::size_t sample) {
+    if (sample >= listed_.size() || !listed_[sample]) return;
+    listed_[sample] = false;
+    colours_.erase(sample);
+  }
+  bool empty() const { return colours_.empty(); }
+  void clear() {
+    for (const auto& entry : colours_) listed_[entry.first] = false;
+    colours_.clear();
+  }
+  auto begin() const { return colours_.begin(); }
+  auto end() const { return colours_.end(); }
+
+ private:
+  std::unordered_map<std::size_t, glm::vec4> colours_;
+  std::vector<bool> listed_;
+};
 
 // Where stage 3 sends the samples that passed the depth test: a shading mapper, the observer of
 // its work (or null) and the heat map it counts into. The first lane's colours are the frame's;
