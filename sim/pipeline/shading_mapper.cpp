@@ -477,9 +477,7 @@ ShadingMapper::Access ShadingMapper::access_quad(const Lookup& lookup, std::size
     // name their triangle and frame, so no other lookup put it in the cache), so the keys that
     // miss are all the keys it looks up, and a hit adds none.
     if (colours_ == ColourWork::all) triangle_quads_->insert(key.qx, key.qy);
-    st_.quads_shaded.add(1);
-    st_.invocations.add(4);
-    heat[pixel] += 4.0f;
+    count_shaded_quad(pixel, heat);
     // The entry's new quad, not one deferred before, is what it holds from now on.
     std::vector<std::uint32_t>& pending = pending_quad_[unit];
     if (entry < pending.size()) pending[entry] = 0;

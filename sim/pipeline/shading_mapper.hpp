@@ -195,9 +195,7 @@ class ShadingMapper {
                      std::vector<float>& heat) {
     if (cache::LruStack::hit(access, stacked_.level)) return false;
     // As access_quad counts a miss (a stacked mapper defers nothing: no pending quad to drop).
-    st_.quads_shaded.add(1);
-    st_.invocations.add(4);
-    heat[pixel] += 4.0f;
+    count_shaded_quad(pixel, heat);
     count_helper_lanes(lookup.key);
     return true;
   }
@@ -258,6 +256,12 @@ class ShadingMapper {
   std::array<glm::vec4, 4>& data_of(std::uint32_t unit, std::uint32_t entry);
   // What shade_quad_of counts, without the colours: the helper lanes.
   void count_helper_lanes(const cache::QuadKey& key);
+  // A missed quad's shading: one quad, its four invocations, in the heat of `pixel`.
+  void count_shaded_quad(std::size_t pixel, std::vector<float>& heat) {
+    st_.quads_shaded.add(1);
+    st_.invocations.add(4);
+    heat[pixel] += 4.0f;
+  }
 
   const traces::Frame& f_;
   ShadingStats& st_;
