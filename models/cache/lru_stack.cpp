@@ -65,7 +65,8 @@ LruStack::Access LruStack::access(const QuadKey& key) {
       // Every entry above the key moves one down: those at the boundaries of the smaller
       // capacities leave them; the key's own boundary, if it is there, passes to the entry above.
       shift_boundaries(level, found);
-      if (level < levels && boundary_[level] == found) boundary_[level] = prev_[found];
+      // (A key in the stack is held by the largest capacity: level < levels.)
+      if (boundary_[level] == found) boundary_[level] = prev_[found];
       unlink(found);
       push_front(found);
       level_[found] = 0;

@@ -28,21 +28,23 @@ struct StackPlan {
 StackPlan plan_stacks(std::span<const CacheVariant> variants) {
   StackPlan plan;
   plan.level.resize(variants.size());
-  for (const CacheVariant& v : variants) {
-    const config::RunConfig& c = *v.config;
-    if (!stackable_caches(c) ||
-        (plan.across_frames && *plan.across_frames != c.cache.across_frames))
-      continue;
-    plan.across_frames = c.cache.across_frames;
-    plan.capacities.push_back(static_cast<std::uint32_t>(c.cache.capacity_quads));
-  }
+  for (const CacheVariant& v : variants)
+    if (stackable_caches(*v.config)) {
+      plan.across_frames = v.config->cache.across_frames;
+      break;
+    }
+  const auto joins = [&](const config::RunConfig& c) {
+    return stackable_caches(c) && plan.across_frames == c.cache.across_frames;
+  };
+  for (const CacheVariant& v : variants)
+    if (joins(*v.config))
+      plan.capacities.push_back(static_cast<std::uint32_t>(v.config->cache.capacity_quads));
   std::sort(plan.capacities.begin(), plan.capacities.end());
   plan.capacities.erase(std::unique(plan.capacities.begin(), plan.capacities.end()),
                         plan.capacities.end());
   for (std::size_t i = 0; i < variants.size(); ++i) {
     const config::RunConfig& c = *variants[i].config;
-    if (!plan.across_frames || !stackable_caches(c) || *plan.across_frames != c.cache.across_frames)
-      continue;
+    if (!joins(c)) continue;
     plan.level[i] = static_cast<std::uint32_t>(
         std::lower_bound(plan.capacities.begin(), plan.capacities.end(),
                          static_cast<std::uint32_t>(c.cache.capacity_quads)) -

@@ -84,9 +84,7 @@ class WorkTotals {
     shader_ += p_.aas_job_cost(w);
   }
   void lookup(const LookupWork& w) {
-    ++lookups_;
-    ++mapper_[w.unit];
-    if (w.outcome == cache::Outcome::miss) shader_ += p_.shader_cost(w.alu_ops_per_quad, w.lanes);
+    lookups(w.unit, 1, w.outcome == cache::Outcome::miss ? 1 : 0, w.alu_ops_per_quad, w.lanes);
   }
   void lookups(std::uint32_t unit, std::uint64_t n, std::uint64_t misses,
                std::uint32_t alu_ops_per_quad, std::uint32_t lanes) {
