@@ -6,5 +6,6 @@ blursim_library(blursim_raster
     concentric_disk_avx2.cpp
     coverage.cpp
     bounds.cpp
+    time_lens_bounds.cpp
     traversal.cpp
   DEPS blursim_geometry glm::glm)

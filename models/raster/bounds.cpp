@@ -5,86 +5,15 @@
 #include <cmath>
 #include <cstring>
 
+#include "models/raster/projections.hpp"
+
 #if defined(__SSE2__)
 #include <immintrin.h>
 #endif
 
 namespace blursim::raster {
+using namespace detail;  // NOLINT(google-build-using-namespace): this file's own helpers
 namespace {
-
-// Float rounding of the projection: widen every box by this much (pixels, relative).
-float margin(float v) {
-  return 1e-3f + 1e-5f * std::fabs(v);
-}
-
-// The screen position of a vertex (pixels) at N points of the shutter or of the lens, computed
-// four at a time with the expressions of box() (clip_at, the shear, ndc_to_px), lane for lane
-// the same floats: x and y seen from two lens positions (lo, hi), or along the lens (lo only).
-template <std::size_t N>
-struct Projections {
-  static constexpr std::size_t padded = (N + 3) / 4 * 4;
-  std::array<float, padded> x_lo, x_hi, y_lo, y_hi;
-};
-
-using F4 = float __attribute__((vector_size(16)));
-
-F4 splat(float s) {
-  return F4{s, s, s, s};
-}
-
-F4 load(const float* p) {
-  F4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-void store(float* p, F4 v) {
-  std::memcpy(p, &v, sizeof v);
-}
-
-// The shutter times of the time bins' ends, j / kTimeBins, padded with more of them.
-constexpr std::array<float, Projections<kTimeBins + 1>::padded> kShutterTimes = [] {
-  std::array<float, Projections<kTimeBins + 1>::padded> t{};
-  for (std::size_t j = 0; j < t.size(); ++j) t[j] = static_cast<float>(j) / kTimeBins;
-  return t;
-}();
-
-// The lens positions of the lens bins' ends, -1 + 2j / kLensBins, padded likewise.
-constexpr std::array<float, Projections<kLensBins + 1>::padded> kLensPositions = [] {
-  std::array<float, Projections<kLensBins + 1>::padded> a{};
-  for (std::size_t j = 0; j < a.size(); ++j)
-    a[j] = -1.0f + 2.0f * static_cast<float>(j) / kLensBins;
-  return a;
-}();
-
-// Vertex clip_at(open, close, t) at each time of `times`, seen from lens positions (u, v) =
-// (lo, lo) and (hi, hi).
-template <std::size_t N>
-Projections<N> projections_at(const glm::vec4& open, const glm::vec4& close,
-                              const std::array<float, Projections<N>::padded>& times, float lo,
-                              float hi, const geometry::LensShear& lens,
-                              geometry::Viewport viewport) {
-  Projections<N> out;
-  const F4 half = splat(0.5f), width = splat(viewport.width), height = splat(viewport.height);
-  for (std::size_t j = 0; j < Projections<N>::padded; j += 4) {
-    const F4 t = load(&times[j]);
-    const F4 x = splat(open.x) + t * (splat(close.x) - splat(open.x));
-    const F4 y = splat(open.y) + t * (splat(close.y) - splat(open.y));
-    const F4 w = splat(open.w) + t * (splat(close.w) - splat(open.w));
-    const F4 d = w - splat(lens.focus);
-    const auto px = [&](float u) {
-      return ((x + splat(u * lens.kx) * d) / w * half + half) * width;
-    };
-    const auto py = [&](float v) {
-      return (half - (y + splat(v * lens.ky) * d) / w * half) * height;
-    };
-    store(&out.x_lo[j], px(lo));
-    store(&out.x_hi[j], px(hi));
-    store(&out.y_lo[j], py(lo));
-    store(&out.y_hi[j], py(hi));
-  }
-  return out;
-}
 
 // Vertex p seen from each lens position a of kLensPositions: x from (a, ·), y from (·, a), in
 // x_lo and y_lo.
@@ -199,12 +128,12 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
   // sign of a zero, which the margin removes.
   const float lens_lo = tri.defocused ? -1.0f : 0.0f, lens_hi = tri.defocused ? 1.0f : 0.0f;
   const auto widen_x = [](ScreenBox& b) {
-    b.x0 -= margin(b.x0);
-    b.x1 += margin(b.x1);
+    b.x0 -= box_margin(b.x0);
+    b.x1 += box_margin(b.x1);
   };
   const auto widen_y = [](ScreenBox& b) {
-    b.y0 -= margin(b.y0);
-    b.y1 += margin(b.y1);
+    b.y0 -= box_margin(b.y0);
+    b.y1 += box_margin(b.y1);
   };
   constexpr ScreenBox none{INFINITY, INFINITY, -INFINITY, -INFINITY};
   const auto add_x = [](ScreenBox& b, float x) {
@@ -357,10 +286,10 @@ ScreenBox TriangleBounds::near_clipped_box(float near) const {
     }
   }
   if (!(b.x0 <= b.x1)) return b;  // nothing in front: an empty (infinite) box, snapped to all
-  b.x0 -= margin(b.x0) + 1e-3f * std::fabs(b.x1 - b.x0);
-  b.y0 -= margin(b.y0) + 1e-3f * std::fabs(b.y1 - b.y0);
-  b.x1 += margin(b.x1) + 1e-3f * std::fabs(b.x1 - b.x0);
-  b.y1 += margin(b.y1) + 1e-3f * std::fabs(b.y1 - b.y0);
+  b.x0 -= box_margin(b.x0) + 1e-3f * std::fabs(b.x1 - b.x0);
+  b.y0 -= box_margin(b.y0) + 1e-3f * std::fabs(b.y1 - b.y0);
+  b.x1 += box_margin(b.x1) + 1e-3f * std::fabs(b.x1 - b.x0);
+  b.y1 += box_margin(b.y1) + 1e-3f * std::fabs(b.y1 - b.y0);
   return b;
 }
 
@@ -383,11 +312,33 @@ ScreenBox TriangleBounds::box(float t0, float t1, float u0, float u1, float v0, 
         b.y1 = std::max(b.y1, y);
       }
     }
-  b.x0 -= margin(b.x0);
-  b.y0 -= margin(b.y0);
-  b.x1 += margin(b.x1);
-  b.y1 += margin(b.y1);
+  b.x0 -= box_margin(b.x0);
+  b.y0 -= box_margin(b.y0);
+  b.x1 += box_margin(b.x1);
+  b.y1 += box_margin(b.y1);
   return b;
+}
+
+TriangleBounds::CellShares TriangleBounds::cell_shares() const {
+  if (!finite_ || !tri_.moves || !tri_.defocused) return {};
+  // Per axis: the mean widths of the time bins' and the lens bins' boxes and the whole box's,
+  // and the share of the whole that each keeps, and a cell.
+  const auto shares = [](const auto& time, const auto& lens) {
+    float t = 0.0f, l = 0.0f, lo = INFINITY, hi = -INFINITY;
+    for (std::size_t k = 0; k < kTimeBins; ++k) {
+      t += time.hi[k] - time.lo[k];
+      lo = std::min(lo, time.lo[k]);
+      hi = std::max(hi, time.hi[k]);
+    }
+    for (std::size_t k = 0; k < kLensBins; ++k) l += lens.hi[k] - lens.lo[k];
+    t = t / kTimeBins + 1.0f, l = l / kLensBins + 1.0f;
+    const float whole = hi - lo + 1.0f, cell = std::max(1.0f, t + l - whole);
+    return CellShares{std::min(1.0f, t / whole) * std::min(1.0f, l / whole),
+                      std::min(1.0f, cell / whole)};
+  };
+  const CellShares x = shares(time_x_, u_x_), y = shares(time_y_, v_y_);
+  const CellShares xy{x.separable * y.separable, x.cells * y.cells};
+  return std::isfinite(xy.separable) && std::isfinite(xy.cells) ? xy : CellShares{};
 }
 
 std::uint32_t TriangleBounds::time_mask_x(float px0, float px1) const {

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "models/geometry/triangle5d.hpp"
@@ -31,6 +32,12 @@ struct PixelRect {
 struct ScreenBox {
   float x0, y0, x1, y1;
 };
+
+// Float rounding of the projection: every box is widened by this much at each end (pixels,
+// relative to the coordinate).
+inline float box_margin(float v) {
+  return 1e-3f + 1e-5f * std::fabs(v);
+}
 
 inline constexpr int kTimeBins = 16;  // per-tile time intervals: the shutter in 16 equal bins
 inline constexpr int kLensBins = 8;   // per-tile lens intervals: u and v each in 8 bins on [-1, 1]
@@ -69,6 +76,17 @@ class TriangleBounds {
   // (a triangle without motion has the same planes in every bin). All bits are set without
   // finite bounds or unless constructed with edge_planes.
   std::uint32_t edge_time_mask(float px0, float py0, float px1, float py1) const;
+
+  // With motion and defocus, estimates of the share of the samples in the bounds that a pixel's
+  // time and lens masks keep and the share its cells (TimeLensBounds) keep, from the widths of
+  // the bins' boxes. Along x, a time bin's box spans about the triangle, a sixteenth of its
+  // motion and the whole lens shift; a u bin's the triangle, the whole motion and an eighth of
+  // the shift; a cell about both less the whole box; each plus the pixel a sample may lie in. Both
+  // are 1 without both effects or finite bounds.
+  struct CellShares {
+    float separable = 1.0f, cells = 1.0f;
+  };
+  CellShares cell_shares() const;
 
   static int time_bin(float t) {
     const int k = static_cast<int>(t * kTimeBins);

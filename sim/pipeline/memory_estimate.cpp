@@ -110,8 +110,9 @@ MemoryEstimate estimate_memory(const config::RunConfig& config, const traces::Tr
             saturating_add(saturating_mul(held, kPerSample), saturating_mul(pixels, kPerPixel)),
             static_cast<std::uint64_t>(static_cast<double>(texels) * kPerTexel)),
         saturating_add(
-            saturating_add(RasterLoop::working_set_bytes(held),
-                           saturating_mul(triangles, RasterLoop::bytes_per_triangle(config))),
+            saturating_add(
+                RasterLoop::working_set_bytes(held) + RasterLoop::cell_bytes(s.width, s.band_rows),
+                saturating_mul(triangles, RasterLoop::bytes_per_triangle(config))),
             saturating_mul(static_cast<std::uint64_t>(config.cache.raster_units) *
                                static_cast<std::uint64_t>(config.cache.capacity_quads),
                            kPerCacheEntry)));

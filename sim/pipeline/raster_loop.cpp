@@ -138,13 +138,16 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
     w.skip_words.resize((tile * buffers.spp + 63) / 64 + 1);
     w.columns.resize(tile);
     w.rows.resize(tile);
-    w.pixels.resize(tile);
   }
 }
 
 std::uint64_t RasterLoop::working_set_bytes(std::uint64_t samples) {
   return 2 * std::min<std::uint64_t>(samples, kSlotsInFlight) * sizeof(Hit) +
          (2 * kChunkTriangles + 2) * sizeof(Prepared);
+}
+
+std::uint64_t RasterLoop::cell_bytes(std::uint64_t width, std::uint64_t band_rows) {
+  return (2 * kChunkTriangles + 2) * (width + band_rows) * sizeof(raster::LensByTime);
 }
 
 void RasterLoop::run_band(std::uint32_t band, const std::function<void(double)>& progress) {
@@ -301,6 +304,21 @@ bool RasterLoop::set_up(Prepared& p) const {
   return true;
 }
 
+namespace {
+// Finding a triangle's cells costs about what a hundred sample tests cost, gathering included
+// (measured on citadel: 1.3 µs a triangle against 11 ns a test), so a triangle gets them only if
+// they are expected to spare it more tests than this.
+constexpr float kCellsWorthTests = 256.0f;
+}  // namespace
+
+// The tests a triangle's cells are expected to spare beside its pixels' time and lens masks.
+float RasterLoop::culled_by_cells(const raster::TriangleBounds& b) const {
+  const raster::PixelRect& r = b.pixels();
+  const raster::TriangleBounds::CellShares shares = b.cell_shares();
+  return static_cast<float>(r.x1 - r.x0) * static_cast<float>(r.y1 - r.y0) *
+         static_cast<float>(buf_.spp) * (shares.separable - shares.cells);
+}
+
 // Culling, bounds, the coverage tester, the tiles of one triangle in the band and its shading
 // space and grid (with `grids`, this thread's builder).
 void RasterLoop::prepare(Prepared& p, shading::GridBuilder* grids) const {
@@ -317,6 +335,23 @@ void RasterLoop::prepare(Prepared& p, shading::GridBuilder* grids) const {
       return t.y0 < static_cast<int>(row_begin_) || t.y0 >= static_cast<int>(row_end_) ||
              t.x0 < static_cast<int>(col_begin_) || t.x0 >= static_cast<int>(col_end_);
     });
+  p.cell_columns.clear();
+  p.cell_rows.clear();
+  if (p.bounds->finite() && p.tri.moves && p.tri.defocused &&
+      culled_by_cells(*p.bounds) >= kCellsWorthTests) {
+    const raster::TimeLensBounds cells(p.tri, viewport_);
+    if (!cells.valid()) return;
+    // The pixels of the bounds in the band (bin).
+    const raster::PixelRect& r = p.bounds->pixels();
+    p.cells_x0 = std::max(r.x0, static_cast<int>(col_begin_));
+    p.cells_y0 = std::max(r.y0, static_cast<int>(row_begin_));
+    const int x1 = std::max(p.cells_x0, std::min(r.x1, static_cast<int>(col_end_)));
+    const int y1 = std::max(p.cells_y0, std::min(r.y1, static_cast<int>(row_end_)));
+    p.cell_columns.resize(static_cast<std::size_t>(x1 - p.cells_x0));
+    p.cell_rows.resize(static_cast<std::size_t>(y1 - p.cells_y0));
+    cells.columns(p.cells_x0, x1, p.cell_columns.data());
+    cells.rows(p.cells_y0, y1, p.cell_rows.data());
+  }
 }
 
 void RasterLoop::bin_triangles() {
@@ -531,12 +566,21 @@ bool same_bits(const glm::vec4 a, const glm::vec4 b) {
     if (std::bit_cast<std::uint32_t>(a[i]) != std::bit_cast<std::uint32_t>(b[i])) return false;
   return true;
 }
+
+// Per time bin, `lens` where `time` keeps the bin, else nothing: separable masks as a table.
+raster::LensByTime by_time(std::uint32_t time, std::uint32_t lens) {
+  raster::LensByTime m{};
+  for (std::size_t k = 0; k < m.size(); ++k)
+    m[k] = static_cast<std::uint8_t>((time >> k) & 1u ? lens & 0xFFu : 0u);
+  return m;
+}
 }  // namespace
 
 // The modelled per-tile intervals (raster.tile_bounds) and edge planes (raster.edge_bounds)
 // and, for a triangle with motion or defocus and finite bounds, the host's per-pixel ones: the
-// same boxes against each pixel instead of the whole tile. A pixel's masks are subsets of its
-// tile's, so they only drop tests whose outcome is known: the sample cannot be covered.
+// same boxes against each pixel instead of the whole tile, or with both motion and defocus its
+// cells (TimeLensBounds), which keep each time bin's lens bins apart. A pixel's masks only drop
+// tests whose outcome is known: the sample cannot be covered.
 RasterLoop::TileMasks RasterLoop::tile_masks(const Prepared& p, const raster::Tile& tile,
                                              Worker& w) const {
   const raster::TriangleBounds& b = *p.bounds;
@@ -550,16 +594,23 @@ RasterLoop::TileMasks RasterLoop::tile_masks(const Prepared& p, const raster::Ti
   masks.tile.time &= b.edge_time_mask(tx0, ty0, tx1, ty1);  // all bits without edge_bounds
   masks.per_pixel = b.finite() && (p.tri.moves || p.tri.defocused);
   if (!masks.per_pixel) return masks;
+  if (!p.cell_columns.empty()) {  // the triangle's cells, found once for all its tiles
+    masks.columns = &p.cell_columns[static_cast<std::size_t>(tile.x0 - p.cells_x0)];
+    masks.rows = &p.cell_rows[static_cast<std::size_t>(tile.y0 - p.cells_y0)];
+    return masks;
+  }
   for (int x = tile.x0; x < tile.x1; ++x) {
-    const auto i = static_cast<std::size_t>(x - tile.x0);
     const float x0 = static_cast<float>(x), x1 = static_cast<float>(x + 1);
-    w.columns[i] = {b.time_mask_x(x0, x1), lens_bits(b.lens_u_mask(x0, x1), ~0u)};
+    w.columns[static_cast<std::size_t>(x - tile.x0)] =
+        by_time(b.time_mask_x(x0, x1), b.lens_u_mask(x0, x1));
   }
   for (int y = tile.y0; y < tile.y1; ++y) {
-    const auto j = static_cast<std::size_t>(y - tile.y0);
     const float y0 = static_cast<float>(y), y1 = static_cast<float>(y + 1);
-    w.rows[j] = {b.time_mask_y(y0, y1), lens_bits(~0u, b.lens_v_mask(y0, y1))};
+    w.rows[static_cast<std::size_t>(y - tile.y0)] =
+        by_time(b.time_mask_y(y0, y1), b.lens_v_mask(y0, y1));
   }
+  masks.columns = w.columns.data();
+  masks.rows = w.rows.data();
   return masks;
 }
 
@@ -710,14 +761,9 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
     const std::size_t row_first =
         buf_.first_sample(static_cast<std::uint32_t>(tile.x0), static_cast<std::uint32_t>(py));
     const auto tile_width = static_cast<std::size_t>(tile.x1 - tile.x0);
-    const SkipMasks* pixel_masks = nullptr;
-    if (masks.per_pixel) {
-      const SkipMasks row = w.rows[static_cast<std::size_t>(py - tile.y0)];
-      for (std::size_t i = 0; i < tile_width; ++i)
-        w.pixels[i] = {w.columns[i].time & row.time, w.columns[i].lens & row.lens};
-      pixel_masks = w.pixels.data();
-    }
-    modelled += skip_test(bins + row_first, tile_width * spp, spp, masks.tile, pixel_masks, words);
+    const PixelMasks pixel_masks{masks.columns, masks.rows + (py - tile.y0)};
+    modelled += skip_test(bins + row_first, tile_width * spp, spp, masks.tile,
+                          masks.per_pixel ? &pixel_masks : nullptr, words);
     for (int px = tile.x0; px < tile.x1; ++px) {
       const std::size_t pixel = static_cast<std::size_t>(py) * width + static_cast<std::size_t>(px);
       const std::size_t first = row_first + static_cast<std::size_t>(px - tile.x0) * spp;

@@ -44,6 +44,7 @@
 #include "models/geometry/triangle5d.hpp"
 #include "models/raster/bounds.hpp"
 #include "models/raster/coverage.hpp"
+#include "models/raster/time_lens_bounds.hpp"
 #include "models/raster/traversal.hpp"
 #include "sim/config/run_config.hpp"
 #include "sim/kernel/stats.hpp"
@@ -151,6 +152,9 @@ class RasterLoop {
   // The most the loop holds besides the sample buffers, for a frame of `samples` visibility
   // samples: the hits of the two chunks in flight and the set-up triangles (memory_estimate.hpp).
   static std::uint64_t working_set_bytes(std::uint64_t samples);
+  // The most the set-up triangles' host masks (Prepared::cell_columns, cell_rows) hold in a band
+  // `width` pixels wide and `band_rows` high: a mask per pixel column and row of each.
+  static std::uint64_t cell_bytes(std::uint64_t width, std::uint64_t band_rows);
   // The most the loop keeps per triangle of the frame: its entry in the frame's list and, in
   // binned rendering, its bands and its entries in two band lists; in sort-middle also its
   // columns and its entry in a bin's list.
@@ -176,6 +180,11 @@ class RasterLoop {
     geometry::Triangle5D tri;
     std::optional<raster::TriangleBounds> bounds;  // refers to `tri`: Prepared never moves
     std::optional<raster::CoverageTester> tester;
+    // With motion and defocus, the host's per-pixel masks (MODEL.md §3, host culling) from the
+    // triangle's cells (TimeLensBounds), per pixel column from cells_x0 and row from cells_y0 of
+    // the band (bin): empty without.
+    std::vector<raster::LensByTime> cell_columns, cell_rows;
+    int cells_x0 = 0, cells_y0 = 0;
     std::vector<raster::Tile> tiles;         // in traversal order, those in the band
     ShadingMapper::TriangleShading shading;  // refers to nothing of Prepared's
   };
@@ -233,20 +242,23 @@ class RasterLoop {
     std::vector<Entry> entries;             // where batch's samples are
     std::vector<std::uint64_t> skip_words;  // a tile row's skip-test bits (skip_test.hpp)
     // The host's per-pixel masks of the tile (MODEL.md §3, host culling): pixel (x0 + i, y0 + j)
-    // keeps the bins of both columns[i] and rows[j]; `pixels` holds one tile row's.
-    std::vector<SkipMasks> columns, rows, pixels;
+    // keeps the bins of both columns[i] and rows[j] (PixelMasks).
+    std::vector<raster::LensByTime> columns, rows;
   };
-  // The masks of a tile: the modelled rasterizer's per-tile intervals, and whether the host
-  // refines them per pixel.
+  // The masks of a tile: the modelled rasterizer's per-tile intervals and, when the host refines
+  // them per pixel, the tile's pixel columns' and rows' masks (PixelMasks).
   struct TileMasks {
     SkipMasks tile;
     bool per_pixel = false;
+    const raster::LensByTime* columns = nullptr;
+    const raster::LensByTime* rows = nullptr;
   };
 
   Prepared& prepared(std::size_t triangle) { return prepared_[triangle % prepared_.size()]; }
   // Culling and bounds; false when the triangle is culled.
   bool set_up(Prepared& p) const;
   void prepare(Prepared& p, shading::GridBuilder* grids) const;
+  float culled_by_cells(const raster::TriangleBounds& b) const;
   // Binned rendering: the bands (and sort-middle's columns) each triangle reaches, found once
   // (first_band_, last_band_, first_col_, last_col_); band `band`'s triangles from the previous
   // band's (band_triangles_), and a column's of the band's (column_triangles_).

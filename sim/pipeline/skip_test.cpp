@@ -3,6 +3,7 @@
 #include <immintrin.h>
 
 #include <cstring>
+#include <type_traits>
 
 #include "models/common/isa.hpp"
 
@@ -13,16 +14,22 @@ bool passes(SampleBins b, SkipMasks m) {
   return ((m.time >> b.t) & (m.lens >> b.uv) & 1u) != 0;
 }
 
+bool passes(SampleBins b, const raster::LensByTime& column, const raster::LensByTime& row) {
+  return ((column[b.t] >> (b.uv % raster::kLensBins)) & (row[b.t] >> (b.uv / raster::kLensBins)) &
+          1u) != 0;
+}
+
 // Samples [first, n) one at a time (first: where the AVX2 steps stopped, or 0).
 std::uint32_t skip_test_from(std::size_t first, const SampleBins* bins, std::size_t n,
-                             std::uint32_t spp, SkipMasks tile, const SkipMasks* pixels,
+                             std::uint32_t spp, SkipMasks tile, const PixelMasks* pixels,
                              std::uint64_t* words) {
   std::uint32_t count = 0;
   for (std::size_t i = first; i < n; ++i) {
     if (i % 64 == 0) words[i / 64] = 0;
     const bool modelled = passes(bins[i], tile);
     count += modelled ? 1u : 0u;
-    const bool kept = modelled && (!pixels || passes(bins[i], pixels[i / spp]));
+    const bool kept =
+        modelled && (!pixels || passes(bins[i], pixels->columns[i / spp], *pixels->row));
     words[i / 64] |= std::uint64_t{kept} << (i % 64);
   }
   return count;
@@ -50,15 +57,54 @@ __attribute__((target("avx2"))) inline LaneMasks broadcast(SkipMasks m) {
           _mm256_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(m.lens >> 32)))};
 }
 
-// Eight samples from i: their bins, tested against the tile's masks (counted) and, if `own` is
-// given, against their pixels' too; the pass bits go to words.
+// A LensByTime in both 128-bit halves, for a byte shuffle by time bin.
+__attribute__((target("avx2"))) inline __m256i table(const raster::LensByTime& m) {
+  __m128i bytes;
+  std::memcpy(&bytes, m.data(), sizeof(bytes));
+  return _mm256_broadcastsi128_si256(bytes);
+}
+
+// Each lane's byte [t] of a table (t < 16 in the lane's low byte, the rest zero).
+__attribute__((target("avx2"))) inline __m256i look_up(__m256i table, __m256i t) {
+  return _mm256_and_si256(_mm256_shuffle_epi8(table, t), _mm256_set1_epi32(0xff));
+}
+
+// Where a step's pixel-column bytes come from: no pixel masks, one pixel's table for all eight
+// lanes, or each lane's own pixel (steps that straddle pixels).
+struct NoPixels {};
+struct OnePixel {
+  __m256i column;
+  __attribute__((target("avx2"))) __m256i operator()(std::size_t, __m256i t) const {
+    return look_up(column, t);
+  }
+};
+struct LanePixels {
+  const SampleBins* bins;
+  const raster::LensByTime* columns;
+  std::size_t spp;
+  std::size_t* pixel;  // the pixel of the step's first sample
+  std::size_t* index;  // that sample's index in its pixel
+  __attribute__((target("avx2"))) __m256i operator()(std::size_t i, __m256i) const {
+    alignas(32) std::uint32_t bytes[8];
+    for (std::size_t k = 0; k < 8; ++k) {
+      bytes[k] = columns[*pixel][bins[i + k].t];
+      if (++*index == spp) *index = 0, ++*pixel;
+    }
+    return _mm256_load_si256(reinterpret_cast<const __m256i*>(bytes));
+  }
+};
+
+// Eight samples from i: their bins, tested against the tile's masks (counted) and, unless
+// Column is NoPixels, against their pixels' too; the pass bits go to words.
 struct Step {
   const SampleBins* bins;
   LaneMasks tile;
+  __m256i row;  // the row's table (table())
   std::uint64_t* words;
   std::uint32_t count = 0;
 
-  __attribute__((target("avx2,popcnt"))) void operator()(std::size_t i, const LaneMasks* own) {
+  template <typename Column>
+  __attribute__((target("avx2,popcnt"))) void operator()(std::size_t i, const Column& column) {
     __m128i packed;
     std::memcpy(&packed, bins + i, sizeof(packed));
     const __m256i lanes = _mm256_cvtepu16_epi32(packed);
@@ -67,8 +113,13 @@ struct Step {
     __m256i pass = pass_lanes(t, uv, tile.time, tile.lens_lo, tile.lens_hi);
     count += static_cast<std::uint32_t>(
         __builtin_popcount(static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(pass)))));
-    if (own)
-      pass = _mm256_and_si256(pass, pass_lanes(t, uv, own->time, own->lens_lo, own->lens_hi));
+    if constexpr (!std::is_same_v<Column, NoPixels>) {
+      const __m256i u = _mm256_and_si256(uv, _mm256_set1_epi32(raster::kLensBins - 1));
+      const __m256i v = _mm256_srli_epi32(uv, 3);
+      const __m256i kept = _mm256_and_si256(_mm256_srlv_epi32(column(i, t), u),
+                                            _mm256_srlv_epi32(look_up(row, t), v));
+      pass = _mm256_and_si256(pass, _mm256_slli_epi32(kept, 31));
+    }
     const auto bits = static_cast<std::uint64_t>(
         static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_castsi256_ps(pass))));
     if (i % 64 == 0) words[i / 64] = 0;
@@ -78,35 +129,24 @@ struct Step {
 
 __attribute__((target("avx2,popcnt"))) std::uint32_t skip_test_avx2(
     const SampleBins* bins, std::size_t n, std::uint32_t spp, SkipMasks tile,
-    const SkipMasks* pixels, std::uint64_t* words) {
+    const PixelMasks* pixels, std::uint64_t* words) {
   static_assert(sizeof(SampleBins) == 2);
-  Step step{bins, broadcast(tile), words};
+  static_assert(raster::kTimeBins == 16, "a time bin's byte found by one byte shuffle");
+  Step step{bins, broadcast(tile), pixels ? table(*pixels->row) : _mm256_setzero_si256(), words};
   std::size_t i = 0;
   if (!pixels) {
-    for (; i + 8 <= n; i += 8) step(i, nullptr);
+    for (; i + 8 <= n; i += 8) step(i, NoPixels{});
   } else if (spp % 8 == 0) {
-    // A pixel's samples fill whole steps: one broadcast of its masks per pixel.
+    // A pixel's samples fill whole steps: one broadcast of its table per pixel.
     for (std::size_t p = 0; i < n; ++p) {
-      const LaneMasks own = broadcast(pixels[p]);
-      for (const std::size_t end = i + spp; i < end; i += 8) step(i, &own);
+      const OnePixel own{table(pixels->columns[p])};
+      for (const std::size_t end = i + spp; i < end; i += 8) step(i, own);
     }
   } else {
-    // Steps straddle pixels: each lane's pixel masks are laid out first, walking the pixels
-    // without a division.
-    alignas(32) std::uint32_t time[8], lo[8], hi[8];
-    std::size_t p = 0, s = 0;  // the pixel of sample i and its index in the pixel
-    for (; i + 8 <= n; i += 8) {
-      for (std::size_t k = 0; k < 8; ++k) {
-        time[k] = pixels[p].time;
-        lo[k] = static_cast<std::uint32_t>(pixels[p].lens);
-        hi[k] = static_cast<std::uint32_t>(pixels[p].lens >> 32);
-        if (++s == spp) s = 0, ++p;
-      }
-      const LaneMasks own{_mm256_load_si256(reinterpret_cast<const __m256i*>(time)),
-                          _mm256_load_si256(reinterpret_cast<const __m256i*>(lo)),
-                          _mm256_load_si256(reinterpret_cast<const __m256i*>(hi))};
-      step(i, &own);
-    }
+    // Steps straddle pixels: each lane's pixel found by walking the pixels without a division.
+    std::size_t p = 0, s = 0;
+    const LanePixels own{bins, pixels->columns, spp, &p, &s};
+    for (; i + 8 <= n; i += 8) step(i, own);
   }
   // Back to SSE code with the upper halves clean (GCC leaves this one out here): without it
   // the caller's scalar float code ran several times slower after every call.
@@ -117,12 +157,12 @@ __attribute__((target("avx2,popcnt"))) std::uint32_t skip_test_avx2(
 }  // namespace
 
 std::uint32_t skip_test_scalar(const SampleBins* bins, std::size_t n, std::uint32_t spp,
-                               SkipMasks tile, const SkipMasks* pixels, std::uint64_t* words) {
+                               SkipMasks tile, const PixelMasks* pixels, std::uint64_t* words) {
   return skip_test_from(0, bins, n, spp, tile, pixels, words);
 }
 
 std::uint32_t skip_test(const SampleBins* bins, std::size_t n, std::uint32_t spp, SkipMasks tile,
-                        const SkipMasks* pixels, std::uint64_t* words) {
+                        const PixelMasks* pixels, std::uint64_t* words) {
   return active_isa() >= Isa::avx2 ? skip_test_avx2(bins, n, spp, tile, pixels, words)
                                    : skip_test_scalar(bins, n, spp, tile, pixels, words);
 }

@@ -7,5 +7,6 @@ blursim_test(test_raster
     test_sample_pattern.cpp
     test_shape_warp.cpp
     test_sobol.cpp
+    test_time_lens_bounds.cpp
     test_watertight.cpp
   DEPS blursim_core)

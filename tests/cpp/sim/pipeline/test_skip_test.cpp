@@ -1,6 +1,7 @@
 // The raster loop's skip test on a run of samples: the AVX2 path (when the CPU has it) and the
 // scalar one set exactly the bits and return the count of the definition, with and without
-// per-pixel masks, for several spp (pixels sharing an AVX2 step or not) and word boundaries.
+// per-pixel masks (a lens byte per time bin of each pixel column and of the row), for several spp
+// (pixels sharing an AVX2 step or not) and word boundaries.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -14,6 +15,11 @@ namespace {
 
 bool passes(SampleBins b, SkipMasks m) {
   return ((m.time >> b.t) & 1u) != 0 && ((m.lens >> b.uv) & 1u) != 0;
+}
+
+// Bins u = uv % 8 and v = uv / 8 of time bin t, in the column's and the row's byte of t.
+bool passes(SampleBins b, const raster::LensByTime& column, const raster::LensByTime& row) {
+  return ((column[b.t] >> (b.uv % 8)) & 1u) != 0 && ((row[b.t] >> (b.uv / 8)) & 1u) != 0;
 }
 
 TEST(SkipTest, BothPathsSetExactlyTheBitsAndCountOfTheDefinition) {
@@ -32,10 +38,21 @@ TEST(SkipTest, BothPathsSetExactlyTheBitsAndCountOfTheDefinition) {
               trial == 0 ? ~std::uint64_t{0} : rng.next() | rng.next()};
         };
         const SkipMasks tile = random_masks();
-        std::vector<SkipMasks> pixels(pixels_in_row);
-        for (auto& m : pixels) m = random_masks();
+        // Per time bin, random lens bytes, some empty and some full.
+        const auto random_table = [&] {
+          raster::LensByTime m;
+          for (auto& byte : m) {
+            const std::uint64_t r = rng.next();
+            byte = static_cast<std::uint8_t>(r % 4 == 0 ? 0 : r % 4 == 1 ? 0xFF : r >> 8);
+          }
+          return m;
+        };
+        std::vector<raster::LensByTime> columns(pixels_in_row);
+        for (auto& m : columns) m = random_table();
+        const raster::LensByTime row = random_table();
+        const PixelMasks pixels{columns.data(), &row};
         const std::size_t words = (n + 63) / 64 + 1;
-        for (const SkipMasks* own : std::vector<const SkipMasks*>{nullptr, pixels.data()}) {
+        for (const PixelMasks* own : std::vector<const PixelMasks*>{nullptr, &pixels}) {
           std::vector<std::uint64_t> fast(words, ~std::uint64_t{0}), slow(words, ~std::uint64_t{0});
           const std::uint32_t fast_count = skip_test(bins.data(), n, spp, tile, own, fast.data());
           const std::uint32_t slow_count =
@@ -43,7 +60,8 @@ TEST(SkipTest, BothPathsSetExactlyTheBitsAndCountOfTheDefinition) {
           std::uint32_t count = 0;
           for (std::size_t i = 0; i < n; ++i) {
             count += passes(bins[i], tile) ? 1u : 0u;
-            const bool expected = passes(bins[i], tile) && (!own || passes(bins[i], own[i / spp]));
+            const bool expected =
+                passes(bins[i], tile) && (!own || passes(bins[i], columns[i / spp], row));
             ASSERT_EQ(((fast[i / 64] >> (i % 64)) & 1u) != 0, expected)
                 << "spp " << spp << " n " << n << " i " << i;
             ASSERT_EQ(((slow[i / 64] >> (i % 64)) & 1u) != 0, expected)
