@@ -32,8 +32,9 @@
 # regime part: configs/sweeps/blur_regime.yaml at 8 spp (DS 1k, AAS 64 and supersampling over a
 # 4 x 4 grid of motion and defocus on four parametric scenes): the blur-regime map, with the six
 # benchmark scenes placed on it by their own blur regime.
-# The noise and regime parts measure image error by RMSE (and PSNR) alone (`flip: false`): their
-# figures do not show FLIP, the slow part of the image errors.
+# The miss-curve, noise and regime parts measure image error by RMSE (and PSNR) alone
+# (`flip: false`): their figures do not show FLIP, the slow part of the image errors (about
+# 0.3 CPU-s a 640x360 pair: the miss curves' 230 pairs were a fifth of the quick study's time).
 #
 #   .venv/bin/python -m blursim study configs/studies/paper.yaml                  # full, ~15-30 min
 #   .venv/bin/python -m blursim study configs/studies/paper.yaml --variant quick  # 640x360, ~5-7 min
@@ -79,6 +80,7 @@ parts:
   miss_curves:
     sweep: ../sweeps/miss_curves.yaml
     set: {frame.width: 1280, frame.height: 720, frame.spp: 16}
+    flip: false
   accuracy:
     sweep: ../sweeps/accuracy_cost.yaml
     set: {frame.width: 1280, frame.height: 720}

@@ -125,76 +125,66 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
   // The bins' boxes share their ends: the projections at the kTimeBins + 1 shutter times and the
   // kLensBins + 1 lens positions are each computed once, with box()'s expressions, and then
   // bounded per bin. Min and max over the same values in another order can differ only in the
-  // sign of a zero, which the margin removes.
+  // sign of a zero, which the margin removes (and a NaN, which neither ever keeps).
   const float lens_lo = tri.defocused ? -1.0f : 0.0f, lens_hi = tri.defocused ? 1.0f : 0.0f;
-  const auto widen_x = [](ScreenBox& b) {
-    b.x0 -= box_margin(b.x0);
-    b.x1 += box_margin(b.x1);
-  };
-  const auto widen_y = [](ScreenBox& b) {
-    b.y0 -= box_margin(b.y0);
-    b.y1 += box_margin(b.y1);
-  };
-  constexpr ScreenBox none{INFINITY, INFINITY, -INFINITY, -INFINITY};
-  const auto add_x = [](ScreenBox& b, float x) {
-    b.x0 = std::min(b.x0, x);
-    b.x1 = std::max(b.x1, x);
-  };
-  const auto add_y = [](ScreenBox& b, float y) {
-    b.y0 = std::min(b.y0, y);
-    b.y1 = std::max(b.y1, y);
+  // Four bins at a time: the least and greatest of their ends' positions as std::min and
+  // std::max fold them (an accumulator replaced only by a value beyond it), then widened by
+  // box_margin's expression.
+  const auto lower = [](F4 acc, F4 v) { return v < acc ? v : acc; };
+  const auto upper = [](F4 acc, F4 v) { return acc < v ? v : acc; };
+  const F4 base = splat(1e-3f), rel = splat(1e-5f);
+  const auto vabs = [](F4 a) { return a < F4{} ? -a : a; };
+  const auto widen = [&](F4 lo, F4 hi, float* lo_out, float* hi_out) {
+    store(lo_out, lo - (base + rel * vabs(lo)));
+    store(hi_out, hi + (base + rel * vabs(hi)));
   };
   // Without motion the time masks keep every bin (time_mask), and without defocus the lens masks
   // every lens bin, so those boxes are only computed for the dimensions the triangle has.
   // Time bin k spans times k and k + 1 of kTimeBins + 1.
-  std::array<ScreenBox, kTimeBins> time_boxes;
-  time_boxes.fill(none);
+  time_x_.lo.fill(INFINITY), time_y_.lo.fill(INFINITY);
+  time_x_.hi.fill(-INFINITY), time_y_.hi.fill(-INFINITY);
   if (tri.moves) {
-    // The projections first, four shutter times at a time (projections_at), then the boxes in
-    // the scalar order.
+    // The projections first, four shutter times at a time (projections_at), then the boxes.
     std::array<Projections<kTimeBins + 1>, 3> at;
     for (std::size_t i = 0; i < 3; ++i) {
       at[i] = projections_at<kTimeBins + 1>(tri_.open[i], tri_.close[i], kShutterTimes, lens_lo,
                                             lens_hi, tri_.lens, viewport_);
     }
-    for (int j = 0; j <= kTimeBins; ++j) {
-      for (std::size_t i = 0; i < 3; ++i) {
-        const auto jj = static_cast<std::size_t>(j);
-        const float xs[2] = {at[i].x_lo[jj], at[i].x_hi[jj]};
-        const float ys[2] = {at[i].y_lo[jj], at[i].y_hi[jj]};
-        for (int k : {j - 1, j}) {
-          if (k < 0 || k >= kTimeBins) continue;
-          ScreenBox& b = time_boxes[static_cast<std::size_t>(k)];
-          for (float x : xs) add_x(b, x);
-          for (float y : ys) add_y(b, y);
-        }
-      }
+    for (std::size_t k = 0; k < kTimeBins; k += 4) {
+      F4 x0 = splat(INFINITY), x1 = splat(-INFINITY), y0 = x0, y1 = x1;
+      for (const auto& a : at)
+        for (const std::size_t j : {k, k + 1})
+          for (const F4 x : {load(&a.x_lo[j]), load(&a.x_hi[j])})
+            x0 = lower(x0, x), x1 = upper(x1, x);
+      for (const auto& a : at)
+        for (const std::size_t j : {k, k + 1})
+          for (const F4 y : {load(&a.y_lo[j]), load(&a.y_hi[j])})
+            y0 = lower(y0, y), y1 = upper(y1, y);
+      widen(x0, x1, &time_x_.lo[k], &time_x_.hi[k]);
+      widen(y0, y1, &time_y_.lo[k], &time_y_.hi[k]);
     }
-    for (auto& b : time_boxes) widen_x(b), widen_y(b);
     if (edge_planes) edges_ = edge_planes_of(at, 1, plane_x_, plane_y_, plane_c_);
   }
   // Lens bin k spans positions k and k + 1 of kLensBins + 1 on [-1, 1], over the whole shutter;
   // the u bins keep only x extents and the v bins only y, as their masks read.
-  std::array<ScreenBox, kLensBins> u_boxes, v_boxes;
-  u_boxes.fill(none);
-  v_boxes.fill(none);
+  u_x_.lo.fill(INFINITY), v_y_.lo.fill(INFINITY);
+  u_x_.hi.fill(-INFINITY), v_y_.hi.fill(-INFINITY);
   if (tri.defocused) {
-    for (float t : {0.0f, 1.0f})
-      for (int i = 0; i < 3; ++i) {
-        const glm::vec4 p = tri.vertex_at(i, t);
-        const Projections<kLensBins + 1> at = lens_projections(p, tri_.lens, viewport_);
-        for (int j = 0; j <= kLensBins; ++j) {
-          const auto jj = static_cast<std::size_t>(j);
-          const float x = at.x_lo[jj], y = at.y_lo[jj];
-          for (int k : {j - 1, j}) {
-            if (k < 0 || k >= kLensBins) continue;
-            add_x(u_boxes[static_cast<std::size_t>(k)], x);
-            add_y(v_boxes[static_cast<std::size_t>(k)], y);
-          }
+    std::array<Projections<kLensBins + 1>, 6> at;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (const std::size_t t : {0u, 1u})
+        at[2 * i + t] = lens_projections(tri.vertex_at(static_cast<int>(i), static_cast<float>(t)),
+                                         tri_.lens, viewport_);
+    for (std::size_t k = 0; k < kLensBins; k += 4) {
+      F4 x0 = splat(INFINITY), x1 = splat(-INFINITY), y0 = x0, y1 = x1;
+      for (const auto& a : at)
+        for (const std::size_t j : {k, k + 1}) {
+          const F4 x = load(&a.x_lo[j]), y = load(&a.y_lo[j]);
+          x0 = lower(x0, x), x1 = upper(x1, x), y0 = lower(y0, y), y1 = upper(y1, y);
         }
-      }
-    for (auto& b : u_boxes) widen_x(b);
-    for (auto& b : v_boxes) widen_y(b);
+      widen(x0, x1, &u_x_.lo[k], &u_x_.hi[k]);
+      widen(y0, y1, &v_y_.lo[k], &v_y_.hi[k]);
+    }
   }
   if (edge_planes && !tri.moves) {
     // One time, t_fixed, for every bin: the planes of its lens corners.
@@ -206,14 +196,6 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
                                             tri_.lens, viewport_);
     }
     edges_ = edge_planes_of(at, 0, plane_x_, plane_y_, plane_c_);
-  }
-  for (std::size_t k = 0; k < kTimeBins; ++k) {
-    time_x_.lo[k] = time_boxes[k].x0, time_x_.hi[k] = time_boxes[k].x1;
-    time_y_.lo[k] = time_boxes[k].y0, time_y_.hi[k] = time_boxes[k].y1;
-  }
-  for (std::size_t k = 0; k < kLensBins; ++k) {
-    u_x_.lo[k] = u_boxes[k].x0, u_x_.hi[k] = u_boxes[k].x1;
-    v_y_.lo[k] = v_boxes[k].y0, v_y_.hi[k] = v_boxes[k].y1;
   }
 }
 

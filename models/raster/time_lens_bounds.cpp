@@ -29,8 +29,8 @@ TimeLensBounds::TimeLensBounds(const geometry::Triangle5D& tri, geometry::Viewpo
   for (auto* a : {&x_hi, &y_hi})
     for (auto& row : *a) row.fill(-INFINITY);
   // NaN sticks, whichever side it is on, to be found below.
-  const auto vmin = [](F4 a, F4 b) { return a < b || a != a ? a : b; };
-  const auto vmax = [](F4 a, F4 b) { return a > b || a != a ? a : b; };
+  const auto vmin = [](F4 a, F4 b) { return ((a < b) | (a != a)) ? a : b; };
+  const auto vmax = [](F4 a, F4 b) { return ((a > b) | (a != a)) ? a : b; };
   const auto vabs = [](F4 a) { return a < F4{} ? -a : a; };
   const F4 half = splat(0.5f), width = splat(viewport.width), height = splat(viewport.height);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -73,8 +73,8 @@ TimeLensBounds::TimeLensBounds(const geometry::Triangle5D& tri, geometry::Viewpo
       const std::size_t cell = b * kTimeBins + k;
       const F4 xl = pair(x_lo, b, k, vmin), xh = pair(x_hi, b, k, vmax);
       const F4 yl = pair(y_lo, b, k, vmin), yh = pair(y_hi, b, k, vmax);
-      finite = finite && (xl - xl == zero) && (xh - xh == zero) && (yl - yl == zero) &&
-               (yh - yh == zero);
+      finite =
+          finite & (xl - xl == zero) & (xh - xh == zero) & (yl - yl == zero) & (yh - yh == zero);
       const F4 mx = rel * over_bin(size_x, k), my = rel * over_bin(size_y, k);
       store(&x_lo_[cell], xl - (base + rel * vabs(xl) + mx));
       store(&x_hi_[cell], xh + (base + rel * vabs(xh) + mx));

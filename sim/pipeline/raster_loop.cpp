@@ -5,9 +5,14 @@
 #include <atomic>
 #include <barrier>
 #include <bit>
+#include <cstring>
 #include <exception>
 #include <limits>
 #include <mutex>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "sim/kernel/threads.hpp"
 #include "sim/pipeline/skip_test.hpp"
@@ -569,9 +574,21 @@ bool same_bits(const glm::vec4 a, const glm::vec4 b) {
 
 // Per time bin, `lens` where `time` keeps the bin, else nothing: separable masks as a table.
 raster::LensByTime by_time(std::uint32_t time, std::uint32_t lens) {
-  raster::LensByTime m{};
+  static_assert(raster::kTimeBins == 16);
+  raster::LensByTime m;
+#if defined(__SSE2__)
+  // Byte k holds time's byte k / 8; it is kept iff its bit k % 8 is set.
+  const __m128i bit = _mm_set1_epi64x(0x8040201008040201);
+  const __m128i spread =
+      _mm_set_epi64x(static_cast<long long>(((time >> 8) & 0xFFu) * 0x0101010101010101u),
+                     static_cast<long long>((time & 0xFFu) * 0x0101010101010101u));
+  const __m128i kept = _mm_cmpeq_epi8(_mm_and_si128(spread, bit), bit);
+  const __m128i bytes = _mm_and_si128(kept, _mm_set1_epi8(static_cast<char>(lens & 0xFFu)));
+  std::memcpy(m.data(), &bytes, sizeof(bytes));
+#else
   for (std::size_t k = 0; k < m.size(); ++k)
     m[k] = static_cast<std::uint8_t>((time >> k) & 1u ? lens & 0xFFu : 0u);
+#endif
   return m;
 }
 }  // namespace
