@@ -17,9 +17,8 @@ namespace {
 
 // Vertex p seen from each lens position a of kLensPositions: x from (a, ·), y from (·, a), in
 // x_lo and y_lo.
-Projections<kLensBins + 1> lens_projections(const glm::vec4& p, const geometry::LensShear& lens,
-                                            geometry::Viewport viewport) {
-  Projections<kLensBins + 1> out;
+void lens_projections(const glm::vec4& p, const geometry::LensShear& lens,
+                      geometry::Viewport viewport, Projections<kLensBins + 1>& out) {
   const F4 half = splat(0.5f), width = splat(viewport.width), height = splat(viewport.height);
   const F4 x = splat(p.x), y = splat(p.y), w = splat(p.w), d = splat(p.w - lens.focus);
   for (std::size_t j = 0; j < Projections<kLensBins + 1>::padded; j += 4) {
@@ -27,7 +26,6 @@ Projections<kLensBins + 1> lens_projections(const glm::vec4& p, const geometry::
     store(&out.x_lo[j], ((x + a * splat(lens.kx) * d) / w * half + half) * width);
     store(&out.y_lo[j], (half - (y + a * splat(lens.ky) * d) / w * half) * height);
   }
-  return out;
 }
 
 // The three half-planes of every time bin k, four bins at a time, from the vertices' positions
@@ -115,8 +113,32 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
     const float wa = tri.vertex_at(i, 0.0f).w, wb = tri.vertex_at(i, 1.0f).w;
     if (!(wa > near) || !(wb > near)) finite_ = false;
   }
-  const ScreenBox all =
-      finite_ ? box(0.0f, 1.0f, -1.0f, 1.0f, -1.0f, 1.0f) : near_clipped_box(near);
+  // With motion, the vertices' positions at the time bins' ends (four shutter times at a time,
+  // projections_at, box()'s expressions lane for lane) give the time bins' boxes below and, at
+  // the shutter's ends, the whole box: the values box() folds, so the same box.
+  const float lens_lo = tri.defocused ? -1.0f : 0.0f, lens_hi = tri.defocused ? 1.0f : 0.0f;
+  std::array<Projections<kTimeBins + 1>, 3> at;
+  ScreenBox all;
+  if (finite_ && tri.moves) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      projections_at<kTimeBins + 1>(tri_.open[i], tri_.close[i], kShutterTimes, lens_lo, lens_hi,
+                                    tri_.lens, viewport_, at[i]);
+    }
+    all = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (const auto& a : at)
+      for (const std::size_t j : {std::size_t{0}, std::size_t{kTimeBins}}) {
+        for (const float x : {a.x_lo[j], a.x_hi[j]})
+          all.x0 = std::min(all.x0, x), all.x1 = std::max(all.x1, x);
+        for (const float y : {a.y_lo[j], a.y_hi[j]})
+          all.y0 = std::min(all.y0, y), all.y1 = std::max(all.y1, y);
+      }
+    all.x0 -= box_margin(all.x0);
+    all.y0 -= box_margin(all.y0);
+    all.x1 += box_margin(all.x1);
+    all.y1 += box_margin(all.y1);
+  } else {
+    all = finite_ ? box(0.0f, 1.0f, -1.0f, 1.0f, -1.0f, 1.0f) : near_clipped_box(near);
+  }
   pixels_ = snap(all, vw, vh);
   if (!std::isfinite(all.x0) || !std::isfinite(all.x1) || !std::isfinite(all.y0) ||
       !std::isfinite(all.y1))
@@ -126,7 +148,6 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
   // kLensBins + 1 lens positions are each computed once, with box()'s expressions, and then
   // bounded per bin. Min and max over the same values in another order can differ only in the
   // sign of a zero, which the margin removes (and a NaN, which neither ever keeps).
-  const float lens_lo = tri.defocused ? -1.0f : 0.0f, lens_hi = tri.defocused ? 1.0f : 0.0f;
   // Four bins at a time: the least and greatest of their ends' positions as std::min and
   // std::max fold them (an accumulator replaced only by a value beyond it), then widened by
   // box_margin's expression.
@@ -144,12 +165,6 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
   time_x_.lo.fill(INFINITY), time_y_.lo.fill(INFINITY);
   time_x_.hi.fill(-INFINITY), time_y_.hi.fill(-INFINITY);
   if (tri.moves) {
-    // The projections first, four shutter times at a time (projections_at), then the boxes.
-    std::array<Projections<kTimeBins + 1>, 3> at;
-    for (std::size_t i = 0; i < 3; ++i) {
-      at[i] = projections_at<kTimeBins + 1>(tri_.open[i], tri_.close[i], kShutterTimes, lens_lo,
-                                            lens_hi, tri_.lens, viewport_);
-    }
     for (std::size_t k = 0; k < kTimeBins; k += 4) {
       F4 x0 = splat(INFINITY), x1 = splat(-INFINITY), y0 = x0, y1 = x1;
       for (const auto& a : at)
@@ -170,14 +185,14 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
   u_x_.lo.fill(INFINITY), v_y_.lo.fill(INFINITY);
   u_x_.hi.fill(-INFINITY), v_y_.hi.fill(-INFINITY);
   if (tri.defocused) {
-    std::array<Projections<kLensBins + 1>, 6> at;
+    std::array<Projections<kLensBins + 1>, 6> lens_at;
     for (std::size_t i = 0; i < 3; ++i)
       for (const std::size_t t : {0u, 1u})
-        at[2 * i + t] = lens_projections(tri.vertex_at(static_cast<int>(i), static_cast<float>(t)),
-                                         tri_.lens, viewport_);
+        lens_projections(tri.vertex_at(static_cast<int>(i), static_cast<float>(t)), tri_.lens,
+                         viewport_, lens_at[2 * i + t]);
     for (std::size_t k = 0; k < kLensBins; k += 4) {
       F4 x0 = splat(INFINITY), x1 = splat(-INFINITY), y0 = x0, y1 = x1;
-      for (const auto& a : at)
+      for (const auto& a : lens_at)
         for (const std::size_t j : {k, k + 1}) {
           const F4 x = load(&a.x_lo[j]), y = load(&a.y_lo[j]);
           x0 = lower(x0, x), x1 = upper(x1, x), y0 = lower(y0, y), y1 = upper(y1, y);
@@ -188,12 +203,11 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
   }
   if (edge_planes && !tri.moves) {
     // One time, t_fixed, for every bin: the planes of its lens corners.
-    std::array<Projections<kTimeBins + 1>, 3> at;
     std::array<float, Projections<kTimeBins + 1>::padded> times;
     times.fill(tri_.t_fixed);
     for (std::size_t i = 0; i < 3; ++i) {
-      at[i] = projections_at<kTimeBins + 1>(tri_.open[i], tri_.close[i], times, lens_lo, lens_hi,
-                                            tri_.lens, viewport_);
+      projections_at<kTimeBins + 1>(tri_.open[i], tri_.close[i], times, lens_lo, lens_hi, tri_.lens,
+                                    viewport_, at[i]);
     }
     edges_ = edge_planes_of(at, 0, plane_x_, plane_y_, plane_c_);
   }

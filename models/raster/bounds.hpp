@@ -106,7 +106,7 @@ class TriangleBounds {
   // compared at once.
   template <std::size_t N>
   struct Extents {
-    std::array<float, N> lo{}, hi{};
+    std::array<float, N> lo, hi;  // set by the constructor where finite() (and only read there)
   };
   // Bit k set iff bin k's extent overlaps [a0, a1] (both ends included).
   template <std::size_t N>
@@ -122,7 +122,7 @@ class TriangleBounds {
   // Per edge e and time bin k: every point the triangle reaches in bin k has
   // plane_x_·x + plane_y_·y <= plane_c_ (pixels); a bin without a plane has 0, 0, +inf.
   bool edges_ = false;
-  EdgePlanes plane_x_{}, plane_y_{}, plane_c_{};
+  EdgePlanes plane_x_, plane_y_, plane_c_;  // set (and read) only where edges_
 };
 
 }  // namespace blursim::raster

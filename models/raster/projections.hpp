@@ -55,12 +55,12 @@ inline constexpr std::array<float, Projections<kLensBins + 1>::padded> kLensPosi
 
 // Vertex clip_at(open, close, t) at each time of `times`, seen from lens positions (u, v) =
 // (lo, lo) and (hi, hi).
+// Written into `out` (a record of some hundred bytes, not copied).
 template <std::size_t N>
-Projections<N> projections_at(const glm::vec4& open, const glm::vec4& close,
-                              const std::array<float, Projections<N>::padded>& times, float lo,
-                              float hi, const geometry::LensShear& lens,
-                              geometry::Viewport viewport) {
-  Projections<N> out;
+void projections_at(const glm::vec4& open, const glm::vec4& close,
+                    const std::array<float, Projections<N>::padded>& times, float lo, float hi,
+                    const geometry::LensShear& lens, geometry::Viewport viewport,
+                    Projections<N>& out) {
   const F4 half = splat(0.5f), width = splat(viewport.width), height = splat(viewport.height);
   for (std::size_t j = 0; j < Projections<N>::padded; j += 4) {
     const F4 t = load(&times[j]);
@@ -79,7 +79,6 @@ Projections<N> projections_at(const glm::vec4& open, const glm::vec4& close,
     store(&out.y_lo[j], py(lo));
     store(&out.y_hi[j], py(hi));
   }
-  return out;
 }
 
 }  // namespace blursim::raster::detail

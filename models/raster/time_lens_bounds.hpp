@@ -45,7 +45,7 @@ class TimeLensBounds {
   static void spans(const Cells& lo, const Cells& hi, int a0, int a1, LensByTime* out);
 
   bool valid_ = false;
-  Cells x_lo_{}, x_hi_{}, y_lo_{}, y_hi_{};
+  Cells x_lo_, x_hi_, y_lo_, y_hi_;  // all set where valid_ (and only read there)
 };
 
 }  // namespace blursim::raster

@@ -319,9 +319,11 @@ constexpr float kCellsWorthTests = 256.0f;
 // The tests a triangle's cells are expected to spare beside its pixels' time and lens masks.
 float RasterLoop::culled_by_cells(const raster::TriangleBounds& b) const {
   const raster::PixelRect& r = b.pixels();
+  const float samples = static_cast<float>(r.x1 - r.x0) * static_cast<float>(r.y1 - r.y0) *
+                        static_cast<float>(buf_.spp);
+  if (samples < kCellsWorthTests) return 0.0f;  // fewer samples than that in all: not worth it
   const raster::TriangleBounds::CellShares shares = b.cell_shares();
-  return static_cast<float>(r.x1 - r.x0) * static_cast<float>(r.y1 - r.y0) *
-         static_cast<float>(buf_.spp) * (shares.separable - shares.cells);
+  return samples * (shares.separable - shares.cells);
 }
 
 // Culling, bounds, the coverage tester, the tiles of one triangle in the band and its shading

@@ -62,17 +62,37 @@ FrameSummary summarize(const Frame& frame) {
 namespace {
 
 // The area of a screen triangle within the viewport [0, W] × [0, H] (Sutherland–Hodgman clip
-// against the four sides, then the shoelace formula).
+// against the four sides, then the shoelace formula). Each side adds at most one vertex, so the
+// polygon stays within a fixed array: no allocation per triangle.
 double area_on_screen(const std::array<glm::dvec2, 3>& tri, double width, double height) {
-  std::vector<glm::dvec2> poly(tri.begin(), tri.end()), next;
-  const auto clip = [&](auto inside, auto cross_at) {
-    next.clear();
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      const glm::dvec2 a = poly[i], b = poly[(i + 1) % poly.size()];
-      if (inside(a)) next.push_back(a);
-      if (inside(a) != inside(b)) next.push_back(cross_at(a, b));
+  struct Polygon {
+    std::array<glm::dvec2, 8> at;
+    std::size_t size = 0;
+  };
+  const auto shoelace = [](const auto& points, std::size_t n) {
+    double twice = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::dvec2 a = points[i], b = points[(i + 1) % n];
+      twice += a.x * b.y - b.x * a.y;
     }
-    poly.swap(next);
+    return 0.5 * std::abs(twice);
+  };
+  // Wholly inside, every side keeps the three vertices as they are.
+  const auto in_view = [&](glm::dvec2 p) {
+    return p.x >= 0.0 && p.x <= width && p.y >= 0.0 && p.y <= height;
+  };
+  if (in_view(tri[0]) && in_view(tri[1]) && in_view(tri[2])) return shoelace(tri, tri.size());
+  Polygon poly, next;
+  std::copy(tri.begin(), tri.end(), poly.at.begin());
+  poly.size = tri.size();
+  const auto clip = [&](auto inside, auto cross_at) {
+    next.size = 0;
+    for (std::size_t i = 0; i < poly.size; ++i) {
+      const glm::dvec2 a = poly.at[i], b = poly.at[(i + 1) % poly.size];
+      if (inside(a)) next.at[next.size++] = a;
+      if (inside(a) != inside(b)) next.at[next.size++] = cross_at(a, b);
+    }
+    std::swap(poly, next);
   };
   const auto at_x = [](double x) {
     return [x](glm::dvec2 a, glm::dvec2 b) {
@@ -88,12 +108,7 @@ double area_on_screen(const std::array<glm::dvec2, 3>& tri, double width, double
   clip([&](glm::dvec2 p) { return p.x <= width; }, at_x(width));
   clip([](glm::dvec2 p) { return p.y >= 0.0; }, at_y(0.0));
   clip([&](glm::dvec2 p) { return p.y <= height; }, at_y(height));
-  double twice = 0.0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const glm::dvec2 a = poly[i], b = poly[(i + 1) % poly.size()];
-    twice += a.x * b.y - b.x * a.y;
-  }
-  return 0.5 * std::abs(twice);
+  return shoelace(poly.at, poly.size);
 }
 
 }  // namespace
@@ -140,9 +155,28 @@ BlurRegime blur_regime(const Frame& frame, std::uint32_t width, std::uint32_t he
   BlurRegime regime;
   std::vector<double> motion, coc, area, on_screen;
   const float near = frame.camera.near;
+  // What a triangle needs of each vertex, found once per vertex rather than once per triangle
+  // that uses it (about six in a mesh): its screen motion, the sum of its two depths and its
+  // position at mid-shutter. A triangle then sums its vertices' in their order, as before.
+  struct Projected {
+    glm::dvec2 mid;
+    double moved, w_sum;
+    bool in_front;
+  };
+  std::vector<Projected> at;
   for (const Draw& draw : frame.draws) {
+    at.resize(draw.vertices.size());
+    for (std::size_t i = 0; i < draw.vertices.size(); ++i) {
+      const Vertex& v = draw.vertices[i];
+      const glm::dvec2 s0 = screen_position_px(v.clip_open, width, height);
+      const glm::dvec2 s1 = screen_position_px(v.clip_close, width, height);
+      at[i] = {screen_position_px(0.5f * (v.clip_open + v.clip_close), width, height),
+               std::hypot(s1.x - s0.x, s1.y - s0.y),
+               static_cast<double>(v.clip_open.w) + static_cast<double>(v.clip_close.w),
+               v.clip_open.w > near && v.clip_close.w > near};
+    }
     for (std::size_t k = 0; k + 2 < draw.indices.size(); k += 3) {
-      std::array<const Vertex*, 3> v{};
+      std::array<const Projected*, 3> v{};
       bool visible = true;
       for (std::size_t i = 0; i < 3; ++i) {
         const std::uint32_t index = draw.indices[k + i];
@@ -150,18 +184,16 @@ BlurRegime blur_regime(const Frame& frame, std::uint32_t width, std::uint32_t he
           visible = false;
           break;
         }
-        v[i] = &draw.vertices[index];
-        visible = visible && v[i]->clip_open.w > near && v[i]->clip_close.w > near;
+        v[i] = &at[index];
+        visible = visible && v[i]->in_front;
       }
       if (!visible) continue;
       double moved = 0.0, w_sum = 0.0;
       std::array<glm::dvec2, 3> mid{};
       for (std::size_t i = 0; i < 3; ++i) {
-        const glm::dvec2 s0 = screen_position_px(v[i]->clip_open, width, height);
-        const glm::dvec2 s1 = screen_position_px(v[i]->clip_close, width, height);
-        moved += std::hypot(s1.x - s0.x, s1.y - s0.y);
-        w_sum += static_cast<double>(v[i]->clip_open.w) + static_cast<double>(v[i]->clip_close.w);
-        mid[i] = screen_position_px(0.5f * (v[i]->clip_open + v[i]->clip_close), width, height);
+        moved += v[i]->moved;
+        w_sum += v[i]->w_sum;
+        mid[i] = v[i]->mid;
       }
       const double a = 0.5 * std::abs((mid[1].x - mid[0].x) * (mid[2].y - mid[0].y) -
                                       (mid[2].x - mid[0].x) * (mid[1].y - mid[0].y));
