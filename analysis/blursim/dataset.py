@@ -35,6 +35,7 @@ import yaml
 
 from blursim import results
 from blursim.image_error import ERRORS_DIR, point_error
+from blursim.strict_yaml import Loader as FastLoader
 from blursim.study_spec import DEFAULT_REFERENCE, NON_IMAGE_SECTIONS
 
 PathLike = str | os.PathLike[str]
@@ -99,7 +100,7 @@ def flatten(node: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
 def resolved_config(point_dir: Path) -> dict[str, Any]:
     """The point's resolved config, flattened (``{"shading.mode": "ds", ...}``)."""
     with (point_dir / RESOLVED).open(encoding="utf-8") as f:
-        return flatten(yaml.safe_load(f) or {})
+        return flatten(yaml.load(f, Loader=FastLoader) or {})  # libyaml's safe loader where present
 
 
 def image_key(config: Mapping[str, Any], pinned: Sequence[str] = ()) -> str:

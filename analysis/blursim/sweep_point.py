@@ -36,6 +36,7 @@ from typing import Any
 import yaml
 
 from blursim.errors import exit_meaning, format_command, stderr_tail
+from blursim.strict_yaml import Loader as FastLoader
 
 POINTS_DIR = "points"
 TMP_PREFIX = ".tmp-"
@@ -125,7 +126,10 @@ def point_problem(folder: Path) -> str | None:
     try:
         if not isinstance(json.loads((folder / POINT_JSON).read_text(encoding="utf-8")), dict):
             raise ValueError("not a mapping")
-        resolved = yaml.safe_load((folder / "config.resolved.yaml").read_text(encoding="utf-8"))
+        # libyaml's safe loader where present: this runs for every point a sweep looks at.
+        resolved = yaml.load(
+            (folder / "config.resolved.yaml").read_text(encoding="utf-8"), Loader=FastLoader
+        )
         if not isinstance(resolved, dict):
             raise ValueError("config.resolved.yaml is not a mapping")
     except (OSError, ValueError, yaml.YAMLError) as exc:
