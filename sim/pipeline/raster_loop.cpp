@@ -310,9 +310,9 @@ bool RasterLoop::set_up(Prepared& p) const {
 }
 
 namespace {
-// Finding a triangle's cells costs about what a hundred sample tests cost, gathering included
-// (measured on citadel: 1.3 µs a triangle against 11 ns a test), so a triangle gets them only if
-// they are expected to spare it more tests than this.
+// Finding a triangle's cells costs about as much as a hundred sample tests with their gathering
+// (measured on citadel, where a test the cells spare saved 11 ns), so a triangle gets them only
+// if they are expected to spare it more tests than this.
 constexpr float kCellsWorthTests = 256.0f;
 }  // namespace
 
