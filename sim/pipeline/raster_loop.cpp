@@ -581,9 +581,9 @@ raster::LensByTime by_time(std::uint32_t time, std::uint32_t lens) {
 #if defined(__SSE2__)
   // Byte k holds time's byte k / 8; it is kept iff its bit k % 8 is set.
   const __m128i bit = _mm_set1_epi64x(0x8040201008040201);
-  const __m128i spread =
-      _mm_set_epi64x(static_cast<long long>(((time >> 8) & 0xFFu) * 0x0101010101010101u),
-                     static_cast<long long>((time & 0xFFu) * 0x0101010101010101u));
+  const std::uint64_t low = std::uint64_t{time & 0xFFu} * 0x0101010101010101u;
+  const std::uint64_t high = std::uint64_t{(time >> 8) & 0xFFu} * 0x0101010101010101u;
+  const __m128i spread = _mm_set_epi64x(static_cast<long long>(high), static_cast<long long>(low));
   const __m128i kept = _mm_cmpeq_epi8(_mm_and_si128(spread, bit), bit);
   const __m128i bytes = _mm_and_si128(kept, _mm_set1_epi8(static_cast<char>(lens & 0xFFu)));
   std::memcpy(m.data(), &bytes, sizeof(bytes));

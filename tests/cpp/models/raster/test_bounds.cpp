@@ -8,6 +8,7 @@
 #include <set>
 #include <vector>
 
+#include "bounds_checks.hpp"
 #include "models/raster/bounds.hpp"
 #include "models/raster/coverage.hpp"
 #include "models/raster/traversal.hpp"
@@ -18,39 +19,15 @@ namespace {
 
 using raster::TriangleBounds;
 
-// Bins computed here, from the definitions in bounds.hpp: kTimeBins equal time bins on [0, 1),
-// kLensBins equal lens bins on [−1, 1] per axis.
 constexpr int kT = raster::kTimeBins, kL = raster::kLensBins;
-int time_bin(double t) {
-  return std::clamp(static_cast<int>(std::floor(t * kT)), 0, kT - 1);
-}
-int lens_bin(double u) {
-  return std::clamp(static_cast<int>(std::floor((u + 1) * 0.5 * kL)), 0, kL - 1);
-}
 constexpr std::uint32_t kAllTime = (1u << kT) - 1, kAllLens = (1u << kL) - 1;
-
-// Huge motion and huge circles of confusion for a share of the random triangles: their motion
-// (close − open) scaled up to 200 times, their lens shear up to 40 times.
-geometry::Triangle5D exaggerated(GeometryRng& rng, geometry::Triangle5D tri) {
-  if (rng.chance(0.25)) {
-    const auto scale = static_cast<float>(rng.uniform(2.0, 200.0));
-    for (std::size_t i = 0; i < 3; ++i)
-      tri.close[i] = tri.open[i] + scale * (tri.close[i] - tri.open[i]);
-  }
-  if (tri.defocused && rng.chance(0.25)) {
-    const auto scale = static_cast<float>(rng.uniform(2.0, 40.0));
-    tri.lens.kx *= scale;
-    tri.lens.ky *= scale;
-  }
-  return tri;
-}
 
 TEST(Bounds, NoCoveredSampleOutsideTheBoundsOrAMaskedTile) {
   GeometryRng rng(31337);
   const float W = 96, H = 64;
   long covered = 0, masked_tests = 0, skippable = 0, edge_skippable = 0, total = 0;
   for (int n = 0; n < 4000; ++n) {
-    const auto tri = exaggerated(rng, rng.triangle());
+    const auto tri = exaggerated(rng, rng.triangle(), 0.25);
     const float near = 0.05f;
     const raster::TriangleBounds bounds(tri, near, {W, H});
     // raster.edge_bounds: the same boxes, and the edge planes.
@@ -62,20 +39,13 @@ TEST(Bounds, NoCoveredSampleOutsideTheBoundsOrAMaskedTile) {
     ASSERT_LE(r.x1, static_cast<int>(W));
     ASSERT_LE(r.y1, static_cast<int>(H));
     for (int s = 0; s < 150; ++s) {
-      float x, y, u, v, t;
-      rng.sample(tri, x, y, u, v, t);
-      // The sample's pixel and a position inside it, as the rasterizer forms them.
-      const double px_pos = (x * 0.5 + 0.5) * W, py_pos = (0.5 - y * 0.5) * H;
-      if (!(px_pos >= 0 && px_pos < W && py_pos >= 0 && py_pos < H)) continue;
-      const int px = static_cast<int>(px_pos), py = static_cast<int>(py_pos);
-      const float sx = static_cast<float>(px) + static_cast<float>(px_pos - px);
-      const float sy = static_cast<float>(py) + static_cast<float>(py_pos - py);
-      raster::SampleHit hit;
+      const PixelSample sample = pixel_sample(rng, tri, tester, W, H);
+      if (!sample.in_view) continue;
       ++total;
-      if (tester.test(geometry::px_to_ndc_x(sx, W), geometry::px_to_ndc_y(sy, H), u, v, t, hit) !=
-          raster::TestResult::covered)
-        continue;
+      if (!sample.covered) continue;
       ++covered;
+      const int px = sample.px, py = sample.py;
+      const float u = sample.u, v = sample.v, t = sample.t;
       ASSERT_TRUE(px >= r.x0 && px < r.x1 && py >= r.y0 && py < r.y1)
           << "covered sample in pixel (" << px << ", " << py << ") outside bounds [" << r.x0 << ", "
           << r.x1 << ") x [" << r.y0 << ", " << r.y1 << "), triangle " << n << " path "

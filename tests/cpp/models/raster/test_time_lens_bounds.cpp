@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "bounds_checks.hpp"
 #include "models/raster/bounds.hpp"
 #include "models/raster/coverage.hpp"
 #include "models/raster/time_lens_bounds.hpp"
@@ -20,28 +21,7 @@
 namespace blursim::test {
 namespace {
 
-constexpr int kT = raster::kTimeBins, kL = raster::kLensBins;
-int time_bin(double t) {
-  return std::clamp(static_cast<int>(std::floor(t * kT)), 0, kT - 1);
-}
-int lens_bin(double u) {
-  return std::clamp(static_cast<int>(std::floor((u + 1) * 0.5 * kL)), 0, kL - 1);
-}
-
-// Motion scaled up to 200 times and the lens shear up to 40 times for a share of the triangles.
-geometry::Triangle5D exaggerated(GeometryRng& rng, geometry::Triangle5D tri) {
-  if (rng.chance(0.3)) {
-    const auto scale = static_cast<float>(rng.uniform(2.0, 200.0));
-    for (std::size_t i = 0; i < 3; ++i)
-      tri.close[i] = tri.open[i] + scale * (tri.close[i] - tri.open[i]);
-  }
-  if (rng.chance(0.3)) {
-    const auto scale = static_cast<float>(rng.uniform(2.0, 40.0));
-    tri.lens.kx *= scale;
-    tri.lens.ky *= scale;
-  }
-  return tri;
-}
+constexpr int kT = raster::kTimeBins;
 
 // A triangle of a few pixels moving up to 60 px with a circle of confusion up to 20 px across,
 // in a W × H viewport: the blur regime where the cells matter.
@@ -70,7 +50,7 @@ TEST(TimeLensBounds, NoCoveredSampleOutsideItsPixelsMasks) {
   const float near = 0.05f;
   long triangles = 0, covered = 0, cell_bits = 0, separable_bits = 0, halved = 0;
   for (int n = 0; n < 6000; ++n) {
-    const auto tri = n % 2 == 0 ? exaggerated(rng, rng.triangle()) : small_blurred(rng, W, H);
+    const auto tri = n % 2 == 0 ? exaggerated(rng, rng.triangle(), 0.3) : small_blurred(rng, W, H);
     if (!tri.moves || !tri.defocused) continue;
     const raster::TriangleBounds bounds(tri, near, {W, H});
     if (!bounds.finite() || bounds.pixels().empty()) continue;
@@ -105,17 +85,10 @@ TEST(TimeLensBounds, NoCoveredSampleOutsideItsPixelsMasks) {
     }
     const raster::CoverageTester tester(tri, near, false);
     for (int s = 0; s < 200; ++s) {
-      float x, y, u, v, t;
-      rng.sample(tri, x, y, u, v, t);
-      const double px_pos = (x * 0.5 + 0.5) * W, py_pos = (0.5 - y * 0.5) * H;
-      if (!(px_pos >= 0 && px_pos < W && py_pos >= 0 && py_pos < H)) continue;
-      const int px = static_cast<int>(px_pos), py = static_cast<int>(py_pos);
-      const float sx = static_cast<float>(px) + static_cast<float>(px_pos - px);
-      const float sy = static_cast<float>(py) + static_cast<float>(py_pos - py);
-      raster::SampleHit hit;
-      if (tester.test(geometry::px_to_ndc_x(sx, W), geometry::px_to_ndc_y(sy, H), u, v, t, hit) !=
-          raster::TestResult::covered)
-        continue;
+      const PixelSample sample = pixel_sample(rng, tri, tester, W, H);
+      if (!sample.covered) continue;
+      const int px = sample.px, py = sample.py;
+      const float u = sample.u, v = sample.v, t = sample.t;
       ++covered;
       ASSERT_TRUE(px >= r.x0 && px < r.x1 && py >= r.y0 && py < r.y1);
       const auto k = static_cast<std::size_t>(time_bin(t));
