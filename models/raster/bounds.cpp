@@ -48,7 +48,6 @@ bool edge_planes_of(const std::array<Projections<kTimeBins + 1>, 3>& at, std::si
   const F4 quarter = splat(0.25f), zero = splat(0.0f);
   const F4 margin = splat(2e-3f + 1e-4f * extent);
   const auto vmax = [](F4 a, F4 b) { return a > b ? a : b; };
-  const auto vabs = [](F4 a) { return a < F4{} ? -a : a; };
   for (std::size_t k = 0; k < kTimeBins; k += 4) {
     F4 cx[3], cy[3];
     for (std::size_t i = 0; i < 3; ++i) {
@@ -153,11 +152,9 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
   // box_margin's expression.
   const auto lower = [](F4 acc, F4 v) { return v < acc ? v : acc; };
   const auto upper = [](F4 acc, F4 v) { return acc < v ? v : acc; };
-  const F4 base = splat(1e-3f), rel = splat(1e-5f);
-  const auto vabs = [](F4 a) { return a < F4{} ? -a : a; };
-  const auto widen = [&](F4 lo, F4 hi, float* lo_out, float* hi_out) {
-    store(lo_out, lo - (base + rel * vabs(lo)));
-    store(hi_out, hi + (base + rel * vabs(hi)));
+  const auto widen = [](F4 lo, F4 hi, float* lo_out, float* hi_out) {
+    store(lo_out, lo - box_margin4(lo));
+    store(hi_out, hi + box_margin4(hi));
   };
   // Without motion the time masks keep every bin (time_mask), and without defocus the lens masks
   // every lens bin, so those boxes are only computed for the dimensions the triangle has.

@@ -38,6 +38,15 @@ inline void store(float* p, F4 v) {
   std::memcpy(p, &v, sizeof v);
 }
 
+inline F4 vabs(F4 a) {
+  return a < F4{} ? -a : a;
+}
+
+// box_margin (bounds.hpp) of four values, with the same float operations.
+inline F4 box_margin4(F4 v) {
+  return splat(1e-3f) + splat(1e-5f) * vabs(v);
+}
+
 // The shutter times of the time bins' ends, j / kTimeBins, padded with more of them.
 inline constexpr std::array<float, Projections<kTimeBins + 1>::padded> kShutterTimes = [] {
   std::array<float, Projections<kTimeBins + 1>::padded> t{};

@@ -12,10 +12,12 @@
 namespace blursim::raster {
 
 TimeLensBounds::TimeLensBounds(const geometry::Triangle5D& tri, geometry::Viewport viewport) {
+  using detail::box_margin4;
   using detail::F4;
   using detail::load;
   using detail::splat;
   using detail::store;
+  using detail::vabs;
   constexpr std::size_t kTimes = kTimeBins + 1, kPadded = detail::Projections<kTimes>::padded;
   // The least and greatest x over the three vertices at lens position b and shutter time j
   // (x_lo[b][j], x_hi[b][j]), and y likewise, four shutter times at a time. A vertex's position
@@ -31,7 +33,6 @@ TimeLensBounds::TimeLensBounds(const geometry::Triangle5D& tri, geometry::Viewpo
   // NaN sticks, whichever side it is on, to be found below.
   const auto vmin = [](F4 a, F4 b) { return ((a < b) | (a != a)) ? a : b; };
   const auto vmax = [](F4 a, F4 b) { return ((a > b) | (a != a)) ? a : b; };
-  const auto vabs = [](F4 a) { return a < F4{} ? -a : a; };
   const F4 half = splat(0.5f), width = splat(viewport.width), height = splat(viewport.height);
   for (std::size_t i = 0; i < 3; ++i) {
     const glm::vec4 &open = tri.open[i], &close = tri.close[i];
@@ -59,7 +60,7 @@ TimeLensBounds::TimeLensBounds(const geometry::Triangle5D& tri, geometry::Viewpo
   // Cell (k, b) spans times k, k + 1 and lens positions b, b + 1: four time bins at a time,
   // widened by the boxes' margin; an overflow anywhere (or a NaN, which sticks) leaves the cells
   // unusable.
-  const F4 zero = splat(0.0f), base = splat(1e-3f), rel = splat(1e-5f);
+  const F4 zero = splat(0.0f), rel = splat(1e-5f);
   auto finite = zero == zero;
   const auto pair = [&](const auto& a, std::size_t b, std::size_t k, const auto& pick) {
     return pick(pick(load(&a[b][k]), load(&a[b][k + 1])),
@@ -76,10 +77,10 @@ TimeLensBounds::TimeLensBounds(const geometry::Triangle5D& tri, geometry::Viewpo
       finite =
           finite & (xl - xl == zero) & (xh - xh == zero) & (yl - yl == zero) & (yh - yh == zero);
       const F4 mx = rel * over_bin(size_x, k), my = rel * over_bin(size_y, k);
-      store(&x_lo_[cell], xl - (base + rel * vabs(xl) + mx));
-      store(&x_hi_[cell], xh + (base + rel * vabs(xh) + mx));
-      store(&y_lo_[cell], yl - (base + rel * vabs(yl) + my));
-      store(&y_hi_[cell], yh + (base + rel * vabs(yh) + my));
+      store(&x_lo_[cell], xl - (box_margin4(xl) + mx));
+      store(&x_hi_[cell], xh + (box_margin4(xh) + mx));
+      store(&y_lo_[cell], yl - (box_margin4(yl) + my));
+      store(&y_hi_[cell], yh + (box_margin4(yh) + my));
     }
   for (int lane = 0; lane < 4; ++lane)
     if (!finite[lane]) return;
