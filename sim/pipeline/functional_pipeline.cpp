@@ -107,7 +107,9 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
     lanes.push_back(
         {variant_mappers.back().get(), variant.observer, &variant_heat.back(), &overrides[v]});
   }
-  RasterLoop raster(config, frame, effects, buffers, stats.raster, lanes, &stacks);
+  if (!kept.raster_chunks) kept.raster_chunks = std::make_unique<RasterLoop::InFlight>();
+  RasterLoop raster(config, frame, effects, buffers, stats.raster, lanes, &stacks,
+                    kept.raster_chunks.get());
   StreamedResolve resolve(config, frame, width, height);
   // A variant's own resolve, from the first band in which one of its colours differs: until
   // then it has added the same samples as the main run's, so it starts as a copy of that.

@@ -14,6 +14,7 @@
 #include "sim/config/run_config.hpp"
 #include "sim/io/image.hpp"
 #include "sim/pipeline/pipeline_stats.hpp"
+#include "sim/pipeline/raster_loop.hpp"
 #include "sim/pipeline/sample_buffers.hpp"
 #include "sim/pipeline/shading_mapper.hpp"
 #include "sim/pipeline/work_observer.hpp"
@@ -32,13 +33,15 @@ using ProgressFn = std::function<void(double fraction)>;
 
 // What a frame leaves for the next: its sample buffers, whose pattern the next frame reuses when
 // it has the same size, pattern settings and effects (SampleBuffers::for_frame; in binned
-// rendering only their memory, each bin's pattern being drawn when it is held); and with
+// rendering only their memory, each bin's pattern being drawn when it is held); the raster
+// loop's chunks in flight (their memory: RasterLoop::InFlight); and with
 // cache.across_frames: carry, the memoization caches of the run (caches[0]) and of each cache
 // variant (caches[1 + v]; those of the stacked ones in `stacks`, theirs holding only draw_base).
 struct FrameCarry {
   std::optional<SampleBuffers> buffers;
   std::vector<CarriedCaches> caches;
   CarriedStacks stacks;  // the stacked variants' caches, when they carry theirs
+  std::unique_ptr<RasterLoop::InFlight> raster_chunks;  // their memory, reused
 };
 
 // Another run of the same frames that differs from the main one only in its memoization caches

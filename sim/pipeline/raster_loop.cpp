@@ -102,7 +102,7 @@ class FirstError {
 RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& frame,
                        const geometry::EffectSwitches& effects, SampleBuffers& buffers,
                        RasterStats& stats, std::span<const ShadingLane> lanes,
-                       CarriedStacks* stacks)
+                       CarriedStacks* stacks, InFlight* in_flight)
     : c_(config),
       f_(frame),
       buf_(buffers),
@@ -134,6 +134,9 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
   // Live at once: the chunk being shaded and the one being set up, each within kChunkTriangles.
   prepared_.resize(std::min(all_triangles_.size(), 2 * kChunkTriangles + 2));
   workers_.resize(static_cast<std::size_t>(threads_));
+  if (!in_flight) own_in_flight_ = std::make_unique<InFlight>();
+  in_flight_ = in_flight ? in_flight : own_in_flight_.get();
+  for (auto& c : in_flight_->chunks) c.hits.resize(workers_.size());
   for (int c = 0; c < coverage_threads_; ++c)
     grid_builders_.push_back(lanes_[0].mapper->make_grid_builder());
   const auto tile = static_cast<std::size_t>(config.raster.tile_size);
@@ -184,8 +187,7 @@ void RasterLoop::run_band(std::uint32_t band, const std::function<void(double)>&
 void RasterLoop::run_list(const std::function<void(double)>& progress) {
   next_triangle_ = next_tile_ = prepared_end_ = 0;
   const std::size_t n = running_->size();
-  std::array<Chunk, 2> chunks;
-  for (auto& c : chunks) c.hits.resize(workers_.size());
+  std::array<Chunk, 2>& chunks = in_flight_->chunks;  // plan_chunk and cover_rows reset them
   const auto report = [&](const Chunk& c) {
     if (progress) progress(static_cast<double>(c.triangles_done) / static_cast<double>(n));
   };

@@ -30,9 +30,11 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <unordered_map>
@@ -128,12 +130,16 @@ struct ShadingLane {
 
 class RasterLoop {
  public:
+  struct InFlight;  // the chunks in flight (below)
+
   // `lanes` holds one lane at least; the loop refers to it, so it must outlive the loop.
   // `stacks`, when the lanes include stacked mappers (ShadingMapper::stacked), are their caches:
-  // the loop looks every lookup up in them once, before those lanes shade it.
+  // the loop looks every lookup up in them once, before those lanes shade it. `in_flight`: the
+  // chunks to reuse (null: the loop's own).
   RasterLoop(const config::RunConfig& config, const traces::Frame& frame,
              const geometry::EffectSwitches& effects, SampleBuffers& buffers, RasterStats& stats,
-             std::span<const ShadingLane> lanes, CarriedStacks* stacks = nullptr);
+             std::span<const ShadingLane> lanes, CarriedStacks* stacks = nullptr,
+             InFlight* in_flight = nullptr);
 
   // The bands of buffers.band_rows rows the frame is rendered in: one in immediate mode.
   std::uint32_t bands() const { return (buf_.height + buf_.band_rows - 1) / buf_.band_rows; }
@@ -231,6 +237,16 @@ class RasterLoop {
     std::vector<std::vector<Hit>> hits;    // per thread
     std::size_t triangles_done = 0;        // triangles wholly done once the chunk is shaded
   };
+
+ public:
+  // The two chunks in flight. A run keeps them from frame to frame (FrameCarry): their hits
+  // reach tens of MB (working_set_bytes), which a loop's own chunks would allocate and fault in
+  // again at every frame (three quarters of a citadel run's page faults).
+  struct InFlight {
+    std::array<Chunk, 2> chunks;
+  };
+
+ private:
   // One thread's scratch.
   struct Worker {
     raster::SampleBatch batch;  // a tile's samples to test
@@ -311,6 +327,8 @@ class RasterLoop {
   std::size_t next_triangle_ = 0, next_tile_ = 0;    // where the next chunk starts
   std::size_t prepared_end_ = 0;  // triangles set up so far, or being set up by the chunk
   std::vector<Worker> workers_;   // per thread
+  std::unique_ptr<InFlight> own_in_flight_;  // when the caller keeps none
+  InFlight* in_flight_;
   // Per coverage thread, the grid builder of its stage 1 (null in supersample mode).
   std::vector<std::unique_ptr<shading::GridBuilder>> grid_builders_;
 };
