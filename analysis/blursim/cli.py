@@ -212,9 +212,9 @@ def cmd_plot(args: argparse.Namespace) -> int:
 
     ds = dataset.load(args.results)
     out = Path(args.out) if args.out else ds.root / "figures"
-    kinds = list(plots.KINDS) if args.kind == "all" else [args.kind]
-    for kind in kinds:
-        result = plots.make(kind, ds, out)
+    results = plots.make_all(ds, out) if args.kind == "all" else [plots.make(args.kind, ds, out)]
+    for result in results:
+        kind = result.kind
         if result.skipped:
             print(f"{kind}: skipped: {result.skipped}", file=sys.stderr)
             continue

@@ -21,11 +21,11 @@ when loaded (image errors are cached in the sweep's ``errors/`` folder).
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import os
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -34,7 +34,8 @@ import pandas
 import yaml
 
 from blursim import results
-from blursim.image_error import ERRORS_DIR, point_error
+from blursim.image_error import ERRORS_DIR, ImageErrorMetrics, cached_point_error, point_error
+from blursim.processes import map_in_processes, workers_for
 from blursim.strict_yaml import Loader as FastLoader
 from blursim.study_spec import DEFAULT_REFERENCE, NON_IMAGE_SECTIONS
 
@@ -264,11 +265,16 @@ def add_errors(
             f"comparing {len(unique)} image(s) with their references (blursim image "
             f"compare) into {errors_dir}"
         )
-    with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
-        compared = pool.map(
-            lambda ab: point_error(*ab, errors_dir, binary=binary, flip=ab in flip_pairs), unique
-        )
-        done = dict(zip(unique, compared, strict=True))
+    # What the cache holds is read here; the rest is compared on worker processes, whose FLIP
+    # would otherwise hold the GIL one pair at a time (processes.py).
+    done = {ab: cached_point_error(*ab, errors_dir, flip=ab in flip_pairs) for ab in sorted(unique)}
+    todo = [ab for ab, e in done.items() if e is None]
+    compared = map_in_processes(
+        functools.partial(_compare_pair, errors_dir=errors_dir, binary=binary),
+        [(a, b, (a, b) in flip_pairs) for a, b in todo],
+        workers=workers_for(jobs),
+    )
+    done.update(zip(todo, compared, strict=True))
     cols: dict[str, list[Any]] = {
         c: []
         for c in (
@@ -291,6 +297,14 @@ def add_errors(
     for name, values in cols.items():
         frame[name] = values
     return frame
+
+
+def _compare_pair(
+    pair: tuple[Path, Path, bool], *, errors_dir: Path, binary: PathLike | None
+) -> ImageErrorMetrics:
+    """point_error of (point, reference, with FLIP) on a worker process of add_errors."""
+    point, reference, flip = pair
+    return point_error(point, reference, errors_dir, binary=binary, flip=flip)
 
 
 def write_table(frame: pandas.DataFrame, root: Path) -> None:

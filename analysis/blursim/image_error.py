@@ -127,6 +127,26 @@ def frame_images(run_dir: Path) -> list[Path]:
     return images
 
 
+def cached_point_error(
+    point_dir: Path, reference_dir: Path, errors_dir: Path, *, flip: bool = True
+) -> ImageErrorMetrics | None:
+    """point_error's result if its cache holds it (with FLIP, if ``flip`` asks and FLIP is
+    installed), else None."""
+    hash_, ref_hash = point_dir.name, reference_dir.name
+    stem = f"{hash_}.vs.{ref_hash}"
+    cache, error_map = errors_dir / f"{stem}.json", errors_dir / f"{stem}.exr"
+    if not (cache.is_file() and error_map.is_file()):
+        return None
+    want_flip = flip and flip_unavailable() is None
+    try:
+        data = json.loads(cache.read_text(encoding="utf-8"))
+    except ValueError:
+        return None
+    if data.get("version") != CACHE_VERSION or (want_flip and data.get("flip") is None):
+        return None
+    return _from_cache(data, hash_, ref_hash, error_map)
+
+
 def point_error(
     point_dir: Path,
     reference_dir: Path,
@@ -137,19 +157,13 @@ def point_error(
 ) -> ImageErrorMetrics:
     """The error of ``point_dir/image.exr`` against ``reference_dir/image.exr`` (cached);
     without ``flip``, FLIP is left out (NaN) unless the cache has it."""
+    kept = cached_point_error(point_dir, reference_dir, errors_dir, flip=flip)
+    if kept is not None:
+        return kept
     hash_, ref_hash = point_dir.name, reference_dir.name
     stem = f"{hash_}.vs.{ref_hash}"
     cache, error_map = errors_dir / f"{stem}.json", errors_dir / f"{stem}.exr"
     want_flip = flip and flip_unavailable() is None
-    if cache.is_file() and error_map.is_file():
-        try:
-            data = json.loads(cache.read_text(encoding="utf-8"))
-            if data.get("version") == CACHE_VERSION and (
-                not want_flip or data.get("flip") is not None
-            ):
-                return _from_cache(data, hash_, ref_hash, error_map)
-        except ValueError:
-            pass
     errors_dir.mkdir(parents=True, exist_ok=True)
     references = frame_images(reference_dir)
     images = frame_images(point_dir)

@@ -267,11 +267,14 @@ def _html(rep: Report) -> str:
     )
 
 
-def build(folder: PathLike, *, ds: Dataset | None = None, **load_kw: Any) -> Report:
-    """Figures, headline table and report files of a study (or sweep) folder."""
+def build(
+    folder: PathLike, *, ds: Dataset | None = None, jobs: int | None = None, **load_kw: Any
+) -> Report:
+    """Figures (drawn on up to ``jobs`` processes, None: one per core), headline table and
+    report files of a study (or sweep) folder."""
     ds = ds if ds is not None else dataset.load(folder, **load_kw)
     root = ds.root
-    figures = plots.make_all(ds, root / FIGURES_DIR)
+    figures = plots.make_all(ds, root / FIGURES_DIR, jobs=jobs)
     h = headline.build(ds)
     images = next((f.figure for f in figures if f.kind == "images" and f.figure), None)
     files: list[Path] = []

@@ -245,7 +245,7 @@ def run_study(
         meta = _meta(study, result, table)
         _write_meta(out_dir, meta)
         if report:
-            result.report = report_mod.build(out_dir)
+            result.report = report_mod.build(out_dir, jobs=jobs)
         result.seconds = time.monotonic() - start
         meta["seconds"] = round(result.seconds, 3)
         _write_meta(out_dir, meta)

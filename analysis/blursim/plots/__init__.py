@@ -9,6 +9,7 @@ reason) and ``draw(ds, data)`` (the Figure); ``make`` saves ``STEM.png``, ``STEM
 
 from __future__ import annotations
 
+import functools
 import importlib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -136,8 +137,14 @@ def make(kind: str, ds: Dataset, out_dir: Path) -> PlotResult:
     return result
 
 
-def make_all(ds: Dataset, out_dir: Path) -> list[PlotResult]:
-    return [make(kind, ds, out_dir) for kind in KINDS]
+def make_all(ds: Dataset, out_dir: Path, *, jobs: int | None = None) -> list[PlotResult]:
+    """Every kind of figure, in KINDS order, drawn on up to ``jobs`` processes (None: one per
+    core; processes.py says why not threads)."""
+    from blursim.processes import map_in_processes, workers_for
+
+    return map_in_processes(
+        functools.partial(make, ds=ds, out_dir=out_dir), KINDS, workers=workers_for(jobs)
+    )
 
 
 __all__ = ["CATALOG", "KINDS", "PlotResult", "make", "make_all", "module"]
