@@ -37,7 +37,7 @@
 # 0.3 CPU-s a 640x360 pair: the miss curves' 230 pairs were a fifth of the quick study's time).
 #
 #   .venv/bin/python -m blursim study configs/studies/paper.yaml                  # full, ~15-30 min
-#   .venv/bin/python -m blursim study configs/studies/paper.yaml --variant quick  # 640x360, ~5-7 min
+#   .venv/bin/python -m blursim study configs/studies/paper.yaml --variant quick  # 640x360, ~5-8 min
 #
 # writes, under out/studies/paper (or paper-quick): headline.csv, headline_ratios.csv and
 # headline.md (shaded quads, shading rate, hit rate, reshade factor, RMSE, PSNR and FLIP against
