@@ -6,6 +6,10 @@ nine figures took a core each for about 35 s while the other idled. Worker proce
 side by side. Workers are started with ``spawn``, not ``fork``, so no lock or thread of the
 parent (a pool, a progress bar) is copied into them half-held; a worker imports what the
 function needs (about a second), so work too small to repay that runs in this process.
+
+Each worker is one core's share, so it runs OpenMP code (FLIP's) on one thread: with a thread
+per core in every worker the threads outnumber the cores, and FLIP alone spends more CPU on two
+threads than on one (a 640x360 pair: 0.60 CPU-s against 0.46).
 """
 
 from __future__ import annotations
@@ -33,5 +37,12 @@ def map_in_processes(fn: Callable[[T], R], items: Sequence[T], *, workers: int) 
     if workers <= 1:
         return [fn(x) for x in items]
     context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+    with ProcessPoolExecutor(
+        max_workers=workers, mp_context=context, initializer=_one_thread
+    ) as pool:
         return list(pool.map(fn, items))
+
+
+def _one_thread() -> None:
+    """A worker's start, before it imports the function's modules (OpenMP reads this once)."""
+    os.environ["OMP_NUM_THREADS"] = "1"

@@ -20,6 +20,10 @@ def test_results_come_back_in_order_from_the_workers() -> None:
     assert os.getpid() not in pids
 
 
+def test_workers_run_openmp_on_one_thread() -> None:
+    assert map_in_processes(_env, ["a", "b"], workers=2) == ["1", "1"]
+
+
 def test_a_workers_exception_is_raised_here() -> None:
     with pytest.raises(ValueError, match="math domain error"):
         map_in_processes(math.sqrt, [4.0, -1.0, 9.0], workers=2)
@@ -39,3 +43,7 @@ def test_workers_default_to_the_cores() -> None:
 
 def _pid(_item: object) -> int:
     return os.getpid()
+
+
+def _env(_item: object) -> str | None:
+    return os.environ.get("OMP_NUM_THREADS")
