@@ -34,7 +34,13 @@ import pandas
 import yaml
 
 from blursim import results
-from blursim.image_error import ERRORS_DIR, ImageErrorMetrics, cached_point_error, point_error
+from blursim.image_error import (
+    ERRORS_DIR,
+    ImageErrorMetrics,
+    cached_point_error,
+    content_key,
+    point_error,
+)
 from blursim.processes import map_in_processes, workers_for
 from blursim.strict_yaml import Loader as FastLoader
 from blursim.study_spec import DEFAULT_REFERENCE, NON_IMAGE_SECTIONS
@@ -265,16 +271,28 @@ def add_errors(
             f"comparing {len(unique)} image(s) with their references (blursim image "
             f"compare) into {errors_dir}"
         )
-    # What the cache holds is read here; the rest is compared on worker processes, whose FLIP
-    # would otherwise hold the GIL one pair at a time (processes.py).
+    # What the cache holds is read here. Of the rest, one pair per distinct content (the same
+    # frames, and FLIP or not) is compared on worker processes, whose FLIP would otherwise hold
+    # the GIL one pair at a time (processes.py); the others then find their comparisons in the
+    # caches by content, here.
     done = {ab: cached_point_error(*ab, errors_dir, flip=ab in flip_pairs) for ab in sorted(unique)}
-    todo = [ab for ab, e in done.items() if e is None]
+    first: dict[tuple[Any, ...], tuple[Path, Path]] = {}
+    later = []
+    for ab, e in done.items():
+        if e is None:
+            try:
+                key = (content_key(*ab), ab in flip_pairs)
+            except OSError:  # an image missing: point_error says so
+                key = (ab, ab in flip_pairs)
+            if first.setdefault(key, ab) != ab:
+                later.append(ab)
+    compare = functools.partial(_compare_pair, errors_dir=errors_dir, binary=binary)
+    todo = list(first.values())
     compared = map_in_processes(
-        functools.partial(_compare_pair, errors_dir=errors_dir, binary=binary),
-        [(a, b, (a, b) in flip_pairs) for a, b in todo],
-        workers=workers_for(jobs),
+        compare, [(a, b, (a, b) in flip_pairs) for a, b in todo], workers=workers_for(jobs)
     )
     done.update(zip(todo, compared, strict=True))
+    done.update({(a, b): compare((a, b, (a, b) in flip_pairs)) for a, b in later})
     cols: dict[str, list[Any]] = {
         c: []
         for c in (

@@ -19,17 +19,24 @@ resumed study compares only what is new:
     errors/<hash>.vs.<reference hash>.json   {"rmse", "psnr", "identical", "flip", ...}
     errors/<hash>.vs.<reference hash>.exr    per-pixel RMS error over R, G, B (channel 'error')
     errors/flip/<image sha256>.vs.<reference sha256>.json   FLIP of two image files' contents
+    errors/compare/<image sha256>.vs.<reference sha256>.json   the simulator's comparison of them
+    errors/compare/<image sha256>.vs.<reference sha256>.exr    its error map (a pair's map is a
+                                                               hard link to it, or a copy)
 
-FLIP is the slow part (seconds per frame) and many points render the same image (the cache
-capacity never changes it), so it is computed once per distinct pair of image contents.
+Many points render the same image (a cache's capacity seldom changes it, the timing mode
+never): the quick paper study compares 837 frames with their references, 302 distinct pairs of
+contents. So FLIP (the slow part) and the simulator's comparison are each computed once per
+distinct pair of image contents.
 """
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import math
 import os
+import shutil
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -40,6 +47,7 @@ from blursim.atomic import write_atomically, write_text_atomically
 PathLike = str | os.PathLike[str]
 ERRORS_DIR = "errors"
 FLIP_DIR = "flip"  # under ERRORS_DIR
+COMPARE_DIR = "compare"  # under ERRORS_DIR
 FLIP_PACKAGE = "flip-evaluator"
 # Bump when what is cached changes, so old cache files are recomputed rather than misread.
 CACHE_VERSION = 2
@@ -90,9 +98,67 @@ def flip(image: PathLike, reference: PathLike) -> float:
 
 
 def _digest(path: Path) -> str:
-    """The first 32 hex digits of the file's SHA-256: what names its FLIP cache entries."""
-    with path.open("rb") as f:
+    """The first 32 hex digits of the file's SHA-256: what names its cache entries by content."""
+    st = path.stat()
+    return _digest_of(str(path), st.st_size, st.st_mtime_ns)
+
+
+@functools.lru_cache(maxsize=4096)
+def _digest_of(path: str, _size: int, _mtime_ns: int) -> str:
+    """_digest, found once per version of a file (its size and time stand for its version)."""
+    with open(path, "rb") as f:
         return hashlib.file_digest(f, "sha256").hexdigest()[:32]
+
+
+def content_key(point_dir: Path, reference_dir: Path) -> tuple[str, ...]:
+    """What a comparison of two runs depends on: the contents of their frames' images."""
+    return tuple(_digest(p) for p in [*frame_images(point_dir), *frame_images(reference_dir)])
+
+
+def cached_compare(
+    image: Path,
+    reference: Path,
+    error_map: Path | None,
+    errors_dir: Path,
+    *,
+    binary: PathLike | None = None,
+) -> dict[str, Any]:
+    """runner.compare_images of the two files (with the error map written to ``error_map``
+    unless None), cached under errors/compare/ by the files' contents."""
+    entry = errors_dir / COMPARE_DIR / f"{_digest(image)}.vs.{_digest(reference)}.json"
+    kept_map = entry.with_suffix(".exr")
+    data: dict[str, Any] | None
+    try:
+        data = json.loads(entry.read_text(encoding="utf-8"))
+        float(data["rmse"])
+    except (OSError, ValueError, KeyError, TypeError):
+        data = None
+    if data is None or (error_map is not None and not kept_map.is_file()):
+        entry.parent.mkdir(parents=True, exist_ok=True)
+        # The simulator writes the map; renamed into place only once it has exited 0.
+        data = (
+            runner.compare_images(image, reference, None, binary=binary)
+            if error_map is None
+            else write_atomically(
+                kept_map,
+                lambda tmp: runner.compare_images(image, reference, tmp, binary=binary),
+            )
+        )
+        # Workers comparing the same contents for other points may write it too: the same
+        # numbers, each from its own temporary file.
+        kept = {k: data.get(k) for k in ("rmse", "psnr", "identical")}
+        write_text_atomically(entry, json.dumps(kept) + "\n")
+    if error_map is not None:
+        write_atomically(error_map, lambda tmp: _link_or_copy(kept_map, tmp))
+    return {**data, "image": str(image), "reference": str(reference)}
+
+
+def _link_or_copy(source: Path, target: Path) -> None:
+    """``target`` as another name of ``source`` (a copy where the filesystem has no links)."""
+    try:
+        os.link(source, target)
+    except OSError:
+        shutil.copyfile(source, target)
 
 
 def cached_flip(image: Path, reference: Path, errors_dir: Path) -> float:
@@ -172,16 +238,10 @@ def point_error(
             f"{point_dir} has {len(images)} frame image(s) and its reference {reference_dir} "
             f"{len(references)}: a point is compared with a reference of the same frames"
         )
-    # The simulator writes frame 0's error map; renamed into place only once it has exited 0.
+    # Frame 0's comparison gives the error map.
     frames = [
-        write_atomically(
-            error_map,
-            lambda tmp: runner.compare_images(images[0], references[0], tmp, binary=binary),
-        )
-    ]
-    frames += [
-        runner.compare_images(image, reference, None, binary=binary)
-        for image, reference in zip(images[1:], references[1:], strict=True)
+        cached_compare(image, reference, error_map if k == 0 else None, errors_dir, binary=binary)
+        for k, (image, reference) in enumerate(zip(images, references, strict=True))
     ]
     mse = sum(float(f["rmse"]) ** 2 for f in frames) / len(frames)
     flips = [

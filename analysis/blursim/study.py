@@ -34,7 +34,7 @@ import pandas
 from blursim import dataset, results, runner
 from blursim.atomic import remove_leftovers, write_atomically, write_text_atomically
 from blursim.binary import binary_path
-from blursim.image_error import ERRORS_DIR, FLIP_DIR, flip_unavailable
+from blursim.image_error import COMPARE_DIR, ERRORS_DIR, FLIP_DIR, flip_unavailable
 from blursim.study_spec import Study, load_study
 from blursim.sweep_exec import SweepResult, locked, run_sweep
 from blursim.sweep_point import POINTS_DIR
@@ -208,7 +208,13 @@ def run_study(
     with locked(out_dir):
         # what a kill cut off: a table or study.json, an error map or FLIP, a figure
         errors = out_dir / ERRORS_DIR
-        for folder in (out_dir, errors, errors / FLIP_DIR, out_dir / report_mod.FIGURES_DIR):
+        for folder in (
+            out_dir,
+            errors,
+            errors / FLIP_DIR,
+            errors / COMPARE_DIR,
+            out_dir / report_mod.FIGURES_DIR,
+        ):
             remove_leftovers(folder)
         write_atomically(out_dir / STUDY_COPY, lambda tmp: shutil.copyfile(study.path, tmp))
         (out_dir / POINTS_DIR).mkdir(exist_ok=True)
