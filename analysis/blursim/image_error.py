@@ -193,14 +193,19 @@ def frame_images(run_dir: Path) -> list[Path]:
     return images
 
 
+def _pair_files(point_dir: Path, reference_dir: Path, errors_dir: Path) -> tuple[Path, Path]:
+    """A (point, reference) pair's cached record and error map."""
+    stem = f"{point_dir.name}.vs.{reference_dir.name}"
+    return errors_dir / f"{stem}.json", errors_dir / f"{stem}.exr"
+
+
 def cached_point_error(
     point_dir: Path, reference_dir: Path, errors_dir: Path, *, flip: bool = True
 ) -> ImageErrorMetrics | None:
     """point_error's result if its cache holds it (with FLIP, if ``flip`` asks and FLIP is
     installed), else None."""
     hash_, ref_hash = point_dir.name, reference_dir.name
-    stem = f"{hash_}.vs.{ref_hash}"
-    cache, error_map = errors_dir / f"{stem}.json", errors_dir / f"{stem}.exr"
+    cache, error_map = _pair_files(point_dir, reference_dir, errors_dir)
     if not (cache.is_file() and error_map.is_file()):
         return None
     want_flip = flip and flip_unavailable() is None
@@ -227,8 +232,7 @@ def point_error(
     if kept is not None:
         return kept
     hash_, ref_hash = point_dir.name, reference_dir.name
-    stem = f"{hash_}.vs.{ref_hash}"
-    cache, error_map = errors_dir / f"{stem}.json", errors_dir / f"{stem}.exr"
+    cache, error_map = _pair_files(point_dir, reference_dir, errors_dir)
     want_flip = flip and flip_unavailable() is None
     errors_dir.mkdir(parents=True, exist_ok=True)
     references = frame_images(reference_dir)

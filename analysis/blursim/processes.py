@@ -4,8 +4,8 @@ The comparisons' FLIP and the report's figures (matplotlib) are Python and C ext
 hold the GIL, so threads run them one at a time: on two cores the quick study's FLIP and its
 nine figures took a core each for about 35 s while the other idled. Worker processes run them
 side by side. Workers are started with ``spawn``, not ``fork``, so no lock or thread of the
-parent (a pool, a progress bar) is copied into them half-held; a worker imports what the
-function needs (about a second), so work too small to repay that runs in this process.
+parent (a pool, a progress bar) is copied into them half-held. A worker imports what the
+function needs (about a second), so one worker or one item runs in this process instead.
 
 Each worker is one core's share, so it runs OpenMP code (FLIP's) on one thread: with a thread
 per core in every worker the threads outnumber the cores, and FLIP alone spends more CPU on two

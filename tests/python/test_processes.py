@@ -20,7 +20,9 @@ def test_results_come_back_in_order_from_the_workers() -> None:
     assert os.getpid() not in pids
 
 
-def test_workers_run_openmp_on_one_thread() -> None:
+def test_workers_run_openmp_on_one_thread(monkeypatch: pytest.MonkeyPatch) -> None:
+    # Whatever this process asks for, which the workers would otherwise inherit.
+    monkeypatch.setenv("OMP_NUM_THREADS", "4")
     assert map_in_processes(_env, ["a", "b"], workers=2) == ["1", "1"]
 
 
