@@ -133,6 +133,19 @@ std::vector<glm::vec4> Framebuffer::resolve() const {
   return out;
 }
 
+void Framebuffer::copy_rows_from(const Framebuffer& other, std::uint32_t row_begin,
+                                 std::uint32_t row_end) {
+  if (other.width_ != width_ || other.height_ != height_ || row_begin > row_end ||
+      row_end > height_)
+    throw InternalError("copy_rows_from: rows " + std::to_string(row_begin) + ".." +
+                        std::to_string(row_end) + " of a " + std::to_string(other.width_) + "x" +
+                        std::to_string(other.height_) + " framebuffer into a " +
+                        std::to_string(width_) + "x" + std::to_string(height_) + " one");
+  std::copy(other.pixels_.begin() + std::ptrdiff_t{row_begin} * width_,
+            other.pixels_.begin() + std::ptrdiff_t{row_end} * width_,
+            pixels_.begin() + std::ptrdiff_t{row_begin} * width_);
+}
+
 void Framebuffer::clear() {
   std::fill(pixels_.begin(), pixels_.end(), Accumulator{});
   samples_added_ = 0;

@@ -49,6 +49,8 @@ class Framebuffer {
 
   // Zeroes the accumulators and the counters.
   void clear();
+  // Rows [row_begin, row_end) of `other`'s accumulators in place of these (the same size).
+  void copy_rows_from(const Framebuffer& other, std::uint32_t row_begin, std::uint32_t row_end);
 
   std::uint32_t width() const { return width_; }
   std::uint32_t height() const { return height_; }

@@ -13,6 +13,7 @@
 #include "sim/pipeline/sample_buffers.hpp"
 #include "sim/pipeline/shading_mapper.hpp"
 #include "sim/pipeline/streamed_resolve.hpp"
+#include "sim/pipeline/variant_resolve.hpp"
 
 namespace blursim::pipeline {
 namespace {
@@ -112,8 +113,9 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
                     kept.raster_chunks.get());
   StreamedResolve resolve(config, frame, width, height);
   // A variant's own resolve, from the first band in which one of its colours differs: until
-  // then it has added the same samples as the main run's, so it starts as a copy of that.
-  std::vector<std::optional<StreamedResolve>> variant_resolve(variants.size());
+  // then it has added the same samples as the main run's.
+  std::vector<std::optional<VariantResolve>> variant_resolve(variants.size());
+  std::vector<std::size_t> changed;
   const glm::vec4 background(frame.background, 1.0f);
   const std::uint32_t bands = raster.bands();
   for (std::uint32_t band = 0; band < bands; ++band) {
@@ -126,11 +128,13 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
       if (!variant_resolve[v]) continue;
       // Its colours in place of the main run's for its resolve, then put back.
       std::vector<std::pair<std::size_t, glm::vec4>> saved;
+      changed.clear();
       for (const auto& [sample, colour] : overrides[v]) {
         saved.push_back({sample, buffers.colour[sample]});
+        changed.push_back(sample);
         buffers.colour[sample] = colour;
       }
-      variant_resolve[v]->add_rows(buffers);
+      variant_resolve[v]->add_rows(buffers, resolve, changed);
       for (const auto& [sample, colour] : saved) buffers.colour[sample] = colour;
       overrides[v].clear();
     }
@@ -144,7 +148,7 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
     if (variants[v].observer) variants[v].observer->frame_done();
     variants[v].heatmap = io::Image(width, height);
     variants[v].heatmap.add_channel("invocations") = std::move(variant_heat[v]);
-    variants[v].image = variant_resolve[v] ? variant_resolve[v]->image() : io::Image();
+    variants[v].image = variant_resolve[v] ? variant_resolve[v]->image(resolve) : io::Image();
   }
   if (mapper.supersample())  // one invocation per sample
     stats.shading.quads_shaded.add((stats.shading.invocations.value() - invocations_before + 3) /

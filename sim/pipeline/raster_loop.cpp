@@ -697,6 +697,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
             key.draw += stacks_->draw_base;
             stack_access_.push_back(stacks_->stacks->access(hits[h].lookup.unit, key));
           }
+          stack_helpers_.assign(r.depth_passed, ShadingMapper::kHelpersUnknown);
         }
         for (std::size_t l = 0; l < lanes_.size(); ++l) {
           const ShadingLane& lane = lanes_[l];
@@ -713,7 +714,8 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
               }
               ++run;
               misses += lane.mapper->count_stacked(hit.lookup, stack_access_[h - r.hit_begin],
-                                                   buf_.pixel_index(hit.px, hit.py), *lane.heat);
+                                                   buf_.pixel_index(hit.px, hit.py), *lane.heat,
+                                                   stack_helpers_[h - r.hit_begin]);
               lane.overrides->erase(hit.sample);
             }
             if (run > 0)

@@ -300,6 +300,7 @@ class RasterLoop {
   std::span<const ShadingLane> lanes_;
   CarriedStacks* stacks_;
   std::vector<cache::LruStack::Access> stack_access_;  // the tile's hits' accesses of stacks_
+  std::vector<std::uint8_t> stack_helpers_;  // their quads' helper lanes, once a lane finds them
   geometry::Viewport viewport_;
   geometry::EffectSwitches effects_;
   geometry::LensShear lens_;

@@ -502,7 +502,7 @@ glm::vec4 ShadingMapper::shade(const Lookup& lookup, const raster::SampleHit& hi
   const Access a = access_quad(lookup, pixel, heat, stack_access);
   if (a.miss) {
     if (!colour) {
-      count_helper_lanes(lookup.key);
+      st_.helper_lanes.add(helper_lanes_of(lookup.key));
       return {};
     }
     data_of(lookup.unit, a.entry) = shade_quad_of(hit, lookup.key);
@@ -558,10 +558,10 @@ void ShadingMapper::apply_deferred() {
   deferred_samples_.clear();
 }
 
-void ShadingMapper::count_helper_lanes(const cache::QuadKey& key) {
+std::uint8_t ShadingMapper::helper_lanes_of(const cache::QuadKey& key) const {
   std::uint32_t outside = 0;
   (void)lane_barycentrics(*ref_, *grid_, key, outside);
-  st_.helper_lanes.add(outside);
+  return static_cast<std::uint8_t>(outside);
 }
 
 std::array<glm::vec4, 4> ShadingMapper::shade_quad_of(const raster::SampleHit& hit,

@@ -191,12 +191,17 @@ class ShadingMapper {
   // cache variant of the miss curves more than the rest: whether the lookup misses in the
   // mapper's level of the stacks, and what a miss counts (quads, invocations, the heat of
   // `pixel`, helper lanes). The observer is told once per run of lookups (count_observed).
+  // `helpers` is the quad's helper lanes, or kHelpersUnknown until a mapper finds them: the
+  // stacked mappers of a lookup share its triangle's grid, so one finding serves them all (the
+  // lane centres' barycentrics were a third of a citadel miss curve's time, found per variant).
+  static constexpr std::uint8_t kHelpersUnknown = 0xFF;
   bool count_stacked(const Lookup& lookup, const cache::LruStack::Access& access, std::size_t pixel,
-                     std::vector<float>& heat) {
+                     std::vector<float>& heat, std::uint8_t& helpers) {
     if (cache::LruStack::hit(access, stacked_.level)) return false;
     // As access_quad counts a miss (a stacked mapper defers nothing: no pending quad to drop).
     count_shaded_quad(pixel, heat);
-    count_helper_lanes(lookup.key);
+    if (helpers == kHelpersUnknown) helpers = helper_lanes_of(lookup.key);
+    st_.helper_lanes.add(helpers);
     return true;
   }
   // The observer's share of `lookups` count_stacked calls in `unit`, `misses` of them misses.
@@ -254,8 +259,9 @@ class ShadingMapper {
                      const cache::LruStack::Access* stack_access);
   // The data array's entry, grown to hold it (only mappers that shade colours keep one).
   std::array<glm::vec4, 4>& data_of(std::uint32_t unit, std::uint32_t entry);
-  // What shade_quad_of counts, without the colours: the helper lanes.
-  void count_helper_lanes(const cache::QuadKey& key);
+  // What shade_quad_of counts, without the colours: the helper lanes of quad `key` of the
+  // current triangle (which has a shading space).
+  std::uint8_t helper_lanes_of(const cache::QuadKey& key) const;
   // A missed quad's shading: one quad, its four invocations, in the heat of `pixel`.
   void count_shaded_quad(std::size_t pixel, std::vector<float>& heat) {
     st_.quads_shaded.add(1);

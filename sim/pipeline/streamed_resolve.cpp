@@ -11,15 +11,36 @@ StreamedResolve::StreamedResolve(const config::RunConfig& config, const traces::
                                  std::uint32_t width, std::uint32_t height)
     : resolver_(width, height, filter_spec(config), glm::vec4(frame.background, 1.0f)) {}
 
-void StreamedResolve::add_rows(const SampleBuffers& b) {
-  const auto add_row = [&](std::uint32_t y, const auto& add) {
-    for (std::uint32_t x = 0; x < b.width; ++x) {
-      const std::size_t first = b.first_sample(x, y);
-      for (std::size_t i = first; i < first + b.spp; ++i)
-        add(static_cast<float>(x) + b.samples[i].sx, static_cast<float>(y) + b.samples[i].sy,
-            b.colour[i]);
-    }
+namespace {
+
+// Held row y's samples, pixel by pixel, each in order.
+template <typename Add>
+void add_row(const SampleBuffers& b, std::uint32_t y, const Add& add) {
+  for (std::uint32_t x = 0; x < b.width; ++x) {
+    const std::size_t first = b.first_sample(x, y);
+    for (std::size_t i = first; i < first + b.spp; ++i)
+      add(static_cast<float>(x) + b.samples[i].sx, static_cast<float>(y) + b.samples[i].sy,
+          b.colour[i]);
+  }
+}
+
+}  // namespace
+
+void StreamedResolve::add_rows_into(const SampleBuffers& b, std::uint32_t row_begin,
+                                    std::uint32_t row_end) {
+  // As one output band of add_rows' fast path: the source rows from the one above, but not
+  // above the held rows (their samples were added with the band before).
+  const std::uint32_t rows_end = b.row0 + b.rows;
+  const auto add = [&](float x_px, float y_px, glm::vec4 rgba) {
+    resolver_.add_box_sample_to_rows(x_px, y_px, rgba, row_begin, row_end);
   };
+  for (std::uint32_t y = row_begin > b.row0 ? row_begin - 1 : b.row0;
+       y < std::min(row_end, rows_end); ++y)
+    add_row(b, y, add);
+}
+
+void StreamedResolve::add_rows(const SampleBuffers& b) {
+  const auto add_row = [&](std::uint32_t y, const auto& add) { pipeline::add_row(b, y, add); };
   const std::uint32_t rows_end = b.row0 + b.rows;
   if (resolver_.uses_box_fast_path()) {
     // Bands of output rows on any thread. A sample can round into the row below its own, so the

@@ -25,6 +25,16 @@ class StreamedResolve {
   // R, G, B (linear), once every row is added.
   io::Image image() const;
 
+  // The pieces of a resolve that shares most rows with another (variant_resolve.hpp).
+  const resolve::Framebuffer& framebuffer() const { return resolver_; }
+  // With the 1-px box only: add_rows into the output rows [row_begin, row_end) alone, every
+  // pixel of them getting its samples in add_rows' order.
+  void add_rows_into(const SampleBuffers& buffers, std::uint32_t row_begin, std::uint32_t row_end);
+  void copy_rows_from(const StreamedResolve& other, std::uint32_t row_begin,
+                      std::uint32_t row_end) {
+    resolver_.copy_rows_from(other.resolver_, row_begin, row_end);
+  }
+
  private:
   resolve::Framebuffer resolver_;
 };

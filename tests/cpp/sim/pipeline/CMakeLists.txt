@@ -17,4 +17,5 @@ blursim_test(test_pipeline
     test_skip_test.cpp
     test_supersample_shading.cpp
     test_host_independence.cpp
+    test_variant_resolve.cpp
   DEPS blursim_core nlohmann_json::nlohmann_json)

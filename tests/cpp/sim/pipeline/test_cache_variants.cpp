@@ -150,7 +150,9 @@ camera: {position: [0, 0, 4], position_close: [0.1, 0, 4], target: [0, 0, 0], wi
 
 // A ground plane through the camera's near plane has no shading space: its quads take the
 // colour of the sample that missed, so a one-quad cache changes the image, and the variant
-// must resolve its own (in binned rendering, from the first band where its colours differ).
+// must resolve its own (in binned rendering, from the first band where its colours differ): with
+// the 1-px box only the rows its differing samples reach (VariantResolve), with a wider filter
+// every row.
 // Stacked variants (1 and 3 quads) keep their colours in the slots of the stack they share.
 class CacheVariantColours : public ::testing::TestWithParam<const char*> {};
 
@@ -194,7 +196,8 @@ lens: {aperture_radius: 0.05, focus_distance: 4}
 }
 
 INSTANTIATE_TEST_SUITE_P(Rendering, CacheVariantColours,
-                         ::testing::Values("raster.bin_rows=0", "raster.bin_rows=8"));
+                         ::testing::Values("raster.bin_rows=0", "raster.bin_rows=8",
+                                           "resolve.radius=1.5"));
 
 TEST(CacheVariants, WhatCannotShareARasterizationIsRefused) {
   const test::TempDir dir;
