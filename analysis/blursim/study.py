@@ -136,8 +136,15 @@ def _meta(study: Study, result: StudyResult, table: pandas.DataFrame) -> dict[st
     problem = flip_unavailable()
     if problem:
         notes.append(problem)
+    # A process that made n points (a shared rasterization) counts once: 1/n of its wall each.
+    points = table.drop_duplicates("point.hash")
     seconds = (
-        float(table.drop_duplicates("point.hash")["provenance.wall_seconds"].sum())
+        float(
+            (
+                points["provenance.wall_seconds"]
+                / points.get("sim.runs_in_process", pandas.Series(1, index=points.index))
+            ).sum()
+        )
         if "provenance.wall_seconds" in table.columns
         else 0.0
     )

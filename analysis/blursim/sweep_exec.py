@@ -385,40 +385,79 @@ def _tasks(
     return tasks
 
 
-# The keys a cache variant may change (sim/config/cache_variant.hpp).
+# The keys in which runs that share a rasterization may differ (sim/config/shared_raster.hpp).
 CACHE_VARIANT_KEYS = ("capacity_quads", "ways", "policy", "across_frames")
+SHADING_VARIANT_KEYS = {"shading": ("mode", "ds_spacing"), "aas": None}  # None: the whole group
 
 
-def _variant_group(resolved: dict[str, Any]) -> str | None:
-    """What points must share to run as cache variants of one another: their resolved config
-    without the cache keys; None for a point that cannot be one (supersample, cycle mode)."""
-    if _lookup(resolved, "shading.mode") == "supersample":
-        return None
-    if _lookup(resolved, "timing.mode") == "cycle":
-        return None
-    rest = {k: v for k, v in resolved.items() if k != "cache"}
-    cache = resolved.get("cache")
-    if isinstance(cache, dict):
-        rest["cache"] = {k: v for k, v in cache.items() if k not in CACHE_VARIANT_KEYS}
+def _without(resolved: dict[str, Any], groups: dict[str, tuple[str, ...] | None]) -> str:
+    """The resolved config without the keys of ``groups`` (None: the whole group), as a key."""
+    rest = {k: v for k, v in resolved.items() if k not in groups}
+    for group, keys in groups.items():
+        values = resolved.get(group)
+        if keys is not None and isinstance(values, dict):
+            rest[group] = {k: v for k, v in values.items() if k not in keys}
     return json.dumps(rest, sort_keys=True, default=str)
 
 
-def group_cache_variants(
+def _cache_group(resolved: dict[str, Any]) -> str | None:
+    """What points must share to run as cache variants of one another: their resolved config
+    without the cache keys; None for a point that cannot be one (supersample, cycle mode)."""
+    if _lookup(resolved, "timing.mode") == "cycle":
+        return None
+    if _lookup(resolved, "shading.mode") == "supersample":
+        return None
+    return _without(resolved, {"cache": CACHE_VARIANT_KEYS})
+
+
+def _raster_group(resolved: dict[str, Any]) -> str | None:
+    """What points must share to share a rasterization at all: their resolved config without
+    the cache and shading keys; None in cycle mode."""
+    if _lookup(resolved, "timing.mode") == "cycle":
+        return None
+    return _without(resolved, {"cache": CACHE_VARIANT_KEYS, **SHADING_VARIANT_KEYS})
+
+
+def group_variants(
     tasks: list[PointTask], planned: Sequence[PlannedPoint], jobs: int
 ) -> list[PointTask]:
-    """The tasks with the points that differ only in their caches gathered into one task each
-    (PointTask.variants), in point order; a group is split in halves while there are fewer
-    tasks than ``jobs``, so that grouping never leaves a core idle that the points would use."""
-    groups: dict[str | None, list[PointTask]] = {}
-    singles: list[list[PointTask]] = []
+    """The tasks gathered into one task each (PointTask.variants) where they can share a
+    rasterization, in point order:
+
+    - points that differ only in their caches (a miss curve's capacities), as one group;
+    - then the points left alone that differ only in their shading and caches (a blur-regime
+      point's DS, AAS and supersampling), at most one supersampled point in each (two would be
+      one run). Groups of cache variants are not merged across shadings: each already fills a
+      process, and a scene's miss curves in one would leave one core with most of the sweep
+      (citadel's four curves took about 30 s each);
+    - a group is split in halves while there are fewer tasks than ``jobs``, so that grouping
+      never leaves a core idle that the points would use."""
+    by_cache: dict[str, list[PointTask]] = {}
+    lists: list[list[PointTask]] = []
     for t in tasks:
         resolved = planned[t.index].resolved
-        key = _variant_group(resolved) if resolved is not None else None
+        key = _cache_group(resolved) if resolved is not None else None
         if key is None:
-            singles.append([t])
+            lists.append([t])
         else:
-            groups.setdefault(key, []).append(t)
-    lists = singles + list(groups.values())
+            by_cache.setdefault(key, []).append(t)
+    alone = [g for g in lists + list(by_cache.values()) if len(g) == 1]
+    lists = [g for g in lists + list(by_cache.values()) if len(g) > 1]
+    by_raster: dict[str, list[PointTask]] = {}
+    supersampled: set[str] = set()
+    for [t] in alone:
+        resolved = planned[t.index].resolved
+        key = _raster_group(resolved) if resolved is not None else None
+        if key is not None and _lookup(resolved, "shading.mode") == "supersample":
+            if key in supersampled:
+                key = None
+            else:
+                supersampled.add(key)
+        if key is None:
+            lists.append([t])
+        else:
+            by_raster.setdefault(key, []).append(t)
+    lists += [sorted(g, key=lambda t: t.index) for g in by_raster.values()]
     while len(lists) < jobs and any(len(g) > 1 for g in lists):
         largest = max(range(len(lists)), key=lambda i: len(lists[i]))
         g = lists.pop(largest)
@@ -483,8 +522,8 @@ def run_sweep(
         write_atomically(out_dir / SWEEP_COPY, lambda tmp: shutil.copyfile(spec.path, tmp))
         tasks = _tasks(result, exe, timeout, strict)
         to_run = len(tasks)
-        if spec.group_cache_variants:
-            tasks = group_cache_variants(tasks, planned, pool.parallelism())
+        if spec.share_rasterization:
+            tasks = group_variants(tasks, planned, pool.parallelism())
         threads = pool.threads_per_point(len(tasks))
         tasks = [dataclasses.replace(t, threads=threads) for t in tasks]
         bar = Progress(

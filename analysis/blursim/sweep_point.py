@@ -63,7 +63,7 @@ class PointTask:
     threads: int = 1  # blursim run --threads: the pool's share of the cores per point
     strict: bool = False  # blursim run --strict: a key that has no effect fails the point
     # Points shaded alongside this one from its rasterization (blursim run --variants): they
-    # differ from it only in their caches (sweep_exec.group_cache_variants).
+    # differ from it only in their caches and shading (sweep_exec.group_variants).
     variants: tuple[PointTask, ...] = ()
 
     @property

@@ -20,9 +20,10 @@ overrides, one scene and one seed. The file format (README, "Sweeps")::
       - ../../traces/scenes/courtyard.yaml
       - {name: arena, path: ../../traces/scenes/arena.yaml}
     seeds: 3                        # seeds 1, 2, 3; or a list such as [1, 7, 42]
-    group_cache_variants: true      # optional: points that differ only in cache.capacity_quads,
-                                    # cache.ways, cache.policy and cache.across_frames share one
-                                    # rasterization
+    share_rasterization: true       # optional: points that differ only in their caches
+                                    # (cache.capacity_quads, cache.ways, cache.policy,
+                                    # cache.across_frames) and shading (shading.mode,
+                                    # shading.ds_spacing, aas.*) share one rasterization
 
 Paths are relative to the sweep file. Points are ordered scene, then combination, then seed.
 Unknown keys (of the file, or config keys that ``blursim info`` does not declare) are errors
@@ -50,11 +51,12 @@ TOP_LEVEL_KEYS = (
     "points",
     "scenes",
     "seeds",
-    "group_cache_variants",
+    "share_rasterization",
 )
 # Keys only a study file (study_spec.py) has; a sweep file naming one is pointed at `study`.
 STUDY_ONLY_KEYS = ("reference", "ratios", "parts", "variants")
 SCENE_KEYS = ("name", "path")
+RENAMED_GROUPING = "group_cache_variants"  # the key share_rasterization was
 # Config keys a sweep sets through its own sections rather than as overrides.
 RESERVED = {"scene": "list scenes under `scenes:`", "seed": "list seeds under `seeds:`"}
 
@@ -131,8 +133,9 @@ class SweepSpec:
     scenes: tuple[Scene, ...] | None
     seeds: tuple[int, ...] | None
     point_names: tuple[str, ...] = ()  # names of the explicit points, when they are named
-    # Points that differ only in their caches run as one `blursim run --variants` (sweep_exec).
-    group_cache_variants: bool = False
+    # Points that differ only in their caches and shading run as one `blursim run --variants`
+    # (sweep_exec).
+    share_rasterization: bool = False
 
     @property
     def folder(self) -> Path:
@@ -419,6 +422,12 @@ def _parse(
                     f"`{name}` is a key of study files, not sweep files: run it "
                     f"with `python -m blursim study {source}`"
                 )
+    for name, key, _ in root.items():
+        if name == RENAMED_GROUPING:
+            raise key.error(
+                f"`{RENAMED_GROUPING}` is now `share_rasterization` (points that differ in "
+                "their shading share a rasterization too): rename the key"
+            )
     entries = check_keys(root, allowed, what)
     folder = source.resolve().parent
     if "base" not in entries:
@@ -453,9 +462,9 @@ def _parse(
         scenes=_scenes(entries["scenes"][1], folder) if "scenes" in entries else None,
         seeds=_seeds(entries["seeds"][1]) if "seeds" in entries else None,
         point_names=tuple(point_names),
-        group_cache_variants=(
-            _bool(entries["group_cache_variants"][1], "`group_cache_variants`")
-            if "group_cache_variants" in entries
+        share_rasterization=(
+            _bool(entries["share_rasterization"][1], "`share_rasterization`")
+            if "share_rasterization" in entries
             else False
         ),
     )

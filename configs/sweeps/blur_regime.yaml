@@ -27,3 +27,7 @@ axes:
   effects.aperture_scale: [0, 1, 2, 4]
 zip:
   - {shading.mode: [supersample, ds, aas], cache.capacity_quads: [null, 1024, 64]}
+# The configurations of a point that differ only in their shading and caches share one
+# rasterization (run --variants); their sim.wall_seconds is then the group's, which this sweep
+# does not plot.
+share_rasterization: true

@@ -28,6 +28,6 @@ axes:
   cache.capacity_quads: [64, 1024]
   cache.ways: [1, 2, 4, 8, 16, 0]
   cache.policy: [lru, fifo, random, plru]
-# Points that differ only in the cache share one rasterization (run --variants); their
-# sim.wall_seconds is then the group's, which this sweep does not plot.
-group_cache_variants: true
+# Points that differ only in their caches and shading share one rasterization (run --variants);
+# their sim.wall_seconds is then the group's, which this sweep does not plot.
+share_rasterization: true

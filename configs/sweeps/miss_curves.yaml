@@ -32,6 +32,6 @@ scenes:
 axes:
   shading.mode: [ds, aas, cps, texture_space]
   cache.capacity_quads: [16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384]
-# Points that differ only in the cache share one rasterization (run --variants); their
-# sim.wall_seconds is then the group's, which this sweep does not plot.
-group_cache_variants: true
+# Points that differ only in their caches and shading share one rasterization (run --variants);
+# their sim.wall_seconds is then the group's, which this sweep does not plot.
+share_rasterization: true

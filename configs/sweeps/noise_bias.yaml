@@ -22,3 +22,7 @@ zip:
   - shading.mode: [supersample, supersample, ds, aas]
     frame.spp: [64, 16, 16, 16]
     cache.capacity_quads: [null, null, 1024, 64]
+# The configurations of a point that differ only in their shading and caches share one
+# rasterization (run --variants); their sim.wall_seconds is then the group's, which this sweep
+# does not plot.
+share_rasterization: true

@@ -17,10 +17,10 @@
 #include "models/common/isa.hpp"
 #include "sim/cli/command_registry.hpp"
 #include "sim/cli/run_variants.hpp"
-#include "sim/config/cache_variant.hpp"
 #include "sim/config/ineffective_keys.hpp"
 #include "sim/config/run_config.hpp"
 #include "sim/config/scene_file.hpp"
+#include "sim/config/shared_raster.hpp"
 #include "sim/io/frame_counters.hpp"
 #include "sim/io/image.hpp"
 #include "sim/io/image_compare.hpp"
@@ -148,7 +148,7 @@ std::vector<std::unique_ptr<RunState>> load_variants(const RunArgs& args,
   for (std::size_t i = 0; i < specs.size(); ++i) {
     config::FlatValues given;
     config::RunConfig c = config::load_run_config(args.config, specs[i].sets, &given);
-    if (const std::string why = config::cache_variant_mismatch(main, c); !why.empty()) {
+    if (const std::string why = config::shared_raster_mismatch(main, c); !why.empty()) {
       throw UsageError("--variants " + args.variants + ": entry " + std::to_string(i) + " (" +
                        specs[i].out.string() + ") cannot share this run's rasterization: " + why +
                        "; run it on its own");
@@ -165,6 +165,17 @@ std::vector<std::unique_ptr<RunState>> load_variants(const RunArgs& args,
     config::report_warnings(fresh, args.strict, std::cerr);
     variants.push_back(std::make_unique<RunState>(std::move(c), specs[i].out));
   }
+  // Two supersampled runs that shade alike would be one run: supersampling has no cache to vary.
+  std::vector<const config::RunConfig*> runs = {&main};
+  for (const auto& v : variants) runs.push_back(&v->config);
+  const std::vector<std::size_t> leader = config::shading_leaders(runs);
+  for (std::size_t r = 1; r < runs.size(); ++r)
+    if (leader[r] != r && runs[r]->shading.mode == shading::kSupersampleMode)
+      throw UsageError(
+          "--variants " + args.variants + ": entry " + std::to_string(r - 1) + " (" +
+          specs[r - 1].out.string() + ") is supersampled as " +
+          (leader[r] == 0 ? std::string("this run") : "entry " + std::to_string(leader[r] - 1)) +
+          " is, and supersampling has no cache to vary: drop one of them");
   return variants;
 }
 
@@ -201,7 +212,7 @@ void run(const RunArgs& args) {
   std::vector<const config::RunConfig*> variant_configs;
   variant_configs.reserve(variants.size());
   for (const auto& v : variants) variant_configs.push_back(&v->config);
-  memory.bytes += pipeline::cache_variants_bytes(variant_configs, trace);
+  memory.bytes += pipeline::variants_bytes(c, variant_configs, trace);
   if (memory_limit) pipeline::refuse_if_too_big(memory, *memory_limit, limit_source);
 
   // Trace-driven timing (sim/pipeline/timed/): in cycle mode the timed model observes the
@@ -212,24 +223,38 @@ void run(const RunArgs& args) {
     timed = std::make_unique<pipeline::timed::TimedPipeline>(main.timing);
     observer = timed.get();
   }
-  std::vector<pipeline::CacheVariant> shaded_alongside;
+  std::vector<pipeline::RunVariant> shaded_alongside;
   shaded_alongside.reserve(variants.size());
   for (auto& v : variants)
     shaded_alongside.push_back({&v->config, &v->stats, v->cache_trace.get(), &v->estimate, {}, {}});
+  // Each run's shading-group leader (run 0 is the main run, 1 + v variant v): a cache variant
+  // without an image of its own has its leader's.
+  std::vector<const config::RunConfig*> run_configs = {&c};
+  for (const auto& v : variants) run_configs.push_back(&v->config);
+  const std::vector<std::size_t> leader = config::shading_leaders(run_configs);
   // Frame 0's image of each run, for output.reference_image (a variant's only if its own).
   std::vector<io::Image> first_images(variants.size() + 1);
   pipeline::FrameCarry carry;
-  // A variant's frame.*, raster.*, ... are the main run's (see below), frame by frame too.
-  const std::vector<std::string_view> shared_groups = {
-      "frame", "raster", "depth", "sim.host_sample_tests", "shading.unique_quads"};
+  // A variant's frame.*, raster.*, ... are the main run's, and a cache variant's distinct quads
+  // its leader's (see below), frame by frame too.
+  const auto shared_of = [&](std::size_t r) {
+    std::vector<io::SharedCounters> shared = {
+        {&main.registry, {"frame", "raster", "depth", "sim.host_sample_tests"}}};
+    if (leader[r] != r) {
+      const RunState& from = leader[r] == 0 ? main : *variants[leader[r] - 1];
+      shared.push_back({&from.registry, {"shading.unique_quads"}});
+    }
+    return shared;
+  };
   for (std::size_t f = 0; f < trace.frames.size(); ++f) {
     auto images = pipeline::render_frame(
         c, trace.frames[f], main.stats, main.cache_trace.get(),
         [&](double fraction) { progress.report(f, trace.frames.size(), fraction); }, observer,
         &carry, shaded_alongside);
-    // The main run's image and sample-count map, once encoded: a variant without an image of its
-    // own gets a copy of the file, the same bytes write_exr would give it.
-    std::optional<std::filesystem::path> main_image, main_counts;
+    // Each leader's image, and the main run's sample-count map, once encoded: a variant without
+    // an image of its own gets a copy of its leader's file, the same bytes write_exr would give.
+    std::vector<std::optional<std::filesystem::path>> leader_image(variants.size() + 1);
+    std::optional<std::filesystem::path> main_counts;
     const auto write_shared = [&](std::optional<std::filesystem::path>& written,
                                   const io::Image& image, const std::filesystem::path& file) {
       if (written) {
@@ -246,16 +271,21 @@ void run(const RunArgs& args) {
         written = file;
       }
     };
+    const auto shaded_image = [&](std::size_t r) -> const io::Image& {
+      return r == 0 ? images.image : shaded_alongside[r - 1].image;
+    };
     for (std::size_t v = 0; v <= variants.size(); ++v) {
       const RunState& run = v == 0 ? main : *variants[v - 1];
       const io::Image& heatmap = v == 0 ? images.heatmap : shaded_alongside[v - 1].heatmap;
-      const io::Image& own = v == 0 ? images.image : shaded_alongside[v - 1].image;
+      const io::Image& own = shaded_image(v);
       if (run.config.output.image) {
         const std::filesystem::path file = frame_file(run.out, "image", f);
-        if (v > 0 && own.width() > 0)
+        if (leader[v] == v)
+          write_shared(leader_image[v], own, file);
+        else if (own.width() > 0)
           io::write_exr(file, own);
         else
-          write_shared(main_image, images.image, file);
+          write_shared(leader_image[leader[v]], shaded_image(leader[v]), file);
       }
       if (run.config.output.heatmap)
         io::write_exr(frame_file(run.out, "shading_heatmap", f), heatmap);
@@ -265,22 +295,23 @@ void run(const RunArgs& args) {
     std::vector<std::uint64_t> extra;
     if (timed) extra.push_back(timed->cycles());
     main.frames.end_frame(main.registry, extra);
-    for (auto& v : variants) v->frames.end_frame(v->registry, {}, &main.registry, shared_groups);
+    for (std::size_t v = 1; v <= variants.size(); ++v)
+      variants[v - 1]->frames.end_frame(variants[v - 1]->registry, {}, shared_of(v));
     if (f == 0) {
       first_images[0] = std::move(images.image);
       for (std::size_t v = 1; v <= variants.size(); ++v)
-        first_images[v] = std::move(shaded_alongside[v - 1].image);  // empty: the main run's
+        first_images[v] = std::move(shaded_alongside[v - 1].image);  // empty: its leader's
     }
   }
-  // Against output.reference_image: a variant with the main run's image has its error too.
+  // Against output.reference_image: a variant with its leader's image has its error too.
   std::vector<std::optional<io::ImageError>> errors(variants.size() + 1);
   if (!c.output.reference_image.empty()) {
     const io::Image reference = io::read_exr(c.output.reference_image);
     for (std::size_t v = 0; v <= variants.size(); ++v)
-      if (v == 0 || first_images[v].width() > 0)
+      if (leader[v] == v || first_images[v].width() > 0)
         errors[v] = io::compare_rgb(first_images[v], reference, c.output.reference_image.string());
       else
-        errors[v] = errors[0];
+        errors[v] = errors[leader[v]];
   }
   if (timed && c.timing.timeline) timed->write_timeline(main.out / "timeline.json");
   const double seconds = progress.seconds();
@@ -288,16 +319,18 @@ void run(const RunArgs& args) {
     RunState& run = v == 0 ? main : *variants[v - 1];
     pipeline::PipelineStats& st = run.stats;
     run.finish_cache_trace();
-    // A variant's frames, samples, tests, depth tests and distinct quads are the main run's.
+    // A variant's frames, samples, tests and depth tests are the main run's, a cache variant's
+    // distinct quads its leader's (counted by then: leaders come first).
     if (v > 0)
-      for (const std::string_view group : shared_groups)
-        run.registry.add_counters_from(main.registry, group);
+      for (const io::SharedCounters& shared : shared_of(v))
+        for (const std::string_view group : shared.groups)
+          run.registry.add_counters_from(*shared.from, group);
     pipeline::finish_statistics(run.config, st);
     if (errors[v]) {
       st.image.rmse.set(errors[v]->rmse);
       st.image.psnr.set(errors[v]->psnr);
     }
-    // A timed run has no variants (config::cache_variant_mismatch).
+    // A timed run has no variants (config::shared_raster_mismatch).
     pipeline::timed::record_estimate(run.registry, timed ? timed->totals() : run.estimate.totals());
     if (timed) timed->record_stats(run.registry, seconds);
     run.sim.wall_seconds.set(seconds);
@@ -351,12 +384,14 @@ void install(CLI::App& app) {
                   "widest this CPU has; a wider one than it has runs the CPU's); every result is "
                   "the same for each")
       ->check(CLI::IsMember({"sse2", "avx", "avx2", "avx512"}));
-  cmd->add_option("--variants", args->variants,
-                  "A JSON list of more runs of CONFIG, [{\"out\": DIR, \"set\": [\"key=value\", "
-                  "...]}, ...], that differ from this one only in cache.capacity_quads, "
-                  "cache.ways and cache.policy (functional, not supersample): the frames are "
-                  "rasterized once and each run's caches see the same lookups; every DIR gets "
-                  "what a run of its own would write");
+  cmd->add_option(
+      "--variants", args->variants,
+      "A JSON list of more runs of CONFIG, [{\"out\": DIR, \"set\": [\"key=value\", "
+      "...]}, ...], that differ from this one only in their caches (cache.capacity_quads, "
+      "cache.ways, cache.policy, cache.across_frames) and shading (shading.mode, "
+      "shading.ds_spacing, aas.*), in functional mode: the frames are rasterized "
+      "once, runs that shade alike see the same lookups through caches of their own; "
+      "every DIR gets what a run of its own would write");
   cmd->add_flag("--quiet,-q", args->quiet, "No progress or summary on stderr");
   cmd->add_flag("--strict", args->strict,
                 "A config or scene key that has no effect where it is set is an error (exit 2) "

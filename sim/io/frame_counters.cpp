@@ -30,8 +30,7 @@ FrameCounters::FrameCounters(const stats::Registry& registry,
 
 void FrameCounters::end_frame(const stats::Registry& registry,
                               const std::vector<std::uint64_t>& extra,
-                              const stats::Registry* shared,
-                              const std::vector<std::string_view>& shared_groups) {
+                              const std::vector<SharedCounters>& shared) {
   if (extra.size() != names_.size() - counters_)
     throw InternalError("frame counters: " + std::to_string(extra.size()) + " extra values for " +
                         std::to_string(names_.size() - counters_) + " extra columns");
@@ -40,8 +39,9 @@ void FrameCounters::end_frame(const stats::Registry& registry,
     std::uint64_t now = 0;
     if (i < counters_) {
       const stats::Registry* from = &registry;
-      for (const std::string_view g : shared_groups)
-        if (shared && in_group(names_[i], g)) from = shared;
+      for (const SharedCounters& other : shared)
+        for (const std::string_view g : other.groups)
+          if (in_group(names_[i], g)) from = other.from;
       now = from->get_counter(names_[i]).value();
     } else {
       now = extra[i - counters_];

@@ -15,6 +15,13 @@
 
 namespace blursim::io {
 
+// Counters a run takes from another's registry: those in `groups` ("frame": frame.*; or a
+// counter's own name). A variant's rasterization counts are the main run's, for one.
+struct SharedCounters {
+  const stats::Registry* from = nullptr;
+  std::vector<std::string_view> groups;
+};
+
 class FrameCounters {
  public:
   // Every counter of `registry` but those named in `not_sums` (counters that are not a sum over
@@ -24,12 +31,10 @@ class FrameCounters {
                 std::vector<std::string> extra);
 
   // After a frame: each counter's value now less its value after the previous frame. A counter
-  // in one of `shared_groups` ("frame": frame.*; or a counter's own name) is read from `shared`
-  // instead (a cache variant's rasterization counts are the main run's). `extra` holds the
+  // in one of the groups of `shared` is read from that registry instead. `extra` holds the
   // running totals of the extra columns, in their order.
   void end_frame(const stats::Registry& registry, const std::vector<std::uint64_t>& extra = {},
-                 const stats::Registry* shared = nullptr,
-                 const std::vector<std::string_view>& shared_groups = {});
+                 const std::vector<SharedCounters>& shared = {});
 
   std::size_t frames() const { return rows_.size(); }
   // frame,<column>,...: one row per frame; written to a temporary name and renamed.

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "models/common/errors.hpp"
+#include "sim/config/shared_raster.hpp"
 #include "sim/pipeline/memory_estimate.hpp"
 #include "sim/pipeline/model_settings.hpp"
 #include "sim/pipeline/raster_loop.hpp"
@@ -18,37 +19,65 @@
 namespace blursim::pipeline {
 namespace {
 
-// The stacks of the stackable variants (stackable_caches) that keep their caches across frames as
-// the first of them does (the others keep their own MemoCaches), and each one's level in them.
+// The shading groups of a run and its variants (config::shading_leaders): group 0 is the main
+// run's; each variant that shades unlike every run before it leads a group of its own.
+struct Groups {
+  std::vector<std::uint32_t> of;  // per run (0: the main run, 1 + v: variant v)
+  std::vector<bool> leads;        // per run
+  std::uint32_t count = 0;
+};
+
+Groups shading_groups(const config::RunConfig& config, std::span<const RunVariant> variants) {
+  std::vector<const config::RunConfig*> runs = {&config};
+  for (const RunVariant& v : variants) runs.push_back(v.config);
+  const std::vector<std::size_t> leader = config::shading_leaders(runs);
+  Groups groups;
+  groups.of.resize(runs.size());
+  groups.leads.resize(runs.size());
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    groups.leads[r] = leader[r] == r;
+    groups.of[r] = groups.leads[r] ? groups.count++ : groups.of[leader[r]];
+  }
+  return groups;
+}
+
+// The stacks of a group's stackable variants (stackable_caches; its leader keeps caches of its
+// own) that keep their caches across frames as the first of them does (the others keep their own
+// MemoCaches), and each one's level in them.
 struct StackPlan {
   std::optional<config::CacheAcrossFrames> across_frames;  // none: no stacked variant
   std::vector<std::uint32_t> capacities;                   // ascending, distinct
-  std::vector<std::optional<std::uint32_t>> level;         // per variant
+  std::vector<std::optional<std::uint32_t>> level;         // per variant (of any group)
 };
 
-StackPlan plan_stacks(std::span<const CacheVariant> variants) {
+StackPlan plan_stacks(std::span<const RunVariant> variants, const Groups& groups,
+                      std::uint32_t group) {
   StackPlan plan;
   plan.level.resize(variants.size());
-  for (const CacheVariant& v : variants)
-    if (stackable_caches(*v.config)) {
-      plan.across_frames = v.config->cache.across_frames;
+  const auto member = [&](std::size_t v) {
+    return groups.of[1 + v] == group && !groups.leads[1 + v] &&
+           stackable_caches(*variants[v].config);
+  };
+  for (std::size_t v = 0; v < variants.size(); ++v)
+    if (member(v)) {
+      plan.across_frames = variants[v].config->cache.across_frames;
       break;
     }
-  const auto joins = [&](const config::RunConfig& c) {
-    return stackable_caches(c) && plan.across_frames == c.cache.across_frames;
+  const auto joins = [&](std::size_t v) {
+    return member(v) && plan.across_frames == variants[v].config->cache.across_frames;
   };
-  for (const CacheVariant& v : variants)
-    if (joins(*v.config))
-      plan.capacities.push_back(static_cast<std::uint32_t>(v.config->cache.capacity_quads));
+  for (std::size_t v = 0; v < variants.size(); ++v)
+    if (joins(v))
+      plan.capacities.push_back(
+          static_cast<std::uint32_t>(variants[v].config->cache.capacity_quads));
   std::sort(plan.capacities.begin(), plan.capacities.end());
   plan.capacities.erase(std::unique(plan.capacities.begin(), plan.capacities.end()),
                         plan.capacities.end());
-  for (std::size_t i = 0; i < variants.size(); ++i) {
-    const config::RunConfig& c = *variants[i].config;
-    if (!joins(c)) continue;
-    plan.level[i] = static_cast<std::uint32_t>(
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    if (!joins(v)) continue;
+    plan.level[v] = static_cast<std::uint32_t>(
         std::lower_bound(plan.capacities.begin(), plan.capacities.end(),
-                         static_cast<std::uint32_t>(c.cache.capacity_quads)) -
+                         static_cast<std::uint32_t>(variants[v].config->cache.capacity_quads)) -
         plan.capacities.begin());
   }
   return plan;
@@ -59,7 +88,7 @@ StackPlan plan_stacks(std::span<const CacheVariant> variants) {
 FrameImages render_frame(const config::RunConfig& config, const traces::Frame& frame,
                          PipelineStats& stats, std::ostream* cache_trace,
                          const ProgressFn& progress, WorkObserver* observer, FrameCarry* carry,
-                         std::span<CacheVariant> variants) {
+                         std::span<RunVariant> variants) {
   const std::uint64_t invocations_before = stats.shading.invocations.value();
   const auto [width, height, spp, band_rows] = frame_size(config, frame);
   if (spp < 1 || spp > 64)
@@ -82,77 +111,119 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
   if (stats.frame.frames.value() == 1) {  // a variant's frame.* are the main run's
     const traces::BlurRegime regime = traces::blur_regime(frame, width, height);
     stats.blur.set(regime);
-    for (const CacheVariant& v : variants) v.stats->blur.set(regime);
+    for (const RunVariant& v : variants) v.stats->blur.set(regime);
   }
-  const StackPlan plan = plan_stacks(variants);
-  CarriedStacks own_stacks;
-  CarriedStacks& stacks =
-      plan.across_frames == config::CacheAcrossFrames::carry ? kept.stacks : own_stacks;
-  if (plan.across_frames && !stacks.stacks)
-    stacks.stacks.emplace(sort_last_config(config), plan.capacities);
+  const Groups groups = shading_groups(config, variants);
+  kept.stacks.resize(groups.count);
+  std::vector<CarriedStacks> own_stacks(groups.count);
+  std::vector<StackPlan> plans;
+  std::vector<CarriedStacks*> stacks;  // per group
+  for (std::uint32_t g = 0; g < groups.count; ++g) {
+    plans.push_back(plan_stacks(variants, groups, g));
+    const StackPlan& plan = plans.back();
+    stacks.push_back(plan.across_frames == config::CacheAcrossFrames::carry ? &kept.stacks[g]
+                                                                            : &own_stacks[g]);
+    if (plan.across_frames && !stacks.back()->stacks)
+      stacks.back()->stacks.emplace(sort_last_config(config), plan.capacities);
+  }
+  // Every group but the first: its leader's colours and resolve.
+  std::vector<kernel::FrameVector<glm::vec4>> group_colour(groups.count - 1);
+  std::vector<StreamedResolve> group_resolve;
+  for (auto& colour : group_colour) {
+    colour.resize(buffers.colour.size());
+    group_resolve.emplace_back(config, frame, width, height);
+  }
+  std::vector<ShadingGroup> group_list = {{&mapper, &buffers.colour, stacks[0]}};
   std::vector<ShadingLane> lanes = {{&mapper, observer, &buffers.heat}};
   std::vector<std::unique_ptr<ShadingMapper>> variant_mappers;
   std::vector<std::vector<float>> variant_heat;  // per variant: its heat map, as buffers.heat
   variant_heat.reserve(variants.size());
   std::vector<ColourOverrides> overrides(variants.size());
+  std::vector<std::uint64_t> variant_invocations_before;
   for (std::size_t v = 0; v < variants.size(); ++v) {
-    const CacheVariant& variant = variants[v];
-    if (variant.config->shading.mode == shading::kSupersampleMode)
+    const RunVariant& variant = variants[v];
+    const std::uint32_t g = groups.of[1 + v];
+    const bool leads = groups.leads[1 + v];
+    if (!leads && variant.config->shading.mode == shading::kSupersampleMode)
       throw InternalError("a cache variant in supersample mode, which has no cache");
+    const std::optional<std::uint32_t> level = plans[g].level[v];
     variant_mappers.push_back(std::make_unique<ShadingMapper>(
         *variant.config, frame, viewport, effects.defocus, variant.stats->shading,
-        variant.cache_trace, variant.observer, ColourWork::cache_dependent,
-        carried(*variant.config, 1 + v),
-        plan.level[v] ? StackLevel{&*stacks.stacks, *plan.level[v]} : StackLevel{}));
+        variant.cache_trace, variant.observer,
+        leads ? ColourWork::all : ColourWork::cache_dependent, carried(*variant.config, 1 + v),
+        level ? StackLevel{&*stacks[g]->stacks, *level} : StackLevel{}));
+    variant_invocations_before.push_back(variant.stats->shading.invocations.value());
     variant_heat.emplace_back(buffers.heat.size(), 0.0f);
-    lanes.push_back(
-        {variant_mappers.back().get(), variant.observer, &variant_heat.back(), &overrides[v]});
+    if (leads)
+      group_list.push_back({variant_mappers.back().get(), &group_colour[g - 1], stacks[g]});
+    lanes.push_back({variant_mappers.back().get(), variant.observer, &variant_heat.back(),
+                     leads ? nullptr : &overrides[v], g});
   }
   if (!kept.raster_chunks) kept.raster_chunks = std::make_unique<RasterLoop::InFlight>();
-  RasterLoop raster(config, frame, effects, buffers, stats.raster, lanes, &stacks,
+  RasterLoop raster(config, frame, effects, buffers, stats.raster, lanes, group_list,
                     kept.raster_chunks.get());
   StreamedResolve resolve(config, frame, width, height);
-  // A variant's own resolve, from the first band in which one of its colours differs: until
-  // then it has added the same samples as the main run's.
+  // A cache variant's own resolve, from the first band in which one of its colours differs from
+  // its leader's: until then it has added the same samples as its leader's.
   std::vector<std::optional<VariantResolve>> variant_resolve(variants.size());
   std::vector<std::size_t> changed;
   const glm::vec4 background(frame.background, 1.0f);
   const std::uint32_t bands = raster.bands();
   for (std::uint32_t band = 0; band < bands; ++band) {
     buffers.hold_rows(raster.band_first_row(band), background);
+    for (auto& colour : group_colour) std::fill(colour.begin(), colour.end(), background);
     raster.run_band(band, [&](double fraction) {
       if (progress) progress((band + fraction) / bands);
     });
-    for (std::size_t v = 0; v < variants.size(); ++v) {
-      if (!variant_resolve[v] && !overrides[v].empty()) variant_resolve[v].emplace(resolve);
-      if (!variant_resolve[v]) continue;
-      // Its colours in place of the main run's for its resolve, then put back.
-      std::vector<std::pair<std::size_t, glm::vec4>> saved;
-      changed.clear();
-      for (const auto& [sample, colour] : overrides[v]) {
-        saved.push_back({sample, buffers.colour[sample]});
-        changed.push_back(sample);
-        buffers.colour[sample] = colour;
+    for (std::uint32_t g = 0; g < groups.count; ++g) {
+      // The group's colours in the buffers for its resolves, then put back.
+      if (g > 0) std::swap(buffers.colour, group_colour[g - 1]);
+      StreamedResolve& group = g == 0 ? resolve : group_resolve[g - 1];
+      for (std::size_t v = 0; v < variants.size(); ++v) {
+        if (groups.of[1 + v] != g || groups.leads[1 + v]) continue;
+        if (!variant_resolve[v] && !overrides[v].empty()) variant_resolve[v].emplace(group);
+        if (!variant_resolve[v]) continue;
+        // Its colours in place of its leader's for its resolve, then put back.
+        std::vector<std::pair<std::size_t, glm::vec4>> saved;
+        changed.clear();
+        for (const auto& [sample, colour] : overrides[v]) {
+          saved.push_back({sample, buffers.colour[sample]});
+          changed.push_back(sample);
+          buffers.colour[sample] = colour;
+        }
+        variant_resolve[v]->add_rows(buffers, group, changed);
+        for (const auto& [sample, colour] : saved) buffers.colour[sample] = colour;
+        overrides[v].clear();
       }
-      variant_resolve[v]->add_rows(buffers, resolve, changed);
-      for (const auto& [sample, colour] : saved) buffers.colour[sample] = colour;
-      overrides[v].clear();
+      group.add_rows(buffers);
+      if (g > 0) std::swap(buffers.colour, group_colour[g - 1]);
     }
-    resolve.add_rows(buffers);
   }
   mapper.end_frame();
-  stacks.draw_base += static_cast<std::uint32_t>(frame.draws.size());  // as CarriedCaches'
+  for (CarriedStacks* s : stacks)
+    s->draw_base += static_cast<std::uint32_t>(frame.draws.size());  // as CarriedCaches'
   if (observer) observer->frame_done();
+  const auto count_supersampled_quads = [](const ShadingMapper& m, ShadingStats& st,
+                                           std::uint64_t before) {
+    if (m.supersample())  // one invocation per sample
+      st.quads_shaded.add((st.invocations.value() - before + 3) / 4);
+  };
   for (std::size_t v = 0; v < variants.size(); ++v) {
     variant_mappers[v]->end_frame();
     if (variants[v].observer) variants[v].observer->frame_done();
+    count_supersampled_quads(*variant_mappers[v], variants[v].stats->shading,
+                             variant_invocations_before[v]);
     variants[v].heatmap = io::Image(width, height);
     variants[v].heatmap.add_channel("invocations") = std::move(variant_heat[v]);
-    variants[v].image = variant_resolve[v] ? variant_resolve[v]->image(resolve) : io::Image();
+    const std::uint32_t g = groups.of[1 + v];
+    if (groups.leads[1 + v])
+      variants[v].image = group_resolve[g - 1].image();
+    else if (variant_resolve[v])
+      variants[v].image = variant_resolve[v]->image(g == 0 ? resolve : group_resolve[g - 1]);
+    else
+      variants[v].image = io::Image();
   }
-  if (mapper.supersample())  // one invocation per sample
-    stats.shading.quads_shaded.add((stats.shading.invocations.value() - invocations_before + 3) /
-                                   4);
+  count_supersampled_quads(mapper, stats.shading, invocations_before);
   FrameImages out;
   out.image = resolve.image();
   out.heatmap = io::Image(width, height);

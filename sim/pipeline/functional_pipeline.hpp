@@ -35,40 +35,44 @@ using ProgressFn = std::function<void(double fraction)>;
 // it has the same size, pattern settings and effects (SampleBuffers::for_frame; in binned
 // rendering only their memory, each bin's pattern being drawn when it is held); the raster
 // loop's chunks in flight (their memory: RasterLoop::InFlight); and with
-// cache.across_frames: carry, the memoization caches of the run (caches[0]) and of each cache
-// variant (caches[1 + v]; those of the stacked ones in `stacks`, theirs holding only draw_base).
+// cache.across_frames: carry, the memoization caches of the run (caches[0]) and of each variant
+// (caches[1 + v]; those of the stacked ones in `stacks`, per shading group, theirs holding only
+// draw_base).
 struct FrameCarry {
   std::optional<SampleBuffers> buffers;
   std::vector<CarriedCaches> caches;
-  CarriedStacks stacks;  // the stacked variants' caches, when they carry theirs
+  std::vector<CarriedStacks> stacks;  // per shading group: its stacked variants' caches
   std::unique_ptr<RasterLoop::InFlight> raster_chunks;  // their memory, reused
 };
 
 // Another run of the same frames that differs from the main one only in its memoization caches
-// (cache.capacity_quads, cache.ways, cache.policy: config::cache_variant_mismatch checks): its
-// mapper sees the same lookups in the same order as the main run's and counts its own shading.*,
-// cache.* and aas.* statistics, heat map and cache trace. Its image is the main run's unless a
-// triangle with no shading space made a colour depend on the cache (ColourWork), and its
-// frame.*, raster.*, depth.* and shading.unique_quads are the main run's
+// and its shading (config::shared_raster_mismatch checks). Runs that shade alike form a shading
+// group (config::shading_leaders): the main run's, or one led by the first variant that shades
+// unlike the runs before it. A leader finds its group's lookups and shades all its colours into
+// an image of its own. Every other run of a group is a cache variant of its leader: its mapper
+// sees the leader's lookups in the same order and counts its own shading.*, cache.* and aas.*
+// statistics, heat map and cache trace; its image is the leader's unless a triangle with no
+// shading space made a colour depend on the cache (ColourWork), and its shading.unique_quads is
+// the leader's. Every variant's frame.*, raster.* and depth.* are the main run's
 // (Registry::add_counters_from copies them once all frames are rendered).
-struct CacheVariant {
+struct RunVariant {
   const config::RunConfig* config = nullptr;
   PipelineStats* stats = nullptr;
   std::ostream* cache_trace = nullptr;
   WorkObserver* observer = nullptr;
   io::Image heatmap;  // out: the frame's, as FrameImages::heatmap
-  io::Image image;    // out: the frame's if it differs from the main run's, else empty
+  io::Image image;    // out: the frame's if it differs from its leader's (a leader's always)
 };
 
 // Renders `frame` as `config` asks. `cache_trace`, when given, receives one CSV line per cache
 // access; `observer`, when given, is told the work of every unit in order (work_observer.hpp);
 // `carry`, when given, keeps the sample pattern for the next frame; each of `variants` is shaded
-// alongside (the frame is rasterized once for all).
+// alongside (the frame is rasterized once for all; it must keep the order of its first frame).
 // Throws InternalError when an invariant of MODEL.md §8 fails.
 FrameImages render_frame(const config::RunConfig& config, const traces::Frame& frame,
                          PipelineStats& stats, std::ostream* cache_trace,
                          const ProgressFn& progress, WorkObserver* observer = nullptr,
-                         FrameCarry* carry = nullptr, std::span<CacheVariant> variants = {});
+                         FrameCarry* carry = nullptr, std::span<RunVariant> variants = {});
 
 // Final derived statistics (rates) and the invariants, once all frames are rendered.
 void finish_statistics(const config::RunConfig& config, PipelineStats& stats);

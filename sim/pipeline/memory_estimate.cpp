@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "models/cache/quad_key.hpp"
 #include "models/common/errors.hpp"
 #include "models/raster/sample_pattern.hpp"
+#include "sim/config/shared_raster.hpp"
 #include "sim/pipeline/raster_loop.hpp"
 #include "sim/pipeline/sample_buffers.hpp"
 #include "sim/pipeline/shading_mapper.hpp"
@@ -132,33 +134,49 @@ MemoryEstimate estimate_memory(const config::RunConfig& config, const traces::Tr
   return e;
 }
 
-std::uint64_t cache_variants_bytes(std::span<const config::RunConfig* const> variants,
-                                   const traces::Trace& trace) {
+std::uint64_t variants_bytes(const config::RunConfig& main,
+                             std::span<const config::RunConfig* const> variants,
+                             const traces::Trace& trace) {
   if (variants.empty()) return 0;
-  // The same in every variant (config::cache_variant_mismatch).
-  const std::uint64_t units = variants.front()->cache.raster_units;
-  std::uint64_t bytes = 0, stack_slots = 0;
-  for (const config::RunConfig* v : variants) {
-    if (stackable_caches(*v))
-      stack_slots = std::max<std::uint64_t>(stack_slots, v->cache.capacity_quads);
-  }
-  for (const config::RunConfig* v : variants) {
-    std::uint64_t pixels = 0, samples = 0;
+  std::vector<const config::RunConfig*> runs = {&main};
+  runs.insert(runs.end(), variants.begin(), variants.end());
+  const std::vector<std::size_t> leader = config::shading_leaders(runs);
+  // The same in every run (config::shared_raster_mismatch).
+  const std::uint64_t units = main.cache.raster_units;
+  const auto stacked = [&](std::size_t r) { return leader[r] != r && stackable_caches(*runs[r]); };
+  std::map<std::size_t, std::uint64_t> stack_slots;  // per group (by its leader): its stacks' depth
+  for (std::size_t r = 1; r < runs.size(); ++r)
+    if (stacked(r))
+      stack_slots[leader[r]] =
+          std::max<std::uint64_t>(stack_slots[leader[r]], runs[r]->cache.capacity_quads);
+  std::uint64_t bytes = 0;
+  for (std::size_t r = 1; r < runs.size(); ++r) {
+    const config::RunConfig& v = *runs[r];
+    std::uint64_t pixels = 0, samples = 0, band_samples = 0;
     for (const traces::Frame& frame : trace.frames) {
-      const FrameSize s = frame_size(*v, frame);
+      const FrameSize s = frame_size(v, frame);
       pixels = std::max(pixels, std::uint64_t{s.width} * s.height);
       samples = std::max(samples, std::uint64_t{s.width} * s.height * s.spp);
+      band_samples = std::max(band_samples, std::uint64_t{s.width} * s.band_rows * s.spp);
     }
     // Its colour overrides' bit per sample (raster_loop.hpp), should one of its colours differ.
     bytes = saturating_add(bytes, samples / 8 + 1);
-    const std::uint64_t entries = stackable_caches(*v) ? stack_slots : v->cache.capacity_quads;
+    const std::uint64_t entries = stacked(r) ? stack_slots[leader[r]] : v.cache.capacity_quads;
     bytes = saturating_add(
-        bytes,
-        saturating_add(saturating_mul(pixels, 2 * sizeof(float) + kPerVariantPixel),
-                       saturating_mul(units * entries,
-                                      stackable_caches(*v) ? kPerStackedColours : kPerCacheEntry)));
+        bytes, saturating_add(saturating_mul(pixels, 2 * sizeof(float) + kPerVariantPixel),
+                              saturating_mul(units * entries,
+                                             stacked(r) ? kPerStackedColours : kPerCacheEntry)));
+    // A shading group's leader: its colours of the held samples, its lookups of the hits in
+    // flight and its image.
+    if (leader[r] == r)
+      bytes = saturating_add(
+          bytes, saturating_add(saturating_mul(band_samples, sizeof(glm::vec4)),
+                                saturating_add(RasterLoop::group_bytes(samples),
+                                               saturating_mul(pixels, 3 * sizeof(float)))));
   }
-  return saturating_add(bytes, saturating_mul(units * stack_slots, kPerStackEntry));
+  for (const auto& [group, slots] : stack_slots)
+    bytes = saturating_add(bytes, saturating_mul(units * slots, kPerStackEntry));
+  return bytes;
 }
 
 std::optional<std::uint64_t> available_memory_bytes() {

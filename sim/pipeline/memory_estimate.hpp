@@ -39,12 +39,15 @@ struct MemoryEstimate {
   FrameSize largest;                   // the frame with the most visibility samples
 };
 MemoryEstimate estimate_memory(const config::RunConfig& config, const traces::Trace& trace);
-// What cache variants (functional_pipeline.hpp) add to the run they are shaded alongside: each
-// one's heat map (and the image of it) of the largest frame and its caches; those whose caches
-// are stackable (shading_mapper.hpp, CarriedStacks) the shared stacks instead, as deep as the
-// largest capacity among them, and each one's shaded colours at every slot of them.
-std::uint64_t cache_variants_bytes(std::span<const config::RunConfig* const> variants,
-                                   const traces::Trace& trace);
+// What variants (functional_pipeline.hpp, RunVariant) add to the `main` run they are shaded
+// alongside: each one's heat map (and the image of it) of the largest frame and its caches; those
+// whose caches are stackable (shading_mapper.hpp, CarriedStacks) their group's shared stacks
+// instead, as deep as the largest capacity among them, and each one's shaded colours at every
+// slot of them; a group's leader also its colours of a band's samples, its lookups of the hits
+// in flight and its image.
+std::uint64_t variants_bytes(const config::RunConfig& main,
+                             std::span<const config::RunConfig* const> variants,
+                             const traces::Trace& trace);
 
 // The memory this process may use: the smaller of the available memory (MemAvailable of
 // /proc/meminfo) and a cgroup limit (/sys/fs/cgroup/memory.max); nullopt if neither is readable.

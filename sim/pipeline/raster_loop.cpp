@@ -102,13 +102,13 @@ class FirstError {
 RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& frame,
                        const geometry::EffectSwitches& effects, SampleBuffers& buffers,
                        RasterStats& stats, std::span<const ShadingLane> lanes,
-                       CarriedStacks* stacks, InFlight* in_flight)
+                       std::span<const ShadingGroup> groups, InFlight* in_flight)
     : c_(config),
       f_(frame),
       buf_(buffers),
       st_(stats),
       lanes_(lanes),
-      stacks_(stacks && stacks->stacks ? stacks : nullptr),
+      groups_(groups.begin(), groups.end()),
       viewport_{static_cast<float>(buffers.width), static_cast<float>(buffers.height)},
       effects_(effects),
       lens_(geometry::make_lens_shear(frame.camera.proj_x, frame.camera.proj_y,
@@ -133,12 +133,21 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
   }
   // Live at once: the chunk being shaded and the one being set up, each within kChunkTriangles.
   prepared_.resize(std::min(all_triangles_.size(), 2 * kChunkTriangles + 2));
+  for (Prepared& p : prepared_) p.shading.resize(groups_.size());
+  for (ShadingGroup& g : groups_)
+    if (g.stacks && !g.stacks->stacks) g.stacks = nullptr;
+  stack_access_.resize(groups_.size());
+  stack_helpers_.resize(groups_.size());
   workers_.resize(static_cast<std::size_t>(threads_));
   if (!in_flight) own_in_flight_ = std::make_unique<InFlight>();
   in_flight_ = in_flight ? in_flight : own_in_flight_.get();
-  for (auto& c : in_flight_->chunks) c.hits.resize(workers_.size());
-  for (int c = 0; c < coverage_threads_; ++c)
-    grid_builders_.push_back(lanes_[0].mapper->make_grid_builder());
+  for (auto& c : in_flight_->chunks) {
+    c.hits.resize(workers_.size());
+    c.group_hits.resize(workers_.size());
+  }
+  grid_builders_.resize(static_cast<std::size_t>(coverage_threads_));
+  for (auto& builders : grid_builders_)
+    for (const ShadingGroup& g : groups_) builders.push_back(g.leader->make_grid_builder());
   const auto tile = static_cast<std::size_t>(config.raster.tile_size);
   for (auto& w : workers_) {
     w.batch.resize(tile * tile * buffers.spp);
@@ -152,6 +161,10 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
 std::uint64_t RasterLoop::working_set_bytes(std::uint64_t samples) {
   return 2 * std::min<std::uint64_t>(samples, kSlotsInFlight) * sizeof(Hit) +
          (2 * kChunkTriangles + 2) * sizeof(Prepared);
+}
+
+std::uint64_t RasterLoop::group_bytes(std::uint64_t samples) {
+  return 2 * std::min<std::uint64_t>(samples, kSlotsInFlight) * sizeof(GroupHit);
 }
 
 std::uint64_t RasterLoop::cell_bytes(std::uint64_t width, std::uint64_t band_rows) {
@@ -272,7 +285,7 @@ void RasterLoop::prepare_stride(int c, std::size_t from) {
        i += static_cast<std::size_t>(coverage_threads_)) {
     Prepared& p = prepared(i);
     p.in_band = (*running_)[i];
-    prepare(p, grid_builders_[static_cast<std::size_t>(c)].get());
+    prepare(p, grid_builders_[static_cast<std::size_t>(c)]);
   }
 }
 
@@ -330,13 +343,15 @@ float RasterLoop::culled_by_cells(const raster::TriangleBounds& b) const {
 
 // Culling, bounds, the coverage tester, the tiles of one triangle in the band and its shading
 // space and grid (with `grids`, this thread's builder).
-void RasterLoop::prepare(Prepared& p, shading::GridBuilder* grids) const {
+void RasterLoop::prepare(Prepared& p,
+                         std::span<const std::unique_ptr<shading::GridBuilder>> grids) const {
   p.tester.reset();
   p.tiles.clear();
   if (!set_up(p)) return;
   p.tester.emplace(p.tri, f_.camera.near, c_.raster.backface_cull);
-  lanes_[0].mapper->set_up_shading(p.tri, p.in_band.draw, p.in_band.triangle, f_.camera.near, grids,
-                                   p.shading);
+  for (std::size_t g = 0; g < groups_.size(); ++g)
+    groups_[g].leader->set_up_shading(p.tri, p.in_band.draw, p.in_band.triangle, f_.camera.near,
+                                      grids[g].get(), p.shading[g]);
   raster::tiles_in_order(p.bounds->pixels(), tile_size_, order_, p.tiles);
   // A tile lies in one band and one bin: bin_rows and unit_tile_px are multiples of its size.
   if (binned())
@@ -492,7 +507,9 @@ void RasterLoop::plan_chunk(Chunk& chunk) {
 void RasterLoop::cover_rows(Chunk& chunk, int thread) {
   Worker& w = workers_[static_cast<std::size_t>(thread)];
   std::vector<Hit>& hits = chunk.hits[static_cast<std::size_t>(thread)];
+  std::vector<GroupHit>& group_hits = chunk.group_hits[static_cast<std::size_t>(thread)];
   hits.clear();
+  group_hits.clear();
   const std::size_t rows = chunk.row_begin.size() - 1;
   for (std::size_t r = chunk.next_row.fetch_add(1); r < rows; r = chunk.next_row.fetch_add(1))
     for (std::size_t i = chunk.row_begin[r]; i < chunk.row_begin[r + 1]; ++i) {
@@ -500,13 +517,14 @@ void RasterLoop::cover_rows(Chunk& chunk, int thread) {
       const Segment& seg = chunk.segments[rt.segment];
       const Prepared& p = prepared(seg.triangle);
       TileResult& result = chunk.results[seg.result_begin + (rt.tile - seg.tile_begin)];
-      result = cover_tile(p, p.tiles[rt.tile], w, hits);
+      result = cover_tile(p, p.tiles[rt.tile], w, hits, group_hits);
       result.thread = static_cast<std::uint32_t>(thread);
     }
 }
 
 RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::Tile& tile,
-                                              Worker& w, std::vector<Hit>& hits) {
+                                              Worker& w, std::vector<Hit>& hits,
+                                              std::vector<GroupHit>& group_hits) {
   const std::uint32_t tested = gather_tile(tile, tile_masks(p, tile, w), w);
   const auto m = static_cast<std::uint32_t>(w.batch.size);
   const raster::SampleBatch& batch = w.batch;
@@ -516,7 +534,7 @@ RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::T
   std::uint32_t covered = 0, backfacing = 0, depth_failed = 0;
   float* const depth_buffer = buf_.depth.data();
   float* const counts = buf_.counts.data();
-  const ShadingMapper& mapper = *lanes_[0].mapper;
+  const ShadingMapper& mapper = *groups_[0].leader;
   const bool supersample = mapper.supersample();
   const std::size_t hit_begin = hits.size();
   for (std::size_t j = 0; j < m; ++j) {
@@ -534,13 +552,30 @@ RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::T
     Hit& hit = hits.emplace_back(Hit{
         entry.sample, entry.px, entry.py, batch.b0[j], batch.b1[j], batch.b2[j], depth, {}, {}});
     if (supersample) {
-      hit.colour = mapper.supersampled_colour(p.shading, p.in_band.draw, p.in_band.triangle,
+      hit.colour = mapper.supersampled_colour(p.shading[0], p.in_band.draw, p.in_band.triangle,
                                               sample_hit_of(hit));
     } else {
       const raster::Sample5D& smp = buf_.samples[entry.sample];
       hit.lookup = mapper.lookup_of(
-          p.shading, p.in_band.draw, p.in_band.triangle, sample_hit_of(hit), entry.px, entry.py,
+          p.shading[0], p.in_band.draw, p.in_band.triangle, sample_hit_of(hit), entry.px, entry.py,
           {static_cast<float>(entry.px) + smp.sx, static_cast<float>(entry.py) + smp.sy});
+    }
+  }
+  // The other groups' lookups (or colours) of the same hits, in a loop of their own: in the one
+  // above they cost every tested sample a register.
+  for (std::size_t h = hit_begin; groups_.size() > 1 && h < hits.size(); ++h) {
+    const Hit& hit = hits[h];
+    const raster::Sample5D& smp = buf_.samples[hit.sample];
+    for (std::size_t g = 1; g < groups_.size(); ++g) {
+      const ShadingMapper& leader = *groups_[g].leader;
+      GroupHit& more = group_hits.emplace_back();
+      if (leader.supersample())
+        more.colour = leader.supersampled_colour(p.shading[g], p.in_band.draw, p.in_band.triangle,
+                                                 sample_hit_of(hit));
+      else
+        more.lookup = leader.lookup_of(
+            p.shading[g], p.in_band.draw, p.in_band.triangle, sample_hit_of(hit), hit.px, hit.py,
+            {static_cast<float>(hit.px) + smp.sx, static_cast<float>(hit.py) + smp.sy});
     }
   }
   const std::uint32_t slots = static_cast<std::uint32_t>(tile.x1 - tile.x0) *
@@ -653,7 +688,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
       }
       for (const ShadingLane& lane : lanes_) {
         const std::uint64_t setup_ops =
-            lane.mapper->begin_triangle(p.in_band.draw, p.in_band.triangle, p.shading,
+            lane.mapper->begin_triangle(p.in_band.draw, p.in_band.triangle, p.shading[lane.group],
                                         {p.in_band.index, p.in_band.first, p.in_band.last});
         if (lane.observer) {
           work.culled = false;
@@ -674,9 +709,9 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
       const std::vector<Hit>& hits = chunk.hits[r.thread];
       st_.tiles.add(1);
       // Lane by lane: each mapper sees the tile's hits in the walk's order, each hit's lookup
-      // found in stage 2 for all of them; the first one's colours are the samples', a
-      // variant's differ only where it says so (ColourWork).
-      if (lanes_[0].mapper->supersample()) {
+      // found in stage 2 for all lanes of its group; a leader's colours are its group's (group
+      // 0's the frame's), a cache variant's differ only where it says so (ColourWork).
+      if (groups_.size() == 1 && lanes_[0].mapper->supersample()) {
         for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
           const Hit& hit = hits[h];
           lanes_[0].mapper->count_supersampled(buf_.pixel_index(hit.px, hit.py), *lanes_[0].heat);
@@ -690,53 +725,7 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
                                        buf_.colour[hit.sample]);
         }
       } else {
-        if (stacks_) {  // once for every stacked lane
-          stack_access_.clear();
-          for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
-            cache::QuadKey key = hits[h].lookup.key;
-            key.draw += stacks_->draw_base;
-            stack_access_.push_back(stacks_->stacks->access(hits[h].lookup.unit, key));
-          }
-          stack_helpers_.assign(r.depth_passed, ShadingMapper::kHelpersUnknown);
-        }
-        for (std::size_t l = 0; l < lanes_.size(); ++l) {
-          const ShadingLane& lane = lanes_[l];
-          const bool compare = l > 0 && lane.mapper->shades_colour();
-          const bool stacked = lane.mapper->stacked();
-          if (lane.mapper->counts_only()) {
-            // Runs of lookups of one unit (a tile's are all one unit's) for the observer.
-            std::uint64_t run = 0, misses = 0;
-            for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
-              const Hit& hit = hits[h];
-              if (run > 0 && hit.lookup.unit != hits[h - 1].lookup.unit) {
-                lane.mapper->count_observed(hits[h - 1].lookup.unit, run, misses);
-                run = misses = 0;
-              }
-              ++run;
-              misses += lane.mapper->count_stacked(hit.lookup, stack_access_[h - r.hit_begin],
-                                                   buf_.pixel_index(hit.px, hit.py), *lane.heat,
-                                                   stack_helpers_[h - r.hit_begin]);
-              lane.overrides->erase(hit.sample);
-            }
-            if (run > 0)
-              lane.mapper->count_observed(hits[r.hit_begin + r.depth_passed - 1].lookup.unit, run,
-                                          misses);
-            continue;
-          }
-          for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
-            const Hit& hit = hits[h];
-            const glm::vec4 colour =
-                lane.mapper->shade(hit.lookup, sample_hit_of(hit), buf_.pixel_index(hit.px, hit.py),
-                                   *lane.heat, stacked ? &stack_access_[h - r.hit_begin] : nullptr);
-            if (l == 0) {
-              buf_.colour[hit.sample] = colour;
-            } else if (compare && !same_bits(colour, buf_.colour[hit.sample])) {
-              lane.overrides->set(hit.sample, colour);
-            } else {
-              lane.overrides->erase(hit.sample);
-            }
-          }
-        }
+        shade_lanes(hits, chunk.group_hits[r.thread], r);
       }
       st_.samples_skipped.add(r.skipped);
       st_.sample_tests.add(r.sample_tests);
@@ -757,6 +746,80 @@ void RasterLoop::shade_chunk(const Chunk& chunk) {
     }
     if (seg.tile_end == p.tiles.size())
       for (const ShadingLane& lane : lanes_) lane.mapper->end_triangle();
+  }
+}
+
+// Stage 3's lanes for one tile's hits, when there is more than one or the one is not deferred.
+void RasterLoop::shade_lanes(const std::vector<Hit>& hits, const std::vector<GroupHit>& group_hits,
+                             const TileResult& r) {
+  const std::size_t more = groups_.size() - 1;  // group hits per hit
+  const auto group_hit = [&](std::size_t h, std::uint32_t g) -> const GroupHit& {
+    return group_hits[h * more + g - 1];
+  };
+  const auto lookup_of = [&](std::size_t h, std::uint32_t g) -> const ShadingMapper::Lookup& {
+    return g == 0 ? hits[h].lookup : group_hit(h, g).lookup;
+  };
+  for (std::uint32_t g = 0; g < groups_.size(); ++g) {
+    CarriedStacks* const stacks = groups_[g].stacks;
+    if (!stacks) continue;
+    // Once for every stacked lane of the group.
+    std::vector<cache::LruStack::Access>& access = stack_access_[g];
+    access.clear();
+    for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
+      const ShadingMapper::Lookup& lookup = lookup_of(h, g);
+      cache::QuadKey key = lookup.key;
+      key.draw += stacks->draw_base;
+      access.push_back(stacks->stacks->access(lookup.unit, key));
+    }
+    stack_helpers_[g].assign(r.depth_passed, ShadingMapper::kHelpersUnknown);
+  }
+  for (const ShadingLane& lane : lanes_) {
+    const std::uint32_t g = lane.group;
+    glm::vec4* const colours = groups_[g].colour->data();
+    if (lane.mapper->supersample()) {  // a leader: supersampling has no cache to vary
+      for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
+        const Hit& hit = hits[h];
+        lane.mapper->count_supersampled(buf_.pixel_index(hit.px, hit.py), *lane.heat);
+        colours[hit.sample] = g == 0 ? hit.colour : group_hit(h, g).colour;
+      }
+      continue;
+    }
+    const bool compare = lane.overrides && lane.mapper->shades_colour();
+    const bool stacked = lane.mapper->stacked();
+    if (lane.mapper->counts_only()) {
+      // Runs of lookups of one unit (a tile's are all one unit's) for the observer.
+      std::uint64_t run = 0, misses = 0;
+      for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
+        const Hit& hit = hits[h];
+        const ShadingMapper::Lookup& lookup = lookup_of(h, g);
+        if (run > 0 && lookup.unit != lookup_of(h - 1, g).unit) {
+          lane.mapper->count_observed(lookup_of(h - 1, g).unit, run, misses);
+          run = misses = 0;
+        }
+        ++run;
+        misses += lane.mapper->count_stacked(lookup, stack_access_[g][h - r.hit_begin],
+                                             buf_.pixel_index(hit.px, hit.py), *lane.heat,
+                                             stack_helpers_[g][h - r.hit_begin]);
+        lane.overrides->erase(hit.sample);
+      }
+      if (run > 0)
+        lane.mapper->count_observed(lookup_of(r.hit_begin + r.depth_passed - 1, g).unit, run,
+                                    misses);
+      continue;
+    }
+    for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
+      const Hit& hit = hits[h];
+      const glm::vec4 colour =
+          lane.mapper->shade(lookup_of(h, g), sample_hit_of(hit), buf_.pixel_index(hit.px, hit.py),
+                             *lane.heat, stacked ? &stack_access_[g][h - r.hit_begin] : nullptr);
+      if (!lane.overrides) {
+        colours[hit.sample] = colour;
+      } else if (compare && !same_bits(colour, colours[hit.sample])) {
+        lane.overrides->set(hit.sample, colour);
+      } else {
+        lane.overrides->erase(hit.sample);
+      }
+    }
   }
 }
 

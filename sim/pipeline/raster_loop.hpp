@@ -13,8 +13,8 @@
 //      passes, where its lookup goes (ShadingMapper::lookup_of, a function of the triangle);
 //   3. on the calling thread, the chunk's triangles and tiles in order: statistics, the observer,
 //      and the lookups of the samples that passed, exactly as a serial loop would; with one
-//      shading lane (no cache variants) the quads that miss are only listed, with the samples
-//      that wait for them (ShadingMapper::shade_into);
+//      shading lane (no variants) the quads that miss are only listed, with the samples that
+//      wait for them (ShadingMapper::shade_into);
 //   4. on every thread, the listed quads' shading, each a function of its key; then, on the
 //      calling thread, every sample's colour in the order of stage 3.
 // With T > 1 threads, the calling thread runs stage 3 of chunk k while the other T − 1 set up and
@@ -86,7 +86,7 @@ struct RasterStats {
   stats::Value& host_ste;
 };
 
-// The samples whose final colour in a cache variant differs from the main run's (ColourWork),
+// The samples whose final colour in a cache variant differs from its leader's (ColourWork),
 // by sample index: a later triangle that shades a sample alike in both removes its entry. Keys
 // are unique, so applying them in any order gives the same colours. A bit per sample index up to
 // the largest listed says which are listed, so that the many samples a variant shades alike
@@ -116,29 +116,41 @@ class ColourOverrides {
   std::vector<bool> listed_;
 };
 
+// The lanes that shade alike (config::same_shading): the first of them, the leader, finds each
+// triangle's shading space and grid and each sample's lookup (or, in supersample mode, colour)
+// for all of them, and shades every colour into `colour`, per held sample (group 0's are the
+// frame's, SampleBuffers::colour); the others are its cache variants. `stacks` holds the caches
+// of its stacked lanes (ShadingMapper::stacked), if any: the loop looks every lookup of the
+// group up in them once, before those lanes shade it.
+struct ShadingGroup {
+  ShadingMapper* leader = nullptr;
+  kernel::FrameVector<glm::vec4>* colour = nullptr;
+  CarriedStacks* stacks = nullptr;
+};
+
 // Where stage 3 sends the samples that passed the depth test: a shading mapper, the observer of
-// its work (or null) and the heat map it counts into. The first lane's colours are the frame's;
-// any other is a cache variant (functional_pipeline.hpp) that sees the same lookups in the same
-// order with caches of its own, and lists in `overrides` the samples whose colour it shaded
-// differently.
+// its work (or null), the heat map it counts into and its shading group. A group's first lane is
+// its leader; any other lane of it is a cache variant (functional_pipeline.hpp) that sees the same
+// lookups in the same order with caches of its own, and lists in `overrides` the samples whose
+// colour it shaded otherwise than the leader.
 struct ShadingLane {
   ShadingMapper* mapper = nullptr;
   WorkObserver* observer = nullptr;
   std::vector<float>* heat = nullptr;
-  ColourOverrides* overrides = nullptr;  // null for the first lane
+  ColourOverrides* overrides = nullptr;  // null for a leader
+  std::uint32_t group = 0;
 };
 
 class RasterLoop {
  public:
   struct InFlight;  // the chunks in flight (below)
 
-  // `lanes` holds one lane at least; the loop refers to it, so it must outlive the loop.
-  // `stacks`, when the lanes include stacked mappers (ShadingMapper::stacked), are their caches:
-  // the loop looks every lookup up in them once, before those lanes shade it. `in_flight`: the
-  // chunks to reuse (null: the loop's own).
+  // `lanes` holds one lane at least, the first being group 0's leader; `groups` one group at
+  // least, each led by its first lane. The loop refers to `lanes`, so it must outlive the loop.
+  // `in_flight`: the chunks to reuse (null: the loop's own).
   RasterLoop(const config::RunConfig& config, const traces::Frame& frame,
              const geometry::EffectSwitches& effects, SampleBuffers& buffers, RasterStats& stats,
-             std::span<const ShadingLane> lanes, CarriedStacks* stacks = nullptr,
+             std::span<const ShadingLane> lanes, std::span<const ShadingGroup> groups,
              InFlight* in_flight = nullptr);
 
   // The bands of buffers.band_rows rows the frame is rendered in: one in immediate mode.
@@ -158,6 +170,8 @@ class RasterLoop {
   // The most the loop holds besides the sample buffers, for a frame of `samples` visibility
   // samples: the hits of the two chunks in flight and the set-up triangles (memory_estimate.hpp).
   static std::uint64_t working_set_bytes(std::uint64_t samples);
+  // What each shading group but the first adds to it: its lookups (or colours) of those hits.
+  static std::uint64_t group_bytes(std::uint64_t samples);
   // The most the set-up triangles' host masks (Prepared::cell_columns, cell_rows) hold in a band
   // `width` pixels wide and `band_rows` high: a mask per pixel column and row of each.
   static std::uint64_t cell_bytes(std::uint64_t width, std::uint64_t band_rows);
@@ -191,8 +205,9 @@ class RasterLoop {
     // the band (bin): empty without.
     std::vector<raster::LensByTime> cell_columns, cell_rows;
     int cells_x0 = 0, cells_y0 = 0;
-    std::vector<raster::Tile> tiles;         // in traversal order, those in the band
-    ShadingMapper::TriangleShading shading;  // refers to nothing of Prepared's
+    std::vector<raster::Tile> tiles;  // in traversal order, those in the band
+    // Per shading group: the triangle's shading space and grid (refer to nothing of Prepared's).
+    std::vector<ShadingMapper::TriangleShading> shading;
   };
   // A run of one triangle's tiles, [tile_begin, tile_end); `triangle` counts over the frame.
   // Their results are the chunk's results[result_begin, result_begin + tile_end − tile_begin).
@@ -205,6 +220,11 @@ class RasterLoop {
     std::size_t sample;
     std::uint32_t px, py;
     float b0, b1, b2, depth;
+    ShadingMapper::Lookup lookup;
+    glm::vec4 colour;
+  };
+  // A hit's lookup, or colour, in a shading group but the first.
+  struct GroupHit {
     ShadingMapper::Lookup lookup;
     glm::vec4 colour;
   };
@@ -235,7 +255,9 @@ class RasterLoop {
     std::vector<std::size_t> row_begin;
     std::atomic<std::size_t> next_row{0};  // rows are claimed in order by any thread
     std::vector<std::vector<Hit>> hits;    // per thread
-    std::size_t triangles_done = 0;        // triangles wholly done once the chunk is shaded
+    // Per thread, with more than one shading group: each hit's in groups 1, 2, ..., in order.
+    std::vector<std::vector<GroupHit>> group_hits;
+    std::size_t triangles_done = 0;  // triangles wholly done once the chunk is shaded
   };
 
  public:
@@ -273,7 +295,7 @@ class RasterLoop {
   Prepared& prepared(std::size_t triangle) { return prepared_[triangle % prepared_.size()]; }
   // Culling and bounds; false when the triangle is culled.
   bool set_up(Prepared& p) const;
-  void prepare(Prepared& p, shading::GridBuilder* grids) const;
+  void prepare(Prepared& p, std::span<const std::unique_ptr<shading::GridBuilder>> grids) const;
   float culled_by_cells(const raster::TriangleBounds& b) const;
   // Binned rendering: the bands (and sort-middle's columns) each triangle reaches, found once
   // (first_band_, last_band_, first_col_, last_col_); band `band`'s triangles from the previous
@@ -287,20 +309,24 @@ class RasterLoop {
   void plan_chunk(Chunk& chunk);
   void cover_rows(Chunk& chunk, int thread);
   TileResult cover_tile(const Prepared& p, const raster::Tile& tile, Worker& w,
-                        std::vector<Hit>& hits);
+                        std::vector<Hit>& hits, std::vector<GroupHit>& group_hits);
   TileMasks tile_masks(const Prepared& p, const raster::Tile& tile, Worker& w) const;
   // Returns the samples the modelled rasterizer tests; w.batch.size of them are put in the batch.
   std::uint32_t gather_tile(const raster::Tile& tile, const TileMasks& masks, Worker& w) const;
   void shade_chunk(const Chunk& chunk);
+  void shade_lanes(const std::vector<Hit>& hits, const std::vector<GroupHit>& group_hits,
+                   const TileResult& r);
 
   const config::RunConfig& c_;
   const traces::Frame& f_;
   SampleBuffers& buf_;
   RasterStats& st_;
   std::span<const ShadingLane> lanes_;
-  CarriedStacks* stacks_;
-  std::vector<cache::LruStack::Access> stack_access_;  // the tile's hits' accesses of stacks_
-  std::vector<std::uint8_t> stack_helpers_;  // their quads' helper lanes, once a lane finds them
+  std::vector<ShadingGroup> groups_;  // their stacks null when empty
+  // Per group with stacks: the tile's hits' accesses of them, and their quads' helper lanes once
+  // a lane finds them.
+  std::vector<std::vector<cache::LruStack::Access>> stack_access_;
+  std::vector<std::vector<std::uint8_t>> stack_helpers_;
   geometry::Viewport viewport_;
   geometry::EffectSwitches effects_;
   geometry::LensShear lens_;
@@ -310,7 +336,7 @@ class RasterLoop {
   int threads_;           // all threads: the calling thread shades while the others cover
   int coverage_threads_;  // those that set up the next chunk meanwhile: threads_ − 1, at least 1
   // Whether stage 3 defers the shading of missed quads to all threads (one lane, not supersample:
-  // a cache variant compares its colours with the run's as it goes).
+  // a variant compares its colours with its leader's, or shades a group's, as it goes).
   bool defer_;
 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> all_triangles_;  // (draw, triangle)
@@ -330,8 +356,9 @@ class RasterLoop {
   std::vector<Worker> workers_;   // per thread
   std::unique_ptr<InFlight> own_in_flight_;  // when the caller keeps none
   InFlight* in_flight_;
-  // Per coverage thread, the grid builder of its stage 1 (null in supersample mode).
-  std::vector<std::unique_ptr<shading::GridBuilder>> grid_builders_;
+  // Per coverage thread, per shading group: the grid builder of its stage 1 (null in supersample
+  // mode).
+  std::vector<std::vector<std::unique_ptr<shading::GridBuilder>>> grid_builders_;
 };
 
 }  // namespace blursim::pipeline

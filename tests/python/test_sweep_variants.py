@@ -1,7 +1,7 @@
-"""``group_cache_variants: true``: points that differ only in their caches run as one
+"""``share_rasterization: true``: points that differ only in their caches and shading run as one
 ``blursim run --variants`` and give the same table and point folders as points run one by one;
-what cannot share a rasterization (supersample, cycle mode) runs alone; a group resumes point
-by point; a failing group fails each of its points."""
+what cannot share a rasterization (cycle mode) runs alone; a group resumes point by point; a
+failing group fails each of its points."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ import pandas
 import pytest
 
 from blursim import results
-from blursim.sweep_exec import PlannedPoint, group_cache_variants, run_sweep
+from blursim.sweep_exec import PlannedPoint, group_variants, run_sweep
 from blursim.sweep_point import PointTask
 from blursim.sweep_spec import Point, SweepSpecError, load_spec
 
@@ -31,9 +31,11 @@ def spec_file(folder: Path, grouped: bool) -> Path:
         f"output.cache_trace: true}}\nscenes: [{MOTION}]\n"
         "axes:\n  shading.mode: [ds, aas]\n  cache.capacity_quads: [8, 64, 1024]\n"
         "points:\n  - {shading.mode: supersample, cache.capacity_quads: null}\n"
+        "  - {shading.mode: cps, cache.capacity_quads: 64}\n"
+        "  - {shading.mode: texture_space, cache.capacity_quads: 64}\n"
         "  - {timing.mode: cycle, cache.capacity_quads: 64}\n"
         "  - {timing.mode: cycle, cache.capacity_quads: 8}\n"
-        + ("group_cache_variants: true\n" if grouped else "")
+        + ("share_rasterization: true\n" if grouped else "")
     )
     return path
 
@@ -61,11 +63,12 @@ def test_grouped_points_give_what_points_run_alone_give(tmp_path: Path, real_env
     assert alone.exit_code == 0
     table_g = results.drop_volatile(results.load(tmp_path / "grouped"))
     table_a = results.drop_volatile(results.load(tmp_path / "alone"))
-    assert len(table_g) == 9
+    assert len(table_g) == 11
     pandas.testing.assert_frame_equal(table_g.drop(columns=SHARED), table_a.drop(columns=SHARED))
-    # ds and aas, three capacities each, one group apiece; supersample and cycle alone
+    # ds and aas, three capacities each: a group apiece; supersample, cps and texture_space,
+    # alone at that, one group of three shadings; cycle mode alone
     shared = dict(zip(table_g["point.hash"], table_g["sim.runs_in_process"], strict=True))
-    assert sorted(shared.values()) == [1, 1, 1, 3, 3, 3, 3, 3, 3]
+    assert sorted(shared.values()) == [1, 1] + [3] * 9
     assert set(table_a["sim.runs_in_process"]) == {1}
     for h in table_g["point.hash"]:
         g, a = tmp_path / "grouped" / "points" / h, tmp_path / "alone" / "points" / h
@@ -88,7 +91,7 @@ def test_a_group_resumes_point_by_point(tmp_path: Path, real_env: Path) -> None:
         (out / "points" / h).rmdir()
     second, log = sweep(spec, out, jobs=1)  # one job: the two run as one group
     assert second.exit_code == 0, log
-    assert second.count("ok") == 2 and second.count("done") == 7
+    assert second.count("ok") == 2 and second.count("done") == 9
     again = results.load(out)
     pandas.testing.assert_frame_equal(
         results.drop_volatile(again).drop(columns=SHARED),
@@ -107,7 +110,7 @@ def test_a_failing_group_fails_each_of_its_points(tmp_path: Path, real_env: Path
     spec.write_text(spec.read_text().replace(str(MOTION), str(broken)))
     result, log = sweep(spec, tmp_path / "out")
     assert result.exit_code != 0
-    assert result.count("failed") == 9
+    assert result.count("failed") == 11
     assert not list((tmp_path / "out" / "points").glob("*"))
 
 
@@ -126,35 +129,42 @@ def task(index: int) -> PointTask:
     return PointTask(index, f"h{index}", "blursim", "c.yaml", (), ".", "points")
 
 
-def test_grouping_gathers_cache_variants_and_keeps_the_cores_busy() -> None:
+def test_grouping_gathers_cache_then_shading_variants_and_keeps_the_cores_busy() -> None:
     points = [
         planned(0, capacity=16),
         planned(1, capacity=64),
-        planned(2, capacity=256),
+        planned(2, capacity=256, mode="aas"),
         planned(3, capacity=1024),
         planned(4, mode="supersample"),
         planned(5, timing="cycle", capacity=16),
         planned(6, timing="cycle", capacity=64),
         planned(7, capacity=64, seed=2),  # another seed: another group
+        planned(8, mode="supersample", capacity=16),  # a second supersampled point: alone
     ]
     tasks = [task(i) for i in range(len(points))]
-    groups = group_cache_variants(tasks, points, jobs=1)
+    groups = group_variants(tasks, points, jobs=1)
+    # the DS capacities; then what is left alone in one raster group (aas and supersample)
     assert [(g.index, [v.index for v in g.variants]) for g in groups] == [
-        (0, [1, 2, 3]),
-        (4, []),
+        (0, [1, 3]),
+        (2, [4]),
         (5, []),
         (6, []),
         (7, []),
+        (8, []),
     ]
     # fewer tasks than jobs: the largest group is halved until each job has one
-    halves = group_cache_variants(tasks[:4], points, jobs=2)
+    points = [planned(i, capacity=c) for i, c in enumerate([16, 64, 256, 1024])]
+    halves = group_variants(tasks[:4], points, jobs=2)
     assert [(g.index, [v.index for v in g.variants]) for g in halves] == [(0, [1]), (2, [3])]
 
 
 def test_the_key_takes_a_boolean(tmp_path: Path) -> None:
     path = tmp_path / "s.yaml"
-    path.write_text(f"base: {QUICK}\ngroup_cache_variants: 3\n")
+    path.write_text(f"base: {QUICK}\nshare_rasterization: 3\n")
     with pytest.raises(SweepSpecError, match="true or false"):
         load_spec(path)
-    path.write_text(f"base: {QUICK}\ngroup_cache_variants: true\n")
-    assert load_spec(path).group_cache_variants
+    path.write_text(f"base: {QUICK}\nshare_rasterization: true\n")
+    assert load_spec(path).share_rasterization
+    path.write_text(f"base: {QUICK}\ngroup_cache_variants: true\n")  # its old name
+    with pytest.raises(SweepSpecError, match="now `share_rasterization`"):
+        load_spec(path)

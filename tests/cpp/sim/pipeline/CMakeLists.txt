@@ -3,7 +3,7 @@ blursim_test(test_pipeline
     test_aas_setup_cost_scenes.cpp
     test_binned_rendering.cpp
     test_blur_scale.cpp
-    test_cache_variants.cpp
+    test_run_variants.cpp
     test_cps.cpp
     test_texture_space.cpp
     test_ds_quads.cpp

@@ -62,15 +62,16 @@ TEST(MemoryEstimate, CacheVariantsCountTheirCachesOrTheirShareOfTheStacks) {
   };
   const config::RunConfig small = variant(16, "lru", 2), large = variant(4096, "lru", 2);
   const config::RunConfig fifo = variant(16, "fifo", 2);
+  const config::RunConfig main = variant(1024, "lru", 2);
   const std::vector<const config::RunConfig*> none;
-  EXPECT_EQ(cache_variants_bytes(none, trace), 0u);
+  EXPECT_EQ(variants_bytes(main, none, trace), 0u);
   // Per variant: its heat map and images per pixel, a bit per sample (here 100 x 50 x 4).
-  const std::uint64_t heat = cache_variants_bytes(std::vector{&fifo}, trace) - 2 * 16 * 112;
+  const std::uint64_t heat = variants_bytes(main, std::vector{&fifo}, trace) - 2 * 16 * 112;
   EXPECT_EQ(heat, 100 * 50 * (2 * 4 + 5 * 8) + 100 * 50 * 4 / 8 + 1);
-  EXPECT_EQ(cache_variants_bytes(std::vector{&small}, trace), heat + 2 * 16 * (64 + 60));
-  EXPECT_EQ(cache_variants_bytes(std::vector{&small, &large}, trace),
+  EXPECT_EQ(variants_bytes(main, std::vector{&small}, trace), heat + 2 * 16 * (64 + 60));
+  EXPECT_EQ(variants_bytes(main, std::vector{&small, &large}, trace),
             2 * heat + 2 * 4096 * (64 + 64 + 60));
-  EXPECT_EQ(cache_variants_bytes(std::vector{&small, &fifo, &large}, trace),
+  EXPECT_EQ(variants_bytes(main, std::vector{&small, &fifo, &large}, trace),
             3 * heat + 2 * 16 * 112 + 2 * 4096 * (64 + 64 + 60));
 }
 

@@ -9,4 +9,4 @@ scenes:
 axes:
   cache.capacity_quads: [16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384]
   shading.mode: [ds]
-group_cache_variants: true
+share_rasterization: true

@@ -13,4 +13,4 @@ axes:
   cache.capacity_quads: [64, 1024]
   cache.ways: [1, 2, 4, 8, 16, 0]
   cache.policy: [lru, fifo, random, plru]
-group_cache_variants: true
+share_rasterization: true

@@ -1,7 +1,7 @@
-// run --variants (sim/pipeline/functional_pipeline.hpp, CacheVariant): runs that differ only in
-// their memoization caches, shaded alongside one rasterization, give exactly what runs of their
-// own give: every statistic but the host's (sim.*), image, heat map, cache trace and resolved
-// config. And what cannot share a rasterization is refused.
+// run --variants (sim/pipeline/functional_pipeline.hpp, RunVariant): runs that differ only in
+// their memoization caches and shading, shaded alongside one rasterization, give exactly what
+// runs of their own give: every statistic but the host's (sim.*), image, heat map, cache trace
+// and resolved config. And what cannot share a rasterization is refused.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -199,6 +199,56 @@ INSTANTIATE_TEST_SUITE_P(Rendering, CacheVariantColours,
                          ::testing::Values("raster.bin_rows=0", "raster.bin_rows=8",
                                            "resolve.radius=1.5"));
 
+// Runs that differ in their shading too: each mode leads a shading group of its own, with the
+// runs that shade alike as its cache variants (their stacks per group), so the frame is
+// rasterized once for ten runs in seven shading groups (six modes, and DS at a coarser spacing).
+// Motion, defocus, a ground through the near plane (no shading space: colours that depend on the
+// cache) and two raster units; immediate and binned rendering; the main run a DS or a
+// supersampled one.
+class ShadingVariants : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShadingVariants, GiveWhatTheirOwnRunsGive) {
+  const test::TempDir dir;
+  test::write_text(dir / "scene.yaml", R"(frames: 2
+frame_rate: 24
+instances:
+  - {shape: {kind: grid, tessellation: 10, size: [3, 3]}, velocity: [1.5, 0.3, 0],
+     material: {shader: pattern, pattern_frequency: 20},
+     transform: {translation: [0, 0, 1], rotation: [90, 0, 0]}}
+  - {shape: {kind: grid, tessellation: 2, size: [40, 40]},
+     material: {shader: pattern, pattern_frequency: 300}, transform: {translation: [0, -0.8, 0]}}
+camera: {position: [0, 0, 4], target: [0, -0.5, 0], width: 80, height: 56, spp: 4}
+lens: {aperture_radius: 0.06, focus_distance: 4}
+)");
+  std::vector<std::string> sets = {"scene=" + (dir / "scene.yaml").string(), "cache.raster_units=2",
+                                   "cache.unit_tile_px=16", "cache.across_frames=carry"};
+  const std::string params = GetParam();
+  for (std::size_t at = 0, end = 0; at < params.size(); at = end + 1) {
+    end = std::min(params.find(' ', at), params.size());
+    if (params.compare(at, 6, "first=") != 0) sets.push_back(params.substr(at, end - at));
+  }
+  const auto folders = expect_variants_match_lone_runs(
+      dir.path(), with(kOutputs, sets),
+      {{params.find("first=supersample") != std::string::npos ? "shading.mode=supersample"
+                                                              : "shading.mode=ds"},
+       {"shading.mode=aas", "cache.capacity_quads=64"},
+       {"shading.mode=ds", "cache.capacity_quads=16"},
+       {"shading.mode=aas", "cache.capacity_quads=8"},
+       {"shading.mode=aas", "cache.capacity_quads=256", "cache.across_frames=flush"},
+       {"shading.mode=texture_space", "cache.capacity_quads=64"},
+       {"shading.mode=cps", "cache.capacity_quads=64"},
+       {"shading.mode=ds", "shading.ds_spacing=2", "cache.capacity_quads=32"},
+       {"shading.mode=aas_split", "cache.capacity_quads=64", "aas.split_px=8"},
+       {params.find("first=supersample") != std::string::npos ? "shading.mode=ds"
+                                                              : "shading.mode=supersample"}});
+  EXPECT_GT(stats_of(folders[0])["stats"]["shading"]["ref_fallbacks"].template get<int>(), 0)
+      << "no triangle lacks a shading space: the cache-dependent colours go untested";
+}
+
+INSTANTIATE_TEST_SUITE_P(Rendering, ShadingVariants,
+                         ::testing::Values("raster.bin_rows=0", "raster.bin_rows=16",
+                                           "raster.bin_rows=0 first=supersample"));
+
 TEST(CacheVariants, WhatCannotShareARasterizationIsRefused) {
   const test::TempDir dir;
   const std::string base = std::string("run ") + BLURSIM_SOURCE_DIR + "/configs/quick.yaml -q";
@@ -219,9 +269,14 @@ TEST(CacheVariants, WhatCannotShareARasterizationIsRefused) {
                     R"([{"out": ")" + out + R"(", "set": ["timing.mode=cycle"]}])")
                 .find("timing.mode is cycle"),
             std::string::npos);
+  // Two supersampled runs that shade alike are one run.
   EXPECT_NE(refused(" --set shading.mode=supersample",
                     R"([{"out": ")" + out + R"(", "set": ["shading.mode=supersample"]}])")
-                .find("supersample"),
+                .find("is supersampled as this run is, and supersampling has no cache to vary"),
+            std::string::npos);
+  // shading.t_ref moves the samples of a frame without motion: not a shading variant.
+  EXPECT_NE(refused("", R"([{"out": ")" + out + R"(", "set": ["shading.t_ref=0.25"]}])")
+                .find("its shading (shading.mode, shading.ds_spacing, aas.*): shading: '  t_ref"),
             std::string::npos);
   EXPECT_NE(refused("", "[{\"out\": 3}]").find("has no \"out\" folder"), std::string::npos);
   EXPECT_NE(refused("", "{not json").find("not JSON"), std::string::npos);
