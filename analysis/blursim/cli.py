@@ -69,6 +69,14 @@ def _add_execution(p: argparse.ArgumentParser, *, out: str, dry_run: str) -> Non
         action="store_true",
         help="pass --strict to blursim: a point that sets a key with no effect fails (exit 2)",
     )
+    p.add_argument(
+        "--image-compression",
+        choices=("none", "zip"),
+        default="none",
+        help="how the points store their rendered images (blursim run --image-compression; "
+        "default: none, several times faster to write and to compare than zip, which makes them "
+        "about a third smaller)",
+    )
 
 
 def _add_sets(parser: argparse.ArgumentParser) -> None:
@@ -177,6 +185,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             progress=not args.no_progress,
             timeout=args.point_timeout,
             strict=args.strict,
+            image_compression=args.image_compression,
         ),
         summary=sweep_exec.summary,
     )
@@ -202,6 +211,7 @@ def cmd_study(args: argparse.Namespace) -> int:
             report=not args.no_report,
             timeout=args.point_timeout,
             strict=args.strict,
+            image_compression=args.image_compression,
         ),
         summary=study.summary,
     )

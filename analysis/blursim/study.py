@@ -201,6 +201,7 @@ def run_study(
     report: bool = True,
     timeout: float | None = None,
     strict: bool = False,
+    image_compression: str = "none",
 ) -> StudyResult:
     """Run (or resume) a study; see the module docstring. Raises StudySpecError for an invalid
     study file (or --variant / --set) and SweepBusyError if the folder is in use."""
@@ -245,6 +246,7 @@ def run_study(
                 progress=progress,
                 timeout=timeout,
                 strict=strict,
+                image_compression=image_compression,
             )
             result.sweeps[part.name] = sweep
             if sweep.interrupted:

@@ -357,7 +357,11 @@ def remove_untrusted(result: SweepResult, stream: TextIO | None) -> int:
 
 
 def _tasks(
-    result: SweepResult, exe: Path, timeout: float | None, strict: bool = False
+    result: SweepResult,
+    exe: Path,
+    timeout: float | None,
+    strict: bool = False,
+    image_compression: str = "none",
 ) -> list[PointTask]:
     """Record rejected and finished points in ``result``; a task for each of the others."""
     spec, points_dir = result.spec, result.out_dir / POINTS_DIR
@@ -380,6 +384,7 @@ def _tasks(
                     meta=_point_json(spec, p),
                     timeout=timeout,
                     strict=strict,
+                    image_compression=image_compression,
                 )
             )
     return tasks
@@ -497,12 +502,14 @@ def run_sweep(
     progress: bool = True,
     timeout: float | None = None,
     strict: bool = False,
+    image_compression: str = "none",
 ) -> SweepResult:
     """Run (or resume) a sweep; see the module docstring. ``timeout``: seconds a point may run
     before it is killed and reported failed; ``strict``: a key with no effect fails its point
-    (``blursim config check/run --strict``). Raises SweepSpecError for an invalid sweep file,
-    SweepBusyError if another sweep is writing to the same folder, and SweepOutputError if the
-    sweep's own files cannot be written (a full disk)."""
+    (``blursim config check/run --strict``); ``image_compression``: how the points store their
+    images (``blursim run --image-compression``). Raises SweepSpecError for an invalid sweep
+    file, SweepBusyError if another sweep is writing to the same folder, and SweepOutputError if
+    the sweep's own files cannot be written (a full disk)."""
     stream = stream if stream is not None else sys.stderr
     start = time.monotonic()
     exe = binary_path(binary).resolve()
@@ -520,7 +527,7 @@ def run_sweep(
         remove_leftovers(out_dir)  # a table or manifest cut off by a kill
         removed += remove_untrusted(result, stream if progress else None)
         write_atomically(out_dir / SWEEP_COPY, lambda tmp: shutil.copyfile(spec.path, tmp))
-        tasks = _tasks(result, exe, timeout, strict)
+        tasks = _tasks(result, exe, timeout, strict, image_compression)
         to_run = len(tasks)
         if spec.share_rasterization:
             tasks = group_variants(tasks, planned, pool.parallelism())

@@ -62,6 +62,9 @@ class PointTask:
     timeout: float | None = None  # seconds; a point still running then is killed and failed
     threads: int = 1  # blursim run --threads: the pool's share of the cores per point
     strict: bool = False  # blursim run --strict: a key that has no effect fails the point
+    # blursim run --image-compression: a sweep's images are read back by its comparisons at once,
+    # and ZIP took 0.1 s a 640x360 frame to save a third of it.
+    image_compression: str = "none"
     # Points shaded alongside this one from its rasterization (blursim run --variants): they
     # differ from it only in their caches and shading (sweep_exec.group_variants).
     variants: tuple[PointTask, ...] = ()
@@ -308,6 +311,7 @@ def _command(task: PointTask, out: Path) -> list[str]:
     command = [task.binary, "run", task.config]
     for assignment in task.sets:
         command += ["--set", assignment]
+    command += ["--image-compression", task.image_compression]
     command += ["--out", str(out), "--quiet", "--threads", str(task.threads)]
     if task.strict:
         command.append("--strict")

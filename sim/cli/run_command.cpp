@@ -43,9 +43,10 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::string out;
   std::string max_memory;
-  int threads = -1;      // -1: not given, the config's host.threads
-  std::string isa;       // empty: the widest this CPU has
-  std::string variants;  // --variants FILE (run_variants.hpp), or empty
+  int threads = -1;                       // -1: not given, the config's host.threads
+  std::string isa;                        // empty: the widest this CPU has
+  std::string variants;                   // --variants FILE (run_variants.hpp), or empty
+  std::string image_compression = "zip";  // of the image.exr files (io::ExrCompression)
   bool quiet = false;
   bool strict = false;  // a key that has no effect is an error (exit 2), not a warning
 };
@@ -235,6 +236,8 @@ void run(const RunArgs& args) {
   // Frame 0's image of each run, for output.reference_image (a variant's only if its own).
   std::vector<io::Image> first_images(variants.size() + 1);
   pipeline::FrameCarry carry;
+  const io::ExrCompression image_compression =
+      args.image_compression == "none" ? io::ExrCompression::none : io::ExrCompression::zip;
   // A variant's frame.*, raster.*, ... are the main run's, and a cache variant's distinct quads
   // its leader's (see below), frame by frame too.
   const auto shared_of = [&](std::size_t r) {
@@ -256,7 +259,8 @@ void run(const RunArgs& args) {
     std::vector<std::optional<std::filesystem::path>> leader_image(variants.size() + 1);
     std::optional<std::filesystem::path> main_counts;
     const auto write_shared = [&](std::optional<std::filesystem::path>& written,
-                                  const io::Image& image, const std::filesystem::path& file) {
+                                  const io::Image& image, const std::filesystem::path& file,
+                                  io::ExrCompression compression) {
       if (written) {
         try {  // as write_exr does: into a temporary beside it, renamed once whole
           const std::filesystem::path tmp = file.string() + ".tmp";
@@ -267,7 +271,7 @@ void run(const RunArgs& args) {
           throw InputError("cannot write OpenEXR image " + file.string() + ": " + e.what());
         }
       } else {
-        io::write_exr(file, image);
+        io::write_exr(file, image, compression);
         written = file;
       }
     };
@@ -281,16 +285,17 @@ void run(const RunArgs& args) {
       if (run.config.output.image) {
         const std::filesystem::path file = frame_file(run.out, "image", f);
         if (leader[v] == v)
-          write_shared(leader_image[v], own, file);
+          write_shared(leader_image[v], own, file, image_compression);
         else if (own.width() > 0)
-          io::write_exr(file, own);
+          io::write_exr(file, own, image_compression);
         else
-          write_shared(leader_image[leader[v]], shaded_image(leader[v]), file);
+          write_shared(leader_image[leader[v]], shaded_image(leader[v]), file, image_compression);
       }
       if (run.config.output.heatmap)
         io::write_exr(frame_file(run.out, "shading_heatmap", f), heatmap);
       if (run.config.output.sample_count_map)
-        write_shared(main_counts, images.sample_counts, frame_file(run.out, "sample_counts", f));
+        write_shared(main_counts, images.sample_counts, frame_file(run.out, "sample_counts", f),
+                     io::ExrCompression::zip);
     }
     std::vector<std::uint64_t> extra;
     if (timed) extra.push_back(timed->cycles());
@@ -392,6 +397,12 @@ void install(CLI::App& app) {
       "shading.ds_spacing, aas.*), in functional mode: the frames are rasterized "
       "once, runs that shade alike see the same lookups through caches of their own; "
       "every DIR gets what a run of its own would write");
+  cmd->add_option("--image-compression", args->image_compression,
+                  "How the rendered images (image*.exr) are stored, both lossless: zip (the "
+                  "default; a third smaller) or none (written and read several times faster: "
+                  "a rendered frame's floats hardly compress); heat maps and sample counts are "
+                  "always zip")
+      ->check(CLI::IsMember({"zip", "none"}));
   cmd->add_flag("--quiet,-q", args->quiet, "No progress or summary on stderr");
   cmd->add_flag("--strict", args->strict,
                 "A config or scene key that has no effect where it is set is an error (exit 2) "

@@ -34,8 +34,14 @@ class Image {
   std::deque<std::vector<float>> planes_;  // a deque: add_channel never moves earlier planes
 };
 
+// How write_exr stores the pixels, both lossless: zip (OpenEXR's ZIP, blocks of 16 rows), or
+// none. A rendered frame's floats hardly compress: at 640x360, ZIP takes 0.10-0.14 s to save a
+// third of 2.8 MB, a sixth of a short run's time; a heat map shrinks to a tenth in 0.025 s.
+enum class ExrCompression : std::uint8_t { zip, none };
+
 // Writes every channel as 32-bit float. Throws InputError when the file cannot be written.
-void write_exr(const std::filesystem::path& file, const Image& image);
+void write_exr(const std::filesystem::path& file, const Image& image,
+               ExrCompression compression = ExrCompression::zip);
 
 // Reads every channel as 32-bit float. A missing, truncated or corrupt file is an InputError
 // (exit code 3) naming the file.

@@ -42,14 +42,15 @@ std::vector<float>& Image::channel(const std::string& name) {
   return const_cast<std::vector<float>&>(std::as_const(*this).channel(name));
 }
 
-void write_exr(const std::filesystem::path& file, const Image& image) {
+void write_exr(const std::filesystem::path& file, const Image& image, ExrCompression compression) {
   if (image.width() == 0 || image.height() == 0)
     throw InternalError("cannot write an empty image to " + file.string());
   const int w = static_cast<int>(image.width());
   const int h = static_cast<int>(image.height());
   try {
     Imf::Header header(w, h);
-    header.compression() = Imf::ZIP_COMPRESSION;
+    header.compression() =
+        compression == ExrCompression::zip ? Imf::ZIP_COMPRESSION : Imf::NO_COMPRESSION;
     Imf::FrameBuffer frame;
     for (const auto& name : image.channel_names()) {
       header.channels().insert(name, Imf::Channel(Imf::FLOAT));

@@ -45,3 +45,6 @@ def test_a_point_passes_its_thread_count_to_the_run(
     task = PointTask(0, "abc", "blursim", "c.yaml", (), ".", str(tmp_path / "points"), threads=3)
     sweep_point.run_point(task)
     assert seen and seen[0][-2:] == ["--threads", "3"]
+    # a sweep's images are stored uncompressed unless it asks otherwise
+    at = seen[0].index("--image-compression")
+    assert seen[0][at + 1] == "none"

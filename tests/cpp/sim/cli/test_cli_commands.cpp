@@ -3,6 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <string>
+
 #include "sim/config/run_config.hpp"
 #include "tests/cpp/support/command.hpp"
 
@@ -25,6 +28,26 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run_blursim("no-such-command").exit_code, 2);
   EXPECT_EQ(run_blursim("info --no-such-flag").exit_code, 2);
   EXPECT_EQ(run_blursim("config check").exit_code, 2);
+}
+
+// run --image-compression: how image.exr is stored, never what it holds; a value it does not
+// know is a usage error.
+TEST(Cli, ImageCompressionChangesTheFileNotThePixels) {
+  const TempDir dir;
+  const std::string run =
+      std::string("run ") + BLURSIM_SOURCE_DIR + "/configs/quick.yaml -q --out '";
+  ASSERT_EQ(run_blursim(run + (dir / "zip").string() + "'").exit_code, 0);
+  const auto none = run_blursim(run + (dir / "none").string() + "' --image-compression none");
+  ASSERT_EQ(none.exit_code, 0) << none.err;
+  EXPECT_GT(std::filesystem::file_size(dir / "none" / "image.exr"),
+            std::filesystem::file_size(dir / "zip" / "image.exr"));
+  const auto same = run_blursim("image compare '" + (dir / "none" / "image.exr").string() + "' '" +
+                                (dir / "zip" / "image.exr").string() + "' --json");
+  ASSERT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_EQ(nlohmann::json::parse(same.out)["rmse"], 0.0) << same.out;
+  const auto bad = run_blursim(run + (dir / "bad").string() + "' --image-compression lzma");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("--image-compression"));
 }
 
 TEST(Cli, VersionNamesTheRevision) {

@@ -27,22 +27,36 @@ Image gradient(std::uint32_t w, std::uint32_t h, bool alpha) {
   return img;
 }
 
-TEST(Exr, RoundTripIsExactForRgbAndRgbaAndExtraChannels) {
+TEST(Exr, RoundTripIsExactForRgbAndRgbaAndExtraChannelsCompressedOrNot) {
   test::TempDir dir;
-  for (bool alpha : {false, true}) {
-    Image img = gradient(37, 11, alpha);
-    auto& count = img.add_channel("shading_count");
-    for (std::size_t i = 0; i < count.size(); ++i) count[i] = static_cast<float>(i % 64);
-    write_exr(dir / "a.exr", img);
-    const Image back = read_exr(dir / "a.exr");
-    ASSERT_EQ(back.width(), 37u);
-    ASSERT_EQ(back.height(), 11u);
-    for (const auto& name : img.channel_names()) {
-      ASSERT_TRUE(back.has_channel(name)) << name;
-      EXPECT_EQ(back.channel(name), img.channel(name)) << name;  // bitwise-equal floats
+  for (const ExrCompression compression : {ExrCompression::zip, ExrCompression::none})
+    for (bool alpha : {false, true}) {
+      Image img = gradient(37, 11, alpha);
+      auto& count = img.add_channel("shading_count");
+      for (std::size_t i = 0; i < count.size(); ++i) count[i] = static_cast<float>(i % 64);
+      write_exr(dir / "a.exr", img, compression);
+      const Image back = read_exr(dir / "a.exr");
+      ASSERT_EQ(back.width(), 37u);
+      ASSERT_EQ(back.height(), 11u);
+      for (const auto& name : img.channel_names()) {
+        ASSERT_TRUE(back.has_channel(name)) << name;
+        EXPECT_EQ(back.channel(name), img.channel(name)) << name;  // bitwise-equal floats
+      }
+      EXPECT_EQ(back.channel_names().size(), img.channel_names().size());
     }
-    EXPECT_EQ(back.channel_names().size(), img.channel_names().size());
-  }
+}
+
+// Stored as asked: the image's floats take their full size, 4 bytes each, only without
+// compression (this one compresses well).
+TEST(Exr, UncompressedFilesHoldEveryFloat) {
+  test::TempDir dir;
+  Image img(64, 64);
+  img.add_channel("invocations", 4.0f);
+  write_exr(dir / "zip.exr", img);
+  write_exr(dir / "none.exr", img, ExrCompression::none);
+  EXPECT_LT(std::filesystem::file_size(dir / "zip.exr"), 64u * 64u);
+  EXPECT_GT(std::filesystem::file_size(dir / "none.exr"), 64u * 64u * 4u);
+  EXPECT_EQ(read_exr(dir / "none.exr").channel("invocations"), img.channel("invocations"));
 }
 
 TEST(Exr, SameImageGivesTheSameBytes) {
