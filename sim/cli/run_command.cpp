@@ -325,7 +325,7 @@ void run(const RunArgs& args) {
     pipeline::PipelineStats& st = run.stats;
     run.finish_cache_trace();
     // A variant's frames, samples, tests and depth tests are the main run's, a cache variant's
-    // distinct quads its leader's (counted by then: leaders come first).
+    // distinct quads its leader's.
     if (v > 0)
       for (const io::SharedCounters& shared : shared_of(v))
         for (const std::string_view group : shared.groups)
