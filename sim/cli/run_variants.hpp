@@ -1,6 +1,6 @@
 // `blursim run --variants FILE`: more runs of the same config that differ only in their
-// memoization caches, shaded alongside the main run from its one rasterization
-// (config/cache_variant.hpp says which runs may share it).
+// memoization caches and shading, shaded alongside the main run from its one rasterization
+// (config/shared_raster.hpp says which runs may share it).
 #pragma once
 
 #include <filesystem>

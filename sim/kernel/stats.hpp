@@ -112,7 +112,8 @@ class Registry {
 
   // Adds to each counter of this registry in `group` ("raster": raster.*; a counter's own name:
   // that one) the same counter of `other` (for runs that share the work those counters count:
-  // sim/pipeline/cache_variants.hpp). Throws InternalError if `other` lacks one.
+  // sim/pipeline/functional_pipeline.hpp, RunVariant). Throws InternalError if `other` lacks
+  // one.
   void add_counters_from(const Registry& other, std::string_view group);
 
  private:
