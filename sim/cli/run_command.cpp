@@ -13,6 +13,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <span>
 
 #include "models/common/isa.hpp"
 #include "sim/cli/command_registry.hpp"
@@ -166,18 +167,19 @@ std::vector<std::unique_ptr<RunState>> load_variants(const RunArgs& args,
     config::report_warnings(fresh, args.strict, std::cerr);
     variants.push_back(std::make_unique<RunState>(std::move(c), specs[i].out));
   }
-  // Two supersampled runs that shade alike would be one run: supersampling has no cache to vary.
-  std::vector<const config::RunConfig*> runs = {&main};
-  for (const auto& v : variants) runs.push_back(&v->config);
-  const std::vector<std::size_t> leader = config::shading_leaders(runs);
+  return variants;
+}
+
+// Two supersampled runs that shade alike would be one run: supersampling has no cache to vary.
+void refuse_twin_supersampling(const RunArgs& args, std::span<const RunState* const> runs,
+                               const std::vector<std::size_t>& leader) {
   for (std::size_t r = 1; r < runs.size(); ++r)
-    if (leader[r] != r && runs[r]->shading.mode == shading::kSupersampleMode)
+    if (leader[r] != r && runs[r]->config.shading.mode == shading::kSupersampleMode)
       throw UsageError(
           "--variants " + args.variants + ": entry " + std::to_string(r - 1) + " (" +
-          specs[r - 1].out.string() + ") is supersampled as " +
+          runs[r]->out.string() + ") is supersampled as " +
           (leader[r] == 0 ? std::string("this run") : "entry " + std::to_string(leader[r] - 1)) +
           " is, and supersampling has no cache to vary: drop one of them");
-  return variants;
 }
 
 void run(const RunArgs& args) {
@@ -199,6 +201,16 @@ void run(const RunArgs& args) {
   std::vector<config::KeyWarning> warnings = config::ineffective_keys(c, given);
   config::report_warnings(warnings, args.strict, std::cerr);
   std::vector<std::unique_ptr<RunState>> variants = load_variants(args, c, std::move(warnings));
+  // Every run (0: the main run, 1 + v: variant v), and each one's shading-group leader: a cache
+  // variant without an image of its own has its leader's.
+  std::vector<const RunState*> runs = {&main};
+  std::vector<const config::RunConfig*> run_configs = {&c};
+  for (const auto& v : variants) {
+    runs.push_back(v.get());
+    run_configs.push_back(&v->config);
+  }
+  const std::vector<std::size_t> leader = config::shading_leaders(run_configs);
+  refuse_twin_supersampling(args, runs, leader);
   kernel::set_threads(args.threads >= 0 ? args.threads : static_cast<int>(c.host.threads));
   if (!args.isa.empty()) limit_isa(*parse_isa(args.isa));
   main.prepare_folder();
@@ -210,10 +222,7 @@ void run(const RunArgs& args) {
   pipeline::scale_blur(trace, c.effects.aperture_scale, c.effects.shutter_scale);
   // Refused before any frame is allocated (exit 2), naming the keys that drive the estimate.
   pipeline::MemoryEstimate memory = pipeline::estimate_memory(c, trace);
-  std::vector<const config::RunConfig*> variant_configs;
-  variant_configs.reserve(variants.size());
-  for (const auto& v : variants) variant_configs.push_back(&v->config);
-  memory.bytes += pipeline::variants_bytes(c, variant_configs, trace);
+  memory.bytes += pipeline::variants_bytes(c, std::span(run_configs).subspan(1), trace);
   if (memory_limit) pipeline::refuse_if_too_big(memory, *memory_limit, limit_source);
 
   // Trace-driven timing (sim/pipeline/timed/): in cycle mode the timed model observes the
@@ -228,11 +237,6 @@ void run(const RunArgs& args) {
   shaded_alongside.reserve(variants.size());
   for (auto& v : variants)
     shaded_alongside.push_back({&v->config, &v->stats, v->cache_trace.get(), &v->estimate, {}, {}});
-  // Each run's shading-group leader (run 0 is the main run, 1 + v variant v): a cache variant
-  // without an image of its own has its leader's.
-  std::vector<const config::RunConfig*> run_configs = {&c};
-  for (const auto& v : variants) run_configs.push_back(&v->config);
-  const std::vector<std::size_t> leader = config::shading_leaders(run_configs);
   // Frame 0's image of each run, for output.reference_image (a variant's only if its own).
   std::vector<io::Image> first_images(variants.size() + 1);
   pipeline::FrameCarry carry;
