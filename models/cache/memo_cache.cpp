@@ -81,15 +81,25 @@ MemoCache::MemoCache(const MemoCacheConfig& config)
       policy_(make_policy(config)) {}
 
 MemoCache::Access MemoCache::access(const QuadKey& key) {
+  ++counters_.lookups;
+  // The key of the last lookup is still in the entry that lookup left it in (only a lookup
+  // changes the contents), and most lookups repeat it (a quad's samples come one after another):
+  // a hit that needs neither the hash nor the index. The policy sees the same hit.
+  if (last_entry_ != KeyIndex::none && key == keys_[last_entry_]) {
+    policy_->on_hit(last_set_, last_entry_ - last_set_ * ways_);
+    ++counters_.hits;
+    return {Outcome::hit, last_entry_};
+  }
   const std::uint64_t hash = quad_key_hash(key);
   const std::uint32_t set = set_of_hash(hash);
   const std::size_t base = std::size_t{set} * ways_;
-  ++counters_.lookups;
+  last_set_ = set;
 
   const std::uint32_t found = index_.find(key, hash, keys_);
   if (found != KeyIndex::none) {
     policy_->on_hit(set, static_cast<std::uint32_t>(found - base));
     ++counters_.hits;
+    last_entry_ = found;
     return {Outcome::hit, found};
   }
 
@@ -113,6 +123,7 @@ MemoCache::Access MemoCache::access(const QuadKey& key) {
   index_.insert(hash, entry);
   policy_->on_insert(set, way);
   ++counters_.misses;
+  last_entry_ = entry;
   return {Outcome::miss, entry};
 }
 

@@ -105,6 +105,9 @@ class MemoCache {
   KeyIndex index_;
   std::unique_ptr<ReplacementPolicy> policy_;
   MemoCacheCounters counters_;
+  // The entry the last lookup found or allocated (none before the first) and its set.
+  std::uint32_t last_entry_ = KeyIndex::none;
+  std::uint32_t last_set_ = 0;
 };
 
 }  // namespace blursim::cache

@@ -5,7 +5,9 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -43,5 +45,29 @@ class ReferenceTriangle {
   geometry::Viewport viewport_;
   bool valid_ = false;
 };
+
+// Inline: the shading of every sample and lane calls them.
+inline glm::vec2 ReferenceTriangle::shading_position(const std::array<float, 3>& b) const {
+  const glm::vec3 p = b[0] * q_[0] + b[1] * q_[1] + b[2] * q_[2];
+  return {geometry::ndc_to_px_x(p.x / p.z, viewport_.width),
+          geometry::ndc_to_px_y(p.y / p.z, viewport_.height)};
+}
+
+inline std::array<float, 3> ReferenceTriangle::barycentrics_at(glm::vec2 x, bool& inside) const {
+  const glm::vec3 s{geometry::px_to_ndc_x(x.x, viewport_.width),
+                    geometry::px_to_ndc_y(x.y, viewport_.height), 1.0f};
+  const std::array<float, 3> e = {glm::dot(s, n_[0]), glm::dot(s, n_[1]), glm::dot(s, n_[2])};
+  const float sum = e[0] + e[1] + e[2];
+  inside = e[0] >= 0.0f && e[1] >= 0.0f && e[2] >= 0.0f;
+  if (!(std::fabs(sum) > 0.0f) || !std::isfinite(sum)) {
+    inside = false;
+    return {1.0f / 3.0f, 1.0f / 3.0f, 1.0f / 3.0f};
+  }
+  std::array<float, 3> b = {e[0] / sum, e[1] / sum, e[2] / sum};
+  // Far outside, extrapolated weights can overflow: keep helper lanes finite.
+  for (float& v : b)
+    if (!std::isfinite(v)) return {1.0f / 3.0f, 1.0f / 3.0f, 1.0f / 3.0f};
+  return b;
+}
 
 }  // namespace blursim::shading

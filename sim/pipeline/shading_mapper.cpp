@@ -218,6 +218,7 @@ ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Fram
       st_(stats),
       cache_trace_(cache_trace),
       observer_(observer),
+      bulk_observer_(observer && !observer->wants_each_lookup()),
       colours_(colours),
       viewport_(viewport),
       t_ref_(static_cast<float>(config.shading.t_ref)),
@@ -354,6 +355,7 @@ shaders::ShadeContext ShadingMapper::context_of(std::uint32_t draw) const {
 }
 
 void ShadingMapper::end_triangle() {
+  flush_observed();  // none are left after count_lookups; a triangle's, should a path not call it
   if (!visit_.last) {
     parked_[visit_.index] = {triangle_quads_->keys(), counted_fallback_};
     return;
@@ -397,7 +399,9 @@ void ShadingMapper::count_supersampled(std::size_t pixel, std::vector<float>& he
   count_fallback();
   st_.invocations.add(1);
   heat[pixel] += 1.0f;
-  if (observer_)
+  if (bulk_observer_)
+    observe_in_bulk(0, true, 1);
+  else if (observer_)
     observer_->lookup(
         LookupWork{0, cache::QuadKey{}, cache::Outcome::miss, lane_ops_[draw_->material], 1});
 }
@@ -471,7 +475,11 @@ ShadingMapper::Access ShadingMapper::access_quad(const Lookup& lookup, std::size
                   << unit << ',' << (stack_access ? 0u : caches_->unit_cache(unit).set_of(key))
                   << ',' << outcome_name(outcome) << '\n';
   }
-  if (observer_) observer_->lookup(LookupWork{unit, key, outcome, lane_ops_[draw_->material], 4});
+  if (bulk_observer_) {
+    observe_in_bulk(unit, outcome == cache::Outcome::miss, 4);
+  } else if (observer_) {
+    observer_->lookup(LookupWork{unit, key, outcome, lane_ops_[draw_->material], 4});
+  }
   if (outcome == cache::Outcome::miss) {
     // The triangle's distinct quads (shading.unique_quads): a key's first lookup misses (keys
     // name their triangle and frame, so no other lookup put it in the cache), so the keys that

@@ -209,6 +209,22 @@ class ShadingMapper {
     if (observer_ && lookups > 0)
       observer_->lookups(unit, lookups, misses, lane_ops_[draw_->material], 4);
   }
+  // A lookup for an observer that takes them in bulk: counted in a run of lookups of one unit
+  // whose misses shade `lanes` lanes, told at the latest by count_lookups.
+  void observe_in_bulk(std::uint32_t unit, bool miss, std::uint32_t lanes) {
+    if (observed_.lookups > 0 && (observed_.unit != unit || observed_.lanes != lanes))
+      flush_observed();
+    observed_.unit = unit;
+    observed_.lanes = lanes;
+    ++observed_.lookups;
+    observed_.misses += miss ? 1 : 0;
+  }
+  void flush_observed() {
+    if (observed_.lookups > 0)
+      observer_->lookups(observed_.unit, observed_.lookups, observed_.misses,
+                         lane_ops_[draw_->material], observed_.lanes);
+    observed_ = {};
+  }
   // shade() with the shading of a missed quad deferred (the run's own mapper, ColourWork::all):
   // the colour goes to `out` at apply_deferred, in the order of the calls. Only the quads of a
   // triangle with a shading space are deferred (theirs are functions of the key).
@@ -220,7 +236,11 @@ class ShadingMapper {
   void shade_deferred(std::atomic<std::size_t>& next);
   void apply_deferred();
   // Samples that passed the depth test in a tile (shading.lookups), counted once per tile.
-  void count_lookups(std::uint32_t n) { st_.lookups.add(n); }
+  // A tile's n lookups, once they are all made (the observer has them before the tile).
+  void count_lookups(std::uint32_t n) {
+    st_.lookups.add(n);
+    flush_observed();
+  }
   // The current triangle's distinct quads (shading.unique_quads), after its last visit.
   void end_triangle();
   // The caches' counters into the statistics, once per frame.
@@ -273,6 +293,13 @@ class ShadingMapper {
   ShadingStats& st_;
   std::ostream* cache_trace_;
   WorkObserver* observer_;
+  // The observer takes lookups in bulk (WorkObserver::wants_each_lookup): a virtual call per
+  // run of lookups (observe_in_bulk) instead of one per lookup.
+  bool bulk_observer_;
+  struct ObservedRun {
+    std::uint32_t unit = 0, lanes = 4;
+    std::uint64_t lookups = 0, misses = 0;
+  } observed_;
   ColourWork colours_;
   geometry::Viewport viewport_;
   float t_ref_;

@@ -15,7 +15,8 @@
 namespace blursim {
 namespace {
 
-enum class Stream { uniform_small, uniform_large, recency, raster };
+// raster_sharp: no blur, so most lookups repeat the one before (MemoCache's shortcut for them).
+enum class Stream { uniform_small, uniform_large, recency, raster, raster_sharp };
 
 struct Geometry {
   std::uint32_t capacity;
@@ -32,6 +33,8 @@ std::vector<cache::QuadKey> make_stream(Stream s, std::uint32_t capacity) {
       return test::recency_stream(6000, 16ull * capacity + 5, 2 * capacity + 1, 80, 13);
     case Stream::raster:
       return test::raster_stream(12, 64, 4, 2, 14);
+    case Stream::raster_sharp:
+      return test::raster_stream(12, 64, 4, 0, 15);
   }
   return {};
 }
@@ -46,6 +49,8 @@ std::string stream_name(Stream s) {
       return "Recency";
     case Stream::raster:
       return "Raster";
+    case Stream::raster_sharp:
+      return "RasterSharp";
   }
   return "?";
 }
@@ -81,7 +86,8 @@ TEST_P(ReferenceEquivalence, SameOutcomesAndCounters) {
   EXPECT_EQ(c.lookups, stream.size());
   // These streams are chosen to exercise replacement, not just cold misses.
   if (stream_kind == Stream::uniform_large || stream_kind == Stream::recency ||
-      (stream_kind == Stream::raster && geometry.capacity <= 64)) {
+      ((stream_kind == Stream::raster || stream_kind == Stream::raster_sharp) &&
+       geometry.capacity <= 64)) {
     EXPECT_GT(c.evictions, 0u);
   }
 }
@@ -105,8 +111,8 @@ std::vector<Param> params() {
     for (const Geometry& g : geometries) {
       if (std::string(policy) == "plru" && !std::has_single_bit(g.ways == 0 ? g.capacity : g.ways))
         continue;
-      for (const Stream s :
-           {Stream::uniform_small, Stream::uniform_large, Stream::recency, Stream::raster})
+      for (const Stream s : {Stream::uniform_small, Stream::uniform_large, Stream::recency,
+                             Stream::raster, Stream::raster_sharp})
         out.emplace_back(policy, g, s);
     }
   }
