@@ -153,6 +153,9 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
     w.batch.resize(tile * tile * buffers.spp);
     w.entries.resize(tile * tile * buffers.spp);
     w.skip_words.resize((tile * buffers.spp + 63) / 64 + 1);
+    w.column_of_slot.resize(tile * buffers.spp);
+    for (std::size_t slot = 0; slot < w.column_of_slot.size(); ++slot)
+      w.column_of_slot[slot] = static_cast<std::uint8_t>(slot / buffers.spp);
     w.columns.resize(tile);
     w.rows.resize(tile);
   }
@@ -840,33 +843,36 @@ void RasterLoop::shade_lanes(const std::vector<Hit>& hits, const std::vector<Gro
   const std::uint32_t spp = buf_.spp;
   const std::size_t width = buf_.width;
   std::uint64_t* const words = w.skip_words.data();
+  const std::uint8_t* const column_of = w.column_of_slot.data();
+  const auto x0 = static_cast<std::uint32_t>(tile.x0);
+  const std::size_t row_words = (static_cast<std::size_t>(tile.x1 - tile.x0) * spp + 63) / 64;
   std::size_t m = 0;
   std::uint32_t modelled = 0;
   for (int py = tile.y0; py < tile.y1; ++py) {
-    // The tile row's samples are consecutive: one skip test for all of them.
-    const std::size_t row_first =
-        buf_.first_sample(static_cast<std::uint32_t>(tile.x0), static_cast<std::uint32_t>(py));
-    const auto tile_width = static_cast<std::size_t>(tile.x1 - tile.x0);
+    // The tile row's samples are consecutive: one skip test for all of them, whose set bits are
+    // then walked word by word (a pixel with none costs nothing).
+    const auto y = static_cast<std::uint32_t>(py);
+    const std::size_t row_first = buf_.first_sample(x0, y);
+    const std::size_t row_pixel = std::size_t{y} * width + x0;
     const PixelMasks pixel_masks{masks.columns, masks.rows + (py - tile.y0)};
-    modelled += skip_test(bins + row_first, tile_width * spp, spp, masks.tile,
-                          masks.per_pixel ? &pixel_masks : nullptr, words);
-    for (int px = tile.x0; px < tile.x1; ++px) {
-      const std::size_t pixel = static_cast<std::size_t>(py) * width + static_cast<std::size_t>(px);
-      const std::size_t first = row_first + static_cast<std::size_t>(px - tile.x0) * spp;
-      std::uint64_t active = bit_range(words, static_cast<std::size_t>(px - tile.x0) * spp, spp);
-      const float fx = static_cast<float>(px), fy = static_cast<float>(py);
-      for (; active; active &= active - 1) {
-        const std::size_t si = first + static_cast<std::size_t>(std::countr_zero(active));
+    modelled += skip_test(bins + row_first, static_cast<std::size_t>(tile.x1 - tile.x0) * spp, spp,
+                          masks.tile, masks.per_pixel ? &pixel_masks : nullptr, words);
+    const float fy = static_cast<float>(py);
+    for (std::size_t k = 0; k < row_words; ++k)
+      for (std::uint64_t bits = words[k]; bits; bits &= bits - 1) {
+        const std::size_t slot = k * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+        const std::size_t si = row_first + slot;
+        const std::uint32_t column = column_of[slot];
+        const std::uint32_t px = x0 + column;
         const raster::Sample5D& smp = samples[si];
-        entries[m] = {si, pixel, static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py)};
-        xs[m] = fx + smp.sx;
+        entries[m] = {si, row_pixel + column, px, y};
+        xs[m] = static_cast<float>(px) + smp.sx;
         ys[m] = fy + smp.sy;
         us[m] = smp.u;
         vs[m] = smp.v;
         ts[m] = smp.t;
         ++m;
       }
-    }
   }
   const float width_f = viewport_.width, height_f = viewport_.height;
   for (std::size_t j = 0; j < m; ++j) {

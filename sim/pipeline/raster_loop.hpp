@@ -279,6 +279,8 @@ class RasterLoop {
     };
     std::vector<Entry> entries;             // where batch's samples are
     std::vector<std::uint64_t> skip_words;  // a tile row's skip-test bits (skip_test.hpp)
+    // A tile row's sample slot -> its pixel's column in the tile (raster.tile_size <= 256).
+    std::vector<std::uint8_t> column_of_slot;
     // The host's per-pixel masks of the tile (MODEL.md §3, host culling): pixel (x0 + i, y0 + j)
     // keeps the bins of both columns[i] and rows[j] (PixelMasks).
     std::vector<raster::LensByTime> columns, rows;
