@@ -395,6 +395,16 @@ shaders::QuadLane ShadingMapper::lane_at(const traces::Draw& draw, std::uint32_t
   return lane;
 }
 
+glm::vec2 ShadingMapper::uv_at(const traces::Draw& draw, std::uint32_t triangle,
+                               const std::array<float, 3>& b) {
+  glm::vec2 uv(0.0f);
+  for (int k = 0; k < 3; ++k) {
+    const auto& v = draw.vertices[draw.indices[triangle * 3 + static_cast<std::uint32_t>(k)]];
+    uv += b[static_cast<std::size_t>(k)] * v.uv;
+  }
+  return uv;
+}
+
 void ShadingMapper::count_supersampled(std::size_t pixel, std::vector<float>& heat) {
   count_fallback();
   st_.invocations.add(1);
@@ -424,11 +434,12 @@ glm::vec4 ShadingMapper::supersampled_colour(const TriangleShading& shading, std
   lanes[0] = lane_at(d, triangle, hit.b);
   lanes[1] = lanes[2] = lanes[3] = lanes[0];
   if (shading.ref) {
+    // The other lanes only give the derivatives of the texture coordinates.
     const glm::vec2 x0 = shading.ref->shading_position(hit.b);
     bool inside = false;
-    lanes[1] = lane_at(d, triangle, shading.ref->barycentrics_at(x0 + glm::vec2(1, 0), inside));
-    lanes[2] = lane_at(d, triangle, shading.ref->barycentrics_at(x0 + glm::vec2(0, 1), inside));
-    lanes[3] = lane_at(d, triangle, shading.ref->barycentrics_at(x0 + glm::vec2(1, 1), inside));
+    lanes[1].uv = uv_at(d, triangle, shading.ref->barycentrics_at(x0 + glm::vec2(1, 0), inside));
+    lanes[2].uv = uv_at(d, triangle, shading.ref->barycentrics_at(x0 + glm::vec2(0, 1), inside));
+    lanes[3].uv = uv_at(d, triangle, shading.ref->barycentrics_at(x0 + glm::vec2(1, 1), inside));
   }
   shaders::ShadeInput in;
   in.normal = lanes[0].normal;
@@ -600,8 +611,8 @@ std::array<glm::vec4, 4> ShadingMapper::quad_colours_of(const shading::Reference
   // The texture coordinates' change across the footprint, from lane 0's centre.
   const glm::vec2 c = grid.cell_center(shading::lane_cell(key.qx, key.qy, 0));
   bool inside = false;
-  const glm::vec2 uv_a = lane_at(d, triangle, ref.barycentrics_at(c + f->a, inside)).uv;
-  const glm::vec2 uv_b = lane_at(d, triangle, ref.barycentrics_at(c + f->b, inside)).uv;
+  const glm::vec2 uv_a = uv_at(d, triangle, ref.barycentrics_at(c + f->a, inside));
+  const glm::vec2 uv_b = uv_at(d, triangle, ref.barycentrics_at(c + f->b, inside));
   return shaders::shade_quad(lanes, context_of(draw), {uv_a - lanes[0].uv, uv_b - lanes[0].uv});
 }
 

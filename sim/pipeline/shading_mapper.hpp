@@ -253,6 +253,9 @@ class ShadingMapper {
   shaders::QuadLane lane_at(const std::array<float, 3>& b) const;
   static shaders::QuadLane lane_at(const traces::Draw& draw, std::uint32_t triangle,
                                    const std::array<float, 3>& b);
+  // lane_at's texture coordinates alone, the same floats.
+  static glm::vec2 uv_at(const traces::Draw& draw, std::uint32_t triangle,
+                         const std::array<float, 3>& b);
   // A triangle's texture coordinates and texels per unit (its base-colour texture's size).
   shading::PrimitiveTexture texture_of(std::uint32_t draw, std::uint32_t triangle) const;
   // What a draw's triangles are shaded with.
