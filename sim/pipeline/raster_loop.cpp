@@ -540,28 +540,37 @@ RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::T
   const ShadingMapper& mapper = *groups_[0].leader;
   const bool supersample = mapper.supersample();
   const std::size_t hit_begin = hits.size();
-  for (std::size_t j = 0; j < m; ++j) {
-    backfacing += batch.back_facing[j];
-    if (!batch.covered[j]) continue;
-    const Worker::Entry& entry = w.entries[j];
-    ++covered;
-    counts[entry.pixel] += 1.0f;
-    const float depth = batch.depth[j];
-    if (!(depth < depth_buffer[entry.sample])) {
-      ++depth_failed;
-      continue;
-    }
-    depth_buffer[entry.sample] = depth;
-    Hit& hit = hits.emplace_back(Hit{
-        entry.sample, entry.px, entry.py, batch.b0[j], batch.b1[j], batch.b2[j], depth, {}, {}});
-    if (supersample) {
-      hit.colour = mapper.supersampled_colour(p.shading[0], p.in_band.draw, p.in_band.triangle,
-                                              sample_hit_of(hit));
-    } else {
-      const raster::Sample5D& smp = buf_.samples[entry.sample];
-      hit.lookup = mapper.lookup_of(
-          p.shading[0], p.in_band.draw, p.in_band.triangle, sample_hit_of(hit), entry.px, entry.py,
-          {static_cast<float>(entry.px) + smp.sx, static_cast<float>(entry.py) + smp.sy});
+  for (std::size_t j = 0; j < m; ++j) backfacing += batch.back_facing[j];
+  // Most tested samples are not covered: eight flags at a time are skipped in one test (the
+  // batch holds whole groups, test_batch's lanes past m included, which only cost a look).
+  static_assert(sizeof(batch.covered[0]) == 4);
+  for (std::size_t group = 0; group < m; group += 8) {
+    std::array<std::uint64_t, 4> flags;
+    std::memcpy(flags.data(), &batch.covered[group], sizeof(flags));
+    if ((flags[0] | flags[1] | flags[2] | flags[3]) == 0) continue;
+    for (std::size_t j = group; j < std::min<std::size_t>(group + 8, m); ++j) {
+      if (!batch.covered[j]) continue;
+      const Worker::Entry& entry = w.entries[j];
+      ++covered;
+      counts[entry.pixel] += 1.0f;
+      const float depth = batch.depth[j];
+      if (!(depth < depth_buffer[entry.sample])) {
+        ++depth_failed;
+        continue;
+      }
+      depth_buffer[entry.sample] = depth;
+      Hit& hit = hits.emplace_back(Hit{
+          entry.sample, entry.px, entry.py, batch.b0[j], batch.b1[j], batch.b2[j], depth, {}, {}});
+      if (supersample) {
+        hit.colour = mapper.supersampled_colour(p.shading[0], p.in_band.draw, p.in_band.triangle,
+                                                sample_hit_of(hit));
+      } else {
+        const raster::Sample5D& smp = buf_.samples[entry.sample];
+        hit.lookup = mapper.lookup_of(
+            p.shading[0], p.in_band.draw, p.in_band.triangle, sample_hit_of(hit), entry.px,
+            entry.py,
+            {static_cast<float>(entry.px) + smp.sx, static_cast<float>(entry.py) + smp.sy});
+      }
     }
   }
   // The other groups' lookups (or colours) of the same hits, in a loop of their own: in the one
