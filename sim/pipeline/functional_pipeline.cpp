@@ -102,8 +102,12 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
   const auto carried = [&](const config::RunConfig& c, std::size_t i) {
     return c.cache.across_frames == config::CacheAcrossFrames::carry ? &kept.caches[i] : nullptr;
   };
+  // The frame's textures, decoded once for all its mappers: a function of the texels alone.
+  std::vector<shaders::MipTexture> textures;
+  textures.reserve(frame.textures.size());
+  for (const traces::Texture& t : frame.textures) textures.emplace_back(t);
   ShadingMapper mapper(config, frame, viewport, effects.defocus, stats.shading, cache_trace,
-                       observer, ColourWork::all, carried(config, 0));
+                       observer, ColourWork::all, carried(config, 0), {}, &textures);
   SampleBuffers& buffers = SampleBuffers::for_frame(
       kept.buffers,
       {width, height, spp, pattern_settings(config, frame, spp), effects.motion, effects.defocus},
@@ -151,7 +155,7 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
         *variant.config, frame, viewport, effects.defocus, variant.stats->shading,
         variant.cache_trace, variant.observer,
         leads ? ColourWork::all : ColourWork::cache_dependent, carried(*variant.config, 1 + v),
-        level ? StackLevel{&*stacks[g]->stacks, *level} : StackLevel{}));
+        level ? StackLevel{&*stacks[g]->stacks, *level} : StackLevel{}, &textures));
     variant_invocations_before.push_back(variant.stats->shading.invocations.value());
     variant_heat.emplace_back(buffers.heat.size(), 0.0f);
     if (leads)

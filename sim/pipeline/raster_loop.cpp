@@ -138,6 +138,7 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
     if (g.stacks && !g.stacks->stacks) g.stacks = nullptr;
   stack_access_.resize(groups_.size());
   stack_helpers_.resize(groups_.size());
+  stack_runs_.resize(groups_.size());
   workers_.resize(static_cast<std::size_t>(threads_));
   if (!in_flight) own_in_flight_ = std::make_unique<InFlight>();
   in_flight_ = in_flight ? in_flight : own_in_flight_.get();
@@ -776,11 +777,15 @@ void RasterLoop::shade_lanes(const std::vector<Hit>& hits, const std::vector<Gro
     if (!stacks) continue;
     // Once for every stacked lane of the group.
     std::vector<cache::LruStack::Access>& access = stack_access_[g];
+    std::vector<UnitRun>& runs = stack_runs_[g];
     access.clear();
+    runs.clear();
     for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
       const ShadingMapper::Lookup& lookup = lookup_of(h, g);
       cache::QuadKey key = lookup.key;
       key.draw += stacks->draw_base;
+      if (runs.empty() || runs.back().unit != lookup.unit)
+        runs.push_back({static_cast<std::uint32_t>(access.size()), lookup.unit});
       access.push_back(stacks->stacks->access(lookup.unit, key));
     }
     stack_helpers_[g].assign(r.depth_passed, ShadingMapper::kHelpersUnknown);
@@ -799,24 +804,32 @@ void RasterLoop::shade_lanes(const std::vector<Hit>& hits, const std::vector<Gro
     const bool compare = lane.overrides && lane.mapper->shades_colour();
     const bool stacked = lane.mapper->stacked();
     if (lane.mapper->counts_only()) {
-      // Runs of lookups of one unit (a tile's are all one unit's) for the observer.
-      std::uint64_t run = 0, misses = 0;
-      for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {
-        const Hit& hit = hits[h];
-        const ShadingMapper::Lookup& lookup = lookup_of(h, g);
-        if (run > 0 && lookup.unit != lookup_of(h - 1, g).unit) {
-          lane.mapper->count_observed(lookup_of(h - 1, g).unit, run, misses);
-          run = misses = 0;
+      // The observer is told each run of one unit's lookups (a tile's are all one unit's). A hit
+      // costs a look at its stack level; only a miss counts more. In locals, as the counting's
+      // stores could otherwise alias them and have them reloaded at every lookup.
+      ShadingMapper& mapper = *lane.mapper;
+      const std::uint32_t level = mapper.stack_level();
+      const cache::LruStack::Access* const access = stack_access_[g].data();
+      std::uint8_t* const helpers = stack_helpers_[g].data();
+      std::vector<float>& heat = *lane.heat;
+      const std::vector<UnitRun>& runs = stack_runs_[g];
+      for (std::size_t k = 0; k < runs.size(); ++k) {
+        const std::size_t begin = runs[k].begin;
+        const std::size_t end = k + 1 < runs.size() ? runs[k + 1].begin : r.depth_passed;
+        std::uint64_t misses = 0;
+        for (std::size_t i = begin; i < end; ++i) {
+          if (cache::LruStack::hit(access[i], level)) continue;
+          const std::size_t h = r.hit_begin + i;
+          misses +=
+              mapper.count_stacked(lookup_of(h, g), access[i],
+                                   buf_.pixel_index(hits[h].px, hits[h].py), heat, helpers[i]);
         }
-        ++run;
-        misses += lane.mapper->count_stacked(lookup, stack_access_[g][h - r.hit_begin],
-                                             buf_.pixel_index(hit.px, hit.py), *lane.heat,
-                                             stack_helpers_[g][h - r.hit_begin]);
-        lane.overrides->erase(hit.sample);
+        mapper.count_observed(runs[k].unit, end - begin, misses);
       }
-      if (run > 0)
-        lane.mapper->count_observed(lookup_of(r.hit_begin + r.depth_passed - 1, g).unit, run,
-                                    misses);
+      // Its colours are its leader's again; only erased here, so an empty list stays empty.
+      if (!lane.overrides->empty())
+        for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h)
+          lane.overrides->erase(hits[h].sample);
       continue;
     }
     for (std::size_t h = r.hit_begin; h < r.hit_begin + r.depth_passed; ++h) {

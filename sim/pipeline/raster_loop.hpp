@@ -329,6 +329,11 @@ class RasterLoop {
   // a lane finds them.
   std::vector<std::vector<cache::LruStack::Access>> stack_access_;
   std::vector<std::vector<std::uint8_t>> stack_helpers_;
+  // And where each run of one unit's lookups among them begins.
+  struct UnitRun {
+    std::uint32_t begin, unit;
+  };
+  std::vector<std::vector<UnitRun>> stack_runs_;
   geometry::Viewport viewport_;
   geometry::EffectSwitches effects_;
   geometry::LensShear lens_;

@@ -213,7 +213,8 @@ ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Fram
                              geometry::Viewport viewport, bool defocus, ShadingStats& stats,
                              std::ostream* cache_trace, WorkObserver* observer,
                              const ColourWork colours, CarriedCaches* carried,
-                             const StackLevel stacked)
+                             const StackLevel stacked,
+                             const std::vector<shaders::MipTexture>* textures)
     : f_(frame),
       st_(stats),
       cache_trace_(cache_trace),
@@ -234,8 +235,10 @@ ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Fram
                                      : caches_->total_counters()),
       quad_colours_(layout_.units),
       pending_quad_(layout_.units),
-      triangle_quads_(std::make_unique<QuadSet>()) {
-  for (const auto& t : frame.textures) textures_.emplace_back(t);
+      triangle_quads_(std::make_unique<QuadSet>()),
+      textures_(textures ? textures : &own_textures_) {
+  if (!textures)
+    for (const auto& t : frame.textures) own_textures_.emplace_back(t);
   // Each material's cost per lane for the timing model (MODEL.md §4.1, §9.3): its own, or its
   // program's counted operations and texture fetches.
   const std::uint32_t fetch_ops = config.timing.texture_fetch_ops;
@@ -349,7 +352,7 @@ shaders::ShadeContext ShadingMapper::context_of(std::uint32_t draw) const {
   shaders::ShadeContext ctx;
   ctx.material = &f_.materials[f_.draws[draw].material];
   const std::int32_t tex = ctx.material->base_color_texture;
-  ctx.base_texture = tex >= 0 ? &textures_[static_cast<std::size_t>(tex)] : nullptr;
+  ctx.base_texture = tex >= 0 ? &(*textures_)[static_cast<std::size_t>(tex)] : nullptr;
   ctx.light = &f_.light;
   return ctx;
 }

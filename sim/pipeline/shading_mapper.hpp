@@ -126,7 +126,8 @@ class ShadingMapper {
                 geometry::Viewport viewport, bool defocus, ShadingStats& stats,
                 std::ostream* cache_trace, WorkObserver* observer,
                 ColourWork colours = ColourWork::all, CarriedCaches* carried = nullptr,
-                StackLevel stacked = {});
+                StackLevel stacked = {},
+                const std::vector<shaders::MipTexture>* textures = nullptr);
   ~ShadingMapper();
 
   bool supersample() const { return grid_factory_ == nullptr; }
@@ -138,6 +139,8 @@ class ShadingMapper {
   }
   // Whether its caches are a level of shared stacks: shade() then takes each lookup's access.
   bool stacked() const { return stacked_.stacks != nullptr; }
+  // A stacked mapper's level in its stacks (LruStack::hit).
+  std::uint32_t stack_level() const { return stacked_.level; }
 
   // A triangle's shading space (the reference projection) and its grid, found where it is set
   // up, on any thread: they depend on the triangle alone.
@@ -346,7 +349,10 @@ class ShadingMapper {
     bool counted_fallback = false;
   };
   std::unordered_map<std::uint32_t, Parked> parked_;
-  std::vector<shaders::MipTexture> textures_;
+  // The frame's decoded textures: `textures` of the constructor, shared by the frame's mappers,
+  // or the mapper's own.
+  std::vector<shaders::MipTexture> own_textures_;
+  const std::vector<shaders::MipTexture>* textures_;
   std::vector<std::uint32_t> lane_ops_;  // per material: a lane's operations (timing model)
 
   // The current triangle.

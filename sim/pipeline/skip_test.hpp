@@ -39,13 +39,4 @@ std::uint32_t skip_test(const SampleBins* bins, std::size_t n, std::uint32_t spp
 std::uint32_t skip_test_scalar(const SampleBins* bins, std::size_t n, std::uint32_t spp,
                                SkipMasks tile, const PixelMasks* pixels, std::uint64_t* words);
 
-// Bits [first, first + count) of `words` (count <= 64), as the low bits of the result.
-inline std::uint64_t bit_range(const std::uint64_t* words, std::size_t first, unsigned count) {
-  const std::size_t w = first / 64;
-  const unsigned shift = static_cast<unsigned>(first % 64);
-  std::uint64_t bits = words[w] >> shift;
-  if (shift != 0 && shift + count > 64) bits |= words[w + 1] << (64 - shift);
-  return count == 64 ? bits : bits & ((std::uint64_t{1} << count) - 1);
-}
-
 }  // namespace blursim::pipeline

@@ -80,17 +80,5 @@ TEST(SkipTest, BothPathsSetExactlyTheBitsAndCountOfTheDefinition) {
   }
 }
 
-TEST(SkipTest, BitRangeReadsAcrossWords) {
-  const std::uint64_t words[3] = {0xF0F0F0F0F0F0F0F0ull, 0x0123456789ABCDEFull, 0};
-  for (std::size_t first = 0; first < 128; ++first)
-    for (unsigned count : {1u, 5u, 16u, 33u, 64u}) {
-      if (first + count > 192) continue;
-      std::uint64_t expected = 0;
-      for (unsigned k = 0; k < count; ++k)
-        expected |= ((words[(first + k) / 64] >> ((first + k) % 64)) & 1u) << k;
-      EXPECT_EQ(bit_range(words, first, count), expected) << first << " " << count;
-    }
-}
-
 }  // namespace
 }  // namespace blursim::pipeline
