@@ -107,7 +107,7 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
   textures.reserve(frame.textures.size());
   for (const traces::Texture& t : frame.textures) textures.emplace_back(t);
   ShadingMapper mapper(config, frame, viewport, effects.defocus, stats.shading, cache_trace,
-                       observer, ColourWork::all, carried(config, 0), {}, &textures);
+                       observer, textures, ColourWork::all, carried(config, 0));
   SampleBuffers& buffers = SampleBuffers::for_frame(
       kept.buffers,
       {width, height, spp, pattern_settings(config, frame, spp), effects.motion, effects.defocus},
@@ -153,9 +153,9 @@ FrameImages render_frame(const config::RunConfig& config, const traces::Frame& f
     const std::optional<std::uint32_t> level = plans[g].level[v];
     variant_mappers.push_back(std::make_unique<ShadingMapper>(
         *variant.config, frame, viewport, effects.defocus, variant.stats->shading,
-        variant.cache_trace, variant.observer,
+        variant.cache_trace, variant.observer, textures,
         leads ? ColourWork::all : ColourWork::cache_dependent, carried(*variant.config, 1 + v),
-        level ? StackLevel{&*stacks[g]->stacks, *level} : StackLevel{}, &textures));
+        level ? StackLevel{&*stacks[g]->stacks, *level} : StackLevel{}));
     variant_invocations_before.push_back(variant.stats->shading.invocations.value());
     variant_heat.emplace_back(buffers.heat.size(), 0.0f);
     if (leads)

@@ -212,9 +212,9 @@ bool stackable_caches(const config::RunConfig& c) {
 ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Frame& frame,
                              geometry::Viewport viewport, bool defocus, ShadingStats& stats,
                              std::ostream* cache_trace, WorkObserver* observer,
+                             const std::vector<shaders::MipTexture>& textures,
                              const ColourWork colours, CarriedCaches* carried,
-                             const StackLevel stacked,
-                             const std::vector<shaders::MipTexture>* textures)
+                             const StackLevel stacked)
     : f_(frame),
       st_(stats),
       cache_trace_(cache_trace),
@@ -236,9 +236,7 @@ ShadingMapper::ShadingMapper(const config::RunConfig& config, const traces::Fram
       quad_colours_(layout_.units),
       pending_quad_(layout_.units),
       triangle_quads_(std::make_unique<QuadSet>()),
-      textures_(textures ? textures : &own_textures_) {
-  if (!textures)
-    for (const auto& t : frame.textures) own_textures_.emplace_back(t);
+      textures_(textures) {
   // Each material's cost per lane for the timing model (MODEL.md §4.1, §9.3): its own, or its
   // program's counted operations and texture fetches.
   const std::uint32_t fetch_ops = config.timing.texture_fetch_ops;
@@ -352,13 +350,13 @@ shaders::ShadeContext ShadingMapper::context_of(std::uint32_t draw) const {
   shaders::ShadeContext ctx;
   ctx.material = &f_.materials[f_.draws[draw].material];
   const std::int32_t tex = ctx.material->base_color_texture;
-  ctx.base_texture = tex >= 0 ? &(*textures_)[static_cast<std::size_t>(tex)] : nullptr;
+  ctx.base_texture = tex >= 0 ? &textures_[static_cast<std::size_t>(tex)] : nullptr;
   ctx.light = &f_.light;
   return ctx;
 }
 
 void ShadingMapper::end_triangle() {
-  flush_observed();  // none are left after count_lookups; a triangle's, should a path not call it
+  flush_observed();  // empty after count_lookups; this catches a path that does not call it
   if (!visit_.last) {
     parked_[visit_.index] = {triangle_quads_->keys(), counted_fallback_};
     return;

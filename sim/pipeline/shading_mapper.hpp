@@ -125,9 +125,9 @@ class ShadingMapper {
   ShadingMapper(const config::RunConfig& config, const traces::Frame& frame,
                 geometry::Viewport viewport, bool defocus, ShadingStats& stats,
                 std::ostream* cache_trace, WorkObserver* observer,
+                const std::vector<shaders::MipTexture>& textures,
                 ColourWork colours = ColourWork::all, CarriedCaches* carried = nullptr,
-                StackLevel stacked = {},
-                const std::vector<shaders::MipTexture>* textures = nullptr);
+                StackLevel stacked = {});
   ~ShadingMapper();
 
   bool supersample() const { return grid_factory_ == nullptr; }
@@ -208,9 +208,10 @@ class ShadingMapper {
     return true;
   }
   // The observer's share of `lookups` count_stacked calls in `unit`, `misses` of them misses.
-  void count_observed(std::uint32_t unit, std::uint64_t lookups, std::uint64_t misses) {
+  void count_observed(std::uint32_t unit, std::uint64_t lookups, std::uint64_t misses,
+                      std::uint32_t lanes = 4) {
     if (observer_ && lookups > 0)
-      observer_->lookups(unit, lookups, misses, lane_ops_[draw_->material], 4);
+      observer_->lookups(unit, lookups, misses, lane_ops_[draw_->material], lanes);
   }
   // A lookup for an observer that takes them in bulk: counted in a run of lookups of one unit
   // whose misses shade `lanes` lanes, told at the latest by count_lookups.
@@ -223,9 +224,7 @@ class ShadingMapper {
     observed_.misses += miss ? 1 : 0;
   }
   void flush_observed() {
-    if (observed_.lookups > 0)
-      observer_->lookups(observed_.unit, observed_.lookups, observed_.misses,
-                         lane_ops_[draw_->material], observed_.lanes);
+    count_observed(observed_.unit, observed_.lookups, observed_.misses, observed_.lanes);
     observed_ = {};
   }
   // shade() with the shading of a missed quad deferred (the run's own mapper, ColourWork::all):
@@ -238,8 +237,8 @@ class ShadingMapper {
   // colours into their samples and the caches' data arrays.
   void shade_deferred(std::atomic<std::size_t>& next);
   void apply_deferred();
-  // Samples that passed the depth test in a tile (shading.lookups), counted once per tile.
-  // A tile's n lookups, once they are all made (the observer has them before the tile).
+  // Samples that passed the depth test in a tile (shading.lookups), counted once per tile once
+  // all its lookups are made; the observer has them by then, before the tile.
   void count_lookups(std::uint32_t n) {
     st_.lookups.add(n);
     flush_observed();
@@ -349,10 +348,8 @@ class ShadingMapper {
     bool counted_fallback = false;
   };
   std::unordered_map<std::uint32_t, Parked> parked_;
-  // The frame's decoded textures: `textures` of the constructor, shared by the frame's mappers,
-  // or the mapper's own.
-  std::vector<shaders::MipTexture> own_textures_;
-  const std::vector<shaders::MipTexture>* textures_;
+  // The frame's decoded textures, shared by the frame's mappers (render_frame decodes them).
+  const std::vector<shaders::MipTexture>& textures_;
   std::vector<std::uint32_t> lane_ops_;  // per material: a lane's operations (timing model)
 
   // The current triangle.
