@@ -20,6 +20,16 @@ void Engine::remove(Component* component) {
 }
 
 RunResult Engine::run(Time limit) {
+  const RunResult result = process(limit);
+  for (Component* component : components_) component->settle(end_);
+  return result;
+}
+
+RunResult Engine::advance(Time limit) {
+  return process(limit);
+}
+
+RunResult Engine::process(Time limit) {
   RunResult result;
   while (!queue_.empty()) {
     if (queue_.top().time > limit) {
@@ -47,7 +57,6 @@ RunResult Engine::run(Time limit) {
   events_ += result.events;
   stale_ += result.stale_events;
   result.end = end_;
-  for (Component* component : components_) component->settle(end_);
   return result;
 }
 

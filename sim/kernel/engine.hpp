@@ -71,6 +71,12 @@ class Engine {
   // Processes events in order until the queue is empty or the next event is later than limit,
   // then settles every component's statistics at the end time. May be called again to resume.
   RunResult run(Time limit = kNever);
+  // As run, but without settling the components: for a driver that runs one long stretch in
+  // many slices, where a pass over every component at each slice's end would cost more than
+  // the slice. Each component's statistics come up to date at the next run (or its own step);
+  // totals are those of an uninterrupted run, since a component accounts an interval once,
+  // whenever it is closed.
+  RunResult advance(Time limit);
   // Runs cycles [0, cycles) of domain: events up to the start of cycle `cycles`, inclusive.
   RunResult run_cycles(const ClockDomain& domain, Cycle cycles) {
     return run(domain.time_of(cycles));
@@ -100,6 +106,8 @@ class Engine {
   void add(Component* component) { components_.push_back(component); }
   void remove(Component* component);
   void cancel_events_of(const EventTarget* target) { queue_.remove_target(target); }
+  // run and advance without the settling: the events up to limit, and the end time.
+  RunResult process(Time limit);
 
   EventQueue queue_;
   Time now_ = 0;

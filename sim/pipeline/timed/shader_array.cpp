@@ -35,7 +35,7 @@ void ShaderArray::record_stats(stats::Registry& registry) const {
 }
 
 Next ShaderArray::work(Cycle now) {
-  while (!finishing_.empty() && finishing_.top() <= now) finishing_.pop();
+  finishing_.retire_until(now);
   bool blocked_out = false, at_limit = false;
   for (Cycle& core : core_free_) {
     if (core > now) continue;
@@ -61,7 +61,7 @@ Next ShaderArray::work(Cycle now) {
     core_cycles_ += q.cycles;
     const Cycle finished = now + q.cycles + p_.shader_latency;
     done.push(Completion{q.key, q.keyed}, time_of(finished));
-    finishing_.push(finished);
+    finishing_.add(finished);
   }
   Cycle next_free = kernel::kNoCycle;
   bool any_free = false;
@@ -72,7 +72,7 @@ Next ShaderArray::work(Cycle now) {
       next_free = std::min(next_free, core);
   }
   if (!any_free) return Next{kernel::State::busy, next_free, kernel::wake_never, 0};
-  if (at_limit) return wait_until(kernel::State::blocked, finishing_.top(), kernel::wake_never);
+  if (at_limit) return wait_until(kernel::State::blocked, finishing_.earliest(), kernel::wake_never);
   return blocked_out ? blocked() : starved();
 }
 

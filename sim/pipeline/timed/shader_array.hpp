@@ -8,11 +8,10 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <functional>
-#include <queue>
 #include <vector>
 
 #include "sim/kernel/stats.hpp"
+#include "sim/pipeline/timed/completion_wheel.hpp"
 #include "sim/pipeline/timed/timed_unit.hpp"
 #include "sim/pipeline/timed/work_records.hpp"
 
@@ -37,8 +36,7 @@ class ShaderArray final : public TimedUnit {
   std::vector<kernel::Fifo<Completion>*> done_;
   kernel::Fifo<SetupJob>& jobs_;
   std::vector<kernel::Cycle> core_free_;  // per core: the first cycle it is free
-  // The completion cycles of the quads in flight, earliest on top.
-  std::priority_queue<kernel::Cycle, std::vector<kernel::Cycle>, std::greater<>> finishing_;
+  CompletionWheel finishing_;             // the completion cycles of the quads in flight
   std::size_t next_input_ = 0;
   std::uint64_t core_cycles_ = 0;
 };

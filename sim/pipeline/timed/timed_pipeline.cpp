@@ -145,7 +145,7 @@ struct TimedPipeline::Impl {
       // Cycles [first, first + slice]: slice + 1 steps of the input assembler at most.
       const Cycle first = ran ? clock.next_edge(engine.now() + 1) : 0;
       ran = true;
-      engine.run(clock.time_of(first + slice));
+      engine.advance(clock.time_of(first + slice));  // frame_done's run settles
       if (feed.queued() < kRunAtQueued / 2 && feed.triangles.size() < kRunAtTriangles / 2) return;
     }
   }

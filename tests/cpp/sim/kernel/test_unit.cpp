@@ -223,6 +223,35 @@ TEST(Unit, ALimitInsideAnotherClocksCycleResumesCleanly) {
   EXPECT_EQ(run(true), run(false));
 }
 
+// Slices run with advance (no settling between them), one of them ending inside a cycle of the
+// slower clock, then a run: every statistic is that of one uninterrupted run.
+TEST(Unit, SlicesAdvancedWithoutSettlingEndAsOneRun) {
+  auto run = [](bool sliced) {
+    Engine engine;
+    const ClockDomain fast("core", 1000.0), slow("memory", 400.0);
+    Fifo<int> a(engine, "a", fast, {4, 2, 1}), b(engine, "b", slow, {3, 1, 2});
+    Source source(engine, "source", fast, a, 400, Rate{1, 1}, index_item);
+    Stage stage(engine, "stage", fast, a, b, Rate{2, 3}, 4, [](int x) { return x + 1; });
+    Sink sink(engine, "sink", slow, b, Rate{1, 2});
+    if (sliced) {
+      for (Cycle limit = 7; limit < 1500; limit += 37) {
+        const RunResult slice = engine.advance(fast.time_of(limit) + 1);  // inside slow cycles
+        EXPECT_TRUE(slice.hit_limit);
+      }
+    }
+    engine.run();
+    std::vector<std::uint64_t> all{engine.cycles(slow), engine.events()};
+    for (const Unit* u : {static_cast<const Unit*>(&source), static_cast<const Unit*>(&stage),
+                          static_cast<const Unit*>(&sink)}) {
+      all.insert(all.end(), {u->busy_cycles(), u->starved_cycles(), u->blocked_cycles()});
+    }
+    for (const FifoBase* f : {static_cast<const FifoBase*>(&a), static_cast<const FifoBase*>(&b)})
+      all.insert(all.end(), f->occupancy_cycles().begin(), f->occupancy_cycles().end());
+    return all;
+  };
+  EXPECT_EQ(run(true), run(false));
+}
+
 // A unit busy for its last cycles with no event to end them: the run lasts until they end, and
 // a limit inside them cuts the run there, to be resumed.
 class Finisher : public Unit {

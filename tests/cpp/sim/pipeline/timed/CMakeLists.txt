@@ -3,5 +3,6 @@ blursim_test(test_timed
     test_timed_model.cpp
     test_timed_runs.cpp
     test_pending_quads.cpp
+    test_completion_wheel.cpp
     test_setup_and_shader_cost.cpp
   DEPS blursim_core)
