@@ -24,6 +24,7 @@ class PendingQuads {
 
   // The key's record, or null.
   Pending* find(const cache::QuadKey& key) {
+    if (size_ == 0) return nullptr;  // no quad in flight: not even a hash
     for (std::size_t i = home(key);; i = (i + 1) & mask()) {
       Slot& s = slots_[i];
       if (!s.used) return nullptr;

@@ -171,6 +171,8 @@ struct TimedPipeline::Impl {
   std::uint64_t tile_lookups = 0;
   std::uint32_t lookup_unit = 0;
   bool mixed_units = false;
+  // The shader_cost of the last lookup's (alu_ops_per_quad, lanes).
+  std::uint32_t cost_ops = 0, cost_lanes = 0, cost = 0;
 
   std::unique_ptr<Fifo<TriItem>> ia_setup;
   std::unique_ptr<Fifo<SetupJob>> setup_shader;
@@ -223,12 +225,16 @@ void TimedPipeline::triangle(const TriangleWork& w) {
 
 void TimedPipeline::lookup(const LookupWork& w) {
   Impl& m = *impl_;
-  m.totals.lookup(w);
+  // A tile's lookups share their material: its quads' cost is found once per change.
+  if (w.alu_ops_per_quad != m.cost_ops || w.lanes != m.cost_lanes) {
+    m.cost_ops = w.alu_ops_per_quad;
+    m.cost_lanes = w.lanes;
+    m.cost = static_cast<std::uint32_t>(m.p.shader_cost(w.alu_ops_per_quad, w.lanes));
+  }
+  m.totals.costed_lookups(w.unit, 1, w.outcome == cache::Outcome::miss ? 1 : 0, m.cost);
   if (m.tile_lookups++ == 0) m.lookup_unit = w.unit;
   m.mixed_units = m.mixed_units || w.unit != m.lookup_unit;
-  m.feed.lookups[w.unit].push_back(
-      LookupRecord{w.key, static_cast<std::uint32_t>(m.p.shader_cost(w.alu_ops_per_quad, w.lanes)),
-                   w.outcome, w.lanes == 4});
+  m.feed.lookups[w.unit].push_back(LookupRecord{w.key, m.cost, w.outcome, w.lanes == 4});
 }
 
 void TimedPipeline::tile(const TileWork& w) {

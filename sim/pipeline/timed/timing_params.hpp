@@ -88,9 +88,14 @@ class WorkTotals {
   }
   void lookups(std::uint32_t unit, std::uint64_t n, std::uint64_t misses,
                std::uint32_t alu_ops_per_quad, std::uint32_t lanes) {
+    costed_lookups(unit, n, misses, misses > 0 ? p_.shader_cost(alu_ops_per_quad, lanes) : 0);
+  }
+  // The same, with the shader_cost of their quads found by the caller.
+  void costed_lookups(std::uint32_t unit, std::uint64_t n, std::uint64_t misses,
+                      std::uint64_t shader_cost) {
     lookups_ += n;
     mapper_[unit] += n;
-    shader_ += misses * p_.shader_cost(alu_ops_per_quad, lanes);
+    shader_ += misses * shader_cost;
   }
   void tile(const TileWork& w) {
     raster_[w.unit] += p_.raster_cost(w.sample_tests);

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "models/shaders/pattern.hpp"
@@ -112,6 +114,38 @@ TEST(Shader, PatternIsTheBoxFilteredPatternLitLikeLambert) {
     previous = std::fabs(value - 0.5f);
   }
   EXPECT_LT(previous, 0.1f);
+}
+
+// The shader keeps the box factors of the last footprint it filtered with (a quad's lanes share
+// one). Under a light that leaves the pattern alone (irradiance exactly 1), every lane shades the
+// bits of the filter computed afresh, in an order that keeps, then changes, one extent, the
+// other, both, or the frequency; NaN, signed-zero and negative extents included.
+TEST(Shader, PatternReusesAFootprintsBoxFactorsExactly) {
+  traces::Material m = material(traces::ShaderKind::pattern);
+  traces::DirectionalLight light;
+  light.color = glm::vec3(0.0f);
+  light.ambient = glm::vec3(1.0f);
+  const shaders::ShadeContext ctx{&m, nullptr, &light, shaders::FilterQuality::bilinear_mip};
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const glm::vec2 derivs[] = {{0.01f, 0.002f}, {0.01f, 0.002f}, {0.01f, 0.3f}, {0.2f, 0.3f},
+                              {-0.2f, 0.3f},   {0.0f, -0.0f},   {nan, 0.03f},  {nan, 0.03f}};
+  int lanes = 0;
+  for (const float frequency : {10.0f, 10.0f, 3.0f, 64.0f}) {
+    m.pattern_frequency = frequency;
+    for (const glm::vec2 dx : derivs) {
+      for (int k = 0; k < 3; ++k, ++lanes) {
+        shaders::ShadeInput lane;
+        lane.uv = {0.3f + 0.01f * static_cast<float>(lanes), 0.6f - dx.y};
+        lane.duv_dx = dx;
+        const float p = shaders::pattern_box_filtered(
+            lane.uv, shaders::pattern_footprint(lane.duv_dx, lane.duv_dy), frequency);
+        EXPECT_EQ(std::bit_cast<std::uint32_t>(shaders::shade(lane, ctx).r),
+                  std::bit_cast<std::uint32_t>(p))
+            << "lane " << lanes << ": frequency " << frequency << ", du/dx " << dx.x << ", dv/dx "
+            << dx.y;
+      }
+    }
+  }
 }
 
 TEST(Shader, NullMaterialAndLightUseTheDefaults) {
