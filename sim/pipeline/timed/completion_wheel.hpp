@@ -19,7 +19,6 @@ class CompletionWheel {
  public:
   // Quads completing after the last `retire_until` (completed ones are not counted).
   std::uint64_t size() const { return size_; }
-  bool empty() const { return size_ == 0; }
 
   // A quad completing at cycle `at`, later than the last retire_until's cycle.
   void add(kernel::Cycle at) {
@@ -41,7 +40,7 @@ class CompletionWheel {
     }
     retired_ = now;
   }
-  // The earliest completion still counted; requires !empty().
+  // The earliest completion still counted; requires size() > 0.
   kernel::Cycle earliest() const {
     for (kernel::Cycle c = retired_ + 1;; ++c)
       if (ring_[c & mask()] != 0) return c;

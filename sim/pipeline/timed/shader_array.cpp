@@ -72,7 +72,8 @@ Next ShaderArray::work(Cycle now) {
       next_free = std::min(next_free, core);
   }
   if (!any_free) return Next{kernel::State::busy, next_free, kernel::wake_never, 0};
-  if (at_limit) return wait_until(kernel::State::blocked, finishing_.earliest(), kernel::wake_never);
+  if (at_limit)
+    return wait_until(kernel::State::blocked, finishing_.earliest(), kernel::wake_never);
   return blocked_out ? blocked() : starved();
 }
 
