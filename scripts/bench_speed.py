@@ -9,7 +9,10 @@ sim.wall_seconds), sample tests per second (raster.sample_tests / sim.wall_secon
 (raster.ste), the tests the simulator itself ran and its STE (sim.host_sample_tests,
 sim.host_ste: the modelled tests less those it proves outside), peak resident bytes per
 visibility sample (peak_rss_bytes / frame.samples) and, in cycle mode, simulated cycles per
-second.
+second and the run's wall time over that of the same binary's DS 1k run in functional mode
+(cycle : functional, when both modes run). `--threads N` runs every point on N host threads
+(default: the simulator's, all cores); `--threads 1` is how a sweep's points run when there are
+at least as many points as cores.
 
 With --baseline BINARY (a build of the commit a change started from) every run is made with
 both binaries, one after the other, so that both rows see the same machine load, and the
@@ -59,8 +62,12 @@ def blursim(binary: Path, args: list[str]) -> None:
         )
 
 
-def measure(binary: Path, trace: Path, sets: list[str], out: Path) -> dict:
+def measure(
+    binary: Path, trace: Path, sets: list[str], out: Path, threads: int | None = None
+) -> dict:
     args = ["run", str(ROOT / "configs/ds_1k.yaml"), "-q", "--out", str(out)]
+    if threads is not None:
+        args += ["--threads", str(threads)]
     for s in [f"scene={trace}", *sets]:
         args += ["--set", s]
     blursim(binary, args)
@@ -122,7 +129,23 @@ COLUMNS = [
     ("host_ste", "host STE", 1.0, ""),
     ("peak_bytes_per_sample", "peak B/sample", 1.0, ""),
     ("cycles_per_s", "cycles/s", 1e-6, "M"),
+    ("cycle_over_functional", "cycle:functional", 1.0, ""),
 ]
+
+
+def add_cycle_ratios(rows: list[dict]) -> None:
+    """cycle_over_functional of each DS 1k cycle row: its wall time over the wall time of the
+    same scene's and binary's DS 1k row, where that ran."""
+    for r in rows:
+        if r["mode"] != "DS 1k cycle":
+            continue
+        functional = [
+            x
+            for x in rows
+            if (x["scene"], x["binary"], x["mode"]) == (r["scene"], r["binary"], "DS 1k")
+        ]
+        if functional and functional[0]["wall_s"] > 0:
+            r["cycle_over_functional"] = r["wall_s"] / functional[0]["wall_s"]
 
 
 def fmt(row: dict, key: str, scale: float, unit: str) -> str:
@@ -139,6 +162,7 @@ def main() -> int:
     ap.add_argument(
         "--modes", default=",".join(MODES), help="comma-separated, of: " + ", ".join(MODES)
     )
+    ap.add_argument("--threads", type=int, help="host threads per run (default: all cores)")
     ap.add_argument("--json", type=Path, help="also write the rows here")
     a = ap.parse_args()
     width, height = a.size.split("x")
@@ -174,6 +198,7 @@ def main() -> int:
                         trace,
                         frame + MODES[BASELINE_MODES.get(mode, mode) if name == "old" else mode],
                         work / f"{scene}-{mode}-{name}".replace(" ", "_"),
+                        a.threads,
                     )
                     rows.append({"scene": scene, "mode": mode, "binary": name, **r})
                     print(
@@ -182,6 +207,7 @@ def main() -> int:
                         file=sys.stderr,
                     )
 
+    add_cycle_ratios(rows)
     header = ["scene", "mode", "binary"] + [title for _, title, _, _ in COLUMNS]
     table = []
     for r in rows:
@@ -199,7 +225,8 @@ def main() -> int:
                 + [f"{new[k] / r[k]:.2f}x" if k in r and r[k] else "-" for k, _, _, _ in COLUMNS]
             )
     widths = [max(len(str(x)) for x in col) for col in zip(header, *table, strict=True)]
-    print(f"blursim speed at {a.size}, {a.spp} spp (wall = the run's sim.wall_seconds)")
+    threads = f", {a.threads} host thread(s) a run" if a.threads else ""
+    print(f"blursim speed at {a.size}, {a.spp} spp{threads} (wall = the run's sim.wall_seconds)")
     for line in [header, *table]:
         print("  ".join(str(x).ljust(w) for x, w in zip(line, widths, strict=True)))
 
@@ -214,7 +241,16 @@ def main() -> int:
     if a.json:
         a.json.parent.mkdir(parents=True, exist_ok=True)
         a.json.write_text(
-            json.dumps({"size": a.size, "spp": a.spp, "runs": rows, "kernel": kernels}, indent=1)
+            json.dumps(
+                {
+                    "size": a.size,
+                    "spp": a.spp,
+                    "threads": a.threads,
+                    "runs": rows,
+                    "kernel": kernels,
+                },
+                indent=1,
+            )
         )
     return 0
 
