@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -113,13 +114,23 @@ inline Footprint texel_footprint(const AasSetupT<float>& s) {
           {-s.d_perp * s.e_par_y, s.d_perp * s.e_par_x}};
 }
 
-// The level of a limit: floor(log2(limit)), its float's exponent (one integer instruction),
-// within [kTexelLevelMin, kTexelLevelMax]; NaN gives the finest level (no fit at all), ∞ (a
-// parameterization the screen does not see change) the coarsest.
+// The level of a limit: floor(log2(limit)), its float's exponent, within [kTexelLevelMin,
+// kTexelLevelMax]; NaN gives the finest level (no fit at all), ∞ (a parameterization the screen
+// does not see change) the coarsest. The exponent is read from the bits (std::ilogb's value for
+// a normal float; a subnormal's, below −126, clamps to the finest level either way) rather than
+// by a library call at every lookup.
 inline int texel_level(float limit) {
   if (!(limit > 0.0f)) return kTexelLevelMin;
   if (!std::isfinite(limit)) return kTexelLevelMax;
-  return std::clamp(std::ilogb(limit), kTexelLevelMin, kTexelLevelMax);
+  const int exponent = static_cast<int>(std::bit_cast<std::uint32_t>(limit) >> 23) - 127;
+  return std::clamp(exponent, kTexelLevelMin, kTexelLevelMax);
+}
+
+// 2^k as a float, for a level k in [kTexelLevelMin, kTexelLevelMax] (a normal float, exact). A
+// product with it is std::ldexp(x, k): both are x·2^k rounded once, overflow and subnormal
+// results included.
+inline float texel_scale(int k) {
+  return std::bit_cast<float>(static_cast<std::uint32_t>(127 + k) << 23);
 }
 
 struct TexelLevels {
@@ -184,8 +195,8 @@ class TextureSpaceGrid final : public ShadingGrid {
   Cell cell_of(glm::vec2 x0) const override {
     const glm::vec2 q = texel_at(x0);
     const TexelLevels l = levels_of(local(x0, q));
-    return Cell{encode(to_cell(std::ldexp(q.x, -l.u)), l.u),
-                encode(to_cell(std::ldexp(q.y, -l.v)), l.v)};
+    return Cell{encode(to_cell(q.x * texel_scale(-l.u)), l.u),
+                encode(to_cell(q.y * texel_scale(-l.v)), l.v)};
   }
   glm::vec2 cell_center(Cell c) const override {
     const int lu = level_of(c.x), lv = level_of(c.y);

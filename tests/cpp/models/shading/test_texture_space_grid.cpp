@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <random>
 
 #include "aas_fixture.hpp"
@@ -240,6 +243,33 @@ glm::vec2 inside_point(const Case& c, std::mt19937_64& rng) {
 bool near_power_of_two(double v, double tol = 0.02) {
   const double l = std::log2(v);
   return std::fabs(l - std::round(l)) < tol;
+}
+
+// texel_level and texel_scale, read from and built as float bits, are the clamped std::ilogb and
+// std::ldexp they replace: over random bit patterns (subnormals, huge values, NaN, infinities,
+// zeros of both signs) and every level, bit for bit.
+TEST(TextureSpaceGrid, LevelAndScaleAreTheLibrarysIlogbAndLdexp) {
+  std::mt19937 rng(5);
+  for (int n = 0; n < 200000; ++n) {
+    const float x = std::bit_cast<float>(static_cast<std::uint32_t>(rng()));
+    const int want = !(x > 0.0f) ? kTexelLevelMin
+                     : !std::isfinite(x)
+                         ? kTexelLevelMax
+                         : std::clamp(std::ilogb(x), kTexelLevelMin, kTexelLevelMax);
+    ASSERT_EQ(texel_level(x), want) << x;
+    const int k = kTexelLevelMin + static_cast<int>(rng() % (kTexelLevelMax - kTexelLevelMin + 1));
+    const float scaled = x * texel_scale(k), library = std::ldexp(x, k);
+    if (std::isnan(library)) {
+      ASSERT_TRUE(std::isnan(scaled)) << x << " " << k;
+    } else {
+      ASSERT_EQ(std::bit_cast<std::uint32_t>(scaled), std::bit_cast<std::uint32_t>(library))
+          << x << " " << k;
+    }
+  }
+  for (const float edge : {std::numeric_limits<float>::denorm_min(),
+                           std::numeric_limits<float>::min(), 1.0f, 0x1p24f, 0x1p25f}) {
+    EXPECT_EQ(texel_level(edge), std::clamp(std::ilogb(edge), kTexelLevelMin, kTexelLevelMax));
+  }
 }
 
 TEST(TextureSpaceGrid, LevelsAreTheCoarsestAliasFreeCellsAtThePoint) {
