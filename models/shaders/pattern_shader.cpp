@@ -25,8 +25,8 @@ float filtered_pattern(const LaneInputs<float>& in) {
   const auto du = std::bit_cast<std::uint32_t>(footprint.x);
   const auto dv = std::bit_cast<std::uint32_t>(footprint.y);
   const auto fbits = std::bit_cast<std::uint32_t>(in.pattern_frequency);
+  const double f = math::finite_or_zero(double(in.pattern_frequency));
   if (!last.valid || du != last.du || dv != last.dv || fbits != last.frequency) {
-    const double f = math::finite_or_zero(double(in.pattern_frequency));
     last = {du,
             dv,
             fbits,
@@ -34,7 +34,7 @@ float filtered_pattern(const LaneInputs<float>& in) {
             math::box_factor(double(footprint.y), f),
             true};
   }
-  return math::pattern_with_box_factors<double>(in.uv, in.pattern_frequency, last.u, last.v);
+  return math::pattern_with_box_factors(in.uv, f, last.u, last.v);
 }
 
 template <class T>

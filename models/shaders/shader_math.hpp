@@ -97,11 +97,10 @@ Vec2<T> pattern_footprint(const Vec2<T>& duv_dx, const Vec2<T>& duv_dy) {
   return {fabs(duv_dx.x) + fabs(duv_dy.x), fabs(duv_dx.y) + fabs(duv_dy.y)};
 }
 
-// The pattern at uv given its footprint's two box factors (box_factor of Δu and of Δv), in the
-// precision D.
+// The pattern at uv given its frequency f (finite_or_zero of the material's) and its footprint's
+// two box factors (box_factor of Δu and of Δv), in the precision D.
 template <class D, class T>
-T pattern_with_box_factors(const Vec2<T>& uv, T frequency, D box_u, D box_v) {
-  const D f = finite_or_zero(D(frequency));
+T pattern_with_box_factors(const Vec2<T>& uv, D f, D box_u, D box_v) {
   const D su = sine_cycles(finite_or_zero(D(uv.x)), f) * box_u;
   const D sv = sine_cycles(finite_or_zero(D(uv.y)), f) * box_v;
   return T(D(0.5f) + D(0.5f) * su * sv);
@@ -111,7 +110,7 @@ T pattern_with_box_factors(const Vec2<T>& uv, T frequency, D box_u, D box_v) {
 template <class D, class T>
 T pattern_box_filtered(const Vec2<T>& uv, const Vec2<T>& footprint, T frequency) {
   const D f = finite_or_zero(D(frequency));
-  return pattern_with_box_factors<D>(uv, frequency, box_factor(D(footprint.x), f),
+  return pattern_with_box_factors<D>(uv, f, box_factor(D(footprint.x), f),
                                      box_factor(D(footprint.y), f));
 }
 

@@ -20,16 +20,12 @@ void Engine::remove(Component* component) {
 }
 
 RunResult Engine::run(Time limit) {
-  const RunResult result = process(limit);
+  const RunResult result = advance(limit);
   for (Component* component : components_) component->settle(end_);
   return result;
 }
 
 RunResult Engine::advance(Time limit) {
-  return process(limit);
-}
-
-RunResult Engine::process(Time limit) {
   RunResult result;
   while (!queue_.empty()) {
     if (queue_.top().time > limit) {

@@ -106,8 +106,6 @@ class Engine {
   void add(Component* component) { components_.push_back(component); }
   void remove(Component* component);
   void cancel_events_of(const EventTarget* target) { queue_.remove_target(target); }
-  // run and advance without the settling: the events up to limit, and the end time.
-  RunResult process(Time limit);
 
   EventQueue queue_;
   Time now_ = 0;
