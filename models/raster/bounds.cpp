@@ -143,6 +143,13 @@ TriangleBounds::TriangleBounds(const geometry::Triangle5D& tri, float near,
       !std::isfinite(all.y1))
     finite_ = false;  // overflow: the whole viewport, no intervals
   if (!finite_) return;
+  if (pixels_.empty()) {
+    // Nothing in the viewport (a third of citadel's triangles): the bins' boxes, which no tile
+    // will ask for, are left empty, so that every mask of a dimension the triangle has is clear.
+    for (auto* e : {&time_x_, &time_y_}) e->lo.fill(INFINITY), e->hi.fill(-INFINITY);
+    for (auto* e : {&u_x_, &v_y_}) e->lo.fill(INFINITY), e->hi.fill(-INFINITY);
+    return;
+  }
   // The bins' boxes share their ends: the projections at the kTimeBins + 1 shutter times and the
   // kLensBins + 1 lens positions are each computed once, with box()'s expressions, and then
   // bounded per bin. Min and max over the same values in another order can differ only in the

@@ -58,7 +58,8 @@ class TriangleBounds {
   bool finite() const { return finite_; }
 
   // Bit k set: samples with time bin k (or lens bin k) may be covered somewhere in the tile.
-  // All bits are set when the triangle has no such dimension or no finite bounds.
+  // All bits are set when the triangle has no such dimension or no finite bounds; none when its
+  // pixels are empty (its bins' boxes are then not computed).
   std::uint32_t time_mask(float px0, float py0, float px1, float py1) const {
     return time_mask_x(px0, px1) & time_mask_y(py0, py1);
   }

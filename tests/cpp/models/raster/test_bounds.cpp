@@ -136,6 +136,23 @@ TEST(Bounds, BehindTheNearPlaneGivesFullMasksAndStaysInTheViewport) {
   EXPECT_FALSE(bb.finite());
 }
 
+TEST(Bounds, OutsideTheViewportKeepsNoBinOfItsDimensions) {
+  // Moving and defocused, wholly right of a 64 x 32 viewport at both shutter ends: no pixels,
+  // and the masks of its dimensions keep nothing (their boxes are not computed).
+  const glm::vec4 a(2, 0, 0, 1), b(2.5f, 0, 0, 1), c(2, 0.5f, 0, 1);
+  const glm::vec4 shift(0.2f, 0.1f, 0, 0);
+  const auto tri =
+      geometry::make_triangle(a, b, c, a + shift, b + shift, c + shift,
+                              geometry::make_lens_shear(1, 1, 0.05f, 2), {true, true, false}, 0.5f);
+  ASSERT_TRUE(tri.moves && tri.defocused);
+  const raster::TriangleBounds bounds(tri, 0.05f, {64, 32});
+  EXPECT_TRUE(bounds.finite());
+  EXPECT_TRUE(bounds.pixels().empty());
+  EXPECT_EQ(bounds.time_mask(0, 0, 64, 32), 0u);
+  EXPECT_EQ(bounds.lens_u_mask(0, 64), 0u);
+  EXPECT_EQ(bounds.lens_v_mask(0, 32), 0u);
+}
+
 TEST(Traversal, TilesCoverTheBoundsExactlyOnceInBothOrders) {
   GeometryRng rng(3);
   std::vector<raster::Tile> tiles;
