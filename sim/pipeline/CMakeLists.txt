@@ -3,6 +3,7 @@
 blursim_library(blursim_pipeline
   SOURCES run_statistics.cpp pipeline_stats.cpp functional_pipeline.cpp blur_scale.cpp
           model_settings.cpp sample_buffers.cpp memory_estimate.cpp raster_loop.cpp skip_test.cpp
+          gather_row.cpp
           streamed_resolve.cpp variant_resolve.cpp blur_regime_stats.cpp
           shading_mapper.cpp
           timed/timing_params.cpp timed/timeline.cpp timed/input_assembler.cpp

@@ -9,12 +9,14 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <stdexcept>
 
 #if defined(__SSE2__)
 #include <immintrin.h>
 #endif
 
 #include "sim/kernel/threads.hpp"
+#include "sim/pipeline/gather_row.hpp"
 #include "sim/pipeline/skip_test.hpp"
 
 namespace blursim::pipeline {
@@ -150,9 +152,14 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
   for (auto& builders : grid_builders_)
     for (const ShadingGroup& g : groups_) builders.push_back(g.leader->make_grid_builder());
   const auto tile = static_cast<std::size_t>(config.raster.tile_size);
+  // Worker::row_slots holds a tile row in 16 bits and a slot of it in 16: the config's limits
+  // (256 px tiles, 64 spp) keep both within them.
+  if (tile > 0x10000 || tile * buffers.spp > 0x10000)
+    throw std::logic_error("RasterLoop: a tile of more than 65536 sample slots per row");
   for (auto& w : workers_) {
-    w.batch.resize(tile * tile * buffers.spp);
-    w.entries.resize(tile * tile * buffers.spp);
+    // gather_row's vector stores reach 8 values past the batch's last.
+    w.batch.resize(tile * tile * buffers.spp + 8);
+    w.row_slots.resize(tile * tile * buffers.spp + 8);
     w.skip_words.resize((tile * buffers.spp + 63) / 64 + 1);
     w.column_of_slot.resize(tile * buffers.spp);
     for (std::size_t slot = 0; slot < w.column_of_slot.size(); ++slot)
@@ -541,6 +548,7 @@ RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::T
   const ShadingMapper& mapper = *groups_[0].leader;
   const bool supersample = mapper.supersample();
   const std::size_t hit_begin = hits.size();
+  const auto x0 = static_cast<std::uint32_t>(tile.x0), y0 = static_cast<std::uint32_t>(tile.y0);
   for (std::size_t j = 0; j < m; ++j) backfacing += batch.back_facing[j];
   // Most tested samples are not covered: eight flags at a time are skipped in one test (the
   // batch holds whole groups, test_batch's lanes past m included, which only cost a look).
@@ -551,26 +559,27 @@ RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::T
     if ((flags[0] | flags[1] | flags[2] | flags[3]) == 0) continue;
     for (std::size_t j = group; j < std::min<std::size_t>(group + 8, m); ++j) {
       if (!batch.covered[j]) continue;
-      const Worker::Entry& entry = w.entries[j];
+      const std::uint32_t slot = w.row_slots[j] & 0xFFFFu;
+      const std::uint32_t px = x0 + w.column_of_slot[slot];
+      const std::uint32_t py = y0 + (w.row_slots[j] >> 16);
+      const std::size_t sample = buf_.first_sample(x0, py) + slot;
       ++covered;
-      counts[entry.pixel] += 1.0f;
+      counts[buf_.pixel_index(px, py)] += 1.0f;
       const float depth = batch.depth[j];
-      if (!(depth < depth_buffer[entry.sample])) {
+      if (!(depth < depth_buffer[sample])) {
         ++depth_failed;
         continue;
       }
-      depth_buffer[entry.sample] = depth;
-      Hit& hit = hits.emplace_back(Hit{
-          entry.sample, entry.px, entry.py, batch.b0[j], batch.b1[j], batch.b2[j], depth, {}, {}});
+      depth_buffer[sample] = depth;
+      Hit& hit = hits.emplace_back(
+          Hit{sample, px, py, batch.b0[j], batch.b1[j], batch.b2[j], depth, {}, {}});
       if (supersample) {
         hit.colour = mapper.supersampled_colour(p.shading[0], p.in_band.draw, p.in_band.triangle,
                                                 sample_hit_of(hit));
       } else {
-        const raster::Sample5D& smp = buf_.samples[entry.sample];
         hit.lookup = mapper.lookup_of(
-            p.shading[0], p.in_band.draw, p.in_band.triangle, sample_hit_of(hit), entry.px,
-            entry.py,
-            {static_cast<float>(entry.px) + smp.sx, static_cast<float>(entry.py) + smp.sy});
+            p.shading[0], p.in_band.draw, p.in_band.triangle, sample_hit_of(hit), px, py,
+            {static_cast<float>(px) + buf_.sx[sample], static_cast<float>(py) + buf_.sy[sample]});
       }
     }
   }
@@ -578,7 +587,6 @@ RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::T
   // above they cost every tested sample a register.
   for (std::size_t h = hit_begin; groups_.size() > 1 && h < hits.size(); ++h) {
     const Hit& hit = hits[h];
-    const raster::Sample5D& smp = buf_.samples[hit.sample];
     for (std::size_t g = 1; g < groups_.size(); ++g) {
       const ShadingMapper& leader = *groups_[g].leader;
       GroupHit& more = group_hits.emplace_back();
@@ -586,9 +594,10 @@ RasterLoop::TileResult RasterLoop::cover_tile(const Prepared& p, const raster::T
         more.colour = leader.supersampled_colour(p.shading[g], p.in_band.draw, p.in_band.triangle,
                                                  sample_hit_of(hit));
       else
-        more.lookup = leader.lookup_of(
-            p.shading[g], p.in_band.draw, p.in_band.triangle, sample_hit_of(hit), hit.px, hit.py,
-            {static_cast<float>(hit.px) + smp.sx, static_cast<float>(hit.py) + smp.sy});
+        more.lookup = leader.lookup_of(p.shading[g], p.in_band.draw, p.in_band.triangle,
+                                       sample_hit_of(hit), hit.px, hit.py,
+                                       {static_cast<float>(hit.px) + buf_.sx[hit.sample],
+                                        static_cast<float>(hit.py) + buf_.sy[hit.sample]});
     }
   }
   const std::uint32_t slots = static_cast<std::uint32_t>(tile.x1 - tile.x0) *
@@ -855,51 +864,34 @@ void RasterLoop::shade_lanes(const std::vector<Hit>& hits, const std::vector<Gro
 [[gnu::noinline]] std::uint32_t RasterLoop::gather_tile(const raster::Tile& tile,
                                                         const TileMasks& masks, Worker& w) const {
   const SampleBins* const bins = buf_.bins.data();
-  const raster::Sample5D* const samples = buf_.samples.data();
-  Worker::Entry* const entries = w.entries.data();
-  float* const xs = w.batch.x.data();
-  float* const ys = w.batch.y.data();
-  float* const us = w.batch.u.data();
-  float* const vs = w.batch.v.data();
-  float* const ts = w.batch.t.data();
+  const BatchColumns batch{w.batch.x.data(), w.batch.y.data(), w.batch.u.data(),
+                           w.batch.v.data(), w.batch.t.data(), w.row_slots.data()};
   const std::uint32_t spp = buf_.spp;
-  const std::size_t width = buf_.width;
   std::uint64_t* const words = w.skip_words.data();
-  const std::uint8_t* const column_of = w.column_of_slot.data();
   const auto x0 = static_cast<std::uint32_t>(tile.x0);
-  const std::size_t row_words = (static_cast<std::size_t>(tile.x1 - tile.x0) * spp + 63) / 64;
+  const std::size_t slots = static_cast<std::size_t>(tile.x1 - tile.x0) * spp;
   std::size_t m = 0;
   std::uint32_t modelled = 0;
   for (int py = tile.y0; py < tile.y1; ++py) {
-    // The tile row's samples are consecutive: one skip test for all of them, whose set bits are
-    // then walked word by word (a pixel with none costs nothing).
+    // The tile row's samples are consecutive: one skip test for all of them, whose kept ones
+    // then join the batch.
     const auto y = static_cast<std::uint32_t>(py);
-    const std::size_t row_first = buf_.first_sample(x0, y);
-    const std::size_t row_pixel = std::size_t{y} * width + x0;
+    const std::size_t first = buf_.first_sample(x0, y);
     const PixelMasks pixel_masks{masks.columns, masks.rows + (py - tile.y0)};
-    modelled += skip_test(bins + row_first, static_cast<std::size_t>(tile.x1 - tile.x0) * spp, spp,
-                          masks.tile, masks.per_pixel ? &pixel_masks : nullptr, words);
-    const float fy = static_cast<float>(py);
-    for (std::size_t k = 0; k < row_words; ++k)
-      for (std::uint64_t bits = words[k]; bits; bits &= bits - 1) {
-        const std::size_t slot = k * 64 + static_cast<std::size_t>(std::countr_zero(bits));
-        const std::size_t si = row_first + slot;
-        const std::uint32_t column = column_of[slot];
-        const std::uint32_t px = x0 + column;
-        const raster::Sample5D& smp = samples[si];
-        entries[m] = {si, row_pixel + column, px, y};
-        xs[m] = static_cast<float>(px) + smp.sx;
-        ys[m] = fy + smp.sy;
-        us[m] = smp.u;
-        vs[m] = smp.v;
-        ts[m] = smp.t;
-        ++m;
-      }
-  }
-  const float width_f = viewport_.width, height_f = viewport_.height;
-  for (std::size_t j = 0; j < m; ++j) {
-    xs[j] = geometry::px_to_ndc_x(xs[j], width_f);
-    ys[j] = geometry::px_to_ndc_y(ys[j], height_f);
+    modelled += skip_test(bins + first, slots, spp, masks.tile,
+                          masks.per_pixel ? &pixel_masks : nullptr, words);
+    const RowSamples row{buf_.sx.data() + first,
+                         buf_.sy.data() + first,
+                         buf_.u.data() + first,
+                         buf_.v.data() + first,
+                         buf_.t.data() + first,
+                         slots,
+                         spp,
+                         x0,
+                         y,
+                         viewport_.width,
+                         viewport_.height};
+    m = gather_row(row, words, static_cast<std::uint32_t>(py - tile.y0) << 16, batch, m);
   }
   w.batch.size = m;
   return modelled;

@@ -272,12 +272,10 @@ class RasterLoop {
   // One thread's scratch.
   struct Worker {
     raster::SampleBatch batch;  // a tile's samples to test
-    struct Entry {
-      std::size_t sample;  // index in the sample buffers
-      std::size_t pixel;
-      std::uint32_t px, py;
-    };
-    std::vector<Entry> entries;             // where batch's samples are
+    // Where batch's samples are: each one's tile row (high 16 bits) and slot in it (low 16:
+    // pixel column × spp + sample), from which a covered sample's index and pixel are found
+    // (cover_tile; most tested samples are not covered).
+    std::vector<std::uint32_t> row_slots;
     std::vector<std::uint64_t> skip_words;  // a tile row's skip-test bits (skip_test.hpp)
     // A tile row's sample slot -> its pixel's column in the tile (raster.tile_size <= 256).
     std::vector<std::uint8_t> column_of_slot;

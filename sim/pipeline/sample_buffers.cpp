@@ -1,9 +1,11 @@
 #include "sim/pipeline/sample_buffers.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <optional>
 #include <span>
+#include <stdexcept>
 
 #include "models/raster/bounds.hpp"
 #include "sim/kernel/threads.hpp"
@@ -23,8 +25,12 @@ FrameStats::FrameStats(stats::Registry& r)
 
 SampleBuffers::SampleBuffers(const PatternKey& k, std::uint32_t held_rows)
     : key(k), width(k.width), height(k.height), spp(k.spp), band_rows(held_rows) {
+  if (spp > kMaxSpp) throw std::logic_error("SampleBuffers: more than 64 samples per pixel");
   const std::size_t n = std::size_t{width} * band_rows * spp;
-  samples.resize(n);
+  for (auto* values : {&sx, &sy, &u, &v, &t}) {
+    values->resize(n + kGatherPad);
+    std::fill(values->begin() + static_cast<std::ptrdiff_t>(n), values->end(), 0.0f);
+  }
   bins.resize(n);
   depth.resize(n);
   colour.resize(n);
@@ -63,14 +69,19 @@ void SampleBuffers::hold_rows(std::uint32_t first_row, const glm::vec4& backgrou
   kernel::parallel_for(rows, [&](std::size_t y) {
     const auto py = static_cast<std::uint32_t>(row0 + y);
     if (draw) {
+      std::array<raster::Sample5D, kMaxSpp> pixel;
       for (std::uint32_t x = 0; x < width; ++x) {
         const std::size_t first = first_sample(x, py);
-        pattern->pixel_samples(x, py, dims, std::span<raster::Sample5D>(&samples[first], spp));
-        for (std::size_t i = first; i < first + spp; ++i)
-          bins[i] = {static_cast<std::uint8_t>(raster::TriangleBounds::time_bin(samples[i].t)),
-                     static_cast<std::uint8_t>(raster::TriangleBounds::lens_bin(samples[i].u) +
+        pattern->pixel_samples(x, py, dims, std::span<raster::Sample5D>(pixel.data(), spp));
+        for (std::size_t s = 0; s < spp; ++s) {
+          const raster::Sample5D& smp = pixel[s];
+          const std::size_t i = first + s;
+          sx[i] = smp.sx, sy[i] = smp.sy, u[i] = smp.u, v[i] = smp.v, t[i] = smp.t;
+          bins[i] = {static_cast<std::uint8_t>(raster::TriangleBounds::time_bin(smp.t)),
+                     static_cast<std::uint8_t>(raster::TriangleBounds::lens_bin(smp.u) +
                                                raster::kLensBins *
-                                                   raster::TriangleBounds::lens_bin(samples[i].v))};
+                                                   raster::TriangleBounds::lens_bin(smp.v))};
+        }
       }
     }
     std::fill_n(depth.begin() + static_cast<std::ptrdiff_t>(y * row), row,

@@ -27,6 +27,10 @@ struct FrameStats {
   stats::Counter& effects_defocus;
 };
 
+// The most samples a pixel has (frame.spp's limit), and the zeros past each sample array's end.
+inline constexpr std::uint32_t kMaxSpp = 64;
+inline constexpr std::size_t kGatherPad = 8;
+
 struct SampleBins {
   std::uint8_t t;   // TriangleBounds::time_bin
   std::uint8_t uv;  // lens_bin(u) + kLensBins · lens_bin(v)
@@ -71,7 +75,13 @@ struct SampleBuffers {
   // new buffers).
   std::uint32_t row0 = 0;
   std::uint32_t rows = 0;
-  kernel::FrameVector<raster::Sample5D> samples;  // pixel-major: ((y − row0)·W + x)·spp + s
+  // The samples, pixel-major (((y − row0)·W + x)·spp + s), a value per array, so that a run of
+  // consecutive samples' values loads as a vector (gather_row.hpp; each array has kGatherPad
+  // zeros past its end for a vector that starts near it).
+  kernel::FrameVector<float> sx, sy;  // position inside the pixel, [0, 1)
+  kernel::FrameVector<float> u, v;    // lens position (Sample5D)
+  kernel::FrameVector<float> t;       // time
+  raster::Sample5D sample(std::size_t i) const { return {sx[i], sy[i], u[i], v[i], t[i]}; }
   // The skip test of every triangle and tile reads only the bins, so they are found once and
   // kept apart from the samples: a skipped sample then costs two bytes of memory traffic.
   kernel::FrameVector<SampleBins> bins;

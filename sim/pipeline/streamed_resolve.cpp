@@ -19,8 +19,7 @@ void add_row(const SampleBuffers& b, std::uint32_t y, const Add& add) {
   for (std::uint32_t x = 0; x < b.width; ++x) {
     const std::size_t first = b.first_sample(x, y);
     for (std::size_t i = first; i < first + b.spp; ++i)
-      add(static_cast<float>(x) + b.samples[i].sx, static_cast<float>(y) + b.samples[i].sy,
-          b.colour[i]);
+      add(static_cast<float>(x) + b.sx[i], static_cast<float>(y) + b.sy[i], b.colour[i]);
   }
 }
 

@@ -14,6 +14,7 @@ blursim_test(test_pipeline
     test_run_cache.cpp
     test_run_effects.cpp
     test_sequences.cpp
+    test_gather_row.cpp
     test_skip_test.cpp
     test_supersample_shading.cpp
     test_host_independence.cpp

@@ -45,9 +45,8 @@ void expect_variant_matches_full_resolve(const config::RunConfig& config) {
     for (std::uint32_t y = first; y < first + buffers.rows; ++y)
       for (std::size_t i = 0; i < std::size_t{kWidth} * kSpp; ++i) {
         const std::size_t s = buffers.first_sample(0, y) + i;
-        if (i % 4 == 0) buffers.samples[s].sy = std::nextafter(1.0f, 0.0f);  // rounds to y + 1
-        rounded_up +=
-            y >= 1 && static_cast<float>(y) + buffers.samples[s].sy == static_cast<float>(y + 1);
+        if (i % 4 == 0) buffers.sy[s] = std::nextafter(1.0f, 0.0f);  // rounds to y + 1
+        rounded_up += y >= 1 && static_cast<float>(y) + buffers.sy[s] == static_cast<float>(y + 1);
         buffers.colour[s] = main_colour(y, i);
         if (changed(y, i)) {
           differ.push_back(s);
