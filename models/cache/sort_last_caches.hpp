@@ -25,6 +25,8 @@ struct SortLastConfig {
 // The unit that owns pixel (px, py).
 inline std::uint32_t sort_last_unit(const SortLastConfig& config, std::uint32_t px,
                                     std::uint32_t py) {
+  // One unit (the default) owns every pixel: no divisions at every lookup.
+  if (config.units == 1) return 0;
   const std::uint64_t tx = px / config.tile_px;
   const std::uint64_t ty = py / config.tile_px;
   return static_cast<std::uint32_t>((tx + ty * config.row_shift) % config.units);

@@ -163,6 +163,13 @@ std::uint32_t skip_test_scalar(const SampleBins* bins, std::size_t n, std::uint3
 
 std::uint32_t skip_test(const SampleBins* bins, std::size_t n, std::uint32_t spp, SkipMasks tile,
                         const PixelMasks* pixels, std::uint64_t* words) {
+  if (!pixels && (tile.time & 0xFFFFu) == 0xFFFFu && tile.lens == ~std::uint64_t{0}) {
+    // Masks that keep all 16 time bins and all 64 lens bins (a triangle without motion or
+    // defocus): every sample passes.
+    for (std::size_t k = 0; k < n / 64; ++k) words[k] = ~std::uint64_t{0};
+    if (n % 64) words[n / 64] = (std::uint64_t{1} << (n % 64)) - 1;
+    return static_cast<std::uint32_t>(n);
+  }
   return active_isa() >= Isa::avx2 ? skip_test_avx2(bins, n, spp, tile, pixels, words)
                                    : skip_test_scalar(bins, n, spp, tile, pixels, words);
 }

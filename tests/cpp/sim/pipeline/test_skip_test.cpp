@@ -34,8 +34,11 @@ TEST(SkipTest, BothPathsSetExactlyTheBitsAndCountOfTheDefinition) {
                static_cast<std::uint8_t>(rng.next() % 64)};
         const auto random_masks = [&] {
           return SkipMasks{
-              static_cast<std::uint32_t>(rng.next() & 0xffff) | (trial == 0 ? ~0u : 0u),
-              trial == 0 ? ~std::uint64_t{0} : rng.next() | rng.next()};
+              // Trials 0 and 1 keep every bin (as a static triangle's masks do, 16 time bits).
+              static_cast<std::uint32_t>(rng.next() & 0xffff) | (trial == 0   ? ~0u
+                                                                 : trial == 1 ? 0xffffu
+                                                                              : 0u),
+              trial <= 1 ? ~std::uint64_t{0} : rng.next() | rng.next()};
         };
         const SkipMasks tile = random_masks();
         // Per time bin, random lens bytes, some empty and some full.
