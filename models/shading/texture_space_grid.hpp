@@ -16,6 +16,10 @@
 #include <limits>
 #include <memory>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -190,6 +194,8 @@ class TextureSpaceGrid final : public ShadingGrid {
     const double bx = p[2].x - p[0].x, by = p[2].y - p[0].y;
     const double det = ax * by - bx * ay;  // non-zero: texel_param's guarantee
     to_b_ = {by / det, -bx / det, -ay / det, ax / det};
+    for (int i = 0; i < band_.n && i < 8; ++i)
+      lane_mask_[static_cast<std::size_t>(i)] = std::bit_cast<float>(~std::uint32_t{0});
   }
 
   Cell cell_of(glm::vec2 x0) const override {
@@ -262,8 +268,27 @@ class TextureSpaceGrid final : public ShadingGrid {
     return {texel_level(kTexelFitTolerance * scale / support(j.m11, -j.m10)),
             texel_level(kTexelFitTolerance * scale / support(-j.m01, j.m00))};
   }
-  // h(c): the band's support function (NaN if any vertex gives NaN: no fit).
+  // h(c): the band's support function, max over its vertices of |x·cx + y·cy| (NaN if any
+  // vertex gives NaN: no fit). Each lookup calls it twice, so its eight vertices go four at a
+  // time: each lane's value is the scalar expression's, a maximum of them does not depend on
+  // their order (none is NaN or −0 there), and lanes past the band's n are masked to +0, which
+  // |·| ≥ +0 leaves the maximum.
   float support(float cx, float cy) const {
+#if defined(__SSE2__)
+    const __m128 x = _mm_set1_ps(cx), y = _mm_set1_ps(cy);
+    const __m128 magnitude = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+    const auto lanes = [&](std::size_t k) {
+      const __m128 v = _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(&band_.x[k]), x),
+                                  _mm_mul_ps(_mm_loadu_ps(&band_.y[k]), y));
+      return _mm_and_ps(_mm_and_ps(v, magnitude), _mm_loadu_ps(&lane_mask_[k]));
+    };
+    const __m128 a = lanes(0), b = lanes(4);
+    if (_mm_movemask_ps(_mm_cmpunord_ps(a, b)) != 0) return std::numeric_limits<float>::quiet_NaN();
+    __m128 m = _mm_max_ps(a, b);
+    m = _mm_max_ps(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 0, 3, 2)));
+    m = _mm_max_ps(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(2, 3, 0, 1)));
+    return _mm_cvtss_f32(m);
+#else
     float h = 0.0f;
     for (int i = 0; i < band_.n; ++i) {
       const float v = std::fabs(band_.x[static_cast<std::size_t>(i)] * cx +
@@ -272,6 +297,7 @@ class TextureSpaceGrid final : public ShadingGrid {
       h = std::max(h, v);
     }
     return h;
+#endif
   }
   static std::int32_t encode(std::int32_t x, int level) {
     return static_cast<std::int32_t>(x + static_cast<std::int64_t>(level + kBias) * 2 * kRange);
@@ -297,6 +323,7 @@ class TextureSpaceGrid final : public ShadingGrid {
   ReferenceTriangle ref_;
   std::array<glm::vec2, 3> p_;
   TexelBand<float> band_;
+  std::array<float, 8> lane_mask_{};  // all bits set for the band's vertices, 0 past them
   Footprint footprint_;
   TexelJacobian<float> j_;
   std::array<double, 4> to_b_{};  // (p − p₀) → (b₁, b₂)
