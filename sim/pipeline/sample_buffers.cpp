@@ -1,5 +1,7 @@
 #include "sim/pipeline/sample_buffers.hpp"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -7,10 +9,62 @@
 #include <span>
 #include <stdexcept>
 
+#include "models/common/isa.hpp"
 #include "models/raster/bounds.hpp"
 #include "sim/kernel/threads.hpp"
 
 namespace blursim::pipeline {
+
+void bins_of_scalar(const float* t, const float* u, const float* v, std::size_t n,
+                    SampleBins* out) {
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = {
+        static_cast<std::uint8_t>(raster::TriangleBounds::time_bin(t[i])),
+        static_cast<std::uint8_t>(raster::TriangleBounds::lens_bin(u[i]) +
+                                  raster::kLensBins * raster::TriangleBounds::lens_bin(v[i]))};
+}
+
+namespace {
+
+// time_bin and lens_bin's expressions lane for lane: the product truncated to an integer (an
+// out-of-range or NaN one to INT_MIN, as the scalar conversion gives on x86) and clamped.
+__attribute__((target("avx2"))) inline __m256i bin(__m256 product, __m256i last) {
+  return _mm256_min_epi32(_mm256_max_epi32(_mm256_cvttps_epi32(product), _mm256_setzero_si256()),
+                          last);
+}
+
+__attribute__((target("avx2"))) void bins_of_avx2(const float* t, const float* u, const float* v,
+                                                  std::size_t n, SampleBins* out) {
+  static_assert(sizeof(SampleBins) == 2 && raster::kTimeBins == 16 && raster::kLensBins == 8);
+  const __m256 time_scale = _mm256_set1_ps(static_cast<float>(raster::kTimeBins));
+  const __m256 lens_scale = _mm256_set1_ps(0.5f * raster::kLensBins), one = _mm256_set1_ps(1.0f);
+  const __m256i last_time = _mm256_set1_epi32(raster::kTimeBins - 1);
+  const __m256i last_lens = _mm256_set1_epi32(raster::kLensBins - 1);
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m256i kt = bin(_mm256_mul_ps(_mm256_loadu_ps(t + i), time_scale), last_time);
+    const __m256i ku =
+        bin(_mm256_mul_ps(_mm256_add_ps(_mm256_loadu_ps(u + i), one), lens_scale), last_lens);
+    const __m256i kv =
+        bin(_mm256_mul_ps(_mm256_add_ps(_mm256_loadu_ps(v + i), one), lens_scale), last_lens);
+    // Each lane's two bytes, t then uv, packed to 16 bits and the lanes put back in order.
+    const __m256i both =
+        _mm256_or_si256(kt, _mm256_slli_epi32(_mm256_or_si256(ku, _mm256_slli_epi32(kv, 3)), 8));
+    const __m256i packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(both, both), 0x08);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm256_castsi256_si128(packed));
+  }
+  _mm256_zeroupper();
+  bins_of_scalar(t + i, u + i, v + i, n - i, out + i);
+}
+
+}  // namespace
+
+void bins_of(const float* t, const float* u, const float* v, std::size_t n, SampleBins* out) {
+  if (active_isa() >= Isa::avx2)
+    bins_of_avx2(t, u, v, n, out);
+  else
+    bins_of_scalar(t, u, v, n, out);
+}
 
 FrameStats::FrameStats(stats::Registry& r)
     : frames(r.counter("frame.count", "frames", "frames rendered")),
@@ -77,12 +131,10 @@ void SampleBuffers::hold_rows(std::uint32_t first_row, const glm::vec4& backgrou
           const raster::Sample5D& smp = pixel[s];
           const std::size_t i = first + s;
           sx[i] = smp.sx, sy[i] = smp.sy, u[i] = smp.u, v[i] = smp.v, t[i] = smp.t;
-          bins[i] = {static_cast<std::uint8_t>(raster::TriangleBounds::time_bin(smp.t)),
-                     static_cast<std::uint8_t>(raster::TriangleBounds::lens_bin(smp.u) +
-                                               raster::kLensBins *
-                                                   raster::TriangleBounds::lens_bin(smp.v))};
         }
       }
+      const std::size_t first = y * row;
+      bins_of(&t[first], &u[first], &v[first], row, &bins[first]);
     }
     std::fill_n(depth.begin() + static_cast<std::ptrdiff_t>(y * row), row,
                 std::numeric_limits<float>::infinity());

@@ -36,6 +36,11 @@ struct SampleBins {
   std::uint8_t uv;  // lens_bin(u) + kLensBins · lens_bin(v)
 };
 
+// The bins of n samples from their times and lens positions: TriangleBounds::time_bin(t[i]) and
+// lens_bin(u[i]) + kLensBins · lens_bin(v[i]). With AVX2 eight at a time, the same values.
+void bins_of(const float* t, const float* u, const float* v, std::size_t n, SampleBins* out);
+void bins_of_scalar(const float* t, const float* u, const float* v, std::size_t n, SampleBins* out);
+
 // What a frame's sample pattern depends on: frames that agree on it share one pattern.
 struct PatternKey {
   std::uint32_t width = 0, height = 0, spp = 0;

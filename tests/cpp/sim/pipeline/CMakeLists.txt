@@ -15,6 +15,7 @@ blursim_test(test_pipeline
     test_run_effects.cpp
     test_sequences.cpp
     test_gather_row.cpp
+    test_sample_bins.cpp
     test_skip_test.cpp
     test_supersample_shading.cpp
     test_host_independence.cpp
