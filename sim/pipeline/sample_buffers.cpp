@@ -26,8 +26,8 @@ void bins_of_scalar(const float* t, const float* u, const float* v, std::size_t 
 
 namespace {
 
-// time_bin and lens_bin's expressions lane for lane: the product truncated to an integer (an
-// out-of-range or NaN one to INT_MIN, as the scalar conversion gives on x86) and clamped.
+// time_bin and lens_bin's expressions lane for lane: the product truncated to an integer and
+// clamped (a sample's values lie in [-1, 1], far inside the conversion's range).
 __attribute__((target("avx2"))) inline __m256i bin(__m256 product, __m256i last) {
   return _mm256_min_epi32(_mm256_max_epi32(_mm256_cvttps_epi32(product), _mm256_setzero_si256()),
                           last);

@@ -86,7 +86,6 @@ struct SampleBuffers {
   kernel::FrameVector<float> sx, sy;  // position inside the pixel, [0, 1)
   kernel::FrameVector<float> u, v;    // lens position (Sample5D)
   kernel::FrameVector<float> t;       // time
-  raster::Sample5D sample(std::size_t i) const { return {sx[i], sy[i], u[i], v[i], t[i]}; }
   // The skip test of every triangle and tile reads only the bins, so they are found once and
   // kept apart from the samples: a skipped sample then costs two bytes of memory traffic.
   kernel::FrameVector<SampleBins> bins;
