@@ -56,8 +56,8 @@ __attribute__((target("avx2,popcnt"))) std::size_t gather_row_avx2(const RowSamp
                                                                    const BatchColumns& out,
                                                                    std::size_t m) {
   // A slot's pixel column, slot / spp, as floor((slot + ½)·fl(1/spp)): the quotient lies at
-  // least ½/spp >= 1/128 from an integer, and for slots below 2^16 the product's rounding is
-  // within 2^16·2^−23 of it.
+  // least ½/spp from an integer, and the product's two roundings move it by at most
+  // (slot + ½)/spp·2^−23, less than that for slots below 2^22 (a row has at most 2^14).
   const __m256 inv_spp = _mm256_set1_ps(1.0f / static_cast<float>(row.spp));
   const __m256 half = _mm256_set1_ps(0.5f), one = _mm256_set1_ps(1.0f), two = _mm256_set1_ps(2.0f);
   const __m256 x0 = _mm256_set1_ps(static_cast<float>(row.x0));
