@@ -152,9 +152,9 @@ RasterLoop::RasterLoop(const config::RunConfig& config, const traces::Frame& fra
   for (auto& builders : grid_builders_)
     for (const ShadingGroup& g : groups_) builders.push_back(g.leader->make_grid_builder());
   const auto tile = static_cast<std::size_t>(config.raster.tile_size);
-  // Worker::row_slots holds a tile row in 16 bits and a slot of it in 16: the config's limits
-  // (256 px tiles, 64 spp) keep both within them.
-  if (tile > 0x10000 || tile * buffers.spp > 0x10000)
+  // Worker::row_slots holds a tile row in 16 bits and a slot of it in 16 (a row has fewer rows
+  // than slots): the config's limits (256 px tiles, 64 spp) keep both within them.
+  if (tile * buffers.spp > 0x10000)
     throw std::logic_error("RasterLoop: a tile of more than 65536 sample slots per row");
   for (auto& w : workers_) {
     // gather_row's vector stores reach 8 values past the batch's last.

@@ -138,7 +138,8 @@ TEST(Bounds, BehindTheNearPlaneGivesFullMasksAndStaysInTheViewport) {
 
 TEST(Bounds, OutsideTheViewportKeepsNoBinOfItsDimensions) {
   // Moving and defocused, wholly right of a 64 x 32 viewport at both shutter ends: no pixels,
-  // and the masks of its dimensions keep nothing (their boxes are not computed).
+  // and the masks of its dimensions keep nothing, even over the rectangle right of the viewport
+  // where its boxes lie (they are not computed).
   const glm::vec4 a(2, 0, 0, 1), b(2.5f, 0, 0, 1), c(2, 0.5f, 0, 1);
   const glm::vec4 shift(0.2f, 0.1f, 0, 0);
   const auto tri =
@@ -151,6 +152,8 @@ TEST(Bounds, OutsideTheViewportKeepsNoBinOfItsDimensions) {
   EXPECT_EQ(bounds.time_mask(0, 0, 64, 32), 0u);
   EXPECT_EQ(bounds.lens_u_mask(0, 64), 0u);
   EXPECT_EQ(bounds.lens_v_mask(0, 32), 0u);
+  EXPECT_EQ(bounds.time_mask(64, 0, 1000, 32), 0u);
+  EXPECT_EQ(bounds.lens_u_mask(64, 1000), 0u);
 }
 
 TEST(Traversal, TilesCoverTheBoundsExactlyOnceInBothOrders) {
